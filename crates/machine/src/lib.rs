@@ -1,0 +1,34 @@
+//! `ridecheck_machine`: what both models share and nothing that does physics.
+//!
+//! - [`Machine`]: the paper's rigid body on four tires (section 3 of the paper), loaded from a TOML
+//!   file whose keys carry their SI unit ([`Machine::load`]).
+//! - [`Wheel`] and [`Coord`]: the wheel order and the generalized coordinates, fixed once here with
+//!   the sign convention of eq. (2).
+//! - [`Terrain`]: the road height h(x, y) and its slope, shared by the analytic model and the twin
+//!   ([`TerrainSpec`] is its file form, resolved against a machine).
+//! - [`Trace`]: the sampled response both models produce; [`Scene`], [`BodyPose`] and [`HeightGrid`]:
+//!   plain data for 3-D views.
+//! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
+//!
+//! # Frame and signs
+//! World frame: x forward (direction of travel), y to the left, z up; right-handed. The centre of
+//! mass starts at the origin and moves along +x at the machine's speed. The generalized coordinates
+//! are those of the paper, q = (z, th1, th2): heave (up positive), pitch th1 (nose up positive) and
+//! roll th2 (right side up positive). With these signs the corner above wheel `w` rises by
+//! `z + x_w th1 + s_w l th2` (eq. 2), with x_w = +l1 at the front, -l2 at the rear, and s_w = +1 on
+//! the right, -1 on the left: see [`Machine::corner_row`]. Note that th1 and th2 are the *negatives*
+//! of right-handed rotations about +y and +x; the twin converts accordingly.
+
+#![deny(missing_docs)]
+
+mod machine;
+mod scene;
+mod terrain;
+pub mod toml_table;
+mod trace;
+
+pub use machine::{Coord, MACHINE_KEYS, Machine, Wheel};
+pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
+pub use terrain::{Axle, Terrain, TerrainSpec, Track};
+pub use toml_table::LoadError;
+pub use trace::{InitialState, Trace};

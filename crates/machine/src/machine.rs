@@ -1,0 +1,392 @@
+//! The machine of the paper (section 3) and the fixed order and signs of wheels and coordinates.
+
+use std::path::{Path, PathBuf};
+
+use crate::toml_table::{self, LoadError, TomlTable};
+
+/// The generalized coordinates q = (z, th1, th2), in this order everywhere (eq. 7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Coord {
+    /// z: vertical translation of the centre of mass, m, up positive.
+    Heave = 0,
+    /// th1: rotation about the lateral y axis, rad, nose up positive (inertia J1).
+    Pitch = 1,
+    /// th2: rotation about the longitudinal x axis, rad, right side up positive (inertia J2).
+    Roll = 2,
+}
+
+impl Coord {
+    /// All coordinates in the order of q.
+    pub const ALL: [Coord; 3] = [Coord::Heave, Coord::Pitch, Coord::Roll];
+
+    /// Index in q.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Name used in reports and file keys: `heave`, `pitch`, `roll`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Coord::Heave => "heave",
+            Coord::Pitch => "pitch",
+            Coord::Roll => "roll",
+        }
+    }
+
+    /// The paper's symbol: `z`, `th1`, `th2`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Coord::Heave => "z",
+            Coord::Pitch => "th1",
+            Coord::Roll => "th2",
+        }
+    }
+
+    /// SI unit of the coordinate: `m` or `rad`.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Coord::Heave => "m",
+            Coord::Pitch | Coord::Roll => "rad",
+        }
+    }
+}
+
+/// The four wheels, in the order of eq. (2): front-right (fd), front-left (fs), rear-right (sd),
+/// rear-left (ss). Arrays of per-wheel values use this order everywhere.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Wheel {
+    /// Front right (paper: fd).
+    FrontRight = 0,
+    /// Front left (paper: fs).
+    FrontLeft = 1,
+    /// Rear right (paper: sd).
+    RearRight = 2,
+    /// Rear left (paper: ss).
+    RearLeft = 3,
+}
+
+impl Wheel {
+    /// All wheels in the order of eq. (2).
+    pub const ALL: [Wheel; 4] = [Wheel::FrontRight, Wheel::FrontLeft, Wheel::RearRight, Wheel::RearLeft];
+
+    /// Index in per-wheel arrays.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Name used in reports and entity paths: `front_right`, ...
+    pub fn name(self) -> &'static str {
+        match self {
+            Wheel::FrontRight => "front_right",
+            Wheel::FrontLeft => "front_left",
+            Wheel::RearRight => "rear_right",
+            Wheel::RearLeft => "rear_left",
+        }
+    }
+
+    /// The paper's subscript: `fd`, `fs`, `sd`, `ss`.
+    pub fn paper_label(self) -> &'static str {
+        match self {
+            Wheel::FrontRight => "fd",
+            Wheel::FrontLeft => "fs",
+            Wheel::RearRight => "sd",
+            Wheel::RearLeft => "ss",
+        }
+    }
+
+    /// Whether the wheel is on the front axle.
+    pub fn is_front(self) -> bool {
+        matches!(self, Wheel::FrontRight | Wheel::FrontLeft)
+    }
+
+    /// Whether the wheel is on the right side.
+    pub fn is_right(self) -> bool {
+        matches!(self, Wheel::FrontRight | Wheel::RearRight)
+    }
+}
+
+/// The rigid machine on four identical linear tires (section 2 and 3 of the paper).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Machine {
+    /// A name for reports.
+    pub name: String,
+    /// m, kg.
+    pub mass_kg: f64,
+    /// J1: moment of inertia about the lateral y axis (pitch th1), kg m^2.
+    pub j1_pitch_kg_m2: f64,
+    /// J2: moment of inertia about the longitudinal x axis (roll th2), kg m^2.
+    pub j2_roll_kg_m2: f64,
+    /// k: vertical stiffness of each tire, N/m.
+    pub k_n_m: f64,
+    /// c: vertical damping of each tire, N s/m.
+    pub c_n_s_m: f64,
+    /// l1: distance from the centre of mass forward to the front axle, m.
+    pub l1_m: f64,
+    /// l2: distance from the centre of mass back to the rear axle, m.
+    pub l2_m: f64,
+    /// l: half track (centre of mass to each wheel, laterally), m. The paper uses it in eq. (2) but
+    /// never gives its value.
+    pub half_track_m: f64,
+    /// v: travel speed, m/s (the file gives km/h).
+    pub speed_m_s: f64,
+    /// g, m/s^2.
+    pub g_m_s2: f64,
+    /// Values that are assumptions rather than data of the paper: (key, reason).
+    pub assumed: Vec<(String, String)>,
+    /// The file it was loaded from, if any.
+    pub source: Option<PathBuf>,
+}
+
+impl Machine {
+    /// The MMT 45 wheel loader of section 3 with the assumed half track of 1.0 m; the same values as
+    /// `validation/machines/mmt45.toml` (a test checks that they agree).
+    pub fn paper_mmt45() -> Machine {
+        Machine {
+            name: "MMT 45 wheel loader (paper, section 3)".to_string(),
+            mass_kg: 4000.0,
+            j1_pitch_kg_m2: 1000.0,
+            j2_roll_kg_m2: 1000.0,
+            k_n_m: 25e5,
+            c_n_s_m: 800.0,
+            l1_m: 2.0,
+            l2_m: 2.0,
+            half_track_m: 1.0,
+            speed_m_s: 20.0 / 3.6,
+            g_m_s2: 9.81,
+            assumed: vec![(
+                "half_track_m".to_string(),
+                "not given in the paper; 1.0 m assumed".to_string(),
+            )],
+            source: None,
+        }
+    }
+
+    /// Loads a machine file. Every key is required except `name` and the `[assumed]` table
+    /// (key = reason); unknown keys and impossible values are rejected with the file, key and reason.
+    pub fn load(path: &Path) -> Result<Machine, LoadError> {
+        let mut t = toml_table::read_file(path)?;
+        let machine = Self::from_table(&mut t)?;
+        t.finish()?;
+        Ok(machine)
+    }
+
+    /// Parses machine text as if it came from `path` (for tests and embedded defaults).
+    pub fn from_toml_str(path: &Path, text: &str) -> Result<Machine, LoadError> {
+        let mut t = toml_table::parse(path, text)?;
+        let machine = Self::from_table(&mut t)?;
+        t.finish()?;
+        Ok(machine)
+    }
+
+    fn from_table(t: &mut TomlTable) -> Result<Machine, LoadError> {
+        let name = t.opt_string("name")?.unwrap_or_else(|| {
+            t.file()
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        });
+        let machine = Machine {
+            name,
+            mass_kg: t.positive("mass_kg")?,
+            j1_pitch_kg_m2: t.positive("j1_pitch_kg_m2")?,
+            j2_roll_kg_m2: t.positive("j2_roll_kg_m2")?,
+            k_n_m: t.positive("k_n_m")?,
+            c_n_s_m: t.non_negative("c_n_s_m")?,
+            l1_m: t.positive("l1_m")?,
+            l2_m: t.positive("l2_m")?,
+            half_track_m: t.positive("half_track_m")?,
+            speed_m_s: t.non_negative("speed_km_h")? / 3.6,
+            g_m_s2: t.non_negative("g_m_s2")?,
+            assumed: Vec::new(),
+            source: Some(t.file().to_path_buf()),
+        };
+        let mut assumed = Vec::new();
+        if let Some(mut a) = t.opt_table("assumed")? {
+            for key in a.keys() {
+                let reason = a.string(&key)?;
+                if !MACHINE_KEYS.contains(&key.as_str()) {
+                    return Err(a.error(&key, "not a machine key, so it cannot be marked as assumed"));
+                }
+                assumed.push((key, reason));
+            }
+            a.finish()?;
+        }
+        Ok(Machine { assumed, ..machine })
+    }
+
+    /// Checks the values a machine built in code must satisfy (the same rules as [`Machine::load`]);
+    /// returns the offending key and the reason.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        let values = [
+            ("mass_kg", self.mass_kg, true),
+            ("j1_pitch_kg_m2", self.j1_pitch_kg_m2, true),
+            ("j2_roll_kg_m2", self.j2_roll_kg_m2, true),
+            ("k_n_m", self.k_n_m, true),
+            ("c_n_s_m", self.c_n_s_m, false),
+            ("l1_m", self.l1_m, true),
+            ("l2_m", self.l2_m, true),
+            ("half_track_m", self.half_track_m, true),
+            ("speed_km_h", self.speed_m_s, false),
+            ("g_m_s2", self.g_m_s2, false),
+        ];
+        for (key, x, strictly_positive) in values {
+            if !x.is_finite() {
+                return Err((key, format!("must be finite, found {x}")));
+            }
+            if strictly_positive && x <= 0.0 {
+                return Err((key, format!("must be > 0, found {x}")));
+            }
+            if x < 0.0 {
+                return Err((key, format!("must be >= 0, found {x}")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Wheel base l1 + l2, m.
+    pub fn wheelbase_m(&self) -> f64 {
+        self.l1_m + self.l2_m
+    }
+
+    /// Longitudinal position of the wheel relative to the centre of mass, m: +l1 front, -l2 rear.
+    pub fn wheel_x_m(&self, w: Wheel) -> f64 {
+        if w.is_front() { self.l1_m } else { -self.l2_m }
+    }
+
+    /// Lateral position of the wheel relative to the centre of mass, m (y to the left): -l right,
+    /// +l left.
+    pub fn wheel_y_m(&self, w: Wheel) -> f64 {
+        if w.is_right() {
+            -self.half_track_m
+        } else {
+            self.half_track_m
+        }
+    }
+
+    /// The row of eq. (2) for wheel `w`: d(delta_w)/dq, so that the corner above the wheel rises by
+    /// `row . q` = z + x_w th1 + s_w l th2 (x_w = +l1 front, -l2 rear; s_w = +1 right, -1 left).
+    /// Eq. (2) as printed writes l1 for the rear; eq. (6) uses l2, as here.
+    pub fn corner_row(&self, w: Wheel) -> [f64; 3] {
+        let side = if w.is_right() { 1.0 } else { -1.0 };
+        [1.0, self.wheel_x_m(w), side * self.half_track_m]
+    }
+
+    /// Static load of each tire, N: the weight m g split between the axles by the lever rule
+    /// (front axle m g l2 / (l1 + l2), rear axle m g l1 / (l1 + l2)), and equally left and right.
+    pub fn static_load_n(&self, w: Wheel) -> f64 {
+        let weight_n = self.mass_kg * self.g_m_s2;
+        let axle_share = if w.is_front() { self.l2_m } else { self.l1_m } / self.wheelbase_m();
+        0.5 * weight_n * axle_share
+    }
+
+    /// Static loads of the four wheels in wheel order, N.
+    pub fn static_loads_n(&self) -> [f64; 4] {
+        Wheel::ALL.map(|w| self.static_load_n(w))
+    }
+
+    /// Whether `key` is recorded as an assumption.
+    pub fn is_assumed(&self, key: &str) -> bool {
+        self.assumed.iter().any(|(k, _)| k == key)
+    }
+}
+
+/// The keys of a machine file.
+pub const MACHINE_KEYS: [&str; 11] = [
+    "name",
+    "mass_kg",
+    "j1_pitch_kg_m2",
+    "j2_roll_kg_m2",
+    "k_n_m",
+    "c_n_s_m",
+    "l1_m",
+    "l2_m",
+    "half_track_m",
+    "speed_km_h",
+    "g_m_s2",
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+name = "t"
+mass_kg = 4000
+j1_pitch_kg_m2 = 1000.0
+j2_roll_kg_m2 = 1000.0
+k_n_m = 2.5e6
+c_n_s_m = 800.0
+l1_m = 2.0
+l2_m = 2.0
+half_track_m = 1.0
+speed_km_h = 20.0
+g_m_s2 = 9.81
+[assumed]
+half_track_m = "guess"
+"#;
+
+    fn load(text: &str) -> Result<Machine, LoadError> {
+        Machine::from_toml_str(Path::new("m.toml"), text)
+    }
+
+    #[test]
+    fn good_file_loads() {
+        let m = load(GOOD).unwrap();
+        assert_eq!(m.mass_kg, 4000.0);
+        assert!((m.speed_m_s - 20.0 / 3.6).abs() < 1e-15);
+        assert!(m.is_assumed("half_track_m"));
+        assert!(m.check().is_ok());
+    }
+
+    #[test]
+    fn impossible_values_name_the_key() {
+        for (key, bad) in [
+            ("mass_kg", "0"),
+            ("j1_pitch_kg_m2", "-1.0"),
+            ("k_n_m", "nan"),
+            ("half_track_m", "0.0"),
+            ("c_n_s_m", "-1.0"),
+            ("l2_m", "inf"),
+        ] {
+            let text = GOOD
+                .lines()
+                .map(|l| {
+                    if l.starts_with(&format!("{key} =")) {
+                        format!("{key} = {bad}")
+                    } else {
+                        l.to_string()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n");
+            let err = load(&text).unwrap_err();
+            assert_eq!(err.key(), Some(key), "{err}");
+            assert!(err.to_string().starts_with("m.toml: key"), "{err}");
+        }
+    }
+
+    #[test]
+    fn unknown_and_missing_keys_are_rejected() {
+        let err = load(&GOOD.replace("name = \"t\"", "nme = \"t\"")).unwrap_err();
+        assert_eq!(err.key(), Some("nme"));
+        let err = load(&GOOD.replace("k_n_m = 2.5e6\n", "")).unwrap_err();
+        assert_eq!(err.key(), Some("k_n_m"));
+        assert!(err.to_string().contains("missing"));
+        let err = load(&GOOD.replace("half_track_m = \"guess\"", "track = \"guess\"")).unwrap_err();
+        assert_eq!(err.key(), Some("assumed.track"));
+    }
+
+    #[test]
+    fn static_loads_balance_weight_and_pitch_moment() {
+        let m = Machine {
+            l1_m: 1.5,
+            l2_m: 2.5,
+            ..Machine::paper_mmt45()
+        };
+        let f = m.static_loads_n();
+        let weight = m.mass_kg * m.g_m_s2;
+        assert!((f.iter().sum::<f64>() - weight).abs() < 1e-9 * weight);
+        let moment: f64 = Wheel::ALL.iter().map(|&w| f[w.index()] * m.wheel_x_m(w)).sum();
+        assert!(moment.abs() < 1e-9 * weight);
+    }
+}

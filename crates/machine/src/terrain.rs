@@ -1,0 +1,437 @@
+//! The road under the machine, shared by both models: height h(x, y) and slope dh/dx.
+//!
+//! Each wheel's input is z_i(t) = h(x_i + v t, y_i) and its rate v dh/dx (eq. 1 and section 4 of the
+//! paper), where (x_i, y_i) is the wheel's position relative to the centre of mass at t = 0.
+
+use std::f64::consts::PI;
+
+use crate::machine::{Machine, Wheel};
+use crate::toml_table::{LoadError, TomlTable};
+
+/// The lateral extent of a bump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Track {
+    /// Under the right wheels only (y < 0).
+    Right,
+    /// Under the left wheels only (y > 0).
+    Left,
+    /// Across the whole road.
+    Both,
+}
+
+impl Track {
+    /// Whether the point at lateral position `y_m` is on this track.
+    pub fn covers(self, y_m: f64) -> bool {
+        match self {
+            Track::Right => y_m < 0.0,
+            Track::Left => y_m > 0.0,
+            Track::Both => true,
+        }
+    }
+
+    /// `right`, `left` or `both`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Track::Right => "right",
+            Track::Left => "left",
+            Track::Both => "both",
+        }
+    }
+}
+
+/// Which axle a road feature is placed relative to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axle {
+    /// The front axle (x = +l1 at t = 0).
+    Front,
+    /// The rear axle (x = -l2 at t = 0).
+    Rear,
+}
+
+/// A road in world coordinates (x forward, y left, metres; the centre of mass is at x = 0 at t = 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Terrain {
+    /// h = 0 everywhere.
+    Flat,
+    /// Eq. (1) as a road: h = A sin(2 pi s / lambda) for s >= 0 and 0 before, with
+    /// s = x - start_x - y tan(crest_angle). At speed v a wheel feels the pulsation w = 2 pi v / lambda;
+    /// a crest angle gives the left and right wheels different phases (eq. 1 gives each wheel its own).
+    Sinusoid {
+        /// A, m.
+        amplitude_m: f64,
+        /// lambda, m.
+        wavelength_m: f64,
+        /// Where the profile starts (zero height, rising) on the centre line, m.
+        start_x_m: f64,
+        /// Angle of the crest lines to the lateral axis, rad (0: left and right in phase).
+        crest_angle_rad: f64,
+    },
+    /// One half-sine bump h = A sin(pi (x - start_x) / L) for 0 <= x - start_x <= L, on one track or
+    /// both. At speed v its passage lasts L / v = pi / w (section 4: z_i = 0.2 sin(11 t)).
+    Bump {
+        /// A, m.
+        height_m: f64,
+        /// L, m.
+        length_m: f64,
+        /// Where the bump starts, m.
+        start_x_m: f64,
+        /// Which track(s) it lies across.
+        track: Track,
+    },
+}
+
+impl Terrain {
+    /// Road height h(x, y), m.
+    pub fn height_m(&self, x_m: f64, y_m: f64) -> f64 {
+        match *self {
+            Terrain::Flat => 0.0,
+            Terrain::Sinusoid {
+                amplitude_m,
+                wavelength_m,
+                start_x_m,
+                crest_angle_rad,
+            } => {
+                let s = x_m - start_x_m - y_m * crest_angle_rad.tan();
+                if s < 0.0 {
+                    0.0
+                } else {
+                    amplitude_m * (2.0 * PI * s / wavelength_m).sin()
+                }
+            }
+            Terrain::Bump {
+                height_m,
+                length_m,
+                start_x_m,
+                track,
+            } => {
+                let s = x_m - start_x_m;
+                if !track.covers(y_m) || !(0.0..=length_m).contains(&s) {
+                    0.0
+                } else {
+                    height_m * (PI * s / length_m).sin()
+                }
+            }
+        }
+    }
+
+    /// Road slope dh/dx at (x, y) (one-sided from the right at the kinks of the profile).
+    pub fn slope(&self, x_m: f64, y_m: f64) -> f64 {
+        match *self {
+            Terrain::Flat => 0.0,
+            Terrain::Sinusoid {
+                amplitude_m,
+                wavelength_m,
+                start_x_m,
+                crest_angle_rad,
+            } => {
+                let s = x_m - start_x_m - y_m * crest_angle_rad.tan();
+                if s < 0.0 {
+                    0.0
+                } else {
+                    let kappa = 2.0 * PI / wavelength_m;
+                    amplitude_m * kappa * (kappa * s).cos()
+                }
+            }
+            Terrain::Bump {
+                height_m,
+                length_m,
+                start_x_m,
+                track,
+            } => {
+                let s = x_m - start_x_m;
+                if !track.covers(y_m) || !(0.0..length_m).contains(&s) {
+                    0.0
+                } else {
+                    let kappa = PI / length_m;
+                    height_m * kappa * (kappa * s).cos()
+                }
+            }
+        }
+    }
+
+    /// Largest |h| anywhere, m.
+    pub fn peak_height_m(&self) -> f64 {
+        match *self {
+            Terrain::Flat => 0.0,
+            Terrain::Sinusoid { amplitude_m, .. } => amplitude_m.abs(),
+            Terrain::Bump { height_m, .. } => height_m.abs(),
+        }
+    }
+
+    /// The same road with every height multiplied by `factor` (for linearity checks).
+    pub fn scaled(&self, factor: f64) -> Terrain {
+        match *self {
+            Terrain::Flat => Terrain::Flat,
+            Terrain::Sinusoid {
+                amplitude_m,
+                wavelength_m,
+                start_x_m,
+                crest_angle_rad,
+            } => Terrain::Sinusoid {
+                amplitude_m: amplitude_m * factor,
+                wavelength_m,
+                start_x_m,
+                crest_angle_rad,
+            },
+            Terrain::Bump {
+                height_m,
+                length_m,
+                start_x_m,
+                track,
+            } => Terrain::Bump {
+                height_m: height_m * factor,
+                length_m,
+                start_x_m,
+                track,
+            },
+        }
+    }
+
+    /// Where wheel `w` is on the road at time `t_s`: (x, y), m.
+    pub fn wheel_point_m(machine: &Machine, w: Wheel, t_s: f64) -> (f64, f64) {
+        (machine.wheel_x_m(w) + machine.speed_m_s * t_s, machine.wheel_y_m(w))
+    }
+
+    /// Road inputs of the four wheels at time `t_s`, in wheel order: heights z_i = h(x_i + v t, y_i), m.
+    pub fn wheel_heights_m(&self, machine: &Machine, t_s: f64) -> [f64; 4] {
+        Wheel::ALL.map(|w| {
+            let (x, y) = Self::wheel_point_m(machine, w, t_s);
+            self.height_m(x, y)
+        })
+    }
+
+    /// Rates of the road inputs at time `t_s`, in wheel order: z_i' = v dh/dx, m/s.
+    pub fn wheel_rates_m_s(&self, machine: &Machine, t_s: f64) -> [f64; 4] {
+        Wheel::ALL.map(|w| {
+            let (x, y) = Self::wheel_point_m(machine, w, t_s);
+            machine.speed_m_s * self.slope(x, y)
+        })
+    }
+
+    /// Short description for reports.
+    pub fn describe(&self) -> String {
+        match *self {
+            Terrain::Flat => "flat road".to_string(),
+            Terrain::Sinusoid {
+                amplitude_m,
+                wavelength_m,
+                start_x_m,
+                crest_angle_rad,
+            } => format!(
+                "sinusoid A = {amplitude_m} m, wavelength {wavelength_m:.4} m from x = {start_x_m:.4} m, crest angle {:.2} deg",
+                crest_angle_rad.to_degrees()
+            ),
+            Terrain::Bump {
+                height_m,
+                length_m,
+                start_x_m,
+                track,
+            } => format!(
+                "half-sine bump A = {height_m} m, length {length_m:.4} m from x = {start_x_m:.4} m, {} track",
+                track.name()
+            ),
+        }
+    }
+}
+
+/// A road as written in a scenario file, before it is placed for a machine (its speed and axle
+/// positions). Table keys:
+/// - `kind = "flat"`;
+/// - `kind = "sinusoid"`: `amplitude_m`, `omega_rad_s` (felt at the machine's speed),
+///   `reach_time_s` (when the `axle` meets the start, default 0), `axle` (`front` default or `rear`),
+///   `crest_angle_deg` (default 0);
+/// - `kind = "bump"`: `height_m`, `omega_rad_s` (passage lasts pi / omega), `reach_time_s`, `axle`,
+///   `track` (`right`, `left` or `both`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TerrainSpec {
+    /// A flat road.
+    Flat,
+    /// A sinusoidal road (eq. 1).
+    Sinusoid {
+        /// A, m.
+        amplitude_m: f64,
+        /// w, rad/s at the machine's speed.
+        omega_rad_s: f64,
+        /// The axle that meets the start.
+        axle: Axle,
+        /// When it meets it, s.
+        reach_time_s: f64,
+        /// Crest angle, rad.
+        crest_angle_rad: f64,
+    },
+    /// A half-sine bump (section 4, Fig. 5).
+    Bump {
+        /// A, m.
+        height_m: f64,
+        /// w, rad/s: the passage lasts pi / w.
+        omega_rad_s: f64,
+        /// The axle that meets it first.
+        axle: Axle,
+        /// When that axle meets it, s.
+        reach_time_s: f64,
+        /// Which track(s).
+        track: Track,
+    },
+}
+
+impl TerrainSpec {
+    /// Reads a `[terrain]` table (see the type's docs for the keys) and checks its values.
+    pub fn from_table(t: &mut TomlTable) -> Result<TerrainSpec, LoadError> {
+        let kind = t.choice("kind", &["flat", "sinusoid", "bump"])?;
+        let axle = |t: &mut TomlTable| -> Result<Axle, LoadError> {
+            if !t.has("axle") {
+                return Ok(Axle::Front);
+            }
+            Ok(match t.choice("axle", &["front", "rear"])?.as_str() {
+                "front" => Axle::Front,
+                _ => Axle::Rear,
+            })
+        };
+        let reach = |t: &mut TomlTable| -> Result<f64, LoadError> {
+            let x = t.opt_f64("reach_time_s")?.unwrap_or(0.0);
+            if x < 0.0 {
+                return Err(t.error("reach_time_s", format!("must be >= 0, found {x}")));
+            }
+            Ok(x)
+        };
+        let spec = match kind.as_str() {
+            "flat" => TerrainSpec::Flat,
+            "sinusoid" => {
+                let crest_deg = t.opt_f64("crest_angle_deg")?.unwrap_or(0.0);
+                if crest_deg.abs() >= 90.0 {
+                    return Err(t.error("crest_angle_deg", format!("must lie in (-90, 90), found {crest_deg}")));
+                }
+                TerrainSpec::Sinusoid {
+                    amplitude_m: t.non_negative("amplitude_m")?,
+                    omega_rad_s: t.positive("omega_rad_s")?,
+                    axle: axle(t)?,
+                    reach_time_s: reach(t)?,
+                    crest_angle_rad: crest_deg.to_radians(),
+                }
+            }
+            _ => {
+                let track = match t.choice("track", &["right", "left", "both"])?.as_str() {
+                    "right" => Track::Right,
+                    "left" => Track::Left,
+                    _ => Track::Both,
+                };
+                TerrainSpec::Bump {
+                    height_m: t.f64("height_m")?,
+                    omega_rad_s: t.positive("omega_rad_s")?,
+                    axle: axle(t)?,
+                    reach_time_s: reach(t)?,
+                    track,
+                }
+            }
+        };
+        Ok(spec)
+    }
+
+    /// Places the road for `machine`: lengths from its speed, start from its axle positions.
+    /// Fails (key `speed_km_h`, reason) when a road feature is asked of a machine that does not move.
+    pub fn resolve(&self, machine: &Machine) -> Result<Terrain, (&'static str, String)> {
+        let v = machine.speed_m_s;
+        let axle_x = |axle: Axle| match axle {
+            Axle::Front => machine.l1_m,
+            Axle::Rear => -machine.l2_m,
+        };
+        if !matches!(self, TerrainSpec::Flat) && v <= 0.0 {
+            return Err(("speed_km_h", "must be > 0 for a road that is not flat".to_string()));
+        }
+        Ok(match *self {
+            TerrainSpec::Flat => Terrain::Flat,
+            TerrainSpec::Sinusoid {
+                amplitude_m,
+                omega_rad_s,
+                axle,
+                reach_time_s,
+                crest_angle_rad,
+            } => Terrain::Sinusoid {
+                amplitude_m,
+                wavelength_m: 2.0 * PI * v / omega_rad_s,
+                start_x_m: axle_x(axle) + v * reach_time_s,
+                crest_angle_rad,
+            },
+            TerrainSpec::Bump {
+                height_m,
+                omega_rad_s,
+                axle,
+                reach_time_s,
+                track,
+            } => Terrain::Bump {
+                height_m,
+                length_m: v * PI / omega_rad_s,
+                start_x_m: axle_x(axle) + v * reach_time_s,
+                track,
+            },
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::toml_table;
+    use std::path::Path;
+
+    #[test]
+    fn bump_under_front_right_only() {
+        let m = Machine::paper_mmt45();
+        let spec = TerrainSpec::Bump {
+            height_m: 0.2,
+            omega_rad_s: 11.0,
+            axle: Axle::Front,
+            reach_time_s: 0.1,
+            track: Track::Right,
+        };
+        let terrain = spec.resolve(&m).unwrap();
+        // Top of the bump: half the passage (pi / 22 s) after the front reaches it at 0.1 s.
+        let t_top = 0.1 + PI / 22.0;
+        let z = terrain.wheel_heights_m(&m, t_top);
+        assert!((z[Wheel::FrontRight.index()] - 0.2).abs() < 1e-12);
+        assert_eq!(z[Wheel::FrontLeft.index()], 0.0);
+        // At the time of the profile z = 0.2 sin(11 (t - 0.1)) the rate is 0.2 * 11 cos(...).
+        let t = 0.15;
+        let rate = terrain.wheel_rates_m_s(&m, t)[0];
+        assert!((rate - 0.2 * 11.0 * (11.0 * (t - 0.1)).cos()).abs() < 1e-12);
+        let h = terrain.wheel_heights_m(&m, t)[0];
+        assert!((h - 0.2 * (11.0 * (t - 0.1)).sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sinusoid_reaches_rear_axle_later() {
+        let m = Machine::paper_mmt45();
+        let spec = TerrainSpec::Sinusoid {
+            amplitude_m: 0.2,
+            omega_rad_s: 5.5,
+            axle: Axle::Front,
+            reach_time_s: 0.1,
+            crest_angle_rad: 0.0,
+        };
+        let terrain = spec.resolve(&m).unwrap();
+        let delay = m.wheelbase_m() / m.speed_m_s;
+        for t in [0.3, 1.0, 2.7] {
+            let z = terrain.wheel_heights_m(&m, t);
+            let expect_front = 0.2 * (5.5 * (t - 0.1)).sin();
+            assert!((z[0] - expect_front).abs() < 1e-12);
+            let expect_rear = if t < 0.1 + delay {
+                0.0
+            } else {
+                0.2 * (5.5 * (t - 0.1 - delay)).sin()
+            };
+            assert!((z[2] - expect_rear).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn terrain_table_errors_name_the_key() {
+        let mut t = toml_table::parse(
+            Path::new("s.toml"),
+            "[terrain]\nkind = \"bump\"\nheight_m = 0.2\nomega_rad_s = 11\ntrack = \"middle\"\n",
+        )
+        .unwrap();
+        let mut terrain = t.table("terrain").unwrap();
+        let err = TerrainSpec::from_table(&mut terrain).unwrap_err();
+        assert_eq!(err.key(), Some("terrain.track"));
+    }
+}

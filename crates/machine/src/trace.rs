@@ -1,0 +1,102 @@
+//! The sampled response of a model: the one output type of the analytic model and the twin.
+
+use crate::machine::Machine;
+
+/// A response sampled at times `t_s`. Every per-sample vector has the same length; coordinates are
+/// in the order (z, th1, th2) and tires in the wheel order of eq. (2).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trace {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// q = (z m, th1 rad, th2 rad): motion about static equilibrium.
+    pub q: Vec<[f64; 3]>,
+    /// q', (m/s, rad/s, rad/s).
+    pub qd: Vec<[f64; 3]>,
+    /// q'', (m/s^2, rad/s^2, rad/s^2); `qdd[i][0]` is the vertical acceleration of the centre of mass.
+    pub qdd: Vec<[f64; 3]>,
+    /// Road height under each tire, m.
+    pub road_m: Vec<[f64; 4]>,
+    /// Tire deflection delta_i of eq. (2): corner height above its static position minus road height,
+    /// m (positive: the tire is less compressed than at rest).
+    pub deflection_m: Vec<[f64; 4]>,
+    /// Total vertical force of each tire on the machine, N: static load + dynamic force
+    /// (-k delta - c delta'). Below zero the tire would pull the ground.
+    pub tire_force_n: Vec<[f64; 4]>,
+    /// Static load of each tire, N (the weight split by l1, l2).
+    pub static_load_n: [f64; 4],
+}
+
+impl Trace {
+    /// An empty trace for `machine` with room for `capacity` samples.
+    pub fn with_capacity(machine: &Machine, capacity: usize) -> Trace {
+        Trace {
+            t_s: Vec::with_capacity(capacity),
+            q: Vec::with_capacity(capacity),
+            qd: Vec::with_capacity(capacity),
+            qdd: Vec::with_capacity(capacity),
+            road_m: Vec::with_capacity(capacity),
+            deflection_m: Vec::with_capacity(capacity),
+            tire_force_n: Vec::with_capacity(capacity),
+            static_load_n: machine.static_loads_n(),
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// Whether there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// The series of coordinate `i` of q.
+    pub fn q_series(&self, i: usize) -> Vec<f64> {
+        self.q.iter().map(|q| q[i]).collect()
+    }
+
+    /// Dynamic force of each tire (total minus static), N.
+    pub fn dynamic_force_n(&self, sample: usize) -> [f64; 4] {
+        let f = self.tire_force_n[sample];
+        [0, 1, 2, 3].map(|i| f[i] - self.static_load_n[i])
+    }
+
+    /// Checks that every per-sample vector has one entry per time (for tests and writers).
+    pub fn is_consistent(&self) -> bool {
+        let n = self.t_s.len();
+        [
+            self.q.len(),
+            self.qd.len(),
+            self.qdd.len(),
+            self.road_m.len(),
+            self.deflection_m.len(),
+            self.tire_force_n.len(),
+        ]
+        .iter()
+        .all(|&len| len == n)
+    }
+}
+
+/// Initial state about static equilibrium: q(0) and q'(0) in the order (z, th1, th2).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct InitialState {
+    /// q(0): (m, rad, rad).
+    pub q: [f64; 3],
+    /// q'(0): (m/s, rad/s, rad/s).
+    pub qd: [f64; 3],
+}
+
+impl InitialState {
+    /// At rest in static equilibrium.
+    pub const REST: InitialState = InitialState {
+        q: [0.0; 3],
+        qd: [0.0; 3],
+    };
+
+    /// The paper's free vibration of Fig. 2: q(0) = 0, z'(0) = 0.1 m/s, th1'(0) = th2'(0) = 0.1 rad/s.
+    pub const PAPER_FIG2: InitialState = InitialState {
+        q: [0.0; 3],
+        qd: [0.1, 0.1, 0.1],
+    };
+}
