@@ -22,7 +22,10 @@ fn mmt45_file_is_the_papers_machine() {
     assert_eq!(m.half_track_m, paper.half_track_m);
     assert!((m.speed_m_s - paper.speed_m_s).abs() < 1e-12);
     assert_eq!(m.g_m_s2, paper.g_m_s2);
-    assert!(m.is_assumed("half_track_m"), "the half track must be marked as an assumption");
+    assert!(
+        m.is_assumed("half_track_m"),
+        "the half track must be marked as an assumption"
+    );
 }
 
 #[test]

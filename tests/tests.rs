@@ -1,9 +1,9 @@
 //! End-to-end tests of ridecheck: one binary (`autotests = false`), one module per behaviour.
 
+mod assumptions;
+mod cli;
 mod machine_files;
 mod model_vs_closed_forms;
-mod twin_vs_model;
-mod scenarios;
-mod cli;
 mod recordings;
-mod assumptions;
+mod scenarios;
+mod twin_vs_model;
