@@ -1,1 +1,241 @@
-//! (to be written)
+//! Assumption checks (issue 6): each check that can fail is shown holding in one case and violated
+//! in another, on real runs of the analytic model and the rapier twin.
+//!
+//! The cases: a 0.01 m half-sine bump on the paper's machine (small: no lift-off, linear, roll zero
+//! for an axle bump) against the paper's own 0.2 m bump (the linear tires pull the ground; the
+//! unilateral twin, whose wheels leave the road, differs); a large-angle roll on soft tires
+//! (small-angle geometry and linearity break); uncompensated joints at a coarse step (the engine's
+//! own damping exceeds 5% of c); the printed eq. (7).
+
+use std::path::Path;
+
+use ridecheck_assumptions::{Assumption, ScenarioRun, Thresholds, check_machine, check_scenario};
+use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
+use ridecheck_model::{Variant, response};
+use ridecheck_twin::{TwinConfig, simulate};
+
+fn thresholds() -> Thresholds {
+    Thresholds::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/assumptions.toml")).unwrap()
+}
+
+/// A half-sine bump of the paper (omega 11 rad/s at the machine's speed), front axle reaches it at 0.1 s.
+fn bump(machine: &Machine, height_m: f64, track: Track) -> Terrain {
+    TerrainSpec::Bump {
+        height_m,
+        omega_rad_s: 11.0,
+        axle: Axle::Front,
+        reach_time_s: 0.1,
+        track,
+    }
+    .resolve(machine)
+    .unwrap()
+}
+
+struct Case {
+    machine: Machine,
+    terrain: Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    config: TwinConfig,
+    analytic: Trace,
+    twin: Trace,
+}
+
+fn run(machine: Machine, terrain: Terrain, initial: InitialState, duration_s: f64, config: TwinConfig) -> Case {
+    let twin = simulate(&machine, &terrain, initial, duration_s, &config)
+        .unwrap()
+        .trace;
+    let analytic = response(&machine, Variant::Derived, &terrain, initial, duration_s, config.dt_s);
+    Case {
+        machine,
+        terrain,
+        initial,
+        duration_s,
+        config,
+        analytic,
+        twin,
+    }
+}
+
+fn check(case: &Case) -> Vec<Assumption> {
+    let run = ScenarioRun {
+        scenario: "test",
+        machine: &case.machine,
+        terrain: &case.terrain,
+        initial: case.initial,
+        duration_s: case.duration_s,
+        twin_config: &case.config,
+        analytic: &case.analytic,
+        twin: &case.twin,
+    };
+    check_scenario(&run, &thresholds()).unwrap().assumptions
+}
+
+fn find<'a>(list: &'a [Assumption], name: &str) -> &'a Assumption {
+    list.iter()
+        .find(|a| a.assumption == name)
+        .unwrap_or_else(|| panic!("no `{name}` in {list:#?}"))
+}
+
+#[test]
+fn small_bump_holds_and_paper_bump_lifts_the_bumped_wheel() {
+    let m = Machine::paper_mmt45();
+    let small = run(
+        m.clone(),
+        bump(&m, 0.01, Track::Right),
+        InitialState::REST,
+        0.8,
+        TwinConfig::default(),
+    );
+    let a = check(&small);
+    for name in ["tires_push_only", "unilateral_twin", "linearity", "small_angles"] {
+        let x = find(&a, name);
+        assert!(x.holds, "0.01 m bump: `{name}` should hold: {x:#?}");
+    }
+
+    let big = run(
+        m.clone(),
+        bump(&m, 0.2, Track::Right),
+        InitialState::REST,
+        0.8,
+        TwinConfig::default(),
+    );
+    let th = thresholds();
+    let run = ScenarioRun {
+        scenario: "test",
+        machine: &big.machine,
+        terrain: &big.terrain,
+        initial: big.initial,
+        duration_s: big.duration_s,
+        twin_config: &big.config,
+        analytic: &big.analytic,
+        twin: &big.twin,
+    };
+    let out = check_scenario(&run, &th).unwrap();
+    let push = find(&out.assumptions, "tires_push_only");
+    assert!(
+        !push.holds,
+        "0.2 m bump: the linear front-right tire must pull the ground: {push:#?}"
+    );
+    let fr = &out.lift_off[Wheel::FrontRight.index()];
+    assert!(fr.min_force_n < 0.0 && !fr.intervals_s.is_empty(), "{fr:#?}");
+    let uni = find(&out.assumptions, "unilateral_twin");
+    assert!(
+        !uni.holds,
+        "0.2 m bump: the unilateral twin must differ from the linear model: {uni:#?}"
+    );
+    let uni_run = out.unilateral.expect("a road scenario runs the unilateral twin");
+    let min_uni = uni_run
+        .trace
+        .tire_force_n
+        .iter()
+        .flat_map(|f| f.iter().copied())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        min_uni >= 0.0,
+        "the unilateral twin never pulls the ground, lowest force {min_uni} N"
+    );
+}
+
+#[test]
+fn axle_bump_keeps_roll_at_zero() {
+    let m = Machine::paper_mmt45();
+    let case = run(
+        m.clone(),
+        bump(&m, 0.01, Track::Both),
+        InitialState::REST,
+        0.8,
+        TwinConfig::default(),
+    );
+    let a = check(&case);
+    let roll = find(&a, "roll_decoupled");
+    assert!(roll.holds, "{roll:#?}");
+    // A right-track bump is not symmetric: no roll verdict is made.
+    let case = run(
+        m.clone(),
+        bump(&m, 0.01, Track::Right),
+        InitialState::REST,
+        0.8,
+        TwinConfig::default(),
+    );
+    assert!(check(&case).iter().all(|a| a.assumption != "roll_decoupled"));
+    // A twin that rolled under a symmetric input would be caught.
+    let mut rolled = run(
+        m.clone(),
+        bump(&m, 0.01, Track::Both),
+        InitialState::REST,
+        0.8,
+        TwinConfig::default(),
+    );
+    rolled.twin.q.iter_mut().for_each(|q| q[2] += 1e-3);
+    assert!(!find(&check(&rolled), "roll_decoupled").holds);
+}
+
+#[test]
+fn large_roll_on_soft_tires_breaks_small_angles_and_linearity() {
+    let soft = Machine::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/machines/mmt45-soft-tires.toml"))
+        .unwrap();
+    // Roll pulsation sqrt(4 k l^2 / J2) = 40 rad/s: 12 rad/s of initial roll rate gives about 0.3 rad.
+    let initial = InitialState {
+        q: [0.0; 3],
+        qd: [0.0, 0.0, 12.0],
+    };
+    let case = run(soft, Terrain::Flat, initial, 1.0, TwinConfig::default());
+    let a = check(&case);
+    assert!(!find(&a, "small_angles").holds, "{:#?}", find(&a, "small_angles"));
+    assert!(!find(&a, "linearity").holds, "{:#?}", find(&a, "linearity"));
+}
+
+#[test]
+fn engine_damping_and_step_margin() {
+    let m = Machine::paper_mmt45();
+    let compensated = run(
+        m.clone(),
+        Terrain::Flat,
+        InitialState::REST,
+        0.01,
+        TwinConfig::default(),
+    );
+    let a = check(&compensated);
+    assert!(find(&a, "engine_damping").holds);
+    assert!(
+        find(&a, "stability_margin").holds,
+        "{:#?}",
+        find(&a, "stability_margin")
+    );
+
+    let coarse = TwinConfig {
+        dt_s: 1e-3,
+        compensate_damping: false,
+        ..TwinConfig::default()
+    };
+    let case = run(m.clone(), Terrain::Flat, InitialState::REST, 0.01, coarse);
+    let a = check(&case);
+    let e = find(&a, "engine_damping");
+    // k h = 2.5e6 N/m * 1e-3 s / 4 = 625 N s/m, far above 5% of c = 800 N s/m.
+    assert!(!e.holds && (e.value - 625.0).abs() < 1e-9, "{e:#?}");
+    assert!(!find(&a, "stability_margin").holds);
+}
+
+#[test]
+fn paper_coefficients_and_coupling() {
+    let th = thresholds();
+    let m = Machine::paper_mmt45();
+    let a = check_machine("machine", &m, &th);
+    let paper = find(&a, "paper_coefficients");
+    // Printed eq. (7) doubles every pulsation: ratio 2, deviation 1.
+    assert!(!paper.holds && (paper.value - 1.0).abs() < 1e-9, "{paper:#?}");
+    assert!(find(&a, "heave_pitch_coupling").holds);
+
+    let coupled = Machine {
+        l1_m: 1.5,
+        l2_m: 2.5,
+        ..Machine::paper_mmt45()
+    };
+    let a = check_machine("machine", &coupled, &th);
+    assert!(
+        !find(&a, "heave_pitch_coupling").holds,
+        "{:#?}",
+        find(&a, "heave_pitch_coupling")
+    );
+}
