@@ -1,101 +1,78 @@
 //! `ridecheck_model`: the analytic 3-DOF model of the paper (eq. 2-8), derived correctly and solved
 //! exactly. Never depends on the twin: it is the independent reference.
 //!
-//! API (stub, to be implemented; signatures are the contract other crates code against):
-//! - [`Matrices::new`] with [`Variant::Derived`] (from eq. 2-5) or [`Variant::PrintedEq7`].
-//! - [`modes`]: undamped (eq. 8) and damped modes.
-//! - [`response`]: exact discretized response (free or forced) as a [`Trace`].
+//! # Guide
+//! The machine is a rigid body with coordinates q = (z, th1, th2) (heave, pitch, roll) on four
+//! identical linear tires (k, c). Each tire deflects by delta = B q - z_r (eq. 2), where row w of
+//! the 4x3 wheel matrix B is (1, x_w, s_w l) from [`Machine::corner_row`] (x_w = +l1 front, -l2 rear;
+//! s_w = +1 right, -1 left). With the energies of eq. (3)-(5), Lagrange's equations give
+//! ```text
+//! M q'' + C q' + K q = Kr z_r + Cr z_r'
+//! M = diag(m, J1, J2),  K = k B^T B,  C = c B^T B,  Kr = k B^T,  Cr = c B^T
+//! ```
+//! That is [`Variant::Derived`]. The paper prints a different system in eq. (6)-(7); it is kept as
+//! [`Variant::PrintedEq7`] so that its consequences can be shown, and [`printed_eq7_departures`]
+//! lists, entry by entry, where it differs: every K and C entry 4x too large (every eigenpulsation
+//! 2x too high), the heave-pitch coupling of opposite sign, the roll row driven by the sum of the
+//! four road inputs instead of right minus left, and +4 c l2 instead of -c l2 in the rear damping
+//! forcing of the pitch row.
+//!
+//! - [`Matrices::new`] builds B, M, C, K, Kr, Cr of either variant.
+//! - [`modes`]: the undamped modes of eq. (8) (K phi = p^2 M phi, mass-normalized shapes labelled by
+//!   their dominant kinetic-energy share) and the damped modes of the 6x6 state matrix
+//!   (omega_n, omega_d, zeta).
+//! - [`response`] (on a [`Terrain`]) and [`response_with_inputs`] (on any road inputs): the exact
+//!   response, discretized once per output step with the matrix exponential and a first-order hold
+//!   on the road heights ([`ExactStepper`]), as a [`Trace`] with q, q', q'', road heights, tire
+//!   deflections and tire forces.
+//!
+//! Nothing assumes l1 = l2: for l1 != l2 heave and pitch couple through K[z, th1] = 2 k (l1 - l2).
+//!
+//! ```
+//! use ridecheck_machine::{Coord, InitialState, Machine, Terrain};
+//! use ridecheck_model::{Matrices, Variant, modes, response};
+//!
+//! let machine = Machine::paper_mmt45();
+//! let derived = modes(&Matrices::new(&machine, Variant::Derived));
+//! // l1 = l2: heave decouples, p_z = sqrt(4 k / m) = 50 rad/s.
+//! assert!((derived.undamped_of(Coord::Heave).p_rad_s - 50.0).abs() < 1e-9);
+//! let printed = modes(&Matrices::new(&machine, Variant::PrintedEq7));
+//! assert!((printed.undamped_of(Coord::Heave).p_rad_s - 100.0).abs() < 1e-9);
+//!
+//! // Fig. 2: free vibration from the paper's initial velocities, 1 s sampled every 1 ms.
+//! let trace = response(&machine, Variant::Derived, &Terrain::Flat, InitialState::PAPER_FIG2, 1.0, 1e-3);
+//! assert_eq!(trace.len(), 1001);
+//! ```
+//!
+//! # References
+//! The paper: *Sensitivity analysis on the vertical motion of heavy machine due to changing tires
+//! characteristics* (`/work/shared/paper/heavy-machine-tires-sensitivity.md`):
+//! - eq. (2): tire deflections (written with l2 for the rear axle, as eq. 6 does) -> [`wheel_matrix`];
+//! - eq. (3): kinetic energy -> M; eq. (4): potential energy -> K, Kr; eq. (5): dissipation
+//!   function -> C, Cr ([`Matrices::new`]);
+//! - eq. (6): the equations of motion with road forcing (printed forcing kept in
+//!   [`Variant::PrintedEq7`]);
+//! - eq. (7): M, C, K as printed ([`Variant::PrintedEq7`], [`printed_eq7_departures`]);
+//! - eq. (8): the eigenproblem for p ([`undamped_modes`]);
+//! - section 3: the MMT 45 machine and the free vibration of Fig. 2.
+//!
+//! Methods: the matrix exponential by scaling and squaring, Al-Mohy & Higham (2009), SIAM J. Matrix
+//! Anal. Appl. 31(3), 970-989 (nalgebra's `Matrix::exp`); the hold integrals by the block exponential
+//! of Van Loan (1978), IEEE Trans. Automat. Control 23(3), 395-404 (see [`ExactStepper`]).
 
 #![deny(missing_docs)]
 
-use nalgebra::{Matrix3, SMatrix};
-use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace};
+mod matrices;
+mod modes;
+mod response;
 
-/// Which matrices to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variant {
-    /// M, C, K and the road forcing derived from eq. (2)-(5) by Lagrange's equations.
-    Derived,
-    /// The matrices and forcing exactly as printed in eq. (6)-(7) (known to be wrong).
-    PrintedEq7,
-}
+pub use matrices::{
+    Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
+};
+pub use modes::{
+    DampedMode, Mode, Modes, assign_labels, damped_modes, energy_shares, modes, state_matrix, undamped_modes,
+};
+pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs};
 
-/// The linear system M q'' + C q' + K q = Kr z_r + Cr z_r'.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Matrices {
-    /// Which variant these are.
-    pub variant: Variant,
-    /// M = diag(m, J1, J2).
-    pub mass: Matrix3<f64>,
-    /// C.
-    pub damping: Matrix3<f64>,
-    /// K.
-    pub stiffness: Matrix3<f64>,
-    /// B, the 4x3 wheel matrix of eq. (2): delta = B q - z_r.
-    pub wheel: SMatrix<f64, 4, 3>,
-    /// Kr: road displacement forcing (3x4).
-    pub road_stiffness: SMatrix<f64, 3, 4>,
-    /// Cr: road rate forcing (3x4).
-    pub road_damping: SMatrix<f64, 3, 4>,
-}
-
-impl Matrices {
-    /// Builds the matrices of `variant` for `machine`.
-    pub fn new(machine: &Machine, variant: Variant) -> Matrices {
-        let _ = (machine, variant);
-        todo!()
-    }
-}
-
-/// An undamped mode (eq. 8).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Mode {
-    /// The dominant coordinate of the mode shape.
-    pub label: Coord,
-    /// Undamped eigenpulsation p, rad/s.
-    pub p_rad_s: f64,
-    /// Mass-normalized mode shape (phi^T M phi = 1).
-    pub shape: [f64; 3],
-}
-
-/// A damped mode from the 6x6 state matrix.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DampedMode {
-    /// The dominant coordinate.
-    pub label: Coord,
-    /// |lambda|, rad/s.
-    pub omega_n_rad_s: f64,
-    /// Im(lambda), rad/s.
-    pub omega_d_rad_s: f64,
-    /// Damping ratio -Re(lambda) / |lambda|.
-    pub zeta: f64,
-}
-
-/// Modal analysis of one set of matrices.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Modes {
-    /// Undamped modes, ordered heave, pitch, roll by label.
-    pub undamped: [Mode; 3],
-    /// Damped modes in the same order.
-    pub damped: [DampedMode; 3],
-}
-
-/// Modal analysis (eq. 8 and the damped state matrix).
-pub fn modes(matrices: &Matrices) -> Modes {
-    let _ = matrices;
-    todo!()
-}
-
-/// Exact response of `variant` for `machine` on `terrain` from `initial`, sampled every
-/// `output_dt_s` for `duration_s` (matrix exponential, first-order hold on the road inputs).
-pub fn response(
-    machine: &Machine,
-    variant: Variant,
-    terrain: &Terrain,
-    initial: InitialState,
-    duration_s: f64,
-    output_dt_s: f64,
-) -> Trace {
-    let _ = (machine, variant, terrain, initial, duration_s, output_dt_s);
-    todo!()
-}
+#[doc(no_inline)]
+pub use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace};

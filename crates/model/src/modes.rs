@@ -1,0 +1,261 @@
+//! Modal analysis: the undamped eigenpulsations of eq. (8) and the damped modes of the state matrix.
+
+use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
+use ridecheck_machine::Coord;
+
+use crate::matrices::Matrices;
+
+/// An undamped mode (eq. 8).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// The dominant coordinate of the mode shape.
+    pub label: Coord,
+    /// Undamped eigenpulsation p, rad/s.
+    pub p_rad_s: f64,
+    /// Mass-normalized mode shape (phi^T M phi = 1).
+    pub shape: [f64; 3],
+}
+
+impl Mode {
+    /// p / (2 pi), Hz.
+    pub fn frequency_hz(&self) -> f64 {
+        self.p_rad_s / std::f64::consts::TAU
+    }
+}
+
+/// A damped mode from the 6x6 state matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedMode {
+    /// The dominant coordinate.
+    pub label: Coord,
+    /// |lambda|, rad/s.
+    pub omega_n_rad_s: f64,
+    /// Im(lambda), rad/s.
+    pub omega_d_rad_s: f64,
+    /// Damping ratio -Re(lambda) / |lambda|.
+    pub zeta: f64,
+}
+
+/// Modal analysis of one set of matrices.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modes {
+    /// Undamped modes, ordered heave, pitch, roll by label.
+    pub undamped: [Mode; 3],
+    /// Damped modes in the same order.
+    pub damped: [DampedMode; 3],
+}
+
+impl Modes {
+    /// The undamped mode labelled `c`.
+    pub fn undamped_of(&self, c: Coord) -> &Mode {
+        &self.undamped[c.index()]
+    }
+
+    /// The damped mode labelled `c`.
+    pub fn damped_of(&self, c: Coord) -> &DampedMode {
+        &self.damped[c.index()]
+    }
+}
+
+/// Kinetic-energy share of each coordinate in a mode, m_i |phi_i|^2 / sum_j m_j |phi_j|^2: the
+/// labelling criterion (dimensionless, so it does not depend on units of length and angle).
+pub fn energy_shares(mass_diagonal: [f64; 3], shape_abs2: [f64; 3]) -> [f64; 3] {
+    let e = [0, 1, 2].map(|i| mass_diagonal[i] * shape_abs2[i]);
+    let total: f64 = e.iter().sum();
+    e.map(|x| x / total)
+}
+
+/// The six orderings of the three coordinates.
+const PERMUTATIONS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+
+/// Labels three modes with distinct coordinates: the assignment (of the 6 permutations) that
+/// maximizes the total kinetic-energy share; `labels[mode]` is a coordinate index.
+pub fn assign_labels(shares: &[[f64; 3]; 3]) -> [usize; 3] {
+    let score = |p: &[usize; 3]| (0..3).map(|m| shares[m][p[m]]).sum::<f64>();
+    let mut best = PERMUTATIONS[0];
+    for p in PERMUTATIONS {
+        if score(&p) > score(&best) {
+            best = p;
+        }
+    }
+    best
+}
+
+/// Undamped modes of eq. (8): the generalized symmetric eigenproblem K phi = p^2 M phi, solved as
+/// the symmetric eigenproblem of M^-1/2 K M^-1/2 (M = diag(m, J1, J2) of eq. 3), phi = M^-1/2 y.
+/// Shapes are mass-normalized (phi^T M phi = 1) with their dominant component positive; each mode is
+/// labelled by [`assign_labels`] and the result ordered heave, pitch, roll.
+pub fn undamped_modes(matrices: &Matrices) -> [Mode; 3] {
+    let md = matrices.mass_diagonal();
+    let s = md.map(|m| 1.0 / m.sqrt());
+    let s_mat = Matrix3::from_diagonal(&nalgebra::Vector3::from(s));
+    let a = s_mat * matrices.stiffness * s_mat;
+    // Symmetrize against rounding so the symmetric solver sees exactly a symmetric matrix.
+    let a = (a + a.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(a);
+    let mut modes = [0, 1, 2].map(|j| {
+        let y = eig.eigenvectors.column(j);
+        let mut shape = [0, 1, 2].map(|i| s[i] * y[i]);
+        let norm2: f64 = (0..3).map(|i| md[i] * shape[i] * shape[i]).sum();
+        shape = shape.map(|x| x / norm2.sqrt());
+        (eig.eigenvalues[j].max(0.0).sqrt(), shape)
+    });
+    let shares = modes.map(|(_, shape)| energy_shares(md, shape.map(|x| x * x)));
+    let labels = assign_labels(&shares);
+    for (m, (_, shape)) in modes.iter_mut().enumerate() {
+        if shape[labels[m]] < 0.0 {
+            *shape = shape.map(|x| -x);
+        }
+    }
+    let mut out = [Mode {
+        label: Coord::Heave,
+        p_rad_s: 0.0,
+        shape: [0.0; 3],
+    }; 3];
+    for (m, (p, shape)) in modes.into_iter().enumerate() {
+        out[labels[m]] = Mode {
+            label: Coord::ALL[labels[m]],
+            p_rad_s: p,
+            shape,
+        };
+    }
+    out
+}
+
+/// The 6x6 state matrix of x = (q, q'): [[0, I], [-M^-1 K, -M^-1 C]].
+pub fn state_matrix(matrices: &Matrices) -> Matrix6<f64> {
+    let minv = matrices
+        .mass
+        .try_inverse()
+        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
+    let mut a = Matrix6::zeros();
+    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
+    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv * matrices.stiffness));
+    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv * matrices.damping));
+    a
+}
+
+/// An eigenvector of `a` for eigenvalue `lambda`: the right singular vector of a - lambda I with the
+/// smallest singular value (its null vector), found by the complex SVD.
+fn eigenvector(a: &Matrix6<f64>, lambda: Complex<f64>) -> [Complex<f64>; 6] {
+    let shifted = a.map(|x| Complex::new(x, 0.0)) - Matrix6::<Complex<f64>>::identity() * lambda;
+    let svd = shifted.svd(false, true);
+    let v_t = svd.v_t.expect("v_t was requested");
+    let (imin, _) = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .expect("six singular values");
+    // A = U S V^H: the null vector is column imin of V, i.e. the conjugate of row imin of V^H.
+    [0, 1, 2, 3, 4, 5].map(|i| v_t[(imin, i)].conj())
+}
+
+/// A damped-mode candidate before labelling: (omega_n, omega_d, zeta, kinetic-energy shares).
+type Candidate = (f64, f64, f64, [f64; 3]);
+
+/// Damped modes from the eigenvalues lambda of the state matrix ([`state_matrix`]).
+///
+/// - An oscillating mode is a conjugate pair: omega_n = |lambda|, omega_d = Im(lambda),
+///   zeta = -Re(lambda) / |lambda|.
+/// - An overdamped mode is a pair of real eigenvalues l_a, l_b (the roots of
+///   s^2 + 2 zeta omega_n s + omega_n^2): omega_n = sqrt(l_a l_b), zeta = -(l_a + l_b) / (2 omega_n),
+///   omega_d = 0. The real eigenvalues are paired so that the sum over pairs of the dot products of
+///   their kinetic-energy shares is largest.
+/// - Labels: the kinetic-energy shares m_i |v_i|^2 of the position part v of each eigenvector (the
+///   null vector of A - lambda I), assigned by [`assign_labels`]. Pairing with the undamped modes is
+///   by label: the damped mode labelled heave belongs to the undamped heave mode.
+/// - C = 0 (all entries exactly zero): the damped modes are the undamped ones exactly, zeta = 0,
+///   omega_d = omega_n = p (the eigenvalues are +-i p in exact arithmetic; this avoids reporting
+///   rounding as damping).
+pub fn damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> [DampedMode; 3] {
+    if matrices.damping.iter().all(|&x| x == 0.0) {
+        return undamped.map(|m| DampedMode {
+            label: m.label,
+            omega_n_rad_s: m.p_rad_s,
+            omega_d_rad_s: m.p_rad_s,
+            zeta: 0.0,
+        });
+    }
+    let md = matrices.mass_diagonal();
+    let a = state_matrix(matrices);
+    let eigenvalues = a.complex_eigenvalues();
+    let shares_of = |lambda: Complex<f64>| {
+        let v = eigenvector(&a, lambda);
+        energy_shares(md, [v[0].norm_sqr(), v[1].norm_sqr(), v[2].norm_sqr()])
+    };
+    let mut candidates: Vec<Candidate> = Vec::with_capacity(3);
+    let mut reals: Vec<(f64, [f64; 3])> = Vec::new();
+    // The Schur form gives real eigenvalues with Im exactly 0 and complex ones as exact conjugates.
+    for &lambda in eigenvalues.iter() {
+        if lambda.im > 0.0 {
+            let omega_n = lambda.norm();
+            candidates.push((omega_n, lambda.im, -lambda.re / omega_n, shares_of(lambda)));
+        } else if lambda.im == 0.0 {
+            reals.push((lambda.re, shares_of(lambda)));
+        }
+    }
+    assert!(
+        reals.len() % 2 == 0 && candidates.len() + reals.len() / 2 == 3,
+        "state matrix eigenvalues do not form three modes: {eigenvalues:?}"
+    );
+    for (la, lb) in pair_reals(&reals) {
+        let (la, sa) = reals[la];
+        let (lb, sb) = reals[lb];
+        let omega_n = (la * lb).sqrt();
+        let shares = [0, 1, 2].map(|i| 0.5 * (sa[i] + sb[i]));
+        candidates.push((omega_n, 0.0, -(la + lb) / (2.0 * omega_n), shares));
+    }
+    let shares = [0, 1, 2].map(|m| candidates[m].3);
+    let labels = assign_labels(&shares);
+    let mut out = [DampedMode {
+        label: Coord::Heave,
+        omega_n_rad_s: 0.0,
+        omega_d_rad_s: 0.0,
+        zeta: 0.0,
+    }; 3];
+    for (m, &(omega_n, omega_d, zeta, _)) in candidates.iter().enumerate() {
+        out[labels[m]] = DampedMode {
+            label: Coord::ALL[labels[m]],
+            omega_n_rad_s: omega_n,
+            omega_d_rad_s: omega_d,
+            zeta,
+        };
+    }
+    out
+}
+
+/// Pairs an even number (at most 6) of real eigenvalues by maximizing the summed dot products of
+/// their shares; returns index pairs.
+fn pair_reals(reals: &[(f64, [f64; 3])]) -> Vec<(usize, usize)> {
+    fn best(remaining: &[usize], reals: &[(f64, [f64; 3])]) -> (f64, Vec<(usize, usize)>) {
+        let Some((&first, rest)) = remaining.split_first() else {
+            return (0.0, Vec::new());
+        };
+        let mut top: (f64, Vec<(usize, usize)>) = (f64::NEG_INFINITY, Vec::new());
+        for (k, &other) in rest.iter().enumerate() {
+            let dot: f64 = (0..3).map(|i| reals[first].1[i] * reals[other].1[i]).sum();
+            let others: Vec<usize> = rest
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != k)
+                .map(|(_, &x)| x)
+                .collect();
+            let (score, mut pairs) = best(&others, reals);
+            if dot + score > top.0 {
+                pairs.push((first, other));
+                top = (dot + score, pairs);
+            }
+        }
+        top
+    }
+    let idx: Vec<usize> = (0..reals.len()).collect();
+    best(&idx, reals).1
+}
+
+/// Modal analysis (eq. 8 and the damped state matrix): [`undamped_modes`] and [`damped_modes`].
+pub fn modes(matrices: &Matrices) -> Modes {
+    let undamped = undamped_modes(matrices);
+    let damped = damped_modes(matrices, &undamped);
+    Modes { undamped, damped }
+}

@@ -1,0 +1,229 @@
+//! Exact response: the linear system of eq. (6) discretized exactly with the matrix exponential and a
+//! first-order hold on the road inputs.
+
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
+use ridecheck_machine::{InitialState, Machine, Terrain, Trace};
+
+use crate::matrices::{Matrices, Variant};
+
+type Matrix6x4 = SMatrix<f64, 6, 4>;
+type Matrix3x4 = SMatrix<f64, 3, 4>;
+type Vector6 = SMatrix<f64, 6, 1>;
+
+/// The road inputs at one time: (heights z_r in m, rates z_r' in m/s), in wheel order.
+pub type RoadInputs = ([f64; 4], [f64; 4]);
+
+/// The exact discrete-time system of one [`Matrices`] at one output step.
+///
+/// # State
+/// The road rate z_r' enters eq. (6) through Cr z_r'. To discretize with a hold on z_r alone, the
+/// state is x = (q, w) with w = q' - G z_r, G = M^-1 Cr. Then
+/// ```text
+/// q' = w + G z_r
+/// w' = -M^-1 K q - M^-1 C w + (M^-1 Kr - M^-1 C G) z_r      i.e. x' = A x + Bz z_r
+/// ```
+/// with no derivative of the input, and M q'' = -C q' - K q + Kr z_r + Cr z_r' is recovered exactly.
+///
+/// # Discretization
+/// First-order hold: between samples t_n and t_n+1 = t_n + h the road heights are taken linear,
+/// z_r = z_n + (t - t_n)/h (z_n+1 - z_n). Then exactly (no truncation error for such an input)
+/// ```text
+/// x_n+1 = Phi x_n + Gamma1 z_n + Gamma2 (z_n+1 - z_n)
+/// exp([[A h, Bz h, 0], [0, 0, I], [0, 0, 0]]) = [[Phi, Gamma1, Gamma2], [0, I, I], [0, 0, I]]
+/// ```
+/// (blocks 6, 4, 4: the block-triangular exponential of Van Loan (1978), "Computing integrals
+/// involving the matrix exponential", IEEE Trans. Automat. Control 23(3), 395-404, applied to the
+/// "triangle" first-order hold). The 14x14 exponential is nalgebra's `Matrix::exp`, the scaling and
+/// squaring algorithm with Padé approximants of Al-Mohy & Higham (2009), "A new scaling and squaring
+/// algorithm for the matrix exponential", SIAM J. Matrix Anal. Appl. 31(3), 970-989 (a port of
+/// SciPy's `expm`); the tests check it against closed forms. For a road that is not piecewise linear
+/// between samples (a sinusoid) the only error is that of the linear interpolation of z_r,
+/// at most h^2/8 max|z_r''| on the input.
+///
+/// Everything here depends on h only: it is computed once, and each sample then costs one 6x6 and
+/// two 6x4 matrix-vector products on the stack.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactStepper {
+    /// Which variant the matrices are.
+    pub variant: Variant,
+    /// The output step h, s.
+    pub dt_s: f64,
+    /// Phi = exp(A h).
+    pub phi: SMatrix<f64, 6, 6>,
+    /// Gamma1: response at t_n+1 to a unit input held from t_n.
+    pub gamma1: Matrix6x4,
+    /// Gamma2: response at t_n+1 to a unit input ramping from 0 at t_n to 1 at t_n+1.
+    pub gamma2: Matrix6x4,
+    /// G = M^-1 Cr: q' = w + G z_r.
+    pub g: Matrix3x4,
+    minv_k: Matrix3<f64>,
+    minv_c: Matrix3<f64>,
+    minv_kr: Matrix3x4,
+    minv_cr: Matrix3x4,
+    wheel: SMatrix<f64, 4, 3>,
+    k_n_m: f64,
+    c_n_s_m: f64,
+    static_load_n: [f64; 4],
+}
+
+impl ExactStepper {
+    /// Discretizes `matrices` (built for `machine`) at the output step `dt_s`.
+    ///
+    /// # Panics
+    /// If `dt_s` is not finite and > 0.
+    pub fn new(machine: &Machine, matrices: &Matrices, dt_s: f64) -> ExactStepper {
+        assert!(
+            dt_s.is_finite() && dt_s > 0.0,
+            "output step must be finite and > 0, found {dt_s} s"
+        );
+        let minv = matrices
+            .mass
+            .try_inverse()
+            .expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
+        let minv_k = minv * matrices.stiffness;
+        let minv_c = minv * matrices.damping;
+        let minv_kr = minv * matrices.road_stiffness;
+        let minv_cr = minv * matrices.road_damping;
+        let g = minv_cr;
+        let mut aug = SMatrix::<f64, 14, 14>::zeros();
+        // A h
+        aug.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&(Matrix3::identity() * dt_s));
+        aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv_k * dt_s));
+        aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv_c * dt_s));
+        // Bz h
+        aug.fixed_view_mut::<3, 4>(0, 6).copy_from(&(g * dt_s));
+        aug.fixed_view_mut::<3, 4>(3, 6)
+            .copy_from(&((minv_kr - minv_c * g) * dt_s));
+        // d(z)/d(tau) = z_n+1 - z_n
+        aug.fixed_view_mut::<4, 4>(6, 10)
+            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        let e = aug.exp();
+        ExactStepper {
+            variant: matrices.variant,
+            dt_s,
+            phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
+            gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
+            gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
+            g,
+            minv_k,
+            minv_c,
+            minv_kr,
+            minv_cr,
+            wheel: matrices.wheel,
+            k_n_m: machine.k_n_m,
+            c_n_s_m: machine.c_n_s_m,
+            static_load_n: machine.static_loads_n(),
+        }
+    }
+
+    /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), returning
+    /// n_steps + 1 samples at t = n h. `inputs(t)` gives the road heights and rates at t; the heights
+    /// drive the state, the rates only the outputs q'' and delta'.
+    ///
+    /// Per sample: q'' = M^-1 (-C q' - K q + Kr z_r + Cr z_r') (eq. 6), delta = B q - z_r (eq. 2) and
+    /// tire force = static load - k delta - c delta' (eq. 4-5: the force of one tire on the machine).
+    /// For [`Variant::PrintedEq7`] the motion comes from the printed matrices but the tire force is
+    /// still -k delta - c delta' of eq. (2), the only per-tire force the paper defines.
+    pub fn run(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+    ) -> Trace {
+        let mut trace = Trace::with_capacity(machine, n_steps + 1);
+        trace.static_load_n = self.static_load_n;
+        let gamma_now = self.gamma1 - self.gamma2;
+        let (z0, mut zd) = inputs(0.0);
+        let mut z = Vector4::from(z0);
+        let q0 = Vector3::from(initial.q);
+        let w0 = Vector3::from(initial.qd) - self.g * z;
+        let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
+        for n in 0..=n_steps {
+            let t = n as f64 * self.dt_s;
+            self.push_sample(&mut trace, t, &x, &z, &Vector4::from(zd));
+            if n == n_steps {
+                break;
+            }
+            let (z_next, zd_next) = inputs((n + 1) as f64 * self.dt_s);
+            let z_next = Vector4::from(z_next);
+            x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
+            z = z_next;
+            zd = zd_next;
+        }
+        trace
+    }
+
+    fn push_sample(&self, trace: &mut Trace, t_s: f64, x: &Vector6, z: &Vector4<f64>, zd: &Vector4<f64>) {
+        let q = Vector3::new(x[0], x[1], x[2]);
+        let qd = Vector3::new(x[3], x[4], x[5]) + self.g * z;
+        let qdd = -self.minv_k * q - self.minv_c * qd + self.minv_kr * z + self.minv_cr * zd;
+        let delta = self.wheel * q - z;
+        let delta_d = self.wheel * qd - zd;
+        let force = [0, 1, 2, 3].map(|i| self.static_load_n[i] - self.k_n_m * delta[i] - self.c_n_s_m * delta_d[i]);
+        trace.t_s.push(t_s);
+        trace.q.push(q.into());
+        trace.qd.push(qd.into());
+        trace.qdd.push(qdd.into());
+        trace.road_m.push((*z).into());
+        trace.deflection_m.push(delta.into());
+        trace.tire_force_n.push(force);
+    }
+}
+
+/// Number of output steps for `duration_s` at `dt_s`: round(duration / dt), so the samples are
+/// t = n dt for n = 0..=steps and the last one is within dt/2 of `duration_s`.
+///
+/// # Panics
+/// If `duration_s` is not finite and >= 0, or `dt_s` not finite and > 0.
+pub fn output_steps(duration_s: f64, dt_s: f64) -> usize {
+    assert!(
+        duration_s.is_finite() && duration_s >= 0.0,
+        "duration must be finite and >= 0, found {duration_s} s"
+    );
+    assert!(
+        dt_s.is_finite() && dt_s > 0.0,
+        "output step must be finite and > 0, found {dt_s} s"
+    );
+    (duration_s / dt_s).round() as usize
+}
+
+/// Exact response of `variant` for `machine` to road inputs given as a function of time
+/// (`inputs(t)` = (heights z_r m, rates z_r' m/s) in wheel order), from `initial` at t = 0, sampled at
+/// t = n dt for n = 0..=round(duration / dt). See [`ExactStepper`] for the method.
+///
+/// # Panics
+/// If `duration_s` is not finite and >= 0, or `dt_s` not finite and > 0.
+pub fn response_with_inputs(
+    machine: &Machine,
+    variant: Variant,
+    inputs: &dyn Fn(f64) -> RoadInputs,
+    initial: InitialState,
+    duration_s: f64,
+    dt_s: f64,
+) -> Trace {
+    let steps = output_steps(duration_s, dt_s);
+    let stepper = ExactStepper::new(machine, &Matrices::new(machine, variant), dt_s);
+    stepper.run(machine, inputs, initial, steps)
+}
+
+/// Exact response of `variant` for `machine` on `terrain` from `initial`, sampled every
+/// `output_dt_s` for `duration_s` (matrix exponential, first-order hold on the road inputs).
+///
+/// The road inputs are `terrain.wheel_heights_m` and `terrain.wheel_rates_m_s` at the sample times
+/// (see [`response_with_inputs`] and [`ExactStepper`]).
+///
+/// # Panics
+/// If `duration_s` is not finite and >= 0, or `output_dt_s` not finite and > 0.
+pub fn response(
+    machine: &Machine,
+    variant: Variant,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    output_dt_s: f64,
+) -> Trace {
+    let inputs = |t: f64| (terrain.wheel_heights_m(machine, t), terrain.wheel_rates_m_s(machine, t));
+    response_with_inputs(machine, variant, &inputs, initial, duration_s, output_dt_s)
+}
