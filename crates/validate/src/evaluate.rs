@@ -1,0 +1,296 @@
+//! From the runs of a scenario to its rows: each quantity of its `outputs`, analytic beside twin, with
+//! the scenario's checks applied.
+
+use ridecheck_machine::{Coord, Wheel};
+
+use crate::compare::{dlc, history_error, peak, relative_error, rms};
+use crate::run::CaseResult;
+use crate::scenario::{CheckSpec, ErrorKind, Scenario};
+
+/// A check applied to a row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Verdict {
+    /// The error as the check measures it.
+    pub error: f64,
+    /// Relative or absolute.
+    pub error_kind: ErrorKind,
+    /// Largest error that passes.
+    pub tolerance: f64,
+    /// Why this tolerance.
+    pub why: String,
+    /// error <= tolerance.
+    pub pass: bool,
+}
+
+/// One reported quantity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Quantity name (`p_heave_rad_s`, `max_error_over_peak`, ...).
+    pub quantity: String,
+    /// SI unit (`rad/s`, `m`, `1` for ratios).
+    pub unit: &'static str,
+    /// The coordinate, for per-coordinate quantities.
+    pub coordinate: Option<Coord>,
+    /// The tire, for per-tire quantities.
+    pub tire: Option<Wheel>,
+    /// The case (sibling scenario), for multi-case scenarios.
+    pub case: Option<String>,
+    /// The swept parameter and its value.
+    pub parameter: Option<(String, f64)>,
+    /// The analytic model's value (for error metrics: the analytic peak or rms they are relative to).
+    pub analytic: f64,
+    /// The twin's value, when the twin ran and the quantity could be measured.
+    pub twin: Option<f64>,
+    /// For quantities that are errors already (max_error_over_peak, nrms_error), the error.
+    pub metric_error: Option<f64>,
+    /// The paper's value: printed eq. (7) for pulsations, the `[reference]` of the file otherwise.
+    pub paper: Option<f64>,
+    /// Times of the analytic and twin peaks, s, for peak quantities.
+    pub at_s: Option<(f64, Option<f64>)>,
+    /// The check, when the scenario has one for this row.
+    pub verdict: Option<Verdict>,
+    /// Whether the twin ran for this row (false for analytic-only sweep points).
+    pub twin_ran: bool,
+}
+
+impl Row {
+    fn new(quantity: &str, unit: &'static str, analytic: f64, twin: Option<f64>) -> Row {
+        Row {
+            quantity: quantity.to_string(),
+            unit,
+            coordinate: None,
+            tire: None,
+            case: None,
+            parameter: None,
+            analytic,
+            twin,
+            metric_error: None,
+            paper: None,
+            at_s: None,
+            verdict: None,
+            twin_ran: true,
+        }
+    }
+
+    /// The error shown when no check says otherwise: the metric, or the relative error.
+    pub fn default_error(&self) -> Option<f64> {
+        self.metric_error
+            .or_else(|| self.twin.map(|t| relative_error(self.analytic, t)))
+    }
+
+    /// Whether the row failed its check.
+    pub fn failed(&self) -> bool {
+        self.verdict.as_ref().is_some_and(|v| !v.pass)
+    }
+
+    /// A short label of the row's qualifiers: coordinate, tire, case, parameter.
+    pub fn qualifier(&self) -> String {
+        let mut parts = Vec::new();
+        if let Some(c) = &self.case {
+            parts.push(c.clone());
+        }
+        if let Some(c) = self.coordinate {
+            parts.push(c.name().to_string());
+        }
+        if let Some(w) = self.tire {
+            parts.push(w.name().to_string());
+        }
+        if let Some((p, v)) = &self.parameter {
+            parts.push(format!("{p}={v}"));
+        }
+        parts.join(" ")
+    }
+}
+
+fn mode_label(i: usize) -> &'static str {
+    Coord::ALL[i].name()
+}
+
+/// The rows of a scenario from its case results, checks applied.
+pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
+    let mut rows = Vec::new();
+    for r in results {
+        let before = rows.len();
+        case_rows(scenario, r, &mut rows);
+        for row in &mut rows[before..] {
+            row.case = r.case.case.clone();
+            row.parameter = r.case.parameter.clone();
+            row.twin_ran = r.twin.is_some();
+        }
+    }
+    sweep_rows(scenario, results, &mut rows);
+    for row in &mut rows {
+        if let Some((_, v)) = scenario.reference.iter().find(|(q, _)| *q == row.quantity) {
+            row.paper = Some(*v);
+        }
+        apply_checks(&scenario.checks, row);
+    }
+    rows
+}
+
+fn apply_checks(checks: &[CheckSpec], row: &mut Row) {
+    let Some(check) = checks.iter().find(|c| {
+        c.quantity == row.quantity
+            && (c.coordinates.is_empty() || row.coordinate.is_some_and(|rc| c.coordinates.contains(&rc)))
+    }) else {
+        return;
+    };
+    let error = match (row.metric_error, row.twin, check.error) {
+        (Some(e), _, _) => Some(e),
+        (None, Some(t), ErrorKind::Relative) => Some(relative_error(row.analytic, t)),
+        (None, Some(t), ErrorKind::Absolute) => Some((t - row.analytic).abs()),
+        (None, None, _) => None,
+    };
+    // A point the twin did not run at (analytic-only sweep values) is not checked; a twin value
+    // that could not be measured fails.
+    if row.twin.is_none() && row.metric_error.is_none() && !row.twin_ran {
+        return;
+    }
+    let error = error.unwrap_or(f64::INFINITY);
+    row.verdict = Some(Verdict {
+        error,
+        error_kind: check.error,
+        tolerance: check.tolerance,
+        why: check.why.clone(),
+        pass: error <= check.tolerance,
+    });
+}
+
+fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
+    let twin_trace = r.twin.as_ref().map(|t| &t.trace);
+    // Modes (eq. 7-8 and the damped state matrix; the twin's from its free response).
+    let ident = r.identified.as_ref().and_then(|i| i.as_ref().ok());
+    for i in 0..3 {
+        let name = mode_label(i);
+        let d = r.modes.damped[i];
+        let tw = ident.map(|m| m[i]);
+        let q = format!("p_{name}_rad_s");
+        if scenario.wants(&q) {
+            // |lambda| of the damped mode: equal to the undamped p of eq. (8) when C is proportional
+            // to K, as it is for four identical tires (C = (c/k) K).
+            let mut row = Row::new(&q, "rad/s", d.omega_n_rad_s, tw.map(|m| m.omega_n_rad_s));
+            row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
+            rows.push(row);
+        }
+        let q = format!("pd_{name}_rad_s");
+        if scenario.wants(&q) {
+            rows.push(Row::new(&q, "rad/s", d.omega_d_rad_s, tw.map(|m| m.omega_d_rad_s)));
+        }
+        let q = format!("zeta_{name}");
+        if scenario.wants(&q) {
+            rows.push(Row::new(&q, "1", d.zeta, tw.map(|m| m.zeta)));
+        }
+    }
+    let a = &r.analytic;
+    let t = &a.t_s;
+    // Time histories, per coordinate.
+    for c in Coord::ALL {
+        let i = c.index();
+        let xa = a.q_series(i);
+        let xb = twin_trace.map(|tr| tr.q_series(i));
+        if scenario.wants("max_error_over_peak") || scenario.wants("nrms_error") {
+            if let Some(xb) = &xb {
+                let e = history_error(t, &xa, xb);
+                if scenario.wants("max_error_over_peak") {
+                    let mut row = Row::new("max_error_over_peak", "1", e.reference_peak, Some(e.other_peak));
+                    row.coordinate = Some(c);
+                    row.metric_error = Some(e.max_error_over_peak);
+                    row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
+                    rows.push(row);
+                }
+                if scenario.wants("nrms_error") {
+                    let mut row = Row::new("nrms_error", "1", rms(&xa), Some(rms(xb)));
+                    row.coordinate = Some(c);
+                    row.metric_error = Some(e.nrms_error);
+                    rows.push(row);
+                }
+            }
+        }
+        let q = match c {
+            Coord::Heave => "peak_z_m",
+            Coord::Pitch => "peak_pitch_rad",
+            Coord::Roll => "peak_roll_rad",
+        };
+        if scenario.wants(q) {
+            let pa = peak(t, &xa);
+            let pb = xb.as_ref().map(|xb| peak(&twin_trace.expect("twin").t_s, xb));
+            let mut row = Row::new(q, c.unit(), pa.value, pb.map(|p| p.value));
+            row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
+            rows.push(row);
+        }
+    }
+    // Vertical acceleration of the centre of mass (Fig. 5).
+    let acc = |tr: &ridecheck_machine::Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
+    if scenario.wants("peak_accel_m_s2") {
+        let pa = peak(t, &acc(a));
+        let pb = twin_trace.map(|tr| peak(&tr.t_s, &acc(tr)));
+        let mut row = Row::new("peak_accel_m_s2", "m/s^2", pa.value, pb.map(|p| p.value));
+        row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
+        rows.push(row);
+    }
+    if scenario.wants("rms_accel_m_s2") {
+        rows.push(Row::new(
+            "rms_accel_m_s2",
+            "m/s^2",
+            rms(&acc(a)),
+            twin_trace.map(|tr| rms(&acc(tr))),
+        ));
+    }
+    // Dynamic load coefficient per tire (eq. 9).
+    for w in Wheel::ALL {
+        let i = w.index();
+        let f = |tr: &ridecheck_machine::Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
+        let da = dlc(t, &f(a), a.static_load_n[i]);
+        let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
+        if scenario.wants("peak_dlc") {
+            let mut row = Row::new("peak_dlc", "1", da.peak, db.map(|d| d.peak));
+            row.tire = Some(w);
+            row.at_s = Some((da.t_peak_s, db.map(|d| d.t_peak_s)));
+            rows.push(row);
+        }
+        if scenario.wants("rms_dlc") {
+            let mut row = Row::new("rms_dlc", "1", da.rms_dynamic, db.map(|d| d.rms_dynamic));
+            row.tire = Some(w);
+            rows.push(row);
+        }
+    }
+}
+
+/// d(ln p)/d(ln k) of each mode over a stiffness sweep (Fig. 3): the secant between the lowest and
+/// highest stiffness at which the twin ran, for both models (p ~ sqrt(k) gives 1/2).
+fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) {
+    let twin_points: Vec<&CaseResult> = results.iter().filter(|r| r.twin.is_some()).collect();
+    let (Some(lo), Some(hi)) = (twin_points.first(), twin_points.last()) else {
+        return;
+    };
+    let k = |r: &CaseResult| r.case.machine.k_n_m;
+    if lo.case.machine.k_n_m == hi.case.machine.k_n_m {
+        return;
+    }
+    let dlnk = (k(hi) / k(lo)).ln();
+    for i in 0..3 {
+        let q = format!("dlnp_dlnk_{}", mode_label(i));
+        if !scenario.wants(&q) {
+            continue;
+        }
+        let pa = |r: &CaseResult| r.modes.damped[i].omega_n_rad_s;
+        let pt = |r: &CaseResult| {
+            r.identified
+                .as_ref()
+                .and_then(|x| x.as_ref().ok())
+                .map(|m| m[i].omega_n_rad_s)
+        };
+        let analytic = (pa(hi) / pa(lo)).ln() / dlnk;
+        let twin = match (pt(lo), pt(hi)) {
+            (Some(a), Some(b)) => Some((b / a).ln() / dlnk),
+            _ => None,
+        };
+        let mut row = Row::new(&q, "1", analytic, twin);
+        row.parameter = Some((
+            "k_n_m".to_string(),
+            // The range as a parameter would be two numbers; the row names the upper end.
+            k(hi),
+        ));
+        rows.push(row);
+    }
+}
