@@ -17,6 +17,11 @@ use nalgebra::{Complex, DMatrix, SVD};
 /// order; a cap keeps the SVD small (rows ~ channels x samples, columns L + 1) and fast.
 pub const MAX_PENCIL: usize = 120;
 
+/// An offset term is fitted only when its singular value stands above this fraction of the largest:
+/// below it the data hold no offset, and a direction of round-off in the signal subspace would
+/// bias the modes (measured: 5e-4 on the heave pulsation of exact data).
+const OFFSET_RELATIVE_SV: f64 = 1e-9;
+
 /// Singular values below this fraction of the largest one are treated as zero when the
 /// pseudo-inverse of V1 is formed (double precision with a comfortable margin).
 const PINV_RELATIVE_EPS: f64 = 1e-13;
@@ -74,7 +79,7 @@ impl std::error::Error for IdentifyError {}
 
 /// Identifies `n_modes` underdamped modes from the channels `channels` (each sampled every `dt_s`,
 /// all of the same length), using every `decimate`-th sample. With `with_offset`, one extra real
-/// exponential (a constant offset, z = 1) is allowed for and discarded. Modes are returned sorted
+/// exponential (a constant offset, z = 1) is allowed for, when the data hold one, and discarded. Modes are returned sorted
 /// by increasing omega_n.
 pub fn matrix_pencil(
     channels: &[Vec<f64>],
@@ -112,6 +117,12 @@ pub fn matrix_pencil(
     }
     let svd = SVD::new(y, false, true);
     let v_t = svd.v_t.expect("SVD computed with V");
+    let sv = &svd.singular_values;
+    let order = if with_offset && sv[order - 1] < OFFSET_RELATIVE_SV * sv[0] {
+        order - 1
+    } else {
+        order
+    };
     // Dominant right singular vectors as columns: (L + 1) x order.
     let v = v_t.rows(0, order).transpose();
     let v1 = v.rows(0, pencil).into_owned();
