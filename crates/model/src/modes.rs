@@ -196,7 +196,7 @@ pub fn damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> [DampedMode; 3
         }
     }
     assert!(
-        reals.len() % 2 == 0 && candidates.len() + reals.len() / 2 == 3,
+        reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == 3,
         "state matrix eigenvalues do not form three modes: {eigenvalues:?}"
     );
     for (la, lb) in pair_reals(&reals) {
