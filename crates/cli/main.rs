@@ -1,1 +1,208 @@
-fn main() {}
+//! `validate`: the main job of ridecheck. Parses the command line and calls `ridecheck_validate`;
+//! exit codes 0 (every check passed), 1 (a check failed), 2 (bad input or usage).
+
+mod args;
+mod progress;
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, anyhow, bail};
+use clap::Parser;
+use ridecheck_machine::Machine;
+use ridecheck_record::{RecordOptions, check_output_dir, write_recording};
+use ridecheck_validate::run::RunOptions;
+use ridecheck_validate::{ScenarioReport, recording, report, scenario};
+
+use crate::args::Args;
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(args) {
+        Ok(code) => ExitCode::from(code),
+        Err(e) => {
+            eprintln!("validate: error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The scenario files asked for: names in the folder or paths.
+fn scenario_files(args: &Args) -> anyhow::Result<Vec<PathBuf>> {
+    if args.all || args.list {
+        let files = scenario::list_dir(&args.scenarios_dir)?;
+        if files.is_empty() {
+            bail!("{}: no scenario files (*.toml)", args.scenarios_dir.display());
+        }
+        return Ok(files);
+    }
+    args.scenarios
+        .iter()
+        .map(|s| {
+            let by_name = args.scenarios_dir.join(format!("{s}.toml"));
+            let as_path = PathBuf::from(s);
+            if by_name.is_file() {
+                Ok(by_name)
+            } else if as_path.is_file() {
+                Ok(as_path)
+            } else {
+                Err(anyhow!(
+                    "no scenario `{s}`: neither {} nor a file of that path exists (see --list)",
+                    by_name.display()
+                ))
+            }
+        })
+        .collect()
+}
+
+/// Writes `text` to `path` through a temporary name in the same folder, then renames it.
+fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
+    let tmp = path.with_extension(format!(
+        "{}.tmp",
+        path.extension()
+            .map(|e| e.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    ));
+    std::fs::write(&tmp, text).with_context(|| format!("{}: cannot write", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("{}: cannot rename to {}", tmp.display(), path.display()))?;
+    Ok(())
+}
+
+/// Calls into the recorder, turning a panic (a recorder that is not built yet) into an error.
+fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    std::panic::set_hook(hook);
+    r.map_err(|p| {
+        p.downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "panic".to_string())
+    })
+}
+
+fn run(args: Args) -> anyhow::Result<u8> {
+    let start = Instant::now();
+    if let Some(dt) = args.dt
+        && !(dt.is_finite() && dt > 0.0)
+    {
+        bail!("--dt: must be a finite number > 0, found {dt}");
+    }
+    if args.jobs == Some(0) {
+        bail!("--jobs: must be >= 1");
+    }
+    let files = scenario_files(&args)?;
+    let scenarios = ridecheck_validate::load_all(&files, args.machine.as_deref())?;
+    if args.list {
+        let mut out = std::io::stdout().lock();
+        for s in &scenarios {
+            writeln!(out, "{:<24} {:<28} {}", s.name, s.cites, s.description)?;
+        }
+        return Ok(0);
+    }
+    let machine = match &args.machine {
+        Some(p) => Machine::load(p)?,
+        None => Machine::load(&scenarios[0].machine_file)?,
+    };
+
+    // The output folder is checked before any simulation runs.
+    let mut record = !args.no_record;
+    if record {
+        match guarded(|| check_output_dir(&args.out)) {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => bail!("--out: {e}"),
+            Err(why) => {
+                eprintln!("validate: warning: recordings are not available in this build ({why}); continuing without");
+                record = false;
+            }
+        }
+    }
+    std::fs::create_dir_all(&args.out).with_context(|| format!("--out: {}: cannot create", args.out.display()))?;
+
+    let options = RunOptions {
+        dt_s: args.dt,
+        compensate_damping: !args.uncompensated,
+        workers: args.jobs.unwrap_or(RunOptions::default().workers),
+    };
+    let bar = progress::Bar::new();
+    let reports = ridecheck_validate::run_scenarios(scenarios, &options, &|d, t, s| bar.update(d, t, s))?;
+    let run_s = start.elapsed().as_secs_f64();
+
+    let mut out = std::io::stdout().lock();
+    for r in &reports {
+        writeln!(out, "{}", report::terminal(r))?;
+    }
+    writeln!(
+        out,
+        "== paper: printed eq. (7) and eq. (6) against the derivation (findings, not failures)"
+    )?;
+    for l in report::paper_markdown(&machine).lines() {
+        writeln!(out, "   {l}")?;
+    }
+    let total: usize = reports.iter().map(ScenarioReport::check_count).sum();
+    let failed: usize = reports.iter().map(ScenarioReport::failed_count).sum();
+
+    let header = format!(
+        "Scenarios from {}; twin {}; {} workers.",
+        args.scenarios_dir.display(),
+        if args.uncompensated {
+            "joints UNCOMPENSATED"
+        } else {
+            "joints compensated"
+        },
+        options.workers
+    );
+    let md = report::markdown(&reports, &machine, &header);
+    let report_path = args.out.join("report.md");
+    write_atomic(&report_path, &md)?;
+    if let Some(json_path) = &args.json {
+        let doc = report::json(&reports, &machine, Vec::new());
+        write_atomic(json_path, &serde_json::to_string_pretty(&doc)?)?;
+    }
+    if record {
+        for r in &reports {
+            let labels = recording::labels(r);
+            let content = recording::content(r, &labels);
+            let path = args.out.join(format!("{}.rrd", r.scenario.name));
+            match guarded(|| write_recording(&path, &content, &RecordOptions::default())) {
+                Ok(Ok(_)) => {}
+                Ok(Err(e)) => bail!("recording {}: {e}", path.display()),
+                Err(why) => {
+                    eprintln!("validate: warning: recording {} not written ({why})", path.display());
+                    break;
+                }
+            }
+        }
+    }
+
+    writeln!(
+        out,
+        "\n{}: {total} checks, {failed} failed, {} scenarios; report {}; wall time {:.1} s (runs {:.1} s)",
+        if failed == 0 { "PASS" } else { "FAIL" },
+        reports.len(),
+        report_path.display(),
+        start.elapsed().as_secs_f64(),
+        run_s
+    )?;
+    if failed > 0 {
+        writeln!(out, "failed checks:")?;
+        for r in &reports {
+            for row in r.rows.iter().filter(|row| row.failed()) {
+                let v = row.verdict.as_ref().expect("failed rows have a verdict");
+                writeln!(
+                    out,
+                    "  {} {} {}: error {} > tolerance {}",
+                    r.scenario.name,
+                    row.quantity,
+                    row.qualifier(),
+                    report::num(v.error),
+                    report::num(v.tolerance)
+                )?;
+            }
+        }
+    }
+    Ok(if failed == 0 { 0 } else { 1 })
+}

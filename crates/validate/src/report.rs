@@ -3,8 +3,8 @@
 
 use std::fmt::Write as _;
 
-use ridecheck_machine::{Coord, Machine, Wheel};
-use ridecheck_model::{Matrices, Variant, modes};
+use ridecheck_machine::{Coord, Machine};
+use ridecheck_model::{Matrices, Variant, modes, printed_eq7_departures};
 use serde_json::{Value, json};
 
 use crate::ScenarioReport;
@@ -52,55 +52,22 @@ pub struct PaperFindings {
     pub departures: Vec<Departure>,
 }
 
-/// Compares the two variants of the model's matrices for `machine` (entries that differ by more
-/// than a part per billion, far above round-off of these few products).
+/// The printed-eq.-7 pulsations beside the derived ones and the departures of the printed matrices
+/// ([`ridecheck_model::printed_eq7_departures`]) for `machine`.
 pub fn paper_findings(machine: &Machine) -> PaperFindings {
-    const SAME_RELATIVE: f64 = 1e-9;
-    let d = Matrices::new(machine, Variant::Derived);
-    let p = Matrices::new(machine, Variant::PrintedEq7);
-    let md = modes(&d);
-    let mp = modes(&p);
+    let md = modes(&Matrices::new(machine, Variant::Derived));
+    let mp = modes(&Matrices::new(machine, Variant::PrintedEq7));
     let pulsations = (0..3)
         .map(|i| (Coord::ALL[i].name(), md.undamped[i].p_rad_s, mp.undamped[i].p_rad_s))
         .collect();
-    let q = |i: usize| Coord::ALL[i].symbol();
-    let w = |j: usize| Wheel::ALL[j].paper_label();
-    let mut departures = Vec::new();
-    let mut cmp = |entry: String, a: f64, b: f64| {
-        if (a - b).abs() > SAME_RELATIVE * a.abs().max(b.abs()) {
-            departures.push(Departure {
-                entry,
-                derived: a,
-                printed: b,
-            });
-        }
-    };
-    for (name, a, b) in [
-        ("M", &d.mass, &p.mass),
-        ("C", &d.damping, &p.damping),
-        ("K", &d.stiffness, &p.stiffness),
-    ] {
-        for i in 0..3 {
-            for j in 0..3 {
-                cmp(format!("{name}[{}, {}]", q(i), q(j)), a[(i, j)], b[(i, j)]);
-            }
-        }
-    }
-    for (name, a, b) in [
-        ("Kr", &d.road_stiffness, &p.road_stiffness),
-        ("Cr", &d.road_damping, &p.road_damping),
-    ] {
-        for i in 0..3 {
-            for j in 0..4 {
-                cmp(format!("{name}[{}, {}]", q(i), w(j)), a[(i, j)], b[(i, j)]);
-            }
-        }
-    }
-    for i in 0..4 {
-        for j in 0..3 {
-            cmp(format!("B[{}, {}]", w(i), q(j)), d.wheel[(i, j)], p.wheel[(i, j)]);
-        }
-    }
+    let departures = printed_eq7_departures(machine)
+        .into_iter()
+        .map(|d| Departure {
+            entry: format!("{} {}", d.entry_name(), d.matrix.printed_source()),
+            derived: d.derived,
+            printed: d.printed,
+        })
+        .collect();
     PaperFindings { pulsations, departures }
 }
 

@@ -7,7 +7,7 @@
 //! description = "free vibration of Fig. 2 with c = 0"  # for the report
 //! cites = "Fig. 2, eq. (7)"                           # the paper's equation or figure
 //! machine = "../machines/mmt45.toml"                  # relative to THIS file (--machine overrides)
-//! duration_s = 2.0                                    # simulated time per run
+//! duration_s = 2.0                                    # simulated time per run (not with `over`)
 //! dt_s = 1e-4                                         # optional: twin step (default the twin's; --dt overrides)
 //! substeps = 4                                        # optional: twin substeps (default the twin's)
 //! output_dt_s = 1e-3                                  # optional: sample step of both traces (default 1e-3)
@@ -255,7 +255,15 @@ fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Res
         }
         Err(e) => return Err(e),
     };
-    let duration_s = t.positive("duration_s")?;
+    // With `over`, each case keeps the duration of the scenario it comes from.
+    let duration_s = if t.has("over") {
+        if t.has("duration_s") {
+            return Err(t.error("duration_s", "not used with `over`: each case keeps its own duration"));
+        }
+        f64::INFINITY
+    } else {
+        t.positive("duration_s")?
+    };
     let dt_s = match t.opt_f64("dt_s")? {
         Some(x) if x <= 0.0 => return Err(t.error("dt_s", format!("must be > 0, found {x}"))),
         x => x,
@@ -715,7 +723,6 @@ why = "reason"
 description = "dlc"
 cites = "eq. (9)"
 machine = "m.toml"
-duration_s = 1.0
 outputs = ["peak_dlc"]
 over = ["s"]
 [machine_overrides]

@@ -1,0 +1,67 @@
+//! The command line of `validate` (clap definitions only; the doc comments are the help text).
+
+use std::path::PathBuf;
+
+use clap::Parser;
+
+/// Validate the paper's analytic 3-DOF wheel-loader model against its rapier twin.
+///
+/// Each scenario file (validation/scenarios/*.toml) names a machine, a road, an initial state and
+/// its checks with tolerances and reasons. Both models run; the table of each scenario shows every
+/// quantity analytic beside twin, with its error, tolerance and verdict. A markdown report
+/// (report.md) and one Rerun recording per scenario go to the output folder.
+///
+/// Exit codes: 0 every check passed, 1 a check failed, 2 bad input or usage (the message names the
+/// file and the key).
+#[derive(Debug, Parser)]
+#[command(name = "validate", version, about, long_about)]
+pub struct Args {
+    /// Scenarios to run: names of files in the scenarios folder (`free-damped`) or paths to
+    /// scenario files.
+    #[arg(value_name = "SCENARIO", required_unless_present_any = ["all", "list"])]
+    pub scenarios: Vec<String>,
+
+    /// Run every scenario file of the scenarios folder.
+    #[arg(long, conflicts_with = "scenarios")]
+    pub all: bool,
+
+    /// List the scenarios of the folder (name, paper item, description) and exit.
+    #[arg(long)]
+    pub list: bool,
+
+    /// Run the scenarios on this machine file instead of the one each scenario names (the
+    /// scenarios' machine overrides still apply).
+    #[arg(long, value_name = "FILE")]
+    pub machine: Option<PathBuf>,
+
+    /// Folder of the scenario files.
+    #[arg(long, value_name = "DIR", default_value = "validation/scenarios")]
+    pub scenarios_dir: PathBuf,
+
+    /// Folder for the recordings (.rrd) and report.md; created if missing.
+    #[arg(long, value_name = "DIR", default_value = "recordings")]
+    pub out: PathBuf,
+
+    /// Also write the whole report as one JSON document to FILE (machine, scenarios with their
+    /// resolved parameters, checks, assumptions).
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+
+    /// Time step of the twin, s, for every scenario (overrides the scenario files and the twin's
+    /// default of 1e-4 s). The twin refuses steps too large for the stiffest mode (exit 2).
+    #[arg(long, value_name = "SECS")]
+    pub dt: Option<f64>,
+
+    /// Run the twin's tire joints without the damping compensation: the implicit joint motor then
+    /// adds a damping k h (h = dt / substeps) to the tire's c. Meant to show that the checks catch it.
+    #[arg(long)]
+    pub uncompensated: bool,
+
+    /// Do not write recordings (report.md is still written).
+    #[arg(long)]
+    pub no_record: bool,
+
+    /// Worker threads for the runs (default: the available parallelism).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+}
