@@ -1,1 +1,197 @@
-//! (to be written)
+//! The `validate` binary as a user meets it: exit codes 0 / 1 / 2, error messages that name the file
+//! and the key, the JSON report's fields, determinism, and the harness telling compensated from
+//! uncompensated joints. Runs the built binary (`CARGO_BIN_EXE_validate`) in temporary folders.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "ridecheck-cli-{tag}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn validate(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_validate"))
+        .args(args)
+        .current_dir(root())
+        .env("CI", "true")
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .expect("the validate binary runs")
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "status {:?}\n--- stdout\n{}\n--- stderr\n{}",
+        o.status.code(),
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+/// A copy of a default scenario in a temporary folder, edited by `edit`, pointing at the default
+/// machine file by absolute path.
+fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
+    let machine = root().join("validation/machines/mmt45.toml");
+    let text = text.replace("\"../machines/mmt45.toml\"", &format!("{:?}", machine.display().to_string()));
+    let path = dir.join(format!("{from}-edited.toml"));
+    std::fs::write(&path, edit(text)).unwrap();
+    path
+}
+
+#[test]
+fn malformed_scenarios_exit_2_naming_file_and_key() {
+    let dir = temp_dir("bad");
+    let cases: [(&str, Box<dyn Fn(String) -> String>, &str); 3] = [
+        (
+            "unknown key",
+            Box::new(|t: String| t.replace("duration_s = 0.8", "duration_s = 0.8\ndurashun_s = 1.0")),
+            "durashun_s",
+        ),
+        (
+            "negative duration",
+            Box::new(|t: String| t.replace("duration_s = 0.8", "duration_s = -0.8")),
+            "duration_s",
+        ),
+        (
+            "missing machine file",
+            Box::new(|t: String| t.replace("mmt45.toml", "no-such-machine.toml")),
+            "machine",
+        ),
+    ];
+    for (what, edit, key) in cases {
+        let path = edited_scenario(&dir, "bump-front-right", edit);
+        let o = validate(&[path.to_str().unwrap(), "--no-record"], &dir);
+        assert_eq!(o.status.code(), Some(2), "{what}: {}", text(&o));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("bump-front-right-edited.toml"), "{what}: the file is not named: {err}");
+        assert!(err.contains(&format!("`{key}`")), "{what}: the key `{key}` is not named: {err}");
+    }
+}
+
+#[test]
+fn usage_errors_exit_2_and_help_explains_options() {
+    let dir = temp_dir("usage");
+    let o = validate(&[], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let o = validate(&["no-such-scenario"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no-such-scenario"));
+    let o = validate(&["eigen", "--dt", "-1"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let o = Command::new(env!("CARGO_BIN_EXE_validate")).arg("--help").output().unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let help = String::from_utf8_lossy(&o.stdout);
+    for opt in [
+        "--all",
+        "--list",
+        "--machine",
+        "--scenarios-dir",
+        "--out",
+        "--json",
+        "--dt",
+        "--uncompensated",
+        "--no-record",
+    ] {
+        assert!(help.contains(opt), "--help does not explain {opt}:\n{help}");
+    }
+}
+
+#[test]
+fn too_large_step_is_refused_with_exit_2() {
+    let dir = temp_dir("dt");
+    // 0.05 s with 4 substeps: p_max h = 200 rad/s x 0.0125 s = 2.5, beyond any stable limit.
+    let o = validate(&["eigen", "--dt", "0.05", "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("too large"), "{}", text(&o));
+}
+
+#[test]
+fn list_names_every_scenario() {
+    let dir = temp_dir("list");
+    let o = validate(&["--list"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    for name in ["eigen", "free-undamped", "forced-sine", "bump-rear-axle", "dlc", "sensitivity-stiffness"] {
+        assert!(out.contains(name), "{name} missing from --list:\n{out}");
+    }
+}
+
+#[test]
+fn json_report_has_the_fields_and_is_deterministic() {
+    let dir = temp_dir("json");
+    let mut docs = Vec::new();
+    for i in 0..2 {
+        let json = dir.join(format!("r{i}.json"));
+        let o = validate(
+            &["eigen", "bump-front-right", "--no-record", "--json", json.to_str().unwrap()],
+            &dir,
+        );
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        assert!(dir.join("out/report.md").is_file(), "report.md not written");
+        docs.push(std::fs::read_to_string(&json).unwrap());
+    }
+    assert_eq!(docs[0], docs[1], "two runs of the same files gave different JSON");
+    let v: serde_json::Value = serde_json::from_str(&docs[0]).unwrap();
+    assert_eq!(v["machine"]["k_n_m"], serde_json::json!(2.5e6));
+    assert_eq!(v["scenarios"].as_array().unwrap().len(), 2);
+    assert!(v["scenarios"][0]["machine"]["mass_kg"].is_number());
+    assert!(v["assumptions"].is_array());
+    let checks = v["checks"].as_array().unwrap();
+    assert!(!checks.is_empty());
+    for c in checks {
+        for field in ["scenario", "quantity", "unit", "analytic", "twin", "error", "tolerance", "pass"] {
+            assert!(c.get(field).is_some(), "check without `{field}`: {c}");
+        }
+    }
+    let names: Vec<&str> = checks.iter().map(|c| c["quantity"].as_str().unwrap()).collect();
+    for q in ["p_heave_rad_s", "zeta_roll", "peak_accel_m_s2", "max_error_over_peak"] {
+        assert!(names.contains(&q), "no check of {q}");
+    }
+    assert!(
+        checks
+            .iter()
+            .any(|c| c["quantity"] == "max_error_over_peak" && c["coordinate"] == "heave")
+    );
+}
+
+#[test]
+fn sweep_points_carry_their_parameter() {
+    let dir = temp_dir("sweep");
+    let json = dir.join("r.json");
+    let o = validate(&["sensitivity-stiffness", "--no-record", "--json", json.to_str().unwrap()], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let checks = v["checks"].as_array().unwrap();
+    assert!(
+        checks
+            .iter()
+            .any(|c| c["quantity"] == "p_heave_rad_s" && c["parameter"]["k_n_m"] == serde_json::json!(350000.0)),
+        "no p_heave check at k = 3.5e5"
+    );
+}
+
+#[test]
+fn uncompensated_joints_fail_and_are_named() {
+    // At dt = 1e-3 s (h = 2.5e-4 s) the implicit joint motors add k h = 625 Ns/m to c = 800 Ns/m:
+    // the damping ratios come out ~78% too high, far beyond their 5% tolerance.
+    let dir = temp_dir("uncomp");
+    let o = validate(&["eigen", "--uncompensated", "--dt", "1e-3", "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("FAIL"), "{out}");
+    assert!(out.contains("zeta_heave"), "the failing check is not named:\n{out}");
+}

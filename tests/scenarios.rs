@@ -1,1 +1,56 @@
-//! (to be written)
+//! Every scenario file of `validation/scenarios/` parses and runs, and passes its own checks with the
+//! twin's default settings (compensated joints): a new file is a new check. This is the library side
+//! of `validate --all`; tests/cli.rs covers the binary.
+
+use std::path::PathBuf;
+
+use ridecheck_validate::run::RunOptions;
+use ridecheck_validate::scenario::{self, list_dir};
+
+fn scenarios_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("validation/scenarios")
+}
+
+#[test]
+fn every_scenario_file_parses_runs_and_passes() {
+    let files = list_dir(&scenarios_dir()).unwrap();
+    assert!(files.len() >= 11, "expected the paper's scenarios, found {files:?}");
+    let reports = ridecheck_validate::validate(&files, None, &RunOptions::default(), &|_, _, _| {}).unwrap();
+    assert_eq!(reports.len(), files.len());
+    for r in &reports {
+        let name = &r.scenario.name;
+        assert!(!r.rows.is_empty(), "{name}: no quantities");
+        assert!(r.check_count() > 0, "{name}: no checks");
+        for row in &r.rows {
+            if let Some(v) = &row.verdict {
+                assert!(v.error.is_finite(), "{name}: {} {}: error {}", row.quantity, row.qualifier(), v.error);
+                assert!(!v.why.trim().is_empty());
+            }
+        }
+        let failed: Vec<String> = r
+            .rows
+            .iter()
+            .filter(|row| row.failed())
+            .map(|row| {
+                let v = row.verdict.as_ref().unwrap();
+                format!("{} {}: {} > {}", row.quantity, row.qualifier(), v.error, v.tolerance)
+            })
+            .collect();
+        assert!(failed.is_empty(), "{name}: failed checks {failed:#?}");
+    }
+}
+
+#[test]
+fn no_provisional_tolerances_remain() {
+    for f in list_dir(&scenarios_dir()).unwrap() {
+        let s = scenario::load(&f, None).unwrap();
+        for c in &s.checks {
+            assert!(
+                !c.why.contains("PROVISIONAL"),
+                "{}: the tolerance of {} has no reason yet",
+                f.display(),
+                c.quantity
+            );
+        }
+    }
+}

@@ -297,3 +297,53 @@ pub fn run_all(
         .map(|v| v.into_iter().map(|c| c.expect("every job ran")).collect())
         .collect())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ridecheck_machine::{InitialState, Machine, Terrain};
+
+    /// The exact response is a sum of damped exponentials sampled without error; what is left is
+    /// the conditioning of the pencil, far below the 0.1% / 5% goals.
+    const EXACT_RESPONSE_RELATIVE_TOL: f64 = 1e-6;
+
+    fn recovers_modes_of(machine: &Machine) {
+        let dt = 1e-3;
+        let trace = response(machine, Variant::Derived, &Terrain::Flat, InitialState::PAPER_FIG2, 3.0, dt);
+        let reference = modes(&Matrices::new(machine, Variant::Derived));
+        let found = identify_twin(&trace, dt, &reference).unwrap();
+        for i in 0..3 {
+            let d = reference.damped[i];
+            let ew = (found[i].omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
+            let ez = (found[i].zeta - d.zeta).abs() / d.zeta;
+            assert!(
+                ew < EXACT_RESPONSE_RELATIVE_TOL && ez < EXACT_RESPONSE_RELATIVE_TOL,
+                "mode {i}: found {:?}, expected {d:?} ({ew:e}, {ez:e})",
+                found[i]
+            );
+        }
+    }
+
+    #[test]
+    fn identifies_the_paper_machine_from_its_exact_free_response() {
+        recovers_modes_of(&Machine::paper_mmt45());
+    }
+
+    #[test]
+    fn separates_coupled_heave_and_pitch_when_l1_differs_from_l2() {
+        // l1 != l2 couples heave and pitch (eq. 7's off-diagonal terms); J1 chosen so that the
+        // uncoupled heave and pitch pulsations would be equal (K_zz / m = K_th1th1 / J1): the
+        // coupling then splits them by about 25%, with both modes mixing heave and pitch.
+        let m = Machine {
+            l1_m: 1.5,
+            l2_m: 2.5,
+            j1_pitch_kg_m2: 17000.0,
+            c_n_s_m: 2000.0,
+            ..Machine::paper_mmt45()
+        };
+        let r = modes(&Matrices::new(&m, Variant::Derived));
+        let (a, b) = (r.damped[0].omega_n_rad_s, r.damped[1].omega_n_rad_s);
+        assert!((a / b - 1.0).abs() < 0.3, "modes not close: {a} {b}");
+        recovers_modes_of(&m);
+    }
+}
