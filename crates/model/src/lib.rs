@@ -18,6 +18,7 @@
 //! forcing of the pitch row.
 //!
 //! - [`Matrices::new`] builds B, M, C, K, Kr, Cr of either variant.
+//! - [`modal_table`]: both variants' modes of a machine side by side, as data.
 //! - [`modes`]: the undamped modes of eq. (8) (K phi = p^2 M phi, mass-normalized shapes labelled by
 //!   their dominant kinetic-energy share) and the damped modes of the 6x6 state matrix
 //!   (omega_n, omega_d, zeta).
@@ -70,7 +71,8 @@ pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
 pub use modes::{
-    DampedMode, Mode, Modes, assign_labels, damped_modes, energy_shares, modes, state_matrix, undamped_modes,
+    DampedMode, ModalRow, Mode, Modes, assign_labels, damped_modes, energy_shares, modal_table, modes, state_matrix,
+    undamped_modes,
 };
 pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs};
 

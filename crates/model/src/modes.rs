@@ -259,3 +259,40 @@ pub fn modes(matrices: &Matrices) -> Modes {
     let damped = damped_modes(matrices, &undamped);
     Modes { undamped, damped }
 }
+
+/// One row of the modal table of a machine: the derived mode and the printed eq. (7) one with the
+/// same label.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalRow {
+    /// The dominant coordinate.
+    pub label: Coord,
+    /// Undamped mode of the derived system (eq. 2-5, 8).
+    pub undamped: Mode,
+    /// Damped mode of the derived system.
+    pub damped: DampedMode,
+    /// Undamped mode of the system printed in eq. (7).
+    pub printed_undamped: Mode,
+    /// Damped mode of the system printed in eq. (7).
+    pub printed_damped: DampedMode,
+}
+
+impl ModalRow {
+    /// Printed p over derived p (2 for every mode of a machine with l1 = l2).
+    pub fn printed_ratio(&self) -> f64 {
+        self.printed_undamped.p_rad_s / self.undamped.p_rad_s
+    }
+}
+
+/// The modal table of `machine` (data only; formatting belongs to the caller): one row per label,
+/// ordered heave, pitch, roll, with the derived and the printed-eq.-7 modes side by side.
+pub fn modal_table(machine: &ridecheck_machine::Machine) -> [ModalRow; 3] {
+    let derived = modes(&Matrices::new(machine, crate::Variant::Derived));
+    let printed = modes(&Matrices::new(machine, crate::Variant::PrintedEq7));
+    Coord::ALL.map(|c| ModalRow {
+        label: c,
+        undamped: *derived.undamped_of(c),
+        damped: *derived.damped_of(c),
+        printed_undamped: *printed.undamped_of(c),
+        printed_damped: *printed.damped_of(c),
+    })
+}

@@ -133,6 +133,34 @@ impl ExactStepper {
         n_steps: usize,
     ) -> Trace {
         let mut trace = Trace::with_capacity(machine, n_steps + 1);
+        self.run_into(&mut trace, inputs, initial, n_steps);
+        trace
+    }
+
+    /// As [`ExactStepper::run`], but into `trace`, whose buffers are cleared and reused (so repeated
+    /// runs of the same length allocate nothing and touch no fresh memory).
+    pub fn run_into(
+        &self,
+        trace: &mut Trace,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+    ) {
+        let samples = n_steps + 1;
+        trace.t_s.clear();
+        trace.q.clear();
+        trace.qd.clear();
+        trace.qdd.clear();
+        trace.road_m.clear();
+        trace.deflection_m.clear();
+        trace.tire_force_n.clear();
+        trace.t_s.reserve(samples);
+        trace.q.reserve(samples);
+        trace.qd.reserve(samples);
+        trace.qdd.reserve(samples);
+        trace.road_m.reserve(samples);
+        trace.deflection_m.reserve(samples);
+        trace.tire_force_n.reserve(samples);
         trace.static_load_n = self.static_load_n;
         let gamma_now = self.gamma1 - self.gamma2;
         let (z0, mut zd) = inputs(0.0);
@@ -142,7 +170,7 @@ impl ExactStepper {
         let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
         for n in 0..=n_steps {
             let t = n as f64 * self.dt_s;
-            self.push_sample(&mut trace, t, &x, &z, &Vector4::from(zd));
+            self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
             if n == n_steps {
                 break;
             }
@@ -152,7 +180,6 @@ impl ExactStepper {
             z = z_next;
             zd = zd_next;
         }
-        trace
     }
 
     fn push_sample(&self, trace: &mut Trace, t_s: f64, x: &Vector6, z: &Vector4<f64>, zd: &Vector4<f64>) {

@@ -1,0 +1,83 @@
+//! Times the exact response (eq. 6 discretized by [`ridecheck_model::ExactStepper`]) of the paper's
+//! machine: 10 s at a 1e-4 s output step (100,001 samples), free (Fig. 2 initial velocities) and on
+//! the section-4 bump z = 0.2 sin(11 t) under the front-right wheel. Goal: under 10 ms per response.
+//!
+//! Run: `cargo bench -p ridecheck-model --bench response` (the bench profile inherits release).
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
+use ridecheck_model::{ExactStepper, Matrices, Variant, output_steps, response};
+
+/// Timed runs per case; the median is reported.
+const RUNS: usize = 15;
+/// Simulated duration, s.
+const DURATION_S: f64 = 10.0;
+/// Output step, s.
+const DT_S: f64 = 1e-4;
+/// The goal per response, ms.
+const GOAL_MS: f64 = 10.0;
+
+fn median_ms(mut f: impl FnMut() -> usize) -> (f64, usize) {
+    let mut samples = 0;
+    // One untimed run to fault in memory.
+    black_box(f());
+    let mut times: Vec<f64> = (0..RUNS)
+        .map(|_| {
+            let start = Instant::now();
+            samples = black_box(f());
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    (times[RUNS / 2], samples)
+}
+
+fn main() {
+    let machine = Machine::paper_mmt45();
+    let bump = TerrainSpec::Bump {
+        height_m: 0.2,
+        omega_rad_s: 11.0,
+        axle: Axle::Front,
+        reach_time_s: 0.1,
+        track: Track::Right,
+    }
+    .resolve(&machine)
+    .expect("the paper's machine moves");
+    let cases: [(&str, Terrain, InitialState); 2] = [
+        ("free (Fig. 2)", Terrain::Flat, InitialState::PAPER_FIG2),
+        ("bump front-right (sec. 4)", bump, InitialState::REST),
+    ];
+    println!("exact response, {DURATION_S} s at dt = {DT_S} s, median of {RUNS} runs (goal < {GOAL_MS} ms)");
+    for variant in Variant::ALL {
+        for (name, terrain, initial) in &cases {
+            let (ms, samples) = median_ms(|| response(&machine, variant, terrain, *initial, DURATION_S, DT_S).len());
+            let verdict = if ms < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
+            println!(
+                "  {:<12} {name:<27} response()        {samples} samples  {ms:7.3} ms  ({:.1} ns/sample)  {verdict}",
+                variant.name(),
+                ms * 1e6 / samples as f64
+            );
+            // The same with the discretization and the trace buffers reused: the per-sample cost alone.
+            let stepper = ExactStepper::new(&machine, &Matrices::new(&machine, variant), DT_S);
+            let inputs = |t: f64| {
+                (
+                    terrain.wheel_heights_m(&machine, t),
+                    terrain.wheel_rates_m_s(&machine, t),
+                )
+            };
+            let steps = output_steps(DURATION_S, DT_S);
+            let mut trace = Trace::default();
+            let (ms, samples) = median_ms(|| {
+                stepper.run_into(&mut trace, &inputs, *initial, steps);
+                trace.len()
+            });
+            println!(
+                "  {:<12} {name:<27} run_into (reused) {samples} samples  {ms:7.3} ms  ({:.1} ns/sample)",
+                variant.name(),
+                ms * 1e6 / samples as f64
+            );
+        }
+    }
+}
