@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Takes a screenshot of a recording in the Rerun viewer, as a person would see it on opening the file.
+#
+# Usage: scripts/screenshot.sh [RECORDING.rrd] [OUT.png]
+#   default: recordings/bump-front-right.rrd -> docs/screenshot-bump-front-right.png
+#
+# Runs the native viewer of rerun-sdk==0.36.3 (the venv of .ci/verify-recordings, installed if
+# missing) under a virtual X display with software Vulkan: needs the Debian packages xvfb, xauth and
+# mesa-vulkan-drivers (installed with apt-get when missing). The viewer writes the PNG after about
+# ten seconds and then panics on shutdown ("Failed to take store hub", exit code 102), so success is
+# judged by the PNG, not by the exit code. While it runs the viewer listens on port 9876.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+RERUN_VERSION=0.36.3
+rrd=${1:-recordings/bump-front-right.rrd}
+png=${2:-docs/screenshot-bump-front-right.png}
+venv=${RIDECHECK_VENV:-$HOME/.cache/ridecheck/venv}
+export CI=true
+
+if [ ! -f "$rrd" ]; then
+  echo "screenshot: $rrd: no such file (run: cargo run --release -- bump-front-right)" >&2
+  exit 1
+fi
+
+missing=()
+command -v xvfb-run >/dev/null || missing+=(xvfb)
+command -v xauth >/dev/null || missing+=(xauth)
+ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulkan-drivers)
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "screenshot: installing ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+if ! "$venv/bin/python" -c "import importlib.metadata as m, sys; sys.exit(m.version('rerun-sdk') != '$RERUN_VERSION')" 2>/dev/null; then
+  python3 -m venv "$venv"
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "rerun-sdk==$RERUN_VERSION"
+fi
+
+mkdir -p "$(dirname "$png")"
+rm -f "$png"
+set +e
+xvfb-run -a -s "-screen 0 1920x1080x24" \
+  "$venv/bin/rerun" --screenshot-to "$png" --window-size "${WINDOW_SIZE:-1600x900}" "$rrd" >/tmp/ridecheck-screenshot.log 2>&1
+status=$?
+set -e
+if [ -s "$png" ]; then
+  echo "screenshot: $png ($(stat -c %s "$png") bytes; viewer exit code $status, 102 is its known shutdown panic)"
+else
+  echo "screenshot: no PNG written (viewer exit code $status); log:" >&2
+  tail -20 /tmp/ridecheck-screenshot.log >&2
+  exit 1
+fi
