@@ -8,10 +8,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
-use ridecheck_model::{ExactStepper, Matrices, Variant, output_steps, response};
+use ridecheck_model::{ExactStepper, Matrices, Variant, output_steps, response, road_inputs};
 
 /// Timed runs per case; the median is reported.
-const RUNS: usize = 15;
+const RUNS: usize = 21;
 /// Simulated duration, s.
 const DURATION_S: f64 = 10.0;
 /// Output step, s.
@@ -19,7 +19,9 @@ const DT_S: f64 = 1e-4;
 /// The goal per response, ms.
 const GOAL_MS: f64 = 10.0;
 
-fn median_ms(mut f: impl FnMut() -> usize) -> (f64, usize) {
+/// (median, fastest) of the timed runs, ms, and the sample count. The fastest run is the one least
+/// disturbed by other processes on a shared machine.
+fn median_ms(mut f: impl FnMut() -> usize) -> ((f64, f64), usize) {
     let mut samples = 0;
     // One untimed run to fault in memory.
     black_box(f());
@@ -31,7 +33,7 @@ fn median_ms(mut f: impl FnMut() -> usize) -> (f64, usize) {
         })
         .collect();
     times.sort_by(f64::total_cmp);
-    (times[RUNS / 2], samples)
+    ((times[RUNS / 2], times[0]), samples)
 }
 
 fn main() {
@@ -49,34 +51,33 @@ fn main() {
         ("free (Fig. 2)", Terrain::Flat, InitialState::PAPER_FIG2),
         ("bump front-right (sec. 4)", bump, InitialState::REST),
     ];
-    println!("exact response, {DURATION_S} s at dt = {DT_S} s, median of {RUNS} runs (goal < {GOAL_MS} ms)");
+    println!("exact response, {DURATION_S} s at dt = {DT_S} s, {RUNS} runs: median (fastest) ms; goal < {GOAL_MS} ms");
     for variant in Variant::ALL {
         for (name, terrain, initial) in &cases {
-            let (ms, samples) = median_ms(|| response(&machine, variant, terrain, *initial, DURATION_S, DT_S).len());
-            let verdict = if ms < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
+            let ((median, fastest), samples) =
+                median_ms(|| response(&machine, variant, terrain, *initial, DURATION_S, DT_S).len());
+            let verdict = if median < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
             println!(
-                "  {:<12} {name:<27} response()        {samples} samples  {ms:7.3} ms  ({:.1} ns/sample)  {verdict}",
+                "  {:<12} {name:<27} response()        {samples} samples  {median:7.3} ({fastest:7.3}) ms  \
+                 {:6.1} ns/sample  {verdict}",
                 variant.name(),
-                ms * 1e6 / samples as f64
+                median * 1e6 / samples as f64
             );
-            // The same with the discretization and the trace buffers reused: the per-sample cost alone.
+            // The same with the discretization and the trace buffers reused: the per-sample cost
+            // without the first touch of ~17.6 MB of fresh trace memory.
             let stepper = ExactStepper::new(&machine, &Matrices::new(&machine, variant), DT_S);
-            let inputs = |t: f64| {
-                (
-                    terrain.wheel_heights_m(&machine, t),
-                    terrain.wheel_rates_m_s(&machine, t),
-                )
-            };
+            let inputs = road_inputs(&machine, terrain);
             let steps = output_steps(DURATION_S, DT_S);
             let mut trace = Trace::default();
-            let (ms, samples) = median_ms(|| {
+            let ((median, fastest), samples) = median_ms(|| {
                 stepper.run_into(&mut trace, &inputs, *initial, steps);
                 trace.len()
             });
             println!(
-                "  {:<12} {name:<27} run_into (reused) {samples} samples  {ms:7.3} ms  ({:.1} ns/sample)",
+                "  {:<12} {name:<27} run_into (reused) {samples} samples  {median:7.3} ({fastest:7.3}) ms  \
+                 {:6.1} ns/sample",
                 variant.name(),
-                ms * 1e6 / samples as f64
+                median * 1e6 / samples as f64
             );
         }
     }

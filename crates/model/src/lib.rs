@@ -74,7 +74,7 @@ pub use modes::{
     DampedMode, ModalRow, Mode, Modes, assign_labels, damped_modes, energy_shares, modal_table, modes, state_matrix,
     undamped_modes,
 };
-pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs};
+pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs, road_inputs};
 
 #[doc(no_inline)]
 pub use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace};
