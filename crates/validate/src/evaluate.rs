@@ -294,3 +294,111 @@ fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) 
         rows.push(row);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ScenarioReport;
+    use crate::run::{CaseResult, RunOptions, identify_twin, twin_config};
+    use ridecheck_machine::{HeightGrid, Scene, Trace};
+    use ridecheck_model::{Matrices, Variant, modes, response};
+    use ridecheck_twin::{FieldError, TwinRun};
+    use std::path::Path;
+
+    /// A stand-in twin: the exact response with every signal scaled by `1 + eps`, so that each
+    /// relative error is eps by construction.
+    fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
+        s.cases
+            .iter()
+            .map(|c| {
+                let dt = 1e-3;
+                let analytic = response(&c.machine, Variant::Derived, &c.terrain, c.initial, c.duration_s, dt);
+                let scale = |v: &Vec<[f64; 3]>| v.iter().map(|x| x.map(|y| y * (1.0 + eps))).collect();
+                let trace = Trace {
+                    q: scale(&analytic.q),
+                    qd: scale(&analytic.qd),
+                    qdd: scale(&analytic.qdd),
+                    ..analytic.clone()
+                };
+                let m = modes(&Matrices::new(&c.machine, Variant::Derived));
+                let identified = s.wants_modes().then(|| identify_twin(&trace, dt, &m));
+                CaseResult {
+                    case: c.clone(),
+                    modes: m,
+                    printed_modes: modes(&Matrices::new(&c.machine, Variant::PrintedEq7)),
+                    analytic,
+                    twin: Some(TwinRun {
+                        trace,
+                        scene: Scene::default(),
+                        heightfield: HeightGrid {
+                            x0_m: 0.0,
+                            dx_m: 1.0,
+                            nx: 0,
+                            y0_m: 0.0,
+                            dy_m: 1.0,
+                            ny: 0,
+                            heights_m: Vec::new(),
+                        },
+                        field_error: FieldError::default(),
+                    }),
+                    identified,
+                    twin_config: twin_config(s, &RunOptions::default()),
+                    output_dt_s: dt,
+                    wall_s: 0.0,
+                }
+            })
+            .collect()
+    }
+
+    fn scenario(name: &str) -> Scenario {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/scenarios");
+        crate::scenario::load(&dir.join(format!("{name}.toml")), None).unwrap()
+    }
+
+    #[test]
+    fn scaled_twin_gives_the_scale_as_error() {
+        let s = scenario("bump-front-axle");
+        let results = fake_results(&s, 1e-3);
+        let rows = evaluate(&s, &results);
+        let row = rows
+            .iter()
+            .find(|r| r.quantity == "max_error_over_peak" && r.coordinate == Some(Coord::Heave))
+            .unwrap();
+        assert!((row.metric_error.unwrap() - 1e-3).abs() < 1e-12, "{row:?}");
+        let accel = rows.iter().find(|r| r.quantity == "peak_accel_m_s2").unwrap();
+        let v = accel.verdict.as_ref().unwrap();
+        assert!((v.error - 1e-3).abs() < 1e-12);
+        assert_eq!(v.pass, v.tolerance >= 1e-3);
+        let report = ScenarioReport {
+            scenario: s,
+            results,
+            rows,
+        };
+        let text = crate::report::terminal(&report);
+        println!("{text}");
+        assert!(text.contains("peak_accel_m_s2"));
+    }
+
+    #[test]
+    fn a_large_error_fails_the_check() {
+        let s = scenario("free-damped");
+        let results = fake_results(&s, 0.1);
+        let rows = evaluate(&s, &results);
+        let failed: Vec<&Row> = rows.iter().filter(|r| r.failed()).collect();
+        assert!(failed.iter().any(|r| r.quantity == "max_error_over_peak"));
+        // The modes of a scaled response are the same modes: those checks pass.
+        assert!(
+            rows.iter()
+                .filter(|r| r.quantity.starts_with("p_"))
+                .all(|r| !r.failed())
+        );
+        let report = ScenarioReport {
+            scenario: s,
+            results,
+            rows,
+        };
+        println!("{}", crate::report::terminal(&report));
+        let doc = crate::report::json(&[report], &ridecheck_machine::Machine::paper_mmt45(), Vec::new());
+        assert!(doc["checks"].as_array().unwrap().iter().any(|c| c["pass"] == false));
+    }
+}

@@ -22,10 +22,6 @@ pub const MAX_PENCIL: usize = 120;
 /// bias the modes (measured: 5e-4 on the heave pulsation of exact data).
 const OFFSET_RELATIVE_SV: f64 = 1e-9;
 
-/// Singular values below this fraction of the largest one are treated as zero when the
-/// pseudo-inverse of V1 is formed (double precision with a comfortable margin).
-const PINV_RELATIVE_EPS: f64 = 1e-13;
-
 /// One identified mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IdentifiedMode {
@@ -115,22 +111,32 @@ pub fn matrix_pencil(
             }
         }
     }
-    let svd = SVD::new(y, false, true);
+    // The right singular vectors of Y are those of R in Y = Q R (R is (L + 1) x (L + 1)): a small
+    // square SVD instead of a tall one.
+    let svd = SVD::new_unordered(y.qr().r(), false, true);
     let v_t = svd.v_t.expect("SVD computed with V");
     let sv = &svd.singular_values;
-    let order = if with_offset && sv[order - 1] < OFFSET_RELATIVE_SV * sv[0] {
+    let mut rank: Vec<usize> = (0..sv.len()).collect();
+    rank.sort_by(|&a, &b| sv[b].total_cmp(&sv[a]));
+    let order = if with_offset && sv[rank[order - 1]] < OFFSET_RELATIVE_SV * sv[rank[0]] {
         order - 1
     } else {
         order
     };
     // Dominant right singular vectors as columns: (L + 1) x order.
-    let v = v_t.rows(0, order).transpose();
+    let mut v = DMatrix::<f64>::zeros(pencil + 1, order);
+    for (col, &r) in rank.iter().take(order).enumerate() {
+        v.set_column(col, &v_t.row(r).transpose());
+    }
     let v1 = v.rows(0, pencil).into_owned();
     let v2 = v.rows(1, pencil).into_owned();
-    let v1_pinv = SVD::new(v1, true, true)
-        .pseudo_inverse(PINV_RELATIVE_EPS)
-        .expect("non-negative epsilon");
-    let a = v1_pinv * v2;
+    // Least squares V1 A = V2 through the QR of V1 (full column rank: its columns are orthonormal
+    // vectors of length L + 1 with one entry removed). Measured: nalgebra's SVD pseudo-inverse of
+    // this tall, thin V1 was wrong for some lengths (0.5% error on the heave pulsation of an exact
+    // response of 2001 samples); the QR solve is exact to round-off for every length tried.
+    let qr = v1.qr();
+    let qt_v2 = qr.q().transpose() * v2;
+    let a = qr.r().solve_upper_triangular(&qt_v2).expect("V1 has full column rank");
     let eig = a.complex_eigenvalues();
     let mut modes: Vec<IdentifiedMode> = eig
         .iter()

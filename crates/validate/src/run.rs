@@ -309,18 +309,28 @@ mod tests {
 
     fn recovers_modes_of(machine: &Machine) {
         let dt = 1e-3;
-        let trace = response(machine, Variant::Derived, &Terrain::Flat, InitialState::PAPER_FIG2, 3.0, dt);
-        let reference = modes(&Matrices::new(machine, Variant::Derived));
-        let found = identify_twin(&trace, dt, &reference).unwrap();
-        for i in 0..3 {
-            let d = reference.damped[i];
-            let ew = (found[i].omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
-            let ez = (found[i].zeta - d.zeta).abs() / d.zeta;
-            assert!(
-                ew < EXACT_RESPONSE_RELATIVE_TOL && ez < EXACT_RESPONSE_RELATIVE_TOL,
-                "mode {i}: found {:?}, expected {d:?} ({ew:e}, {ez:e})",
-                found[i]
+        // Several lengths: a wrong pseudo-inverse once failed at 2.0 s and 2.1 s only.
+        for duration_s in [1.9, 2.0, 2.1, 3.0] {
+            let trace = response(
+                machine,
+                Variant::Derived,
+                &Terrain::Flat,
+                InitialState::PAPER_FIG2,
+                duration_s,
+                dt,
             );
+            let reference = modes(&Matrices::new(machine, Variant::Derived));
+            let found = identify_twin(&trace, dt, &reference).unwrap();
+            for i in 0..3 {
+                let d = reference.damped[i];
+                let ew = (found[i].omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
+                let ez = (found[i].zeta - d.zeta).abs() / d.zeta;
+                assert!(
+                    ew < EXACT_RESPONSE_RELATIVE_TOL && ez < EXACT_RESPONSE_RELATIVE_TOL,
+                    "mode {i}: found {:?}, expected {d:?} ({ew:e}, {ez:e})",
+                    found[i]
+                );
+            }
         }
     }
 
