@@ -275,7 +275,46 @@ pub fn road_inputs<'a>(machine: &Machine, terrain: &'a Terrain) -> impl Fn(f64) 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::matrices::Matrices;
     use ridecheck_machine::Track;
+
+    /// exp of the 14x14 augmented matrix vs the closed form of a damped oscillator: the Padé
+    /// approximant with scaling and squaring is accurate to ~1e-15 per entry (Al-Mohy & Higham
+    /// 2009); 1e-12 allows for the squarings at the largest step.
+    const EXP_ABS_TOL: f64 = 1e-12;
+
+    #[test]
+    fn transition_matrix_matches_closed_form_at_any_step() {
+        let machine = Machine::paper_mmt45();
+        let mats = Matrices::new(&machine, Variant::Derived);
+        // Heave alone (l1 = l2): z'' + 2 zeta p z' + p^2 z = 0 with p^2 = 4k/m, 2 zeta p = 4c/m.
+        let p = (4.0 * machine.k_n_m / machine.mass_kg).sqrt();
+        let zeta = 4.0 * machine.c_n_s_m / machine.mass_kg / (2.0 * p);
+        let omega_d = p * (1.0 - zeta * zeta).sqrt();
+        // From 1e-4 s (no squaring) to 0.5 s (p h = 25 rad: several squarings).
+        for h in [1e-4, 1e-2, 0.1, 0.5] {
+            let st = ExactStepper::new(&machine, &mats, h);
+            let (e, s, c) = ((-zeta * p * h).exp(), (omega_d * h).sin(), (omega_d * h).cos());
+            let expect = [
+                [e * (c + zeta * p / omega_d * s), e * s / omega_d],
+                [-e * p * p / omega_d * s, e * (c - zeta * p / omega_d * s)],
+            ];
+            // Heave rows/columns of Phi in x = (q, w): z at 0, w_z at 3 (w = q' on a flat road).
+            let got = [[st.phi[(0, 0)], st.phi[(0, 3)]], [st.phi[(3, 0)], st.phi[(3, 3)]]];
+            let scale = [[1.0, 1.0 / p], [p, 1.0]];
+            for i in 0..2 {
+                for j in 0..2 {
+                    let err = (got[i][j] - expect[i][j]).abs() / scale[i][j];
+                    assert!(
+                        err < EXP_ABS_TOL,
+                        "h = {h}: Phi[{i}][{j}] = {} vs {}, error {err:e}",
+                        got[i][j],
+                        expect[i][j]
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn road_inputs_equal_the_terrain_wheel_inputs() {
