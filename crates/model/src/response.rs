@@ -38,7 +38,9 @@ pub type RoadInputs = ([f64; 4], [f64; 4]);
 /// algorithm for the matrix exponential", SIAM J. Matrix Anal. Appl. 31(3), 970-989 (a port of
 /// SciPy's `expm`); the tests check it against closed forms. For a road that is not piecewise linear
 /// between samples (a sinusoid) the only error is that of the linear interpolation of z_r,
-/// at most h^2/8 max|z_r''| on the input.
+/// at most h^2/8 max|z_r''| on the input, and a kink between two samples (a bump edge) at most
+/// h |jump of z_r'| / 4 over that one step (on the section-4 bump at h = 1e-4 s: ~1e-7 of the peak
+/// response, 4x less at h/2; see the tests).
 ///
 /// Everything here depends on h only: it is computed once, and each sample then costs one 6x6 and
 /// two 6x4 matrix-vector products on the stack.
