@@ -1,0 +1,409 @@
+//! The rapier twin against closed forms it must reproduce without the analytic model: rest under
+//! gravity, travel at speed, decoupled free vibrations (v0 / p) sin(p t) and their damped form, the
+//! coupled heave-pitch modes of a machine with l1 != l2, the engine's numerical damping c + k h and
+//! its compensation, the joint impulse against the motor law, the heightfield, and the refusals.
+//!
+//! The paper's machine has l1 = l2, so heave, pitch and roll are decoupled modes of pulsation
+//! p_z = sqrt(4 k / m) = 50, p_th1 = sqrt(4 k l1^2 / J1) = 200, p_th2 = sqrt(4 k l^2 / J2) = 100 rad/s.
+
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
+use ridecheck_twin::{
+    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, p_max_rad_s, simulate, stiffness_matrix, substep_s,
+};
+
+/// The accuracy target of the issue: largest error over largest response, per coordinate.
+const ACCURACY: f64 = 1e-3;
+
+fn undamped() -> Machine {
+    Machine {
+        c_n_s_m: 0.0,
+        ..Machine::paper_mmt45()
+    }
+}
+
+/// Damped free vibration from rest position with initial velocity v0: (v0 / wd) e^(-zeta p t) sin(wd t).
+fn damped_free(v0: f64, p: f64, zeta: f64, t: f64) -> f64 {
+    let wd = p * (1.0 - zeta * zeta).sqrt();
+    v0 / wd * (-zeta * p * t).exp() * (wd * t).sin()
+}
+
+/// Largest |a - b| over largest |b|.
+fn error_over_peak(a: impl Iterator<Item = f64>, b: impl Iterator<Item = f64>) -> f64 {
+    let (mut err, mut peak) = (0.0f64, 0.0f64);
+    for (x, y) in a.zip(b) {
+        err = err.max((x - y).abs());
+        peak = peak.max(y.abs());
+    }
+    err / peak
+}
+
+/// (p, zeta) of the three decoupled modes of a machine with l1 = l2 (C = c B^T B, K = k B^T B).
+fn decoupled_modes(m: &Machine) -> [(f64, f64); 3] {
+    let inertia = [m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2];
+    let k = stiffness_matrix(m);
+    [0, 1, 2].map(|i| {
+        let p = (k[(i, i)] / inertia[i]).sqrt();
+        let c = k[(i, i)] / m.k_n_m * m.c_n_s_m;
+        (p, c / (2.0 * (k[(i, i)] * inertia[i]).sqrt()))
+    })
+}
+
+#[test]
+fn rest_stays_at_rest_under_gravity() {
+    let m = Machine::paper_mmt45();
+    let run = simulate(&m, &Terrain::Flat, InitialState::REST, 1.0, &TwinConfig::default()).unwrap();
+    // Static equilibrium is exact up to the Gauss-Seidel sweep over four implicit dampers, which
+    // leaves motion of order g h^2 c / m_eff per step: nanometres.
+    const REST_DRIFT: f64 = 1e-8;
+    let drift = run.trace.q.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    assert!(drift < REST_DRIFT, "drift {drift}");
+    // Each tire carries its static load.
+    const FORCE_RELATIVE: f64 = 1e-6;
+    for f in &run.trace.tire_force_n {
+        for (w, f) in Wheel::ALL.iter().zip(f) {
+            let s = m.static_load_n(*w);
+            assert!((f - s).abs() < FORCE_RELATIVE * s, "{f} vs {s}");
+        }
+    }
+}
+
+#[test]
+fn chassis_travels_at_speed() {
+    // A locked axis keeps the velocity it is given: x = v t, y = 0, and no yaw.
+    let m = Machine::paper_mmt45();
+    let run = simulate(
+        &m,
+        &Terrain::Flat,
+        InitialState::PAPER_FIG2,
+        2.0,
+        &TwinConfig::default(),
+    )
+    .unwrap();
+    const POSITION_ROUNDING_M: f64 = 1e-9;
+    for (t, pose) in run.trace.t_s.iter().zip(&run.scene.chassis) {
+        assert!((pose.translation_m[0] - m.speed_m_s * t).abs() < POSITION_ROUNDING_M);
+        assert_eq!(pose.translation_m[1], 0.0);
+        let forward = pose.rotate([1.0, 0.0, 0.0]);
+        // Yaw: the body's forward axis stays in the x-z plane (to second order in pitch x roll).
+        const YAW_RAD: f64 = 1e-5;
+        assert!(forward[1].abs() < YAW_RAD, "forward axis {forward:?}");
+    }
+    // The tire points follow the wheel paths.
+    let last = run.scene.tire_points_m.last().unwrap();
+    let t = *run.trace.t_s.last().unwrap();
+    for w in Wheel::ALL {
+        assert!((last[w.index()][0] - (m.wheel_x_m(w) + m.speed_m_s * t)).abs() < POSITION_ROUNDING_M);
+    }
+}
+
+#[test]
+fn free_vibration_matches_closed_forms() {
+    for m in [undamped(), Machine::paper_mmt45()] {
+        let run = simulate(
+            &m,
+            &Terrain::Flat,
+            InitialState::PAPER_FIG2,
+            2.0,
+            &TwinConfig::default(),
+        )
+        .unwrap();
+        let modes = decoupled_modes(&m);
+        for c in Coord::ALL {
+            let i = c.index();
+            let (p, zeta) = modes[i];
+            let exact = run.trace.t_s.iter().map(|&t| damped_free(0.1, p, zeta, t));
+            let e = error_over_peak(run.trace.q.iter().map(|q| q[i]), exact);
+            assert!(e < ACCURACY, "c = {}: {} error / peak {e:.3e}", m.c_n_s_m, c.name());
+            // q' too.
+            let exact_rate = run.trace.t_s.iter().map(|&t| {
+                let wd = p * (1.0 - zeta * zeta).sqrt();
+                0.1 * (-zeta * p * t).exp() * ((wd * t).cos() - zeta * p / wd * (wd * t).sin())
+            });
+            let e = error_over_peak(run.trace.qd.iter().map(|q| q[i]), exact_rate);
+            assert!(e < ACCURACY, "c = {}: {}' error / peak {e:.3e}", m.c_n_s_m, c.name());
+        }
+    }
+}
+
+#[test]
+fn heave_and_pitch_couple_for_offset_centre_of_mass() {
+    // l1 != l2: K[z, th1] = k sum x_w = 2 k (l1 - l2) couples heave and pitch. Undamped closed form
+    // by modes: q(t) = sum_j phi_j phi_j^T M q'(0) sin(p_j t) / p_j with M-normalized phi_j.
+    let m = Machine {
+        l1_m: 1.5,
+        l2_m: 2.5,
+        ..undamped()
+    };
+    let mass = Vector3::new(m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2);
+    let s = Matrix3::from_diagonal(&mass.map(|x| 1.0 / x.sqrt()));
+    let eig = SymmetricEigen::new(s * stiffness_matrix(&m) * s);
+    let qd0 = Vector3::from(InitialState::PAPER_FIG2.qd);
+    let exact = |t: f64| {
+        let mut q = Vector3::zeros();
+        for j in 0..3 {
+            let phi = s * eig.eigenvectors.column(j);
+            let p = eig.eigenvalues[j].sqrt();
+            q += phi * (phi.dot(&mass.component_mul(&qd0))) * (p * t).sin() / p;
+        }
+        q
+    };
+    let run = simulate(
+        &m,
+        &Terrain::Flat,
+        InitialState::PAPER_FIG2,
+        2.0,
+        &TwinConfig::default(),
+    )
+    .unwrap();
+    for c in Coord::ALL {
+        let i = c.index();
+        let e = error_over_peak(
+            run.trace.q.iter().map(|q| q[i]),
+            run.trace.t_s.iter().map(|&t| exact(t)[i]),
+        );
+        assert!(e < ACCURACY, "{} error / peak {e:.3e}", c.name());
+    }
+    // The coupling is really there: a heave-only start makes the chassis pitch.
+    let heave_only = InitialState {
+        q: [0.0; 3],
+        qd: [0.1, 0.0, 0.0],
+    };
+    let run = simulate(&m, &Terrain::Flat, heave_only, 0.5, &TwinConfig::default()).unwrap();
+    let pitch = run.trace.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
+    // 2 k (l1 - l2) z / (k sum x_w^2) with z ~ 2 mm: pitch of order 1e-4 rad.
+    const VISIBLE_PITCH_RAD: f64 = 1e-5;
+    assert!(pitch > VISIBLE_PITCH_RAD, "pitch {pitch}");
+}
+
+/// Amplitude of the heave free vibration (l1 = l2, heave decoupled) over its first and last 0.2 s.
+fn heave_envelope(config: &TwinConfig) -> (f64, f64, Vec<f64>) {
+    let m = undamped();
+    let start = InitialState {
+        q: [0.0; 3],
+        qd: [0.1, 0.0, 0.0],
+    };
+    let run = simulate(&m, &Terrain::Flat, start, 2.0, config).unwrap();
+    let window = (0.2 / config.dt_s).round() as usize;
+    let z = run.trace.q_series(0);
+    let peak = |s: &[f64]| s.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    (peak(&z[..window]), peak(&z[z.len() - window..]), run.trace.t_s)
+}
+
+#[test]
+fn compensation_keeps_the_amplitude_of_an_undamped_vibration() {
+    // Pins rapier's implicit motor (see the crate docs): with motor damping c - k h the spring is
+    // explicit and the damper is c = 0, so nothing decays.
+    let config = TwinConfig {
+        dt_s: 1e-3,
+        ..TwinConfig::default()
+    };
+    let (first, last, _) = heave_envelope(&config);
+    // Symplectic Euler keeps a modified energy: the amplitude wobbles by O(p h) = 1e-2, sampled
+    // peaks by less; the floor damping 1e-3 N s/m takes 1e-6.
+    const AMPLITUDE_KEPT: f64 = 1e-3;
+    assert!((last / first - 1.0).abs() < AMPLITUDE_KEPT, "{first} -> {last}");
+}
+
+#[test]
+fn compensation_off_shows_the_engine_damping_c_plus_k_h() {
+    // Uncompensated, the damper felt is c + k h = k h (c = 0): heave decays as
+    // exp(-(4 k h) / (2 m) t) (damping 4 k h on mass m).
+    let config = TwinConfig {
+        dt_s: 1e-3,
+        compensate_damping: false,
+        ..TwinConfig::default()
+    };
+    let m = undamped();
+    let h = substep_s(&config);
+    let (first, last, t) = heave_envelope(&config);
+    let sigma = 4.0 * m.k_n_m * h / (2.0 * m.mass_kg);
+    // The windows' peaks are 1.8 s apart (same phase within the windows, 0.2 s = 10 / p_z periods...).
+    let span_s = t[t.len() - 1] - 0.2;
+    let expected = (-sigma * span_s).exp();
+    let measured = last / first;
+    // Peaks sampled within 0.2 s windows sit anywhere in them: the decay over the window, sigma 0.2 s
+    // = 6 %, bounds the scatter; a rapier change to c or to c + 2 k h would move it by > 40 %.
+    const DECAY_MATCH: f64 = 0.08;
+    assert!(
+        (measured / expected - 1.0).abs() < DECAY_MATCH,
+        "amplitude ratio {measured:.4}, c + k h predicts {expected:.4}"
+    );
+    assert!(measured < 0.7, "the engine damping must be visible: {measured}");
+}
+
+#[test]
+fn recorded_force_is_the_joint_impulse() {
+    // The trace's force is the motor law at the end of the step. rapier's impulse over h is the
+    // force of the last substep: the spring at the start of that substep, h earlier, against a tire
+    // point lifted by the centred-damper term e (whose change over the step the damper also sees):
+    // F_impulse = F_law + k h u + k e + c (e_n - e_{n-1}) / dt, u = d' of the joint, up to
+    // c (h/2) a (the velocity correction of the sample, 0.2 N here).
+    let m = Machine::paper_mmt45();
+    let config = TwinConfig::default();
+    let bump = TerrainSpec::Bump {
+        height_m: 0.02,
+        omega_rad_s: 11.0,
+        axle: Axle::Front,
+        reach_time_s: 0.01,
+        track: Track::Right,
+    }
+    .resolve(&m)
+    .unwrap();
+    let mut twin = Twin::new(&m, &bump, InitialState::PAPER_FIG2, 0.5, &config).unwrap();
+    let (h, dt) = (substep_s(&config), config.dt_s);
+    const MATCH_N: f64 = 1.0;
+    let mut worst = 0.0f64;
+    let mut lift_before = twin.tire_lifts_m();
+    for _ in 0..twin.n_steps() {
+        twin.step();
+        let s = twin.sample();
+        let f = twin.joint_forces_n();
+        let lift = twin.tire_lifts_m();
+        for i in 0..4 {
+            let lift_rate = (lift[i] - lift_before[i]) / dt;
+            let u = s.deflection_rate_m_s[i] - lift_rate;
+            let expected = s.tire_force_n[i] + m.k_n_m * (h * u + lift[i]) + m.c_n_s_m * lift_rate;
+            worst = worst.max((f[i] - expected).abs());
+        }
+        lift_before = lift;
+    }
+    assert!(worst < MATCH_N, "impulse vs motor law: {worst} N");
+}
+
+#[test]
+fn heightfield_follows_the_terrain() {
+    let m = Machine::paper_mmt45();
+    let bump = TerrainSpec::Bump {
+        height_m: 0.2,
+        omega_rad_s: 11.0,
+        axle: Axle::Front,
+        reach_time_s: 0.1,
+        track: Track::Right,
+    }
+    .resolve(&m)
+    .unwrap();
+    let run = simulate(&m, &bump, InitialState::REST, 1.5, &TwinConfig::default()).unwrap();
+    // Height: h'' dx^2 / 8 with h'' = A (pi / L)^2 = 0.78 m^-1 at dx = 2 mm: 4e-7 m.
+    const HEIGHT_ERROR_M: f64 = 1e-6;
+    // Rate: v h'' dx / 2 = 4.4e-3 m/s at the default cell (0.2 % of the peak rate 2.2 m/s).
+    const RATE_ERROR_M_S: f64 = 5e-3;
+    assert!(
+        run.field_error.max_height_error_m < HEIGHT_ERROR_M,
+        "{:?}",
+        run.field_error
+    );
+    assert!(
+        run.field_error.max_rate_error_m_s < RATE_ERROR_M_S,
+        "{:?}",
+        run.field_error
+    );
+    assert!(run.field_error.max_rate_error_m_s > 0.0);
+    // The trace's road is the terrain under the wheels; the grid covers the paths.
+    for (t, road) in run.trace.t_s.iter().zip(&run.trace.road_m) {
+        let exact = bump.wheel_heights_m(&m, *t);
+        for i in 0..4 {
+            assert!((road[i] - exact[i]).abs() < HEIGHT_ERROR_M);
+        }
+    }
+    let g = &run.heightfield;
+    assert_eq!(g.heights_m.len(), g.nx * g.ny);
+    assert!(g.x0_m < -m.l2_m && g.x0_m + (g.nx - 1) as f64 * g.dx_m > m.l1_m + m.speed_m_s * 1.5);
+    // The deflection is the corner's rise minus the road's.
+    let k = run.trace.len() / 2;
+    let corner = run.scene.corners_m[k][0][2];
+    let d = run.trace.deflection_m[k][0];
+    assert!((d - (corner - RIDE_HEIGHT_M - run.trace.road_m[k][0])).abs() < 1e-12);
+}
+
+#[test]
+fn too_large_a_step_is_refused() {
+    let m = Machine::paper_mmt45();
+    // p_max = 200 rad/s (pitch); 4 substeps: h = dt / 4, refused above dt = 4 MAX_P_H / 200.
+    assert!((p_max_rad_s(&m) - 200.0).abs() < 1e-9);
+    let dt_limit = MAX_P_H * 4.0 / p_max_rad_s(&m);
+    let ok = TwinConfig {
+        dt_s: 0.9 * dt_limit,
+        ..TwinConfig::default()
+    };
+    assert!(simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &ok).is_ok());
+    let too_large = TwinConfig {
+        dt_s: 1.1 * dt_limit,
+        ..TwinConfig::default()
+    };
+    match simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &too_large) {
+        Err(TwinError::StepTooLarge { p_h, limit, .. }) => {
+            assert!(p_h > limit && limit == MAX_P_H && limit < STABLE_P_H);
+        }
+        other => panic!("expected StepTooLarge, got {other:?}"),
+    }
+}
+
+#[test]
+fn impossible_settings_are_refused_with_their_key() {
+    let m = Machine::paper_mmt45();
+    let d = TwinConfig::default();
+    let cases: [(&str, TwinConfig, f64); 6] = [
+        ("dt_s", TwinConfig { dt_s: 0.0, ..d }, 1.0),
+        ("dt_s", TwinConfig { dt_s: f64::NAN, ..d }, 1.0),
+        ("substeps", TwinConfig { substeps: 0, ..d }, 1.0),
+        ("sample_every", TwinConfig { sample_every: 0, ..d }, 1.0),
+        (
+            "heightfield_cell_m",
+            TwinConfig {
+                heightfield_cell_m: -1.0,
+                ..d
+            },
+            1.0,
+        ),
+        ("duration_s", d, 0.0),
+    ];
+    for (key, config, duration) in cases {
+        match simulate(&m, &Terrain::Flat, InitialState::REST, duration, &config) {
+            Err(TwinError::InvalidConfig { key: k, reason }) => {
+                assert_eq!(k, key, "{reason}");
+                let shown = TwinError::InvalidConfig { key: k, reason }.to_string();
+                assert!(shown.contains(key), "{shown}");
+            }
+            other => panic!("{key}: expected InvalidConfig, got {other:?}"),
+        }
+    }
+    let bad_machine = Machine {
+        mass_kg: -1.0,
+        ..m.clone()
+    };
+    let err = simulate(&bad_machine, &Terrain::Flat, InitialState::REST, 1.0, &d).unwrap_err();
+    assert!(matches!(err, TwinError::InvalidConfig { key: "mass_kg", .. }), "{err}");
+    let nan_start = InitialState {
+        q: [f64::NAN, 0.0, 0.0],
+        qd: [0.0; 3],
+    };
+    let err = simulate(&m, &Terrain::Flat, nan_start, 1.0, &d).unwrap_err();
+    assert!(matches!(err, TwinError::InvalidConfig { key: "initial", .. }), "{err}");
+}
+
+#[test]
+fn sampling_decimates_and_keeps_the_trace_consistent() {
+    let m = undamped();
+    let config = TwinConfig {
+        sample_every: 10,
+        ..TwinConfig::default()
+    };
+    let run = simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &config).unwrap();
+    // 1000 steps, every 10th sample from step 0: 101 samples 1 ms apart.
+    assert_eq!(run.trace.len(), 101);
+    assert!(run.trace.is_consistent());
+    assert_eq!(run.scene.chassis.len(), 101);
+    assert!((run.trace.t_s[1] - 1e-3).abs() < 1e-15);
+    // q'' is the derivative of q': heave at p_z = 50 rad/s, z'' = -p^2 z.
+    const QDD_RELATIVE: f64 = 1e-3;
+    for (q, qdd) in run.trace.q.iter().zip(&run.trace.qdd).skip(1) {
+        assert!(
+            (qdd[0] + 2500.0 * q[0]).abs() < QDD_RELATIVE * 2500.0 * 0.002,
+            "{} vs {}",
+            qdd[0],
+            q[0]
+        );
+    }
+    let _ = TireModel::Linear;
+}
