@@ -46,7 +46,10 @@ fn text(o: &Output) -> String {
 fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
     let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
     let machine = root().join("validation/machines/mmt45.toml");
-    let text = text.replace("\"../machines/mmt45.toml\"", &format!("{:?}", machine.display().to_string()));
+    let text = text.replace(
+        "\"../machines/mmt45.toml\"",
+        &format!("{:?}", machine.display().to_string()),
+    );
     let path = dir.join(format!("{from}-edited.toml"));
     std::fs::write(&path, edit(text)).unwrap();
     path
@@ -55,7 +58,8 @@ fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> P
 #[test]
 fn malformed_scenarios_exit_2_naming_file_and_key() {
     let dir = temp_dir("bad");
-    let cases: [(&str, Box<dyn Fn(String) -> String>, &str); 3] = [
+    type Edit = Box<dyn Fn(String) -> String>;
+    let cases: [(&str, Edit, &str); 3] = [
         (
             "unknown key",
             Box::new(|t: String| t.replace("duration_s = 0.8", "duration_s = 0.8\ndurashun_s = 1.0")),
@@ -77,8 +81,14 @@ fn malformed_scenarios_exit_2_naming_file_and_key() {
         let o = validate(&[path.to_str().unwrap(), "--no-record"], &dir);
         assert_eq!(o.status.code(), Some(2), "{what}: {}", text(&o));
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.contains("bump-front-right-edited.toml"), "{what}: the file is not named: {err}");
-        assert!(err.contains(&format!("`{key}`")), "{what}: the key `{key}` is not named: {err}");
+        assert!(
+            err.contains("bump-front-right-edited.toml"),
+            "{what}: the file is not named: {err}"
+        );
+        assert!(
+            err.contains(&format!("`{key}`")),
+            "{what}: the key `{key}` is not named: {err}"
+        );
     }
 }
 
@@ -92,7 +102,10 @@ fn usage_errors_exit_2_and_help_explains_options() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no-such-scenario"));
     let o = validate(&["eigen", "--dt", "-1"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    let o = Command::new(env!("CARGO_BIN_EXE_validate")).arg("--help").output().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_validate"))
+        .arg("--help")
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(0));
     let help = String::from_utf8_lossy(&o.stdout);
     for opt in [
@@ -125,7 +138,14 @@ fn list_names_every_scenario() {
     let o = validate(&["--list"], &dir);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let out = String::from_utf8_lossy(&o.stdout);
-    for name in ["eigen", "free-undamped", "forced-sine", "bump-rear-axle", "dlc", "sensitivity-stiffness"] {
+    for name in [
+        "eigen",
+        "free-undamped",
+        "forced-sine",
+        "bump-rear-axle",
+        "dlc",
+        "sensitivity-stiffness",
+    ] {
         assert!(out.contains(name), "{name} missing from --list:\n{out}");
     }
 }
@@ -137,7 +157,13 @@ fn json_report_has_the_fields_and_is_deterministic() {
     for i in 0..2 {
         let json = dir.join(format!("r{i}.json"));
         let o = validate(
-            &["eigen", "bump-front-right", "--no-record", "--json", json.to_str().unwrap()],
+            &[
+                "eigen",
+                "bump-front-right",
+                "--no-record",
+                "--json",
+                json.to_str().unwrap(),
+            ],
             &dir,
         );
         assert_eq!(o.status.code(), Some(0), "{}", text(&o));
@@ -153,7 +179,16 @@ fn json_report_has_the_fields_and_is_deterministic() {
     let checks = v["checks"].as_array().unwrap();
     assert!(!checks.is_empty());
     for c in checks {
-        for field in ["scenario", "quantity", "unit", "analytic", "twin", "error", "tolerance", "pass"] {
+        for field in [
+            "scenario",
+            "quantity",
+            "unit",
+            "analytic",
+            "twin",
+            "error",
+            "tolerance",
+            "pass",
+        ] {
             assert!(c.get(field).is_some(), "check without `{field}`: {c}");
         }
     }
@@ -172,7 +207,10 @@ fn json_report_has_the_fields_and_is_deterministic() {
 fn sweep_points_carry_their_parameter() {
     let dir = temp_dir("sweep");
     let json = dir.join("r.json");
-    let o = validate(&["sensitivity-stiffness", "--no-record", "--json", json.to_str().unwrap()], &dir);
+    let o = validate(
+        &["sensitivity-stiffness", "--no-record", "--json", json.to_str().unwrap()],
+        &dir,
+    );
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let checks = v["checks"].as_array().unwrap();

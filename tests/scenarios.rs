@@ -23,7 +23,13 @@ fn every_scenario_file_parses_runs_and_passes() {
         assert!(r.check_count() > 0, "{name}: no checks");
         for row in &r.rows {
             if let Some(v) = &row.verdict {
-                assert!(v.error.is_finite(), "{name}: {} {}: error {}", row.quantity, row.qualifier(), v.error);
+                assert!(
+                    v.error.is_finite(),
+                    "{name}: {} {}: error {}",
+                    row.quantity,
+                    row.qualifier(),
+                    v.error
+                );
                 assert!(!v.why.trim().is_empty());
             }
         }

@@ -70,20 +70,6 @@ fn write_atomic(path: &Path, text: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Calls into the recorder, turning a panic (a recorder that is not built yet) into an error.
-fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
-    std::panic::set_hook(hook);
-    r.map_err(|p| {
-        p.downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| p.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "panic".to_string())
-    })
-}
-
 fn run(args: Args) -> anyhow::Result<u8> {
     let start = Instant::now();
     if let Some(dt) = args.dt
@@ -109,16 +95,9 @@ fn run(args: Args) -> anyhow::Result<u8> {
     };
 
     // The output folder is checked before any simulation runs.
-    let mut record = !args.no_record;
+    let record = !args.no_record;
     if record {
-        match guarded(|| check_output_dir(&args.out)) {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => bail!("--out: {e}"),
-            Err(why) => {
-                eprintln!("validate: warning: recordings are not available in this build ({why}); continuing without");
-                record = false;
-            }
-        }
+        check_output_dir(&args.out).map_err(|e| anyhow!("--out: {e}"))?;
     }
     std::fs::create_dir_all(&args.out).with_context(|| format!("--out: {}: cannot create", args.out.display()))?;
 
@@ -167,14 +146,8 @@ fn run(args: Args) -> anyhow::Result<u8> {
             let labels = recording::labels(r);
             let content = recording::content(r, &labels);
             let path = args.out.join(format!("{}.rrd", r.scenario.name));
-            match guarded(|| write_recording(&path, &content, &RecordOptions::default())) {
-                Ok(Ok(_)) => {}
-                Ok(Err(e)) => bail!("recording {}: {e}", path.display()),
-                Err(why) => {
-                    eprintln!("validate: warning: recording {} not written ({why})", path.display());
-                    break;
-                }
-            }
+            write_recording(&path, &content, &RecordOptions::default())
+                .map_err(|e| anyhow!("recording {}: {e}", path.display()))?;
         }
     }
 

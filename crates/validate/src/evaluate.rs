@@ -188,8 +188,10 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
         let i = c.index();
         let xa = a.q_series(i);
         let xb = twin_trace.map(|tr| tr.q_series(i));
-        if scenario.wants("max_error_over_peak") || scenario.wants("nrms_error") {
-            if let Some(xb) = &xb {
+        if (scenario.wants("max_error_over_peak") || scenario.wants("nrms_error"))
+            && let Some(xb) = &xb
+        {
+            {
                 let e = history_error(t, &xa, xb);
                 if scenario.wants("max_error_over_peak") {
                     let mut row = Row::new("max_error_over_peak", "1", e.reference_peak, Some(e.other_peak));

@@ -116,7 +116,7 @@ pub fn twin_config(scenario: &Scenario, options: &RunOptions) -> TwinConfig {
 
 /// Keeps the samples of `analytic` at the times of `twin` (both start at 0 on grids of the same
 /// step); fails when a twin sample has no analytic sample at its time.
-fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(Trace, Trace), RunError> {
+fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(Trace, Trace, Vec<usize>), RunError> {
     // Times agree to round-off of k * dt; a thousandth of a step is far from the next sample.
     let slack_s = 1e-3 * dt_s;
     let mut a = Trace {
@@ -127,6 +127,7 @@ fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(T
         static_load_n: twin.static_load_n,
         ..Trace::default()
     };
+    let mut kept = Vec::with_capacity(twin.len());
     for (j, &t) in twin.t_s.iter().enumerate() {
         let i = (t / dt_s).round() as usize;
         if i >= analytic.len() {
@@ -143,6 +144,7 @@ fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(T
         }
         push(&mut a, analytic, i);
         push(&mut b, twin, j);
+        kept.push(j);
     }
     if a.len() < analytic.len().min(twin.len()).saturating_sub(1) || a.is_empty() {
         return Err(RunError::Grid {
@@ -154,7 +156,7 @@ fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(T
             ),
         });
     }
-    Ok((a, b))
+    Ok((a, b, kept))
 }
 
 fn push(out: &mut Trace, from: &Trace, i: usize) {
@@ -192,9 +194,18 @@ pub fn run_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Resul
                 file: scenario.file.clone(),
                 error,
             })?;
-        let (a, b) = align(&analytic, &run.trace, output_dt_s, &scenario.name)?;
+        let (a, b, kept) = align(&analytic, &run.trace, output_dt_s, &scenario.name)?;
         analytic = a;
         run.trace = b;
+        if run.scene.chassis.len() > kept.len() {
+            fn pick<T: Clone>(v: &mut Vec<T>, kept: &[usize]) {
+                let old = std::mem::take(v);
+                *v = kept.iter().filter_map(|&j| old.get(j).cloned()).collect();
+            }
+            pick(&mut run.scene.chassis, &kept);
+            pick(&mut run.scene.corners_m, &kept);
+            pick(&mut run.scene.tire_points_m, &kept);
+        }
         if scenario.wants_modes() {
             identified = Some(identify_twin(&run.trace, output_dt_s, &derived));
         }
@@ -281,11 +292,10 @@ pub fn run_all(
         let (s, c) = jobs[k];
         match r.take() {
             Some(Ok(res)) => out[s][c] = Some(res),
-            Some(Err(e)) => {
-                if first_error.as_ref().is_none_or(|(fs, fc, _)| (s, c) < (*fs, *fc)) {
-                    first_error = Some((s, c, e));
-                }
+            Some(Err(e)) if first_error.as_ref().is_none_or(|(fs, fc, _)| (s, c) < (*fs, *fc)) => {
+                first_error = Some((s, c, e));
             }
+            Some(Err(_)) => {}
             None => {}
         }
     }
@@ -321,14 +331,14 @@ mod tests {
             );
             let reference = modes(&Matrices::new(machine, Variant::Derived));
             let found = identify_twin(&trace, dt, &reference).unwrap();
-            for i in 0..3 {
+            for (i, f) in found.iter().enumerate() {
                 let d = reference.damped[i];
-                let ew = (found[i].omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
-                let ez = (found[i].zeta - d.zeta).abs() / d.zeta;
+                let ew = (f.omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
+                let ez = (f.zeta - d.zeta).abs() / d.zeta;
                 assert!(
                     ew < EXACT_RESPONSE_RELATIVE_TOL && ez < EXACT_RESPONSE_RELATIVE_TOL,
                     "mode {i}: found {:?}, expected {d:?} ({ew:e}, {ez:e})",
-                    found[i]
+                    f
                 );
             }
         }
