@@ -52,6 +52,25 @@ fn main() {
         ("bump front-right (sec. 4)", bump, InitialState::REST),
     ];
     println!("exact response, {DURATION_S} s at dt = {DT_S} s, {RUNS} runs: median (fastest) ms; goal < {GOAL_MS} ms");
+    // The floor set by the output alone: allocating, filling and dropping a fresh trace of this
+    // length (~17.6 MB), with no physics.
+    let samples = output_steps(DURATION_S, DT_S) + 1;
+    let ((median, fastest), _) = median_ms(|| {
+        let mut trace = Trace::with_capacity(&machine, samples);
+        for i in 0..samples {
+            let x = i as f64;
+            trace.t_s.push(x);
+            trace.q.push([x; 3]);
+            trace.qd.push([x; 3]);
+            trace.qdd.push([x; 3]);
+            trace.road_m.push([x; 4]);
+            trace.deflection_m.push([x; 4]);
+            trace.tire_force_n.push([x; 4]);
+        }
+        black_box(&trace);
+        trace.len()
+    });
+    println!("  fresh trace memory only (allocate, fill, drop): {median:7.3} ({fastest:7.3}) ms");
     for variant in Variant::ALL {
         for (name, terrain, initial) in &cases {
             let ((median, fastest), samples) =
