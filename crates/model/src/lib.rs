@@ -25,7 +25,9 @@
 //! - [`response`] (on a [`Terrain`]) and [`response_with_inputs`] (on any road inputs): the exact
 //!   response, discretized once per output step with the matrix exponential and a first-order hold
 //!   on the road heights ([`ExactStepper`]), as a [`Trace`] with q, q', q'', road heights, tire
-//!   deflections and tire forces.
+//!   deflections and tire forces. The initial state is q(0), q'(0) with the road already at its
+//!   t = 0 height; tire force = static load (lever rule) - k delta - c delta', for both variants
+//!   (the paper defines no other per-tire force).
 //!
 //! Nothing assumes l1 = l2: for l1 != l2 heave and pitch couple through K[z, th1] = 2 k (l1 - l2).
 //!
@@ -33,12 +35,14 @@
 //! use ridecheck_machine::{Coord, InitialState, Machine, Terrain};
 //! use ridecheck_model::{Matrices, Variant, modes, response};
 //!
+//! /// Rounding of a 3x3 symmetric eigen solve, rad/s.
+//! const P_TOL_RAD_S: f64 = 1e-9;
 //! let machine = Machine::paper_mmt45();
 //! let derived = modes(&Matrices::new(&machine, Variant::Derived));
 //! // l1 = l2: heave decouples, p_z = sqrt(4 k / m) = 50 rad/s.
-//! assert!((derived.undamped_of(Coord::Heave).p_rad_s - 50.0).abs() < 1e-9);
+//! assert!((derived.undamped_of(Coord::Heave).p_rad_s - 50.0).abs() < P_TOL_RAD_S);
 //! let printed = modes(&Matrices::new(&machine, Variant::PrintedEq7));
-//! assert!((printed.undamped_of(Coord::Heave).p_rad_s - 100.0).abs() < 1e-9);
+//! assert!((printed.undamped_of(Coord::Heave).p_rad_s - 100.0).abs() < P_TOL_RAD_S);
 //!
 //! // Fig. 2: free vibration from the paper's initial velocities, 1 s sampled every 1 ms.
 //! let trace = response(&machine, Variant::Derived, &Terrain::Flat, InitialState::PAPER_FIG2, 1.0, 1e-3);
