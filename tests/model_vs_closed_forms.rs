@@ -17,6 +17,8 @@ use ridecheck_model::{Matrices, Variant, modal_table, printed_eq7_departures, re
 const P_REL_TOL: f64 = 1e-12;
 /// Damping ratio from the state-matrix eigenvalues vs the closed form: rounding of the Schur form.
 const ZETA_ABS_TOL: f64 = 1e-12;
+/// omega_d from the Schur form of the 6x6 state matrix, relative to p (eigenvalue error ~eps |A|).
+const OMEGA_REL_TOL: f64 = 1e-9;
 /// Exact response (dt = 1e-4 s) vs RK4 (1e-5 s, road kinks on step boundaries) as a fraction of
 /// the peak: the first-order hold's O(dt^2) interpolation of the bump, ~1e-7 measured.
 const RK4_REL_TOL: f64 = 1e-6;
@@ -70,7 +72,7 @@ fn mmt45_modal_table_is_the_closed_form() {
         );
         let omega_d = p[i] * (1.0 - zeta[i] * zeta[i]).sqrt();
         assert!(
-            (row.damped.omega_d_rad_s - omega_d).abs() < P_REL_TOL * 1e3 * p[i],
+            (row.damped.omega_d_rad_s - omega_d).abs() < OMEGA_REL_TOL * p[i],
             "{row:?}"
         );
     }

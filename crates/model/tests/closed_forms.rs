@@ -27,8 +27,18 @@ const ENERGY_REL_TOL: f64 = 1e-9;
 /// interpolates z_r linearly, an O(dt^2) input error (h^2/8 max|z_r''| ~ 3e-8 m on 0.2 m); measured
 /// 1.0e-7 at dt = 1e-4 s and 2.6e-8 at 5e-5 s (RK4's own error is ~1e-12 here).
 const RK4_REL_TOL: f64 = 1e-6;
-/// Closed-form damping ratio and pulsation of a decoupled mode vs the state-matrix eigenvalues.
+/// Closed-form damping ratio of a decoupled mode vs the state-matrix eigenvalues.
 const ZETA_ABS_TOL: f64 = 1e-12;
+/// omega_n, omega_d from the Schur form of the 6x6 state matrix, relative to p: its eigenvalues are
+/// accurate to ~eps |A| ~ eps p_max^2 / p, far above eps for the slow modes; 1e-9 covers that.
+const OMEGA_REL_TOL: f64 = 1e-9;
+/// A dominant coordinate holds more than half of the mode's kinetic energy for this machine.
+const DOMINANT_SHARE: f64 = 0.5;
+/// For light damping (zeta < 0.1) omega_n moves from p by ~zeta^2 / 2 at most: 1e-3 relative at
+/// the paper's c, far below the mode spacing, so the damped-undamped pairing is unambiguous.
+const LIGHT_DAMPING_SHIFT_REL: f64 = 1e-3;
+/// The paper's tires are lightly damped: every zeta below this.
+const LIGHT_ZETA: f64 = 0.1;
 
 fn paper() -> Machine {
     Machine::paper_mmt45()
@@ -146,13 +156,20 @@ fn coupled_modes_are_labelled_and_coupled() {
     assert!(heave[1].abs() > 0.0 && heave[2] == 0.0, "{heave:?}");
     for mode in &modes.undamped {
         let shares: Vec<f64> = (0..3).map(|i| md[i] * mode.shape[i].powi(2)).collect();
-        assert!(shares[mode.label.index()] > 0.5, "{:?} shares {shares:?}", mode.label);
+        assert!(
+            shares[mode.label.index()] > DOMINANT_SHARE,
+            "{:?} shares {shares:?}",
+            mode.label
+        );
     }
     // Damped modes pair with the undamped ones: small damping moves omega_n by << the mode spacing.
     for c in Coord::ALL {
         let (p, d) = (modes.undamped_of(c).p_rad_s, modes.damped_of(c));
-        assert!((d.omega_n_rad_s - p).abs() < 1e-3 * p, "{c:?}: p {p}, damped {d:?}");
-        assert!(d.zeta > 0.0 && d.zeta < 0.1, "{d:?}");
+        assert!(
+            (d.omega_n_rad_s - p).abs() < LIGHT_DAMPING_SHIFT_REL * p,
+            "{c:?}: p {p}, damped {d:?}"
+        );
+        assert!(d.zeta > 0.0 && d.zeta < LIGHT_ZETA, "{d:?}");
     }
 }
 
@@ -180,8 +197,8 @@ fn damped_modes_match_decoupled_closed_form() {
             };
             assert!(
                 (d.zeta - zeta[i]).abs() < ZETA_ABS_TOL * zeta[i].max(1.0)
-                    && (d.omega_n_rad_s - p[i]).abs() < P_REL_TOL * 1e3 * p[i]
-                    && (d.omega_d_rad_s - omega_d).abs() < P_REL_TOL * 1e3 * p[i],
+                    && (d.omega_n_rad_s - p[i]).abs() < OMEGA_REL_TOL * p[i]
+                    && (d.omega_d_rad_s - omega_d).abs() < OMEGA_REL_TOL * p[i],
                 "c = {c_n_s_m}, {c:?}: {d:?}, expected zeta {}, omega_n {}, omega_d {omega_d}",
                 zeta[i],
                 p[i]
