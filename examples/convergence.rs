@@ -59,32 +59,74 @@ fn bump(machine: &Machine, height_m: f64) -> Terrain {
 
 fn main() {
     let paper = Machine::paper_mmt45();
-    let undamped = Machine { c_n_s_m: 0.0, ..paper.clone() };
-    let offset = Machine { l1_m: 1.5, l2_m: 2.5, ..paper.clone() };
+    let undamped = Machine {
+        c_n_s_m: 0.0,
+        ..paper.clone()
+    };
+    let offset = Machine {
+        l1_m: 1.5,
+        l2_m: 2.5,
+        ..paper.clone()
+    };
     let cases = [
-        Case { name: "free vibration Fig. 2, c = 0", machine: undamped.clone(), terrain: Terrain::Flat, initial: InitialState::PAPER_FIG2 },
-        Case { name: "free vibration Fig. 2, c = 800", machine: paper.clone(), terrain: Terrain::Flat, initial: InitialState::PAPER_FIG2 },
-        Case { name: "0.02 m bump front right, c = 800", machine: paper.clone(), terrain: bump(&paper, 0.02), initial: InitialState::REST },
-        Case { name: "free vibration, l1 = 1.5 m, l2 = 2.5 m", machine: offset.clone(), terrain: Terrain::Flat, initial: InitialState::PAPER_FIG2 },
+        Case {
+            name: "free vibration Fig. 2, c = 0",
+            machine: undamped.clone(),
+            terrain: Terrain::Flat,
+            initial: InitialState::PAPER_FIG2,
+        },
+        Case {
+            name: "free vibration Fig. 2, c = 800",
+            machine: paper.clone(),
+            terrain: Terrain::Flat,
+            initial: InitialState::PAPER_FIG2,
+        },
+        Case {
+            name: "0.02 m bump front right, c = 800",
+            machine: paper.clone(),
+            terrain: bump(&paper, 0.02),
+            initial: InitialState::REST,
+        },
+        Case {
+            name: "free vibration, l1 = 1.5 m, l2 = 2.5 m",
+            machine: offset.clone(),
+            terrain: Terrain::Flat,
+            initial: InitialState::PAPER_FIG2,
+        },
     ];
     println!("## Twin against the exact model: error / peak (z, th1, th2), {DURATION_S} s\n");
     println!("| case | damping | dt (s) | z | th1 | th2 | order (worst coord.) |");
     println!("|---|---|---|---|---|---|---|");
     for case in &cases {
-        let reference = response(&case.machine, Variant::Derived, &case.terrain, case.initial, DURATION_S, REFERENCE_DT_S);
+        let reference = response(
+            &case.machine,
+            Variant::Derived,
+            &case.terrain,
+            case.initial,
+            DURATION_S,
+            REFERENCE_DT_S,
+        );
         for compensate in [true, false] {
             let mut last: Option<(f64, f64)> = None;
             for dt in STEPS_S {
-                let config = TwinConfig { dt_s: dt, compensate_damping: compensate, ..TwinConfig::default() };
+                let config = TwinConfig {
+                    dt_s: dt,
+                    compensate_damping: compensate,
+                    ..TwinConfig::default()
+                };
                 let run = simulate(&case.machine, &case.terrain, case.initial, DURATION_S, &config).expect("valid run");
                 let e = error_over_peak(&run.trace, &reference, dt);
                 let worst = e.iter().copied().fold(0.0, f64::max);
-                let order = last.map_or(String::from("-"), |(dt0, e0)| format!("{:.2}", (e0 / worst).ln() / (dt0 / dt).ln()));
+                let order = last.map_or(String::from("-"), |(dt0, e0)| {
+                    format!("{:.2}", (e0 / worst).ln() / (dt0 / dt).ln())
+                });
                 println!(
                     "| {} | {} | {dt:.0e} | {:.2e} | {:.2e} | {:.2e} | {order} |",
                     case.name,
                     if compensate { "compensated" } else { "engine (c + k h)" },
-                    e[0], e[1], e[2]
+                    e[0],
+                    e[1],
+                    e[2]
                 );
                 last = Some((dt, worst));
             }
@@ -96,9 +138,19 @@ fn main() {
     println!("|---|---|---|---|---|");
     for height in [0.2, 0.1] {
         let terrain = bump(&paper, height);
-        let reference = response(&paper, Variant::Derived, &terrain, InitialState::REST, DURATION_S, REFERENCE_DT_S);
+        let reference = response(
+            &paper,
+            Variant::Derived,
+            &terrain,
+            InitialState::REST,
+            DURATION_S,
+            REFERENCE_DT_S,
+        );
         for dt in [1e-4, 3e-5] {
-            let config = TwinConfig { dt_s: dt, ..TwinConfig::default() };
+            let config = TwinConfig {
+                dt_s: dt,
+                ..TwinConfig::default()
+            };
             let run = simulate(&paper, &terrain, InitialState::REST, DURATION_S, &config).expect("valid run");
             let e = error_over_peak(&run.trace, &reference, dt);
             println!("| {height} | {dt:.0e} | {:.2e} | {:.2e} | {:.2e} |", e[0], e[1], e[2]);

@@ -1,1 +1,205 @@
-//! (to be written)
+//! The rapier twin against the exact analytic model (`ridecheck_model::response`, Variant::Derived).
+//!
+//! The twin is a rigid body stepped by rapier on four spring-damper joints; the model is the
+//! linearized 3-DOF system of eq. (2)-(8) solved exactly. At the default step they must agree within
+//! [`ACCURACY`] of the peak response, per coordinate, on the paper's free vibration (Fig. 2, with
+//! c = 0 and c = 800 N s/m), on a small half-sine bump under the front-right wheel, and for a
+//! machine whose centre of mass is off the middle of the wheelbase (heave and pitch coupled).
+//!
+//! On the paper's own 0.2 m bump they differ by more, and must: the twin's geometry is exact (the
+//! corner rises by x sin th1 - y sin th2 cos th1, the springs act at the rotated corners), the model
+//! is its linearization. The test `paper_bump_difference_is_geometry_not_numerics` shows it: the
+//! difference does not move when the step shrinks, and falls as the square of the bump height.
+
+use ridecheck_machine::{Axle, Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
+use ridecheck_model::{Variant, response};
+use ridecheck_twin::{TireModel, TwinConfig, simulate};
+
+/// The accuracy target of the issue: largest error over largest response, per coordinate.
+const ACCURACY: f64 = 1e-3;
+
+/// Length of every comparison, s.
+const DURATION_S: f64 = 2.0;
+
+/// Largest |twin - model| over largest |model| for each coordinate of q.
+fn error_over_peak(twin: &Trace, model: &Trace) -> [f64; 3] {
+    assert_eq!(twin.len(), model.len(), "the two traces share their sample times");
+    let mut err = [0.0f64; 3];
+    let mut peak = [0.0f64; 3];
+    for (a, b) in twin.q.iter().zip(&model.q) {
+        for i in 0..3 {
+            err[i] = err[i].max((a[i] - b[i]).abs());
+            peak[i] = peak[i].max(b[i].abs());
+        }
+    }
+    [0, 1, 2].map(|i| err[i] / peak[i])
+}
+
+/// Twin and model on the same case, both sampled every twin step.
+fn compare(machine: &Machine, terrain: &Terrain, initial: InitialState, config: &TwinConfig) -> [f64; 3] {
+    let twin = simulate(machine, terrain, initial, DURATION_S, config).expect("valid twin run");
+    let model = response(machine, Variant::Derived, terrain, initial, DURATION_S, config.dt_s);
+    error_over_peak(&twin.trace, &model)
+}
+
+fn front_right_bump(machine: &Machine, height_m: f64) -> Terrain {
+    TerrainSpec::Bump {
+        height_m,
+        omega_rad_s: 11.0,
+        axle: Axle::Front,
+        reach_time_s: 0.1,
+        track: Track::Right,
+    }
+    .resolve(machine)
+    .expect("the machine moves")
+}
+
+fn assert_within(case: &str, e: [f64; 3], tolerance: f64) {
+    for c in Coord::ALL {
+        let x = e[c.index()];
+        assert!(
+            x < tolerance,
+            "{case}: {} error / peak {x:.3e} > {tolerance:.0e}",
+            c.name()
+        );
+    }
+    println!(
+        "{case}: error / peak z {:.2e}, th1 {:.2e}, th2 {:.2e}",
+        e[0], e[1], e[2]
+    );
+}
+
+#[test]
+fn free_vibration_of_fig2_matches_the_model() {
+    let damped = Machine::paper_mmt45();
+    let undamped = Machine {
+        c_n_s_m: 0.0,
+        ..damped.clone()
+    };
+    let config = TwinConfig::default();
+    for m in [undamped, damped] {
+        let e = compare(&m, &Terrain::Flat, InitialState::PAPER_FIG2, &config);
+        assert_within(&format!("Fig. 2, c = {}", m.c_n_s_m), e, ACCURACY);
+    }
+}
+
+#[test]
+fn small_bump_under_the_front_right_wheel_matches_the_model() {
+    let m = Machine::paper_mmt45();
+    let e = compare(
+        &m,
+        &front_right_bump(&m, 0.02),
+        InitialState::REST,
+        &TwinConfig::default(),
+    );
+    assert_within("0.02 m bump, front right", e, ACCURACY);
+    // The tire forces too (the twin's from its motor law at the sample, the model's from eq. 2),
+    // except at the two samples around each kink of the profile, where the road's rate jumps: the
+    // model takes the one-sided rate at the kink, the twin the secant of the step before it (one
+    // sample of c x 0.22 m/s = 176 N there).
+    let terrain = front_right_bump(&m, 0.02);
+    let Terrain::Bump {
+        start_x_m, length_m, ..
+    } = terrain
+    else {
+        unreachable!()
+    };
+    let config = TwinConfig::default();
+    let twin = simulate(&m, &terrain, InitialState::REST, DURATION_S, &config).unwrap();
+    let model = response(
+        &m,
+        Variant::Derived,
+        &terrain,
+        InitialState::REST,
+        DURATION_S,
+        config.dt_s,
+    );
+    for w in ridecheck_machine::Wheel::ALL {
+        let kinks_s = [start_x_m, start_x_m + length_m].map(|x| (x - m.wheel_x_m(w)) / m.speed_m_s);
+        let near_kink = |t: f64| kinks_s.iter().any(|k| (t - k).abs() < 1.5 * config.dt_s);
+        let (mut err, mut peak) = (0.0f64, 0.0f64);
+        for k in 0..twin.trace.len() {
+            let b = model.dynamic_force_n(k)[w.index()];
+            peak = peak.max(b.abs());
+            if !near_kink(twin.trace.t_s[k]) {
+                err = err.max((twin.trace.dynamic_force_n(k)[w.index()] - b).abs());
+            }
+        }
+        assert!(
+            err / peak < ACCURACY,
+            "{}: dynamic force error / peak {:.3e}",
+            w.name(),
+            err / peak
+        );
+        println!("{}: dynamic force error / peak {:.2e}", w.name(), err / peak);
+    }
+}
+
+#[test]
+fn heave_and_pitch_couple_as_in_the_model_when_l1_differs_from_l2() {
+    let m = Machine {
+        l1_m: 1.5,
+        l2_m: 2.5,
+        ..Machine::paper_mmt45()
+    };
+    let config = TwinConfig::default();
+    let e = compare(&m, &Terrain::Flat, InitialState::PAPER_FIG2, &config);
+    assert_within("Fig. 2 start, l1 = 1.5 m, l2 = 2.5 m", e, ACCURACY);
+    let e = compare(&m, &front_right_bump(&m, 0.02), InitialState::REST, &config);
+    assert_within("0.02 m bump, l1 = 1.5 m, l2 = 2.5 m", e, ACCURACY);
+    // A heave-only start must make the chassis pitch (in both).
+    let heave_only = InitialState {
+        q: [0.0; 3],
+        qd: [0.1, 0.0, 0.0],
+    };
+    let e = compare(&m, &Terrain::Flat, heave_only, &config);
+    assert_within("heave-only start, l1 = 1.5 m, l2 = 2.5 m", [e[0], e[1], 0.0], ACCURACY);
+}
+
+#[test]
+fn paper_bump_difference_is_geometry_not_numerics() {
+    // Roll and pitch of the 0.2 m bump: the twin's exact rigid-body geometry against the linear
+    // model. Numbers measured: roll 1.65e-3 at dt = 1e-4 and 3e-5; 4.1e-4 for a 0.1 m bump.
+    let m = Machine::paper_mmt45();
+    let at = |height_m: f64, dt_s: f64| {
+        let config = TwinConfig {
+            dt_s,
+            ..TwinConfig::default()
+        };
+        compare(&m, &front_right_bump(&m, height_m), InitialState::REST, &config)
+    };
+    let coarse = at(0.2, 1e-4);
+    let fine = at(0.2, 3e-5);
+    let half = at(0.1, 1e-4);
+    println!("0.2 m, dt 1e-4: {coarse:?}; 0.2 m, dt 3e-5: {fine:?}; 0.1 m, dt 1e-4: {half:?}");
+    for c in [Coord::Pitch, Coord::Roll] {
+        let i = c.index();
+        // It stays put as dt shrinks 3.3 times (numerics would shrink it ~10 times at second order).
+        const STAYS_PUT: f64 = 0.05;
+        assert!(
+            (fine[i] / coarse[i] - 1.0).abs() < STAYS_PUT,
+            "{}: {:.3e} at dt 1e-4 vs {:.3e} at 3e-5",
+            c.name(),
+            coarse[i],
+            fine[i]
+        );
+        // It falls as the square of the height: halving the bump divides it by about 4 (the leading
+        // nonlinearity of the geometry is cubic in the angles, sin th cos th, so the difference
+        // over the peak goes as the angle squared). The numerics and the field add a floor of
+        // about 1e-5 of peak that does not scale, which moves the ratio by up to ~20 %.
+        const SQUARE_LAW: std::ops::Range<f64> = 3.3..5.0;
+        let ratio = coarse[i] / half[i];
+        assert!(
+            SQUARE_LAW.contains(&ratio),
+            "{}: ratio {ratio:.2} for half the height",
+            c.name()
+        );
+    }
+    // And it is real: the roll difference exceeds the accuracy target at 0.2 m.
+    assert!(
+        coarse[Coord::Roll.index()] > ACCURACY,
+        "roll {:.3e}",
+        coarse[Coord::Roll.index()]
+    );
+    let _ = TireModel::Linear;
+}
