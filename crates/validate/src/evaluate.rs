@@ -166,9 +166,17 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
         let tw = ident.map(|m| m[i]);
         let q = format!("p_{name}_rad_s");
         if scenario.wants(&q) {
-            // |lambda| of the damped mode: equal to the undamped p of eq. (8) when C is proportional
-            // to K, as it is for four identical tires (C = (c/k) K).
-            let mut row = Row::new(&q, "rad/s", d.omega_n_rad_s, tw.map(|m| m.omega_n_rad_s));
+            // The undamped p of eq. (8) against the twin's |lambda|: equal when C is proportional to
+            // K, as it is for four identical tires (C = (c/k) K). The twin's mode is the identified
+            // one nearest to this p (the labels of the undamped and damped modes may differ when
+            // l1 != l2 mixes heave and pitch).
+            let p = r.modes.undamped[i].p_rad_s;
+            let twin = ident.and_then(|m| {
+                m.iter()
+                    .map(|x| x.omega_n_rad_s)
+                    .min_by(|a, b| (a / p).ln().abs().total_cmp(&(b / p).ln().abs()))
+            });
+            let mut row = Row::new(&q, "rad/s", p, twin);
             row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
             rows.push(row);
         }
@@ -275,12 +283,14 @@ fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) 
         if !scenario.wants(&q) {
             continue;
         }
-        let pa = |r: &CaseResult| r.modes.damped[i].omega_n_rad_s;
+        let pa = |r: &CaseResult| r.modes.undamped[i].p_rad_s;
         let pt = |r: &CaseResult| {
-            r.identified
-                .as_ref()
-                .and_then(|x| x.as_ref().ok())
-                .map(|m| m[i].omega_n_rad_s)
+            let p = pa(r);
+            r.identified.as_ref().and_then(|x| x.as_ref().ok()).and_then(|m| {
+                m.iter()
+                    .map(|x| x.omega_n_rad_s)
+                    .min_by(|a, b| (a / p).ln().abs().total_cmp(&(b / p).ln().abs()))
+            })
         };
         let analytic = (pa(hi) / pa(lo)).ln() / dlnk;
         let twin = match (pt(lo), pt(hi)) {
