@@ -41,7 +41,7 @@ fi
 mkdir -p "$(dirname "$png")"
 rm -f "$png"
 set +e
-xvfb-run -a -s "-screen 0 1920x1080x24" \
+xvfb-run -a -s "-screen 0 3840x2160x24" \
   "$venv/bin/rerun" --screenshot-to "$png" --window-size "${WINDOW_SIZE:-1600x900}" "$rrd" >/tmp/ridecheck-screenshot.log 2>&1
 status=$?
 set -e

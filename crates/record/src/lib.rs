@@ -212,7 +212,6 @@ fn write_stream(tmp: &Path, content: &RecordingContent, options: &RecordOptions)
     let rec = rerun::RecordingStreamBuilder::new(app_id)
         .enabled(true)
         .recording_name(content.scenario.to_string())
-        .with_blueprint(layout::blueprint(content))
         .save(tmp)
         .map_err(|e| RecordError::Unwritable {
             path: tmp.to_path_buf(),
@@ -221,6 +220,7 @@ fn write_stream(tmp: &Path, content: &RecordingContent, options: &RecordOptions)
     if !rec.is_enabled() {
         return Err(RecordError::Rerun("the recording stream is disabled".to_string()));
     }
+    layout::send_blueprint(&rec, content)?;
     write::log_content(&rec, content, options)?;
     rec.flush_with_timeout(std::time::Duration::from_secs_f64(FLUSH_TIMEOUT_S))
         .map_err(|e| RecordError::Rerun(format!("flushing {}: {e}", tmp.display())))?;
@@ -243,7 +243,12 @@ fn check_content(content: &RecordingContent, options: &RecordOptions) -> Result<
                 content.scenario, run.label
             )));
         }
-        if run.trace.t_s.windows(2).any(|w| w[1].partial_cmp(&w[0]).is_none_or(|o| o.is_lt())) {
+        if run
+            .trace
+            .t_s
+            .windows(2)
+            .any(|w| w[1].partial_cmp(&w[0]).is_none_or(|o| o.is_lt()))
+        {
             return Err(RecordError::Invalid(format!(
                 "{}: run `{}`: sample times are not increasing",
                 content.scenario, run.label

@@ -1,0 +1,444 @@
+//! Recordings read back with rerun's own decoder: the entities are there, with the number of
+//! samples the recording rate implies and the very values of the traces (not just a file).
+//!
+//! The traces are synthetic (sines with a known formula), the "analytic" one at 1 ms and the "twin"
+//! one at 0.1 ms with a scene, so that decimation, the error series at common times and the 3-D
+//! scene are all exercised.
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace, Wheel};
+use ridecheck_record::readback::{Decoded, read_recording};
+use ridecheck_record::write::{MAX_SCENE_RATE_HZ, terrain_stride};
+use ridecheck_record::{
+    Bars, ModelRun, RecordError, RecordOptions, RecordingContent, Sweep, check_output_dir, resample, write_recording,
+};
+
+/// Sim time duration of the synthetic runs, s.
+const DURATION_S: f64 = 1.0;
+/// Recording rate of the tests, Hz (below both trace rates, so both are decimated).
+const RATE_HZ: f64 = 200.0;
+/// rerun stores durations in whole nanoseconds: a time read back is within half a nanosecond.
+const TIME_RESOLUTION_S: f64 = 0.5e-9;
+/// 3-D data is stored as f32: relative rounding of one f32.
+const F32_RELATIVE: f64 = 1.2e-7;
+
+/// A synthetic trace sampled every `dt_s`; `phase` shifts the twin off the analytic one, and the
+/// front-right force dips below zero around t = 0.5 s.
+fn trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
+    let n = (DURATION_S / dt_s).round() as usize + 1;
+    let mut tr = Trace::with_capacity(machine, n);
+    for i in 0..n {
+        let t = i as f64 * dt_s;
+        let s = (20.0 * t + phase).sin();
+        tr.t_s.push(t);
+        tr.q.push([0.01 * s, 0.002 * s, -0.001 * s]);
+        tr.qd.push([0.2 * s, 0.04 * s, -0.02 * s]);
+        tr.qdd.push([4.0 * s, 0.8 * s, -0.4 * s]);
+        tr.road_m.push([0.05 * s.max(0.0), 0.0, 0.01 * t, 0.0]);
+        tr.deflection_m.push([0.001 * s, -0.001 * s, 0.0005 * s, 0.0]);
+        let dip = if (t - 0.5).abs() < 0.02 { -2.0 } else { 0.5 * s };
+        tr.tire_force_n
+            .push([0, 1, 2, 3].map(|w| tr.static_load_n[w] * (1.0 + if w == 0 { dip } else { 0.1 * s })));
+    }
+    tr
+}
+
+fn scene_of(machine: &Machine, tr: &Trace) -> Scene {
+    let mut scene = Scene::default();
+    for (i, &t) in tr.t_s.iter().enumerate() {
+        let pose = BodyPose::from_q(machine.speed_m_s * t, tr.q[i]);
+        let corners = pose.corners_m(machine);
+        scene.chassis.push(pose);
+        scene.corners_m.push(corners);
+        scene
+            .tire_points_m
+            .push([0, 1, 2, 3].map(|w| [corners[w][0], corners[w][1], tr.road_m[i][w]]));
+    }
+    scene
+}
+
+fn grid() -> HeightGrid {
+    let (nx, ny) = (801, 301);
+    let heights_m = (0..nx * ny).map(|k| 0.001 * ((k % nx) as f64 * 0.05).sin()).collect();
+    HeightGrid {
+        x0_m: -3.0,
+        dx_m: 0.01,
+        nx,
+        y0_m: -1.5,
+        dy_m: 0.01,
+        ny,
+        heights_m,
+    }
+}
+
+struct Fixture {
+    machine: Machine,
+    analytic: Trace,
+    twin: Trace,
+    scene: Scene,
+    grid: HeightGrid,
+}
+
+fn fixture() -> Fixture {
+    let machine = Machine::paper_mmt45();
+    let analytic = trace(&machine, 1e-3, 0.0);
+    let twin = trace(&machine, 1e-4, 0.05);
+    let scene = scene_of(&machine, &twin);
+    Fixture {
+        machine,
+        analytic,
+        twin,
+        scene,
+        grid: grid(),
+    }
+}
+
+fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
+    RecordingContent {
+        scenario,
+        machine: &f.machine,
+        report_markdown: format!("# {scenario}\n\n| check | verdict |\n|---|---|\n| peak | pass |\n"),
+        runs: vec![
+            ModelRun {
+                label: "analytic",
+                trace: &f.analytic,
+                scene: None,
+            },
+            ModelRun {
+                label: "twin",
+                trace: &f.twin,
+                scene: Some(&f.scene),
+            },
+        ],
+        heightfield: Some(&f.grid),
+        bars: vec![Bars {
+            name: "pulsations_rad_s".to_string(),
+            series: vec![
+                ("analytic".to_string(), vec![50.0, 100.0, 200.0]),
+                ("twin".to_string(), vec![50.1, 99.8, 200.5]),
+                ("printed_eq7".to_string(), vec![50.0, 141.4, 100.0]),
+            ],
+            categories: vec!["heave".into(), "pitch".into(), "roll".into()],
+        }],
+        sweeps: vec![Sweep {
+            name: "p_heave_vs_k".to_string(),
+            parameter: "k_n_m".to_string(),
+            quantity: "p_heave_rad_s".to_string(),
+            series: vec![
+                (
+                    "analytic".to_string(),
+                    vec![(1.0e6, 31.6), (2.5e6, 50.0), (4.0e6, 63.2)],
+                ),
+                ("twin".to_string(), vec![(2.5e6, 50.1), (1.0e6, 31.7), (4.0e6, 63.0)]),
+            ],
+        }],
+        focus: "accel",
+    }
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ridecheck-record-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write_and_read(f: &Fixture, dir: &Path, scenario: &str) -> Decoded {
+    let path = dir.join(format!("{scenario}.rrd"));
+    let stats = write_recording(&path, &content(f, scenario), &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    assert_eq!(stats.bytes, std::fs::metadata(&path).unwrap().len());
+    read_recording(&path).unwrap()
+}
+
+/// The (time, value) pairs of `trace` that a recording at `rate_hz` must hold.
+fn expected(trace: &Trace, rate_hz: f64, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    resample::decimate(&trace.t_s, rate_hz)
+        .into_iter()
+        .map(|i| (trace.t_s[i], value(i)))
+        .collect()
+}
+
+fn assert_series(d: &Decoded, path: &str, want: &[(f64, f64)]) {
+    let e = d.entity(path).unwrap_or_else(|| panic!("no entity {path}"));
+    assert_eq!(e.scalars.len(), want.len(), "{path}: number of samples");
+    for (k, ((t, v), (tw, vw))) in e.scalars.iter().zip(want).enumerate() {
+        assert!((t - tw).abs() <= TIME_RESOLUTION_S, "{path}[{k}]: time {t} vs {tw}");
+        assert_eq!(v, vw, "{path}[{k}] at t = {t}");
+    }
+    assert!(e.timelines.contains("sim_time"), "{path}: {:?}", e.timelines);
+}
+
+#[test]
+fn series_hold_the_traces_values_at_the_recording_rate() {
+    let f = fixture();
+    let dir = temp_dir("series");
+    let d = write_and_read(&f, &dir, "synthetic");
+    assert_eq!(d.application_id.as_deref(), Some("synthetic"));
+    // 1 s at 200 Hz: 201 samples of each model, whatever its own step.
+    for (label, tr) in [("analytic", &f.analytic), ("twin", &f.twin)] {
+        let want = expected(tr, RATE_HZ, |i| tr.q[i][0]);
+        assert_eq!(want.len(), 201);
+        assert_series(&d, &format!("heave/{label}"), &want);
+        assert_series(&d, &format!("pitch/{label}"), &expected(tr, RATE_HZ, |i| tr.q[i][1]));
+        assert_series(&d, &format!("roll/{label}"), &expected(tr, RATE_HZ, |i| tr.q[i][2]));
+        assert_series(&d, &format!("accel/{label}"), &expected(tr, RATE_HZ, |i| tr.qdd[i][0]));
+        for w in Wheel::ALL {
+            let wi = w.index();
+            let base = format!("tires/{}", w.name());
+            assert_series(
+                &d,
+                &format!("{base}/road/{label}"),
+                &expected(tr, RATE_HZ, |i| tr.road_m[i][wi]),
+            );
+            assert_series(
+                &d,
+                &format!("{base}/deflection/{label}"),
+                &expected(tr, RATE_HZ, |i| tr.deflection_m[i][wi]),
+            );
+            assert_series(
+                &d,
+                &format!("{base}/force/{label}"),
+                &expected(tr, RATE_HZ, |i| tr.tire_force_n[i][wi]),
+            );
+        }
+        let legend = &d.entity(&format!("heave/{label}")).unwrap().series_names;
+        assert_eq!(legend, &vec![label.to_string()]);
+    }
+    // The error at the analytic's times: the twin (same times every 10th sample) minus the analytic.
+    let want: Vec<(f64, f64)> = resample::decimate(&f.analytic.t_s, RATE_HZ)
+        .into_iter()
+        .map(|i| {
+            let t = f.analytic.t_s[i];
+            let j = (t / 1e-4).round() as usize;
+            assert!((f.twin.t_s[j] - t).abs() < 1e-12);
+            (t, f.twin.q[j][0] - f.analytic.q[i][0])
+        })
+        .collect();
+    let got = &d.entity("error/heave/twin").unwrap().scalars;
+    assert_eq!(got.len(), want.len());
+    for ((t, v), (tw, vw)) in got.iter().zip(&want) {
+        assert!((t - tw).abs() <= TIME_RESOLUTION_S);
+        // Interpolation at a time equal to a sample up to rounding: exact up to a few ulps of q.
+        assert!((v - vw).abs() <= 1e-15, "error at {t}: {v} vs {vw}");
+    }
+    assert!(
+        d.entity("error/heave/analytic").is_none(),
+        "the reference has no error series"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
+    let f = fixture();
+    let dir = temp_dir("scene");
+    let d = write_and_read(&f, &dir, "scene");
+    assert!(
+        d.entity("world")
+            .unwrap()
+            .static_components
+            .iter()
+            .any(|c| c.contains("ViewCoordinates"))
+    );
+
+    // Poses at the scene rate (100 Hz): the twin's from its scene, the analytic's from q at x = v t.
+    let scene_kept = resample::decimate(&f.twin.t_s, MAX_SCENE_RATE_HZ);
+    assert_eq!(scene_kept.len(), 101);
+    let twin_chassis = d.entity("world/twin/chassis").unwrap();
+    assert_eq!(twin_chassis.translations.len(), scene_kept.len());
+    for ((t, p), &i) in twin_chassis.translations.iter().zip(&scene_kept) {
+        assert!((t - f.twin.t_s[i]).abs() <= TIME_RESOLUTION_S);
+        let want = f.scene.chassis[i].translation_m;
+        for k in 0..3 {
+            assert!(
+                (p[k] as f64 - want[k]).abs() <= F32_RELATIVE * want[k].abs().max(1.0),
+                "{p:?} vs {want:?}"
+            );
+        }
+    }
+    assert_eq!(twin_chassis.quaternions.len(), scene_kept.len());
+    let analytic_chassis = d.entity("world/analytic/chassis").unwrap();
+    let kept_a = resample::decimate(&f.analytic.t_s, MAX_SCENE_RATE_HZ);
+    for ((_, p), &i) in analytic_chassis.translations.iter().zip(&kept_a) {
+        let want = BodyPose::from_q(f.machine.speed_m_s * f.analytic.t_s[i], f.analytic.q[i]).translation_m;
+        assert!((p[0] as f64 - want[0]).abs() <= F32_RELATIVE * want[0].abs().max(1.0));
+        assert!((p[2] as f64 - want[2]).abs() <= F32_RELATIVE * want[2].abs().max(1.0));
+    }
+    assert!(analytic_chassis.static_components.iter().any(|c| c.contains("Boxes3D")));
+
+    // Four tire lines per row from the corner to the road point; four contacts.
+    let tires = d.entity("world/twin/tires").unwrap();
+    assert_eq!(tires.strips.len(), scene_kept.len());
+    assert!(tires.strips.iter().all(|(_, n, _)| *n == 4));
+    let (_, _, first) = &tires.strips[10];
+    let i = scene_kept[10];
+    assert_eq!(first.len(), 2);
+    assert!((first[0][2] as f64 - f.scene.corners_m[i][0][2]).abs() < 1e-6);
+    assert!((first[1][2] as f64 - f.scene.tire_points_m[i][0][2]).abs() < 1e-6);
+    let contacts = d.entity("world/twin/contacts").unwrap();
+    assert!(contacts.points.iter().all(|(_, p)| p.len() == 4));
+    assert!(
+        d.entity("world/analytic/tires").is_none(),
+        "tires are drawn for the twin only"
+    );
+
+    // The front-right force is below zero for |t - 0.5| < 0.02: marked there and only there.
+    let pulls = d.entity("world/twin/pulls_ground").unwrap();
+    for ((t, p), &i) in pulls.points.iter().zip(&scene_kept) {
+        let negative = f.twin.tire_force_n[i][0] < 0.0;
+        assert_eq!(p.len(), usize::from(negative), "t = {t}");
+    }
+    assert!(pulls.points.iter().any(|(_, p)| !p.is_empty()));
+
+    // The terrain is the heightfield, every `stride`-th point.
+    let terrain = d.entity("world/terrain").unwrap();
+    let stride = terrain_stride(&f.grid);
+    let (mx, my) = (f.grid.nx.div_ceil(stride), f.grid.ny.div_ceil(stride));
+    let extra = |n: usize| usize::from((n - 1) % stride != 0);
+    let (mx, my) = (mx + extra(f.grid.nx), my + extra(f.grid.ny));
+    assert_eq!(terrain.mesh_vertices.len(), mx * my);
+    assert!(terrain.mesh_vertices.len() <= ridecheck_record::write::MAX_TERRAIN_VERTICES + f.grid.nx + f.grid.ny);
+    assert_eq!(terrain.mesh_triangles, 2 * (mx - 1) * (my - 1));
+    let v = terrain.mesh_vertices[1]; // ix = stride, iy = 0
+    assert!((v[0] as f64 - (f.grid.x0_m + stride as f64 * f.grid.dx_m)).abs() < 1e-5);
+    assert!((v[2] as f64 - f.grid.heights_m[stride]).abs() < 1e-7);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn documents_bars_sweeps_and_blueprint_are_stored() {
+    let f = fixture();
+    let dir = temp_dir("docs");
+    let d = write_and_read(&f, &dir, "docs");
+    let c = content(&f, "docs");
+    assert_eq!(
+        d.entity("report").unwrap().text.as_deref(),
+        Some(c.report_markdown.as_str())
+    );
+    let machine = d.entity("machine").unwrap().text.clone().unwrap();
+    assert!(
+        machine.contains("| `k_n_m` |") && machine.contains("2500000"),
+        "{machine}"
+    );
+    assert!(machine.contains("assumed"), "the assumed half track is flagged");
+    assert!(
+        d.entity("legend")
+            .unwrap()
+            .text
+            .as_ref()
+            .unwrap()
+            .contains("pulls_ground")
+    );
+    for (label, values) in &c.bars[0].series {
+        let e = d.entity(&format!("bars/pulsations_rad_s/{label}")).unwrap();
+        assert_eq!(e.bar_values.as_ref(), Some(values), "{label}");
+    }
+    // Sweeps on a sequence timeline named after the parameter, sorted by the parameter.
+    let e = d.entity("sweeps/p_heave_vs_k/twin").unwrap();
+    assert!(e.timelines.contains("k_n_m"), "{:?}", e.timelines);
+    assert_eq!(e.scalars, vec![(1.0e6, 31.7), (2.5e6, 50.1), (4.0e6, 63.0)]);
+    assert!(d.entity("tables/p_heave_vs_k").unwrap().text.is_some());
+    // The layout travels in the file and is activated.
+    assert!(d.blueprint_activated);
+    assert!(d.blueprint_entities.contains("/viewport"));
+    for class in ["3D", "TimeSeries", "TextDocument", "BarChart"] {
+        assert!(
+            d.blueprint_view_classes.iter().any(|c| c == class),
+            "{class}: {:?}",
+            d.blueprint_view_classes
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn rerun_off_in_the_environment_still_writes_a_whole_file() {
+    // RERUN=off turns streams without `.enabled(true)` into no-ops; ours must not be one. Setting the
+    // variable affects the other tests of this binary too, which must pass with it all the same.
+    unsafe { std::env::set_var("RERUN", "off") };
+    let f = fixture();
+    let dir = temp_dir("rerun-off");
+    let d = write_and_read(&f, &dir, "off");
+    assert_eq!(d.entity("heave/twin").unwrap().scalars.len(), 201);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn only_the_finished_file_is_left_and_a_failed_write_leaves_none() {
+    let f = fixture();
+    let dir = temp_dir("atomic");
+    let path = dir.join("whole.rrd");
+    write_recording(&path, &content(&f, "whole"), &RecordOptions::default()).unwrap();
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["whole.rrd".to_string()]);
+
+    // A trace whose vectors differ in length is refused before anything is written.
+    let mut broken = f.twin.clone();
+    broken.q.pop();
+    let mut c = content(&f, "broken");
+    c.runs[1].trace = &broken;
+    c.runs[1].scene = None;
+    let bad = dir.join("broken.rrd");
+    let err = write_recording(&bad, &c, &RecordOptions::default()).unwrap_err();
+    assert!(matches!(err, RecordError::Invalid(_)), "{err}");
+    assert!(err.to_string().contains("twin"), "{err}");
+    // A rate that is not a positive number is refused too.
+    let err = write_recording(&bad, &content(&f, "broken"), &RecordOptions { rate_hz: 0.0 }).unwrap_err();
+    assert!(err.to_string().contains("rate"), "{err}");
+    // A folder that does not exist: an error, and no file anywhere.
+    let err = write_recording(&dir.join("missing/x.rrd"), &content(&f, "x"), &RecordOptions::default()).unwrap_err();
+    assert!(matches!(err, RecordError::Unwritable { .. }), "{err}");
+    let count = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(count, 1, "only whole.rrd remains");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn output_dir_is_checked_before_anything_runs() {
+    let dir = temp_dir("outdir");
+    let nested = dir.join("a/b");
+    check_output_dir(&nested).unwrap();
+    assert!(nested.is_dir());
+    assert_eq!(
+        std::fs::read_dir(&nested).unwrap().count(),
+        0,
+        "the probe file is removed"
+    );
+    // A file where the folder should be, and a folder below a file: clear errors naming the path.
+    let file = dir.join("plain-file");
+    std::fs::write(&file, b"x").unwrap();
+    let err = check_output_dir(&file).unwrap_err();
+    assert!(matches!(err, RecordError::Unwritable { .. }));
+    assert!(
+        err.to_string().contains("plain-file") && err.to_string().contains("not a folder"),
+        "{err}"
+    );
+    let err = check_output_dir(&file.join("sub")).unwrap_err();
+    assert!(err.to_string().contains("cannot create the folder"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_truncated_file_is_rejected_by_the_decoder_or_lacks_data() {
+    // The reader must not be a rubber stamp: cutting a finished file loses data or fails to decode.
+    let f = fixture();
+    let dir = temp_dir("truncated");
+    let whole = write_and_read(&f, &dir, "cut");
+    let path = dir.join("cut.rrd");
+    let bytes = std::fs::read(&path).unwrap();
+    std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
+    match read_recording(&path) {
+        Err(e) => assert!(e.contains("cut.rrd"), "{e}"),
+        Ok(half) => assert!(
+            half.messages < whole.messages,
+            "{} vs {}",
+            half.messages,
+            whole.messages
+        ),
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
