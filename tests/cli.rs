@@ -112,7 +112,7 @@ fn usage_errors_exit_2_and_help_explains_options() {
         "--all",
         "--list",
         "--machine",
-        "--scenarios-dir",
+        "--scenarios",
         "--out",
         "--json",
         "--dt",

@@ -34,8 +34,8 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub machine: Option<PathBuf>,
 
-    /// Folder of the scenario files.
-    #[arg(long, value_name = "DIR", default_value = "validation/scenarios")]
+    /// Folder of the scenario files (names given as SCENARIO are looked up here).
+    #[arg(long = "scenarios", value_name = "DIR", default_value = "validation/scenarios")]
     pub scenarios_dir: PathBuf,
 
     /// Folder for the recordings (.rrd) and report.md; created if missing.

@@ -238,7 +238,7 @@ fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Res
     let dir = path.parent().unwrap_or(Path::new("."));
     let machine_file = match machine_override {
         Some(p) => p.to_path_buf(),
-        None => dir.join(&machine_rel),
+        None => lexically_normal(&dir.join(&machine_rel)),
     };
     let base_machine = match Machine::load(&machine_file) {
         Ok(m) => m,
@@ -603,6 +603,26 @@ fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Res
     })
 }
 
+/// `a/b/../c` as `a/c` (lexically, for messages and reports; `..` at the start is kept).
+fn lexically_normal(path: &Path) -> PathBuf {
+    use std::path::Component;
+    let mut out: Vec<Component> = Vec::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    if out.is_empty() {
+        PathBuf::from(".")
+    } else {
+        out.iter().collect()
+    }
+}
+
 /// Sets a numeric machine key (the names of a machine file; `speed_km_h` is converted to m/s).
 fn set_machine_key(m: &mut Machine, key: &str, value: f64) {
     match key {
@@ -670,6 +690,16 @@ why = "reason"
             std::fs::write(dir.join(name), text).unwrap();
         }
         dir
+    }
+
+    #[test]
+    fn machine_paths_are_shown_without_dot_dot() {
+        assert_eq!(
+            lexically_normal(Path::new("validation/scenarios/../machines/m.toml")),
+            PathBuf::from("validation/machines/m.toml")
+        );
+        assert_eq!(lexically_normal(Path::new("../m.toml")), PathBuf::from("../m.toml"));
+        assert_eq!(lexically_normal(Path::new("./s/../m.toml")), PathBuf::from("m.toml"));
     }
 
     #[test]
