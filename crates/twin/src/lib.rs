@@ -82,6 +82,21 @@
 //!   `recorded_force_is_the_joint_impulse` checks that the two agree once the impulse's spring is
 //!   taken where the solver took it (start of the last substep, h earlier).
 //!
+//! # Unilateral tires (`TireModel::Unilateral`)
+//! Before each step the twin predicts each tire's total force at the start and at the end of the
+//! step from the state now (F = F_static - k delta - c delta', delta' over the step from the
+//! corner's velocity and the road's rate for the step, delta at the end extrapolated by dt delta').
+//! A tire acts in the step only if both are >= 0; otherwise its motor's largest force is set to
+//! zero for the step (rapier clamps the row's impulse to [-0, 0]; a motor of zero stiffness and
+//! damping would instead become a rigid velocity lock, `utils::inv(0) = 0`). If the step then shows
+//! a tire that acted pulling (its motor law at the end of the step, or its impulse, below zero: the
+//! prediction is linear and the force curved within the step), the step is taken again from the
+//! saved state with that tire off. So the recorded force is never negative, and a contact change is
+//! placed within one step: the step in which the force crosses zero carries none, an impulse error
+//! of order |F'| dt^2 / 2 per event (k |delta'| dt^2 / 2 = 0.06 N s for a touchdown at 5 m/s with
+//! dt = 1e-4 s, rates seen on the paper's bump). The motors are
+//! touched (`ImpulseJointSet::get_mut`) only when a tire changes state.
+//!
 //! # Time step limit
 //! The explicit spring of the compensated scheme is stable for p h < 2 ([`STABLE_P_H`]), p the
 //! pulsation of a mode; [`p_max_rad_s`] is the largest eigenpulsation of the twin's own linear
@@ -110,7 +125,8 @@ pub enum TireModel {
     /// Linear spring-damper that can pull as well as push (the paper's model).
     #[default]
     Linear,
-    /// Pushes only: a tire whose total force would be negative carries none (the wheel lifts off).
+    /// Pushes only: a tire whose total force would be negative carries none (the wheel lifts off);
+    /// see the crate docs for the scheme and its error.
     Unilateral,
 }
 
@@ -638,8 +654,106 @@ impl Twin {
     }
 
     /// Advances the world by one step: moves the tire bodies to the road at the end of the step,
-    /// then lets rapier step.
+    /// then lets rapier step. With unilateral tires, decides first which tires may act (crate docs,
+    /// *Unilateral tires*).
     pub fn step(&mut self) {
+        if self.config.tires == TireModel::Unilateral {
+            self.step_unilateral();
+        } else {
+            self.advance();
+        }
+    }
+
+    /// Unilateral tires: see the crate docs.
+    fn step_unilateral(&mut self) {
+        let dt = self.config.dt_s;
+        let (k, c) = (self.machine.k_n_m, self.machine.c_n_s_m);
+        let now = self.sample();
+        let v = self.machine.speed_m_s;
+        let t_next = (self.step_index + 1) as f64 * dt;
+        let mut plan = [true; 4];
+        for (i, on) in plan.iter_mut().enumerate() {
+            let [xw, y] = self.wheel_xy_m[i];
+            let (road_next, _) = self.field.height_and_slope(xw + v * t_next, y);
+            let corner_vz = now.deflection_rate_m_s[i] + now.road_rate_m_s[i];
+            let rate = corner_vz - (road_next - self.road_m[i]) / dt;
+            let delta = now.deflection_m[i];
+            let f_start = self.static_load_n[i] - k * delta - c * rate;
+            let f_end = f_start - k * dt * rate;
+            *on = f_start >= 0.0 && f_end >= 0.0;
+        }
+        self.set_tires_on(plan);
+        let saved = self.snapshot();
+        self.advance();
+        loop {
+            let s = self.sample();
+            let f = self.joint_forces_n();
+            let pulling: Vec<usize> = (0..4)
+                .filter(|&i| self.tire_on[i] && (s.tire_force_n[i] < 0.0 || f[i] < 0.0))
+                .collect();
+            if pulling.is_empty() {
+                break;
+            }
+            self.restore(&saved);
+            let mut plan = self.tire_on;
+            for i in pulling {
+                plan[i] = false;
+            }
+            self.set_tires_on(plan);
+            self.advance();
+        }
+    }
+
+    /// Switches tire motors on (unbounded force) or off (zero force) where they change.
+    fn set_tires_on(&mut self, on: [bool; 4]) {
+        for (i, &want) in on.iter().enumerate() {
+            if want != self.tire_on[i] {
+                if let Some(joint) = self.impulse_joints.get_mut(self.joints[i], true) {
+                    joint
+                        .data
+                        .set_motor_max_force(JointAxis::LinZ, if want { f64::MAX } else { 0.0 });
+                }
+                self.tire_on[i] = want;
+            }
+        }
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let rb = &self.bodies[self.chassis];
+        Snapshot {
+            chassis_pose: *rb.position(),
+            chassis_vel: (rb.linvel(), rb.angvel()),
+            tire_poses: self.tires.map(|t| *self.bodies[t].position()),
+            step_index: self.step_index,
+            road_m: self.road_m,
+            road_rate_m_s: self.road_rate_m_s,
+            corner_vz_m_s: self.corner_vz_m_s,
+            corner_acc_m_s2: self.corner_acc_m_s2,
+            chassis_acc: self.chassis_acc,
+            tire_lift_m: self.tire_lift_m,
+        }
+    }
+
+    fn restore(&mut self, s: &Snapshot) {
+        let rb = &mut self.bodies[self.chassis];
+        rb.set_position(s.chassis_pose, true);
+        rb.set_linvel(s.chassis_vel.0, true);
+        rb.set_angvel(s.chassis_vel.1, true);
+        for (t, pose) in self.tires.iter().zip(&s.tire_poses) {
+            self.bodies[*t].set_position(*pose, true);
+        }
+        self.step_index = s.step_index;
+        self.road_m = s.road_m;
+        self.road_rate_m_s = s.road_rate_m_s;
+        self.corner_vz_m_s = s.corner_vz_m_s;
+        self.corner_acc_m_s2 = s.corner_acc_m_s2;
+        self.chassis_vel = s.chassis_vel;
+        self.chassis_acc = s.chassis_acc;
+        self.tire_lift_m = s.tire_lift_m;
+    }
+
+    /// One rapier step with the tires as they are.
+    fn advance(&mut self) {
         let next = self.step_index + 1;
         let dt = self.config.dt_s;
         let t_next = next as f64 * dt;
@@ -704,7 +818,7 @@ impl Twin {
         let (lin0, ang0) = self.chassis_vel;
         let tire_pose0 = self.tires.map(|t| *self.bodies[t].position());
         let (road0, rate0, error0) = (self.road_m, self.road_rate_m_s, self.field_error);
-        self.step();
+        self.advance();
         let half_h = 0.5 * substep_s(&self.config);
         let (acc_lin, acc_ang) = self.chassis_acc;
         let corner_acc = self.corner_acc_m_s2;
@@ -807,6 +921,20 @@ impl Twin {
             tire_points_m,
         }
     }
+}
+
+/// The state a unilateral step may be taken again from.
+struct Snapshot {
+    chassis_pose: Pose,
+    chassis_vel: (Vector, Vector),
+    tire_poses: [Pose; 4],
+    step_index: usize,
+    road_m: [f64; 4],
+    road_rate_m_s: [f64; 4],
+    corner_vz_m_s: [f64; 4],
+    corner_acc_m_s2: [f64; 4],
+    chassis_acc: (Vector, Vector),
+    tire_lift_m: [f64; 4],
 }
 
 /// Sign that turns the motor's impulse into the force on the chassis, up positive: rapier applies
