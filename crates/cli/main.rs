@@ -4,6 +4,7 @@
 mod args;
 mod progress;
 
+use std::fmt::Write as _;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -22,6 +23,13 @@ fn main() -> ExitCode {
     let args = Args::parse();
     match run(args) {
         Ok(code) => ExitCode::from(code),
+        // A closed stdout (`validate --all | head`) is not an error of the run.
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            ExitCode::from(0)
+        }
         Err(e) => {
             eprintln!("validate: error: {e:#}");
             ExitCode::from(2)
@@ -83,10 +91,11 @@ fn run(args: Args) -> anyhow::Result<u8> {
     let files = scenario_files(&args)?;
     let scenarios = ridecheck_validate::load_all(&files, args.machine.as_deref())?;
     if args.list {
-        let mut out = std::io::stdout().lock();
+        let mut out = String::new();
         for s in &scenarios {
             writeln!(out, "{:<24} {:<28} {}", s.name, s.cites, s.description)?;
         }
+        print_stdout(&out)?;
         return Ok(0);
     }
     let machine = match &args.machine {
@@ -110,7 +119,7 @@ fn run(args: Args) -> anyhow::Result<u8> {
     let reports = ridecheck_validate::run_scenarios(scenarios, &options, &|d, t, s| bar.update(d, t, s))?;
     let run_s = start.elapsed().as_secs_f64();
 
-    let mut out = std::io::stdout().lock();
+    let mut out = String::new();
     for r in &reports {
         writeln!(out, "{}", report::terminal(r))?;
     }
@@ -167,15 +176,24 @@ fn run(args: Args) -> anyhow::Result<u8> {
                 let v = row.verdict.as_ref().expect("failed rows have a verdict");
                 writeln!(
                     out,
-                    "  {} {} {}: error {} > tolerance {}",
+                    "  {} {}: error {} > tolerance {:e}",
                     r.scenario.name,
-                    row.quantity,
-                    row.qualifier(),
+                    row.label(),
                     report::num(v.error),
-                    report::num(v.tolerance)
+                    v.tolerance
                 )?;
             }
         }
     }
+    print_stdout(&out)?;
     Ok(if failed == 0 { 0 } else { 1 })
+}
+
+/// Prints the text; a closed stdout (`validate --all | head`) is not an error of the run, so the
+/// exit code still tells whether the checks passed.
+fn print_stdout(text: &str) -> anyhow::Result<()> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
 }

@@ -78,6 +78,16 @@ impl Row {
             .or_else(|| self.twin.map(|t| relative_error(self.analytic, t)))
     }
 
+    /// The quantity with its qualifiers: `max_error_over_peak (heave)`, `peak_z_m`.
+    pub fn label(&self) -> String {
+        let q = self.qualifier();
+        if q.is_empty() {
+            self.quantity.clone()
+        } else {
+            format!("{} ({q})", self.quantity)
+        }
+    }
+
     /// Whether the row failed its check.
     pub fn failed(&self) -> bool {
         self.verdict.as_ref().is_some_and(|v| !v.pass)

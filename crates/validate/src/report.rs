@@ -166,8 +166,8 @@ fn row_cells(row: &Row) -> [String; 10] {
         Some(v) => (
             num(v.error),
             format!(
-                "{} {}",
-                num(v.tolerance),
+                "{:e} {}",
+                v.tolerance,
                 if v.error_kind.name() == "absolute" {
                     "abs"
                 } else {
@@ -305,11 +305,10 @@ pub fn terminal(r: &ScenarioReport) -> String {
         let v = row.verdict.as_ref().expect("failed rows have a verdict");
         let _ = writeln!(
             out,
-            "   FAILED {} {}: error {} > tolerance {} ({})",
-            row.quantity,
-            row.qualifier(),
+            "   FAILED {}: error {} > tolerance {:e} ({})",
+            row.label(),
             num(v.error),
-            num(v.tolerance),
+            v.tolerance,
             v.why
         );
     }
@@ -396,7 +395,7 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
         for c in &sc.checks {
             let _ = writeln!(
                 s,
-                "- `{}`{}: {} ({}) - {}",
+                "- `{}`{}: {:e} ({}) - {}",
                 c.quantity,
                 if c.coordinates.is_empty() {
                     String::new()
@@ -406,7 +405,7 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
                         c.coordinates.iter().map(|c| c.name()).collect::<Vec<_>>().join(", ")
                     )
                 },
-                num(c.tolerance),
+                c.tolerance,
                 c.error.name(),
                 c.why
             );
