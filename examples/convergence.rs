@@ -156,4 +156,31 @@ fn main() {
             println!("| {height} | {dt:.0e} | {:.2e} | {:.2e} | {:.2e} |", e[0], e[1], e[2]);
         }
     }
+
+    println!("\n## Heightfield cell (0.02 m and 0.2 m bumps, dt = 1e-4 s): field error and its effect\n");
+    println!("| cell (m) | bump (m) | field height error (m) | field rate error (m/s) | z error / peak | th1 | th2 |");
+    println!("|---|---|---|---|---|---|---|");
+    for cell in [0.01, 0.005, 0.002, 0.001] {
+        for height in [0.02, 0.2] {
+            let terrain = bump(&paper, height);
+            let reference = response(
+                &paper,
+                Variant::Derived,
+                &terrain,
+                InitialState::REST,
+                DURATION_S,
+                REFERENCE_DT_S,
+            );
+            let config = TwinConfig {
+                heightfield_cell_m: cell,
+                ..TwinConfig::default()
+            };
+            let run = simulate(&paper, &terrain, InitialState::REST, DURATION_S, &config).expect("valid run");
+            let e = error_over_peak(&run.trace, &reference, config.dt_s);
+            println!(
+                "| {cell} | {height} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} |",
+                run.field_error.max_height_error_m, run.field_error.max_rate_error_m_s, e[0], e[1], e[2]
+            );
+        }
+    }
 }

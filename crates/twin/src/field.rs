@@ -23,7 +23,7 @@ use parry3d::math::{Pose, Real, Rotation, Vector};
 use parry3d::query::{Ray, RayCast};
 use parry3d::shape::HeightField;
 use parry3d::utils::Array2;
-use ridecheck_machine::{HeightGrid, Machine, Terrain, Track, Wheel};
+use ridecheck_machine::{HeightGrid, Machine, Terrain, Wheel};
 
 /// Length of road added before the rear wheels' start and after the front wheels' end, m: the
 /// field must cover the last step's look-ahead and leave some road around the machine in 3-D views.
@@ -85,17 +85,13 @@ fn kinks_on_track(terrain: &Terrain, y_m: f64) -> Vec<f64> {
             track,
             ..
         } => {
-            if track_covers(track, y_m) {
+            if track.covers(y_m) {
                 vec![start_x_m, start_x_m + length_m]
             } else {
                 Vec::new()
             }
         }
     }
-}
-
-fn track_covers(track: Track, y_m: f64) -> bool {
-    track.covers(y_m)
 }
 
 /// The column spacing and first column: the largest spacing <= `cell_m` that puts the kinks on
@@ -247,6 +243,7 @@ impl RoadField {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ridecheck_machine::Track;
 
     fn bump() -> Terrain {
         Terrain::Bump {

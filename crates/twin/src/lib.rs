@@ -149,13 +149,14 @@ pub struct TwinConfig {
     pub sample_every: usize,
 }
 
-/// Default heightfield cell along x, m. Chosen from a measurement (`examples/convergence.rs` and the
-/// test `heightfield_follows_the_terrain`): on a half-sine bump of length 1.587 m the field's
-/// height error along the wheel path is h'' dx^2 / 8 (1.2e-5 of the bump at 5 mm, where it was the
-/// largest error of the twin's heave, 8e-6 of peak; 2e-6 at 2 mm), and its rate error
-/// v h'' dx / 2 is 0.2 % of the peak rate at 2 mm (it alternates within each cell and barely moves
-/// the body). 2 mm keeps the field's share of the error below 2e-6 of peak, 500 times under the
-/// 0.1 % target, for 5 columns per metre of road... per 2 mm: a 10 s run holds 150 000 samples.
+/// Default heightfield cell along x, m, chosen from the measurement in `examples/convergence.rs`
+/// (half-sine bumps of length 1.587 m, dt = 1e-4 s). The field's height error along a wheel path is
+/// h'' dx^2 / 8 and its rate error v h'' dx / 2; on the 0.2 m bump they are 9.8e-6 m and 2.2e-2 m/s
+/// at 10 mm, 3.9e-7 m and 4.3e-3 m/s (0.2 % of the peak rate) at 2 mm. The heave error over peak
+/// they cause (the other coordinates are dominated by other effects) is 3.3e-5 at 10 mm, 8.2e-6 at
+/// 5 mm, 1.6e-6 at 2 mm and 9e-7 at 1 mm, where the numerics take over. 2 mm keeps the field's
+/// share 600 times under the 0.1 % target at 500 columns per metre of road (a 10 s run at
+/// 20 km/h: 31 000 columns x 5 rows).
 pub const DEFAULT_HEIGHTFIELD_CELL_M: f64 = 0.002;
 
 impl Default for TwinConfig {
@@ -435,7 +436,7 @@ pub struct TwinSample {
     pub chassis: BodyPose,
     /// Chassis corners above the wheels (world), m.
     pub corners_m: [[f64; 3]; 4],
-    /// Tire points on the road (world), m.
+    /// Tire contact points on the road under the wheels (world), m.
     pub tire_points_m: [[f64; 3]; 4],
 }
 
@@ -904,8 +905,9 @@ impl Twin {
             } else {
                 0.0
             };
+            // The contact point on the road (the tire body stands the centred-damper lift above it).
             let t = self.bodies[self.tires[i]].translation();
-            tire_points_m[i] = [t.x, t.y, t.z];
+            tire_points_m[i] = [t.x, t.y, self.road_m[i]];
         }
         TwinSample {
             t_s: self.time_s(),
