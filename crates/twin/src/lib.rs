@@ -243,11 +243,13 @@ impl std::error::Error for TwinError {}
 /// x'' = -p^2 x is stable for p h < 2 (its amplification matrix has |eigenvalues| = 1 below it).
 pub const STABLE_P_H: f64 = 2.0;
 
-/// Largest p_max h a run may use: a safety factor of 4 under [`STABLE_P_H`]. The margin covers what
-/// the scalar bound ignores: the Gauss-Seidel sweep over the four joint rows, the negative motor
-/// damping c - k h of the compensation, and p_max being computed about rest; and at p h = 0.5 the
-/// period is still within 1.1 % (symplectic Euler's pulsation is 2 asin(p h / 2) / h), so a run
-/// that is accepted is also meaningful.
+/// Largest p_max h a run may use: a safety factor of 4 under [`STABLE_P_H`]. The scalar bound
+/// ignores the Gauss-Seidel sweep over the four joint rows, the negative motor damping c - k h and
+/// the kick-drift corrections (whose estimates span a whole step, p dt = substeps x p h), so the
+/// margin is wide. Measured once on the free vibration of Fig. 2 (c = 0, 4 substeps, limit lifted):
+/// stable up to p h = 2 (blow-up at 2.05; pitch peak 4.6 times too large at 1.9), pitch peak 25 %
+/// high at p h = 1, 19 % at 0.5, 5 % at 0.25; the default step has p h = 0.005. Runs near the
+/// limit are stable but coarse; the accuracy of a step is shown by `examples/convergence.rs`.
 pub const MAX_P_H: f64 = 0.5;
 
 /// Smallest implicit damping c_m + k h a motor is given, N s/m. rapier divides by it (see the crate
