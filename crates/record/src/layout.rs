@@ -72,20 +72,46 @@ pub enum Node {
     },
 }
 
-/// The camera of a 3-D view: where it starts and which entity it follows.
+/// The camera of a 3-D view: a fixed eye and the point it looks at (world, m).
+///
+/// Fixed rather than following the chassis: the viewer's entity tracking (0.36) puts the eye a
+/// body length from the box, too close to see the road, so the eye frames the whole path instead.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Eye {
     /// Eye position, world m.
     pub position_m: [f32; 3],
     /// Point looked at, world m.
     pub look_target_m: [f32; 3],
-    /// Entity the camera follows (the chassis), so the machine stays in view as it drives on.
-    pub tracking: String,
 }
 
-/// Where the camera starts relative to the chassis centre at t = 0: behind on the right, above, m.
-/// A drawing choice: far enough to show the whole machine and the road ahead of it.
-const EYE_OFFSET_M: [f32; 3] = [-8.0, -9.0, 4.0];
+/// Direction from the looked-at point to the eye: behind, on the right and above the machine
+/// (the side of the right-track bumps), a drawing choice.
+const EYE_DIRECTION: [f64; 3] = [-0.55, -0.65, 0.45];
+/// Shortest eye distance, m: shows the whole machine (wheelbase 4 m) and the road around it.
+const MIN_EYE_DISTANCE_M: f64 = 11.0;
+/// Eye distance per metre of path travelled, so that a long run stays in view.
+const EYE_DISTANCE_PER_PATH_M: f64 = 0.9;
+
+/// The eye that frames the chassis path of `content`'s first run from behind on the right.
+fn eye_for(content: &RecordingContent) -> Option<Eye> {
+    let run = content
+        .runs
+        .iter()
+        .find(|r| r.scene.is_some())
+        .or(content.runs.first())?;
+    let t = &run.trace.t_s;
+    let (t0, t1) = (*t.first()?, *t.last()?);
+    let v = content.machine.speed_m_s;
+    let (x0, x1) = (v * t0, v * t1);
+    let target = [0.5 * (x0 + x1), 0.0, 0.5 * ridecheck_machine::RIDE_HEIGHT_M];
+    let distance = MIN_EYE_DISTANCE_M.max(EYE_DISTANCE_PER_PATH_M * (x1 - x0) + content.machine.wheelbase_m());
+    let norm = EYE_DIRECTION.iter().map(|c| c * c).sum::<f64>().sqrt();
+    let position = [0, 1, 2].map(|k| (target[k] + distance * EYE_DIRECTION[k] / norm) as f32);
+    Some(Eye {
+        position_m: position,
+        look_target_m: target.map(|c| c as f32),
+    })
+}
 
 fn view(class: &'static str, name: impl Into<String>, origin: impl Into<String>) -> Node {
     Node::View {
@@ -128,16 +154,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     );
     let mut left = Vec::new();
     if has_runs || content.heightfield.is_some() {
-        // Follow the first twin (a run with a scene), else the first run.
-        let tracked = content.runs.iter().find(|r| r.scene.is_some()).or(content.runs.first());
-        let eye = tracked.map(|run| {
-            let start = ridecheck_machine::RIDE_HEIGHT_M as f32;
-            Eye {
-                position_m: [EYE_OFFSET_M[0], EYE_OFFSET_M[1], start + EYE_OFFSET_M[2]],
-                look_target_m: [0.0, 0.0, start * 0.5],
-                tracking: format!("/world/{}/chassis", run.label),
-            }
-        });
+        let eye = eye_for(content);
         left.push(Node::View {
             class: "3D",
             name: "3-D scene (z up): twin solid, analytic see-through".to_string(),
@@ -179,7 +196,8 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
             &format!("/{focus_path}"),
         ));
         right_shares.push(2.0);
-        if has_errors && !focus_path.starts_with("tires/") {
+        let compact = !content.bars.is_empty() || !content.sweeps.is_empty();
+        if has_errors && !focus_path.starts_with("tires/") && !compact {
             right.push(series_view(
                 &format!("error of {focus_title}: model - analytic"),
                 &format!("/error/{focus_path}"),
@@ -317,8 +335,7 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
                     &EyeControls3D::new()
                         .with_kind(bpc::Eye3DKind::Orbital)
                         .with_position(eye.position_m)
-                        .with_look_target(eye.look_target_m)
-                        .with_tracking_entity(eye.tracking.as_str()),
+                        .with_look_target(eye.look_target_m),
                 )
                 .map_err(rerun_err)?;
             }

@@ -660,7 +660,7 @@ fn legend_markdown(content: &RecordingContent, stride: Option<usize>) -> String 
     }
     match (content.heightfield, stride) {
         (Some(grid), Some(stride)) => md.push_str(&format!(
-            "- Terrain `world/terrain`: the heightfield the twin used, {} x {} points at {} m x {} m; drawn every \
+            "- Terrain `world/terrain`: the heightfield the (first) twin run used, {} x {} points at {} m x {} m; drawn every \
              {stride}-th point ({}) so that the file stays small.\n",
             grid.nx,
             grid.ny,

@@ -295,7 +295,7 @@ fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
     let terrain = d.entity("world/terrain").unwrap();
     let stride = terrain_stride(&f.grid);
     let (mx, my) = (f.grid.nx.div_ceil(stride), f.grid.ny.div_ceil(stride));
-    let extra = |n: usize| usize::from((n - 1) % stride != 0);
+    let extra = |n: usize| usize::from(!(n - 1).is_multiple_of(stride));
     let (mx, my) = (mx + extra(f.grid.nx), my + extra(f.grid.ny));
     assert_eq!(terrain.mesh_vertices.len(), mx * my);
     assert!(terrain.mesh_vertices.len() <= ridecheck_record::write::MAX_TERRAIN_VERTICES + f.grid.nx + f.grid.ny);
