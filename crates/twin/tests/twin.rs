@@ -202,6 +202,7 @@ fn compensation_keeps_the_amplitude_of_an_undamped_vibration() {
     // Symplectic Euler keeps a modified energy: the amplitude wobbles by O(p h) = 1e-2, sampled
     // peaks by less; the floor damping 1e-3 N s/m takes 1e-6.
     const AMPLITUDE_KEPT: f64 = 1e-3;
+    println!("compensated, c = 0: amplitude {first:.6e} -> {last:.6e} m over 2 s");
     assert!((last / first - 1.0).abs() < AMPLITUDE_KEPT, "{first} -> {last}");
 }
 
@@ -218,13 +219,14 @@ fn compensation_off_shows_the_engine_damping_c_plus_k_h() {
     let h = substep_s(&config);
     let (first, last, t) = heave_envelope(&config);
     let sigma = 4.0 * m.k_n_m * h / (2.0 * m.mass_kg);
-    // The windows' peaks are 1.8 s apart (same phase within the windows, 0.2 s = 10 / p_z periods...).
+    // The two windows' peaks are about 1.8 s apart (each window spans 1.6 periods of p_z).
     let span_s = t[t.len() - 1] - 0.2;
     let expected = (-sigma * span_s).exp();
     let measured = last / first;
-    // Peaks sampled within 0.2 s windows sit anywhere in them: the decay over the window, sigma 0.2 s
-    // = 6 %, bounds the scatter; a rapier change to c or to c + 2 k h would move it by > 40 %.
-    const DECAY_MATCH: f64 = 0.08;
+    println!("uncompensated, c = 0: amplitude ratio {measured:.4}, c + k h predicts {expected:.4}");
+    // The peaks sit where they fall in their windows (measured: 0.7 % from the prediction); a
+    // rapier change to a damper c or c + 2 k h would move the ratio by more than 40 %.
+    const DECAY_MATCH: f64 = 0.02;
     assert!(
         (measured / expected - 1.0).abs() < DECAY_MATCH,
         "amplitude ratio {measured:.4}, c + k h predicts {expected:.4}"
