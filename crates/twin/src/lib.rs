@@ -6,6 +6,20 @@
 //! [`HeightGrid`] for 3-D views. [`Twin`] is the world itself, stepped one step at a time (for the
 //! benchmark and for tests that look inside).
 //!
+//! ```
+//! use ridecheck_machine::{Coord, InitialState, Machine, Terrain};
+//! use ridecheck_twin::{TwinConfig, simulate};
+//!
+//! // The free vibration of Fig. 2, 0.1 s at the default step (1e-4 s), every 10th step kept.
+//! let config = TwinConfig { sample_every: 10, ..TwinConfig::default() };
+//! let run = simulate(&Machine::paper_mmt45(), &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &config).unwrap();
+//! assert_eq!(run.trace.len(), 101);
+//! // Heave starts at 0.1 m/s: z = (0.1 / p_z) sin(p_z t) e^(-zeta p_z t), p_z = 50 rad/s, zeta 0.008
+//! // (to 1e-6 m: 0.05 % of the 2 mm amplitude).
+//! let z = run.trace.q[10][Coord::Heave.index()];
+//! assert!((z - 0.1 / 50.0 * (50.0f64 * 0.01).sin() * (-0.008f64 * 50.0 * 0.01).exp()).abs() < 1e-6);
+//! ```
+//!
 //! # The world (frame of the paper: x forward, y left, z up)
 //! - **Chassis**: one dynamic body with mass m and principal inertias J2 (roll, about x), J1 (pitch,
 //!   about y) and [`yaw_inertia_kg_m2`] (about z; the paper does not need it), centre of mass at
@@ -55,8 +69,9 @@
 //!
 //! Kick-drift keeps velocities half a substep behind positions (u_{n+1} = (d_{n+1} - d_n) / h is the
 //! rate at t_n + h/2), which costs first order in three places; a compensated run repairs each with
-//! second-order estimates (`examples/convergence.rs` shows second order where the run was first
-//! order before):
+//! second-order estimates. Measured on Fig. 2 with c = 800: pitch error over peak 9.5e-4 at
+//! dt = 1e-4 s and 2.9e-4 at 3e-5 s before (first order), 2.9e-5 and 1.5e-5 after (the rest is the
+//! exact geometry's nonlinearity; `examples/convergence.rs` prints the current table):
 //! 1. *Damper at the wrong time.* The damper sees u(t_n + h/2) = u(t_n) + (h/2) u', which acts like a
 //!    mass (h/2) C added to M (relative error zeta p h / 2). Each tire point is raised by
 //!    c h a / (2 k) for the step, a = the joint's relative acceleration (the corner's over the last
