@@ -233,3 +233,76 @@ fn uncompensated_joints_fail_and_are_named() {
     assert!(out.contains("FAIL"), "{out}");
     assert!(out.contains("zeta_heave"), "the failing check is not named:\n{out}");
 }
+
+#[test]
+fn coupled_modes_of_a_machine_with_l1_ne_l2_are_identified() {
+    // l1 = 1.5 m, l2 = 2.5 m couple heave and pitch (eq. 7); J1 = 17000 kg m^2 puts the uncoupled
+    // pulsations together so that both modes mix heave and pitch. The eigen scenario's tolerances
+    // (2e-5 on pulsations, 1e-3 on damping ratios) must still hold on the twin's black-box modes.
+    let dir = temp_dir("coupled");
+    let original = std::fs::read_to_string(root().join("validation/machines/mmt45.toml")).unwrap();
+    let edited: String = original
+        .lines()
+        .map(|l| {
+            if l.starts_with("l1_m") {
+                "l1_m = 1.5".to_string()
+            } else if l.starts_with("l2_m") {
+                "l2_m = 2.5".to_string()
+            } else if l.starts_with("j1_pitch_kg_m2") {
+                "j1_pitch_kg_m2 = 17000.0".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let machine = dir.join("coupled.toml");
+    std::fs::write(&machine, edited).unwrap();
+    let json = dir.join("r.json");
+    let o = validate(
+        &[
+            "eigen",
+            "--machine",
+            machine.to_str().unwrap(),
+            "--no-record",
+            "--json",
+            json.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["machine"]["l1_m"], serde_json::json!(1.5));
+    // The two coupled pulsations differ (they are not the uncoupled 50 rad/s).
+    let p = |q: &str| {
+        v["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["quantity"] == q)
+            .unwrap()["twin"]
+            .as_f64()
+            .unwrap()
+    };
+    let (ph, pp) = (p("p_heave_rad_s"), p("p_pitch_rad_s"));
+    assert!((ph / pp - 1.0).abs() > 0.1, "coupled modes not separated: {ph} {pp}");
+}
+
+#[test]
+fn unwritable_output_folder_exits_2_before_running() {
+    let dir = temp_dir("out");
+    let file = dir.join("not-a-folder");
+    std::fs::write(&file, "x").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_validate"))
+        .args(["eigen", "--out"])
+        .arg(&file)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("not-a-folder"),
+        "{}",
+        text(&o)
+    );
+}
