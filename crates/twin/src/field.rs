@@ -105,9 +105,13 @@ fn column_layout(kinks: &[f64], cell_m: f64, x_min_m: f64) -> (f64, f64) {
         return (cell_m, x_min_m);
     };
     let mut dx = cell_m;
+    // Two kinks closer than a cell (a crest angle near zero) are not both aligned: the second then
+    // lies within a cell of a sample anyway, and aligning it would shrink the cell to their distance.
     if let Some(&other) = kinks.get(1) {
         let span = other - anchor;
-        dx = span / (span / cell_m).ceil();
+        if span >= cell_m {
+            dx = span / (span / cell_m).ceil();
+        }
     }
     let cells_before = ((anchor - x_min_m) / dx).ceil();
     (dx, anchor - cells_before * dx)
@@ -251,6 +255,42 @@ mod tests {
             length_m: 1.587,
             start_x_m: 2.3,
             track: Track::Right,
+        }
+    }
+
+    #[test]
+    fn sinusoid_with_a_crest_angle_is_exact_on_both_tracks() {
+        let m = Machine::paper_mmt45();
+        for crest_deg in [5.0f64, 1e-7] {
+            let terrain = Terrain::Sinusoid {
+                amplitude_m: 0.05,
+                wavelength_m: 2.0,
+                start_x_m: 2.5,
+                crest_angle_rad: crest_deg.to_radians(),
+            };
+            let field = RoadField::build(&m, &terrain, 1.0, 0.002).unwrap();
+            let g = field.grid();
+            assert!(g.dx_m <= 0.002 && g.dx_m > 0.001, "dx {}", g.dx_m);
+            // Along each track: h'' dx^2 / 8 with h'' = A (2 pi / lambda)^2 = 0.49 m^-1.
+            let bound_m = 0.05 * (std::f64::consts::PI).powi(2) * g.dx_m * g.dx_m / 8.0;
+            // The near-zero angle leaves its second kink up to a cell from a sample: slope jump
+            // A 2 pi / lambda = 0.16 times a quarter cell.
+            let kink_m = 0.05 * std::f64::consts::PI * g.dx_m / 4.0;
+            // Both kinks aligned at 5 deg: only the curvature bound (plus the edge retry's 1e-9 m x slope).
+            const RETRY_M: f64 = 1e-9;
+            let tolerance_m = if crest_deg > 1.0 {
+                bound_m + RETRY_M
+            } else {
+                bound_m.max(kink_m)
+            };
+            for y in [-m.half_track_m, m.half_track_m] {
+                for i in 0..4000 {
+                    let x = 2.0 + i as f64 * 1e-3 + 1.3e-4;
+                    let (h, _) = field.height_and_slope(x, y);
+                    let err = (h - terrain.height_m(x, y)).abs();
+                    assert!(err < tolerance_m, "crest {crest_deg} deg, y {y}, x {x}: {err}");
+                }
+            }
         }
     }
 
