@@ -308,11 +308,8 @@ fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) 
             _ => None,
         };
         let mut row = Row::new(&q, "1", analytic, twin);
-        row.parameter = Some((
-            "k_n_m".to_string(),
-            // The range as a parameter would be two numbers; the row names the upper end.
-            k(hi),
-        ));
+        // A summary of the sweep, not a point of it: named by its range rather than a parameter.
+        row.case = Some(format!("k_n_m {}..{}", k(lo), k(hi)));
         rows.push(row);
     }
 }

@@ -136,7 +136,7 @@ fn setup(r: &ScenarioReport) -> String {
     let overrides: Vec<String> = s.machine_overrides.iter().map(|(k, v)| format!("{k} = {v}")).collect();
     let cfg = &c.twin_config;
     format!(
-        "machine {} ({}){}; road: {}; {} s; twin dt {} s x {} substeps, {}; output every {} s",
+        "machine {} ({}){}; road: {}; {}; twin dt {} s x {} substeps, {}; output every {} s",
         m.name,
         s.machine_file.display(),
         if overrides.is_empty() {
@@ -149,7 +149,11 @@ fn setup(r: &ScenarioReport) -> String {
         } else {
             c.case.terrain.describe()
         },
-        c.case.duration_s,
+        if s.cases.len() > 1 && s.cases[0].case.is_some() {
+            "durations per case".to_string()
+        } else {
+            format!("{} s", c.case.duration_s)
+        },
         cfg.dt_s,
         cfg.substeps,
         if cfg.compensate_damping {
@@ -294,6 +298,17 @@ pub fn terminal(r: &ScenarioReport) -> String {
     );
     let _ = writeln!(out, "   {}", s.description);
     let _ = writeln!(out, "   {}", setup(r));
+    if s.cases.len() > 1 && s.cases[0].case.is_some() {
+        for c in &s.cases {
+            let _ = writeln!(
+                out,
+                "   case {}: {}, {} s",
+                c.case.as_deref().unwrap_or(""),
+                c.terrain.describe(),
+                c.duration_s
+            );
+        }
+    }
     if let Some(t) = modes_table(r) {
         for l in t.lines() {
             let _ = writeln!(out, "   {l}");
