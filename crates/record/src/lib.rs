@@ -94,9 +94,9 @@ pub struct RecordOptions {
     pub rate_hz: f64,
 }
 
-/// Default recording rate of the time series, Hz: 16 samples per period of the fastest mode of the
-/// paper's machine (pitch, p = 200 rad/s, ~32 Hz), and about 3 MB for a 10 s run of two models.
-pub const DEFAULT_RATE_HZ: f64 = 500.0;
+/// Default recording rate of the time series, Hz: 12 samples per period of the fastest mode of the
+/// paper's machine (pitch, p = 200 rad/s, ~32 Hz), and about 4 MB for a 10 s run of two models.
+pub const DEFAULT_RATE_HZ: f64 = 400.0;
 
 impl Default for RecordOptions {
     fn default() -> Self {

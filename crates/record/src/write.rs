@@ -14,8 +14,10 @@ use crate::{ModelRun, RecordError, RecordOptions, RecordingContent, Sweep};
 pub const TIMELINE: &str = "sim_time";
 
 /// Largest number of terrain vertices drawn: the twin's heightfield (1 cm cells) is shown every
-/// n-th point in both directions so that the mesh stays under ~1 MB (28 bytes a vertex, 24 a triangle pair).
-pub const MAX_TERRAIN_VERTICES: usize = 25_000;
+/// n-th point in both directions so that the mesh stays under ~0.6 MB (28 bytes a vertex, 24 a
+/// triangle pair). A 60 m x 4 m road (10 s at 20 km/h) is then drawn every ~14 cm: 11 points along
+/// a 1.6 m bump.
+pub const MAX_TERRAIN_VERTICES: usize = 12_000;
 
 /// Highest rate of the 3-D scene (poses, tires, contacts), Hz: the viewer plays at most 60 frames a
 /// second, and 100 Hz still gives three poses per period of the fastest mode of the paper's machine
@@ -344,6 +346,17 @@ fn log_scene(rec: &RecordingStream, content: &RecordingContent, kept: &[Vec<usiz
             .iter()
             .map(|&i| [0, 1, 2, 3].map(|w| trace.tire_force_n[i][w] / trace.static_load_n[w]))
             .collect();
+        // Radii are static (one value, applied to every line and point at every time).
+        rec.log_static(
+            format!("world/{}/tires", run.label),
+            &LineStrips3D::update_fields().with_radii([TIRE_RADIUS_M]),
+        )
+        .map_err(rerun_err)?;
+        rec.log_static(
+            format!("world/{}/contacts", run.label),
+            &Points3D::update_fields().with_radii([CONTACT_RADIUS_M]),
+        )
+        .map_err(rerun_err)?;
         let strips = tires
             .iter()
             .flat_map(|t| t.iter().map(|[c, p]| LineStrip3D::from_iter([f32x3(*c), f32x3(*p)])));
@@ -351,7 +364,6 @@ fn log_scene(rec: &RecordingStream, content: &RecordingContent, kept: &[Vec<usiz
         let columns = LineStrips3D::update_fields()
             .with_strips(strips)
             .with_colors(colors.iter().copied())
-            .with_radii(std::iter::repeat_n(TIRE_RADIUS_M, 4 * kept.len()))
             .columns(std::iter::repeat_n(4usize, kept.len()))
             .map_err(rerun_err)?;
         rec.send_columns(
@@ -363,7 +375,6 @@ fn log_scene(rec: &RecordingStream, content: &RecordingContent, kept: &[Vec<usiz
         let columns = Points3D::update_fields()
             .with_positions(tires.iter().flat_map(|t| t.iter().map(|[_, p]| f32x3(*p))))
             .with_colors(colors.iter().copied())
-            .with_radii(std::iter::repeat_n(CONTACT_RADIUS_M, 4 * kept.len()))
             .columns(std::iter::repeat_n(4usize, kept.len()))
             .map_err(rerun_err)?;
         rec.send_columns(
