@@ -1,1 +1,275 @@
-//! (to be written)
+//! Recordings of real scenario runs, read back with rerun's own decoder (`DecoderApp::decode_lazy`,
+//! `Chunk::from_arrow_msg`, through `ridecheck_record::readback`): the files the `validate` binary
+//! writes hold both models side by side, with the number of samples the recording rate implies and
+//! the very values of the runs, the 3-D scene, the report and a layout; the eigen and sweep
+//! scenarios hold their bars and curves. The runs are repeated through the library in the test
+//! (they are deterministic) to know what the file must contain.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use ridecheck_machine::{Trace, Wheel};
+use ridecheck_record::readback::{Decoded, read_recording};
+use ridecheck_record::resample::decimate;
+use ridecheck_record::write::MAX_SCENE_RATE_HZ;
+use ridecheck_record::{DEFAULT_RATE_HZ, RecordOptions, write_recording};
+use ridecheck_validate::run::RunOptions;
+use ridecheck_validate::{ScenarioReport, recording};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "ridecheck-recordings-{tag}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs one scenario of `validation/scenarios` through the library.
+fn run_scenario(name: &str) -> ScenarioReport {
+    let file = root().join("validation/scenarios").join(format!("{name}.toml"));
+    let mut reports = ridecheck_validate::validate(&[file], None, &RunOptions::default(), &|_, _, _| {})
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    reports.remove(0)
+}
+
+/// The (time, value) pairs of `trace` a recording at `rate_hz` holds.
+fn expected(trace: &Trace, rate_hz: f64, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    decimate(&trace.t_s, rate_hz)
+        .into_iter()
+        .map(|i| (trace.t_s[i], value(i)))
+        .collect()
+}
+
+/// rerun stores durations in whole nanoseconds.
+const TIME_RESOLUTION_S: f64 = 0.5e-9;
+
+fn assert_series(d: &Decoded, path: &str, want: &[(f64, f64)]) {
+    let e = d
+        .entity(path)
+        .unwrap_or_else(|| panic!("no entity {path} in {:?}", d.entities.keys()));
+    assert_eq!(e.scalars.len(), want.len(), "{path}: number of samples");
+    for (k, ((t, v), (tw, vw))) in e.scalars.iter().zip(want).enumerate() {
+        assert!((t - tw).abs() <= TIME_RESOLUTION_S, "{path}[{k}]: time {t} vs {tw}");
+        assert_eq!(
+            v, vw,
+            "{path}[{k}] at t = {t}: the file holds another value than the run"
+        );
+    }
+}
+
+#[test]
+fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
+    let dir = temp_dir("bump");
+    let out = dir.join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_validate"))
+        .arg("bump-front-right")
+        .arg("--out")
+        .arg(&out)
+        .current_dir(root())
+        .env("CI", "true")
+        .env("RERUN", "off") // must not turn the recording into an empty file
+        .output()
+        .expect("the validate binary runs");
+    assert!(
+        matches!(o.status.code(), Some(0 | 1)),
+        "{:?}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["bump-front-right.rrd", "report.md"],
+        "no temporary file is left"
+    );
+    let d = read_recording(&out.join("bump-front-right.rrd")).unwrap();
+    assert_eq!(d.application_id.as_deref(), Some("bump-front-right"));
+
+    let r = run_scenario("bump-front-right");
+    let case = &r.results[0];
+    let analytic = &case.analytic;
+    let twin = &case.twin.as_ref().expect("the bump has a twin run").trace;
+    // 0.8 s at the default rate: one sample per tick for both models.
+    let n = decimate(&analytic.t_s, DEFAULT_RATE_HZ).len();
+    assert_eq!(n, (0.8 * DEFAULT_RATE_HZ).round() as usize + 1);
+    for (label, tr) in [("analytic", analytic), ("twin", twin)] {
+        assert_series(
+            &d,
+            &format!("heave/{label}"),
+            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][0]),
+        );
+        assert_series(
+            &d,
+            &format!("pitch/{label}"),
+            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][1]),
+        );
+        assert_series(
+            &d,
+            &format!("roll/{label}"),
+            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][2]),
+        );
+        assert_series(
+            &d,
+            &format!("accel/{label}"),
+            &expected(tr, DEFAULT_RATE_HZ, |i| tr.qdd[i][0]),
+        );
+        for w in Wheel::ALL {
+            let (wi, base) = (w.index(), format!("tires/{}", w.name()));
+            assert_series(
+                &d,
+                &format!("{base}/road/{label}"),
+                &expected(tr, DEFAULT_RATE_HZ, |i| tr.road_m[i][wi]),
+            );
+            assert_series(
+                &d,
+                &format!("{base}/deflection/{label}"),
+                &expected(tr, DEFAULT_RATE_HZ, |i| tr.deflection_m[i][wi]),
+            );
+            assert_series(
+                &d,
+                &format!("{base}/force/{label}"),
+                &expected(tr, DEFAULT_RATE_HZ, |i| tr.tire_force_n[i][wi]),
+            );
+        }
+    }
+    // Both runs share their sample grid (up to the rounding of the twin's accumulated time), so the
+    // error at the analytic's times is the difference of the samples of the same index; the file's
+    // value comes from interpolating the twin at the analytic's time, off by at most the rounding
+    // offset times the slope: a few 1e-13 s x 1e4 m/s^3 here, bounded well above by ERROR_SLACK.
+    const ERROR_SLACK_M_S2: f64 = 1e-6;
+    assert_eq!(analytic.len(), twin.len());
+    let offset = analytic
+        .t_s
+        .iter()
+        .zip(&twin.t_s)
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(offset < 1e-12, "sample times differ by {offset} s");
+    let want = expected(analytic, DEFAULT_RATE_HZ, |i| twin.qdd[i][0] - analytic.qdd[i][0]);
+    let got = &d.entity("error/accel/twin").unwrap().scalars;
+    assert_eq!(got.len(), want.len());
+    for ((t, v), (tw, vw)) in got.iter().zip(&want) {
+        assert!((t - tw).abs() <= TIME_RESOLUTION_S);
+        assert!((v - vw).abs() <= ERROR_SLACK_M_S2, "error at t = {t}: {v} vs {vw}");
+    }
+
+    // The 3-D scene: the terrain, both bodies at the scene rate, the twin's tires.
+    let terrain = d.entity("world/terrain").expect("terrain mesh");
+    assert!(terrain.mesh_vertices.len() > 1000 && terrain.mesh_triangles > 1000);
+    let peak = terrain.mesh_vertices.iter().fold(0.0_f32, |m, v| m.max(v[2]));
+    assert!((peak - 0.2).abs() < 0.01, "the 0.2 m bump is in the mesh: peak {peak}");
+    let scene_rows = decimate(&twin.t_s, MAX_SCENE_RATE_HZ).len();
+    for body in ["world/twin/chassis", "world/analytic/chassis"] {
+        assert_eq!(d.entity(body).unwrap().translations.len(), scene_rows, "{body}");
+    }
+    assert!(
+        d.entity("world/twin/tires")
+            .unwrap()
+            .strips
+            .iter()
+            .all(|(_, n, _)| *n == 4)
+    );
+    // Documents and layout.
+    let report = d.entity("report").unwrap().text.clone().unwrap();
+    assert!(
+        report.contains("bump-front-right") && report.contains("peak_z_m"),
+        "{report}"
+    );
+    assert!(d.entity("machine").unwrap().text.as_ref().unwrap().contains("k_n_m"));
+    assert!(d.blueprint_activated);
+    for class in ["3D", "TimeSeries", "TextDocument"] {
+        assert!(d.blueprint_view_classes.iter().any(|c| c == class), "{class}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn write_and_read(r: &ScenarioReport, dir: &Path) -> (Decoded, f64) {
+    let labels = recording::labels(r);
+    let content = recording::content(r, &labels);
+    let path = dir.join(format!("{}.rrd", r.scenario.name));
+    let stats = write_recording(&path, &content, &RecordOptions::default()).unwrap();
+    eprintln!(
+        "{}: {} bytes written in {:.3} s; its runs took {:.3} s",
+        r.scenario.name,
+        stats.bytes,
+        stats.write_secs,
+        r.wall_s()
+    );
+    (read_recording(&path).unwrap(), stats.write_secs)
+}
+
+#[test]
+fn eigen_recording_holds_the_pulsations_of_analytic_twin_and_printed_eq7() {
+    let dir = temp_dir("eigen");
+    let r = run_scenario("eigen");
+    let labels = recording::labels(&r);
+    let content = recording::content(&r, &labels);
+    let (d, _) = write_and_read(&r, &dir);
+    let bars = &content.bars[0];
+    assert_eq!(bars.categories, ["heave", "pitch", "roll"]);
+    for (label, values) in &bars.series {
+        let e = d
+            .entity(&format!("bars/{}/{label}", bars.name))
+            .unwrap_or_else(|| panic!("bars of {label}"));
+        assert_eq!(e.bar_values.as_ref(), Some(values), "{label}");
+    }
+    assert!(bars.series.iter().any(|(l, _)| l == "printed_eq7"));
+    assert!(d.blueprint_view_classes.iter().any(|c| c == "BarChart"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn sweep_recording_holds_each_curve_on_the_parameter_timeline() {
+    let dir = temp_dir("sweep");
+    let r = run_scenario("sensitivity-stiffness");
+    let labels = recording::labels(&r);
+    let content = recording::content(&r, &labels);
+    assert!(!content.sweeps.is_empty(), "the stiffness sweep has curves");
+    let (d, _) = write_and_read(&r, &dir);
+    for sweep in &content.sweeps {
+        let (timeline, scale) = ridecheck_record::write::sweep_timeline(sweep);
+        for (label, points) in &sweep.series {
+            let e = d
+                .entity(&format!("sweeps/{}/{label}", sweep.name))
+                .unwrap_or_else(|| panic!("{} {label}", sweep.name));
+            assert!(e.timelines.contains(&timeline), "{:?} vs {timeline}", e.timelines);
+            let mut want: Vec<(f64, f64)> = points.iter().map(|&(x, y)| ((x * scale).round(), y)).collect();
+            want.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert_eq!(e.scalars, want, "{} {label}", sweep.name);
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_unwritable_output_folder_is_refused_before_any_run() {
+    let dir = temp_dir("unwritable");
+    let file = dir.join("a-file");
+    std::fs::write(&file, b"not a folder").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_validate"))
+        .arg("bump-front-right")
+        .arg("--out")
+        .arg(&file)
+        .current_dir(root())
+        .env("CI", "true")
+        .output()
+        .expect("the validate binary runs");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("a-file") && stderr.contains("not a folder"), "{stderr}");
+    // Nothing ran: no scenario table was printed.
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("peak_z_m"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
