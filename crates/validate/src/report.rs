@@ -520,7 +520,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "description": sc.description,
             "cites": sc.cites,
             "machine_file": sc.machine_file.display().to_string(),
-            "machine": machine_json(&c0.case.machine),
+            "machine": machine_json(&sc.machine),
             "machine_overrides": sc.machine_overrides.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
             "twin": {
                 "dt_s": cfg.dt_s,

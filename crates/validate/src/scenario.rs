@@ -171,6 +171,8 @@ pub struct Scenario {
     pub machine_file: PathBuf,
     /// The machine overrides of the file, (key, value as written).
     pub machine_overrides: Vec<(String, f64)>,
+    /// The machine with the overrides applied (before any sweep value).
+    pub machine: Machine,
     /// Twin step from the file, s.
     pub dt_s: Option<f64>,
     /// Twin substeps from the file.
@@ -591,6 +593,7 @@ fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Res
         cites,
         machine_file,
         machine_overrides,
+        machine,
         dt_s,
         substeps,
         output_dt_s,
