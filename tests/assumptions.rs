@@ -205,15 +205,15 @@ fn engine_damping_and_step_margin() {
     );
 
     let coarse = TwinConfig {
-        dt_s: 1e-3,
+        dt_s: 2e-3,
         compensate_damping: false,
         ..TwinConfig::default()
     };
     let case = run(m.clone(), Terrain::Flat, InitialState::REST, 0.01, coarse);
     let a = check(&case);
     let e = find(&a, "engine_damping");
-    // k h = 2.5e6 N/m * 1e-3 s / 4 = 625 N s/m, far above 5% of c = 800 N s/m.
-    assert!(!e.holds && (e.value - 625.0).abs() < 1e-9, "{e:#?}");
+    // k h = 2.5e6 N/m * 2e-3 s / 4 = 1250 N s/m, far above 5% of c = 800 N s/m; p_max h = 0.1.
+    assert!(!e.holds && (e.value - 1250.0).abs() < 1e-9, "{e:#?}");
     assert!(!find(&a, "stability_margin").holds);
 }
 
@@ -227,9 +227,20 @@ fn paper_coefficients_and_coupling() {
     assert!(!paper.holds && (paper.value - 1.0).abs() < 1e-9, "{paper:#?}");
     assert!(find(&a, "heave_pitch_coupling").holds);
 
-    let coupled = Machine {
+    // l1 = 1.5, l2 = 2.5: heave (48 rad/s) and pitch (207 rad/s) lie far apart, coupling share 0.4%.
+    let mild = Machine {
         l1_m: 1.5,
         l2_m: 2.5,
+        ..Machine::paper_mmt45()
+    };
+    let a = check_machine("machine", &mild, &th);
+    let share = find(&a, "heave_pitch_coupling").value;
+    assert!(share > 0.0 && share < th.decoupling_max_heave_pitch_share, "{share}");
+    // A long-nosed machine with its pitch inertia raised towards heave couples strongly.
+    let coupled = Machine {
+        l1_m: 1.0,
+        l2_m: 3.0,
+        j1_pitch_kg_m2: 8000.0,
         ..Machine::paper_mmt45()
     };
     let a = check_machine("machine", &coupled, &th);
