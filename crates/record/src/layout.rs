@@ -88,7 +88,7 @@ pub struct Eye {
 /// (the side of the right-track bumps), a drawing choice.
 const EYE_DIRECTION: [f64; 3] = [-0.55, -0.65, 0.45];
 /// Shortest eye distance, m: shows the whole machine (wheelbase 4 m) and the road around it.
-const MIN_EYE_DISTANCE_M: f64 = 11.0;
+const MIN_EYE_DISTANCE_M: f64 = 9.0;
 /// Eye distance per metre of path travelled, so that a long run stays in view.
 const EYE_DISTANCE_PER_PATH_M: f64 = 0.9;
 

@@ -111,14 +111,25 @@ fn time_column(times_s: impl IntoIterator<Item = f64>) -> TimeColumn {
     TimeColumn::new_duration_secs(TIMELINE, times_s)
 }
 
-/// The legend entry of a series entity (static): name and colour.
+/// Line width of the reference (analytic) series, points: wider than the others and drawn first, so
+/// where the models agree it shows as a blue border around them instead of vanishing beneath.
+const REFERENCE_LINE_WIDTH: f32 = 4.0;
+/// Line width of the other series, points.
+const LINE_WIDTH: f32 = 1.5;
+
+/// The legend entry of a series entity (static): name, colour and width.
 fn log_series_style(rec: &RecordingStream, path: &str, name: &str, color: Color) -> Result<(), RecordError> {
+    let width = if name.starts_with("analytic") {
+        REFERENCE_LINE_WIDTH
+    } else {
+        LINE_WIDTH
+    };
     rec.log_static(
         path,
         &SeriesLines::new()
             .with_names([name])
             .with_colors([color])
-            .with_widths([1.5]),
+            .with_widths([width]),
     )
     .map_err(rerun_err)
 }
@@ -652,7 +663,9 @@ fn legend_markdown(content: &RecordingContent, stride: Option<usize>) -> String 
         md.push_str(&format!(
             "Models: {}. Each model has one colour everywhere: analytic blue, twin orange, unilateral \
              green, printed eq. (7) red (cases of a multi-case scenario in shades of their model's colour). \
-             Errors are measured against the analytic run of the same case (else the first run).\n\n",
+             Errors are measured against the analytic run of the same case (else the first run). The \
+             analytic line is drawn wider: where the models agree it shows as a blue border around the \
+             twin's line.\n\n",
             labels.iter().map(|l| format!("`{l}`")).collect::<Vec<_>>().join(", ")
         ));
         md.push_str(
