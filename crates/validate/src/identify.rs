@@ -2,7 +2,7 @@
 //! stacked coordinates.
 //!
 //! A free response of a linear system with n underdamped modes is, on every coordinate c,
-//! y_c[k] = sum_i R_ci z_i^k with z_i = exp(lambda_i dt) (2n complex exponentials in conjugate pairs).
+//! `y_c[k] = sum_i R_ci z_i^k` with z_i = exp(lambda_i dt) (2n complex exponentials in conjugate pairs).
 //! The matrix pencil method (Hua and Sarkar, "Matrix pencil method for estimating parameters of
 //! exponentially damped/undamped sinusoids in noise", IEEE Trans. ASSP 38(5), 1990; the multi-channel
 //! form stacks the Hankel matrices of all channels) finds the z_i as the eigenvalues of

@@ -4,7 +4,7 @@
 //! - [`run`]: the analytic model ([`ridecheck_model`]) and the twin ([`ridecheck_twin`]) on every case,
 //!   on a work queue of threads ([`run::run_all`]); the twin's modes identified from its own free
 //!   response as a black box ([`identify`], the matrix pencil).
-//! - [`compare`] and [`evaluate`]: time-history errors, peaks, DLC (eq. 9), sensitivities, the checks
+//! - [`compare`] and [`mod@evaluate`]: time-history errors, peaks, DLC (eq. 9), sensitivities, the checks
 //!   of the scenario file ([`evaluate::Row`]).
 //! - [`report`]: the terminal tables, `report.md` and the JSON document; the paper section (printed
 //!   eq. 7 against the derivation).
