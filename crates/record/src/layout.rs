@@ -191,12 +191,24 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
         right_shares.push(2.0);
     }
     if has_runs {
-        right.push(series_view(
-            &format!("{focus_title}: all models"),
+        let mut tabs = Vec::new();
+        // A sweep scenario opens on its parameter timeline, where time series are empty: its time
+        // histories then go to the tabs (titled with their timeline) instead of a row of their own.
+        let sweeping = !content.sweeps.is_empty();
+        let focus = series_view(
+            &format!(
+                "{focus_title}: all models{}",
+                if sweeping { " (timeline sim_time)" } else { "" }
+            ),
             &format!("/{focus_path}"),
-        ));
-        right_shares.push(2.0);
-        let compact = !content.bars.is_empty() || !content.sweeps.is_empty();
+        );
+        if sweeping {
+            tabs.push(focus);
+        } else {
+            right.push(focus);
+            right_shares.push(2.0);
+        }
+        let compact = !content.bars.is_empty() || sweeping;
         if has_errors && !focus_path.starts_with("tires/") && !compact {
             right.push(series_view(
                 &format!("error of {focus_title}: model - analytic"),
@@ -204,7 +216,6 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
             ));
             right_shares.push(1.2);
         }
-        let mut tabs = Vec::new();
         for q in &BODY_QUANTITIES {
             if q.path != focus_path {
                 tabs.push(series_view(q.title, &format!("/{}", q.path)));
@@ -255,12 +266,10 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
         ],
         vec![1.0, 1.0],
     );
-    let timeline = if has_runs {
-        TIMELINE.to_string()
-    } else if let Some(sweep) = content.sweeps.first() {
-        sweep_timeline(sweep).0
-    } else {
-        TIMELINE.to_string()
+    // Sweeps are the point of a sweep scenario: it opens on the parameter's timeline.
+    let timeline = match content.sweeps.first() {
+        Some(sweep) => sweep_timeline(sweep).0,
+        None => TIMELINE.to_string(),
     };
     (root, timeline)
 }

@@ -703,8 +703,9 @@ fn legend_markdown(content: &RecordingContent, stride: Option<usize>) -> String 
     }
     if !content.sweeps.is_empty() {
         md.push_str(
-            "- Sweeps `sweeps/<name>/<model>`: plotted on their own timeline named after the parameter (pick it in \
-             the time panel); values in `tables/<name>`.\n",
+            "- Sweeps `sweeps/<name>/<model>`: plotted on their own timeline named after the parameter, on which \
+             the file opens; pick `sim_time` in the time panel for the time histories (their plots are empty \
+             on the parameter timeline). Values in `tables/<name>`.\n",
         );
     }
     md
