@@ -175,7 +175,14 @@ fn json_report_has_the_fields_and_is_deterministic() {
     assert_eq!(v["machine"]["k_n_m"], serde_json::json!(2.5e6));
     assert_eq!(v["scenarios"].as_array().unwrap().len(), 2);
     assert!(v["scenarios"][0]["machine"]["mass_kg"].is_number());
-    assert!(v["assumptions"].is_array());
+    // Issue 6: the assumption verdicts of the linear model (findings, not failures).
+    let assumptions = v["assumptions"].as_array().unwrap();
+    assert!(!assumptions.is_empty(), "no assumption verdicts");
+    for a in assumptions {
+        for field in ["scenario", "assumption", "value", "threshold", "holds"] {
+            assert!(a.get(field).is_some(), "assumption without `{field}`: {a}");
+        }
+    }
     let checks = v["checks"].as_array().unwrap();
     assert!(!checks.is_empty());
     for c in checks {
@@ -286,6 +293,27 @@ fn coupled_modes_of_a_machine_with_l1_ne_l2_are_identified() {
     };
     let (ph, pp) = (p("p_heave_rad_s"), p("p_pitch_rad_s"));
     assert!((ph / pp - 1.0).abs() > 0.1, "coupled modes not separated: {ph} {pp}");
+}
+
+#[test]
+fn strict_assumptions_turn_violations_into_exit_1() {
+    // The paper's 0.2 m bump makes the linear tires pull the ground (a violated assumption): a
+    // finding by default (exit 0), a failure with --strict-assumptions.
+    let dir = temp_dir("strict");
+    let o = validate(&["bump-front-right", "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("tires_push_only"),
+        "{}",
+        text(&o)
+    );
+    let o = validate(&["bump-front-right", "--no-record", "--strict-assumptions"], &dir);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("violated assumptions"),
+        "{}",
+        text(&o)
+    );
 }
 
 #[test]

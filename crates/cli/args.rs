@@ -61,6 +61,21 @@ pub struct Args {
     #[arg(long)]
     pub no_record: bool,
 
+    /// Thresholds of the assumption checks of the linear model (tires push only, small angles,
+    /// linearity, roll decoupling, engine damping, step margin, the paper's coefficients). Default:
+    /// assumptions.toml beside the scenarios folder, when it exists. Violated assumptions are
+    /// findings, reported beside the checks, not failures (see --strict-assumptions).
+    #[arg(long, value_name = "FILE", conflicts_with = "no_assumptions")]
+    pub assumptions: Option<PathBuf>,
+
+    /// Skip the assumption checks.
+    #[arg(long)]
+    pub no_assumptions: bool,
+
+    /// Count a violated assumption as a failure (exit code 1).
+    #[arg(long, conflicts_with = "no_assumptions")]
+    pub strict_assumptions: bool,
+
     /// Worker threads for the runs (default: the available parallelism).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,

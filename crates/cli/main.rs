@@ -8,12 +8,14 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, anyhow, bail};
 use clap::Parser;
 use ridecheck_machine::Machine;
 use ridecheck_record::{RecordOptions, check_output_dir, write_recording};
+use ridecheck_validate::ridecheck_assumptions::{Assumption, Thresholds, check_machine};
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::{ScenarioReport, recording, report, scenario};
 
@@ -110,10 +112,28 @@ fn run(args: Args) -> anyhow::Result<u8> {
     }
     std::fs::create_dir_all(&args.out).with_context(|| format!("--out: {}: cannot create", args.out.display()))?;
 
+    // Thresholds of the assumption checks: the file given, or the default one when it exists.
+    let thresholds = if args.no_assumptions {
+        None
+    } else {
+        let default = args.scenarios_dir.join("../assumptions.toml");
+        match &args.assumptions {
+            Some(p) => Some(Thresholds::load(p)?),
+            None if default.is_file() => Some(Thresholds::load(&default)?),
+            None if args.strict_assumptions => {
+                bail!(
+                    "--strict-assumptions: no thresholds file {} (give --assumptions FILE)",
+                    default.display()
+                )
+            }
+            None => None,
+        }
+    };
     let options = RunOptions {
         dt_s: args.dt,
         compensate_damping: !args.uncompensated,
         workers: args.jobs.unwrap_or(RunOptions::default().workers),
+        assumptions: thresholds.clone().map(Arc::new),
     };
     let bar = progress::Bar::new();
     let reports = ridecheck_validate::run_scenarios(scenarios, &options, &|d, t, s| bar.update(d, t, s))?;
@@ -130,8 +150,34 @@ fn run(args: Args) -> anyhow::Result<u8> {
     for l in report::paper_markdown(&machine).lines() {
         writeln!(out, "   {l}")?;
     }
+    let machine_assumptions = thresholds
+        .as_ref()
+        .map(|th| check_machine("machine", &machine, th))
+        .unwrap_or_default();
+    if !machine_assumptions.is_empty() {
+        writeln!(out, "== assumptions of the machine (findings, not failures)")?;
+        for a in &machine_assumptions {
+            writeln!(
+                out,
+                "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
+                a.assumption,
+                if a.holds { "holds" } else { "VIOLATED" },
+                report::num(a.value),
+                report::num(a.threshold),
+                a.unit,
+                a.detail
+            )?;
+        }
+    }
+    let all_assumptions: Vec<&Assumption> = reports
+        .iter()
+        .flat_map(|r| r.results.iter().flat_map(|c| &c.assumptions))
+        .chain(&machine_assumptions)
+        .collect();
+    let violated: Vec<&&Assumption> = all_assumptions.iter().filter(|a| !a.holds).collect();
     let total: usize = reports.iter().map(ScenarioReport::check_count).sum();
     let failed: usize = reports.iter().map(ScenarioReport::failed_count).sum();
+    let failed_run = failed > 0 || (args.strict_assumptions && !violated.is_empty());
 
     let header = format!(
         "Scenarios from {}; twin {}; {} workers.",
@@ -143,11 +189,21 @@ fn run(args: Args) -> anyhow::Result<u8> {
         },
         options.workers
     );
-    let md = report::markdown(&reports, &machine, &header);
+    let mut md = report::markdown(&reports, &machine, &header);
+    if !machine_assumptions.is_empty() {
+        md.push_str("\n## Assumptions of the machine (findings, not failures)\n\n");
+        md.push_str(&report::assumptions_table(
+            &machine_assumptions.iter().collect::<Vec<_>>(),
+        ));
+    }
     let report_path = args.out.join("report.md");
     write_atomic(&report_path, &md)?;
     if let Some(json_path) = &args.json {
-        let doc = report::json(&reports, &machine, Vec::new());
+        let doc = report::json(
+            &reports,
+            &machine,
+            all_assumptions.iter().map(|a| report::assumption_json(a)).collect(),
+        );
         write_atomic(json_path, &serde_json::to_string_pretty(&doc)?)?;
     }
     if record {
@@ -162,9 +218,16 @@ fn run(args: Args) -> anyhow::Result<u8> {
 
     writeln!(
         out,
-        "\n{}: {total} checks, {failed} failed, {} scenarios; report {}; wall time {:.1} s (runs {:.1} s)",
-        if failed == 0 { "PASS" } else { "FAIL" },
+        "\n{}: {total} checks, {failed} failed, {} scenarios; assumptions {} checked, {} violated{}; report {}; wall time {:.1} s (runs {:.1} s)",
+        if failed_run { "FAIL" } else { "PASS" },
         reports.len(),
+        all_assumptions.len(),
+        violated.len(),
+        if args.strict_assumptions {
+            " (strict)"
+        } else {
+            " (findings)"
+        },
         report_path.display(),
         start.elapsed().as_secs_f64(),
         run_s
@@ -185,8 +248,14 @@ fn run(args: Args) -> anyhow::Result<u8> {
             }
         }
     }
+    if args.strict_assumptions && !violated.is_empty() {
+        writeln!(out, "violated assumptions (--strict-assumptions):")?;
+        for a in &violated {
+            writeln!(out, "  {} {}: {}", a.scenario, a.assumption, a.detail)?;
+        }
+    }
     print_stdout(&out)?;
-    Ok(if failed == 0 { 0 } else { 1 })
+    Ok(if failed_run { 1 } else { 0 })
 }
 
 /// Prints the text; a closed stdout (`validate --all | head`) is not an error of the run, so the

@@ -361,6 +361,8 @@ mod tests {
                         field_error: FieldError::default(),
                     }),
                     identified,
+                    assumptions: Vec::new(),
+                    unilateral: None,
                     twin_config: twin_config(s, &RunOptions::default()),
                     output_dt_s: dt,
                     wall_s: 0.0,

@@ -30,6 +30,8 @@ pub mod scenario;
 
 use std::path::{Path, PathBuf};
 
+pub use ridecheck_assumptions;
+
 use ridecheck_machine::LoadError;
 
 use crate::evaluate::{Row, evaluate};

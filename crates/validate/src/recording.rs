@@ -68,6 +68,13 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
                 scene: Some(&t.scene),
             });
         }
+        if let Some(u) = &c.unilateral {
+            runs.push(ModelRun {
+                label: "unilateral",
+                trace: &u.trace,
+                scene: Some(&u.scene),
+            });
+        }
     }
     let heightfield = r.results.iter().find_map(|c| c.twin.as_ref().map(|t| &t.heightfield));
     let mut bars = Vec::new();

@@ -7,6 +7,8 @@ use ridecheck_machine::{Coord, Machine};
 use ridecheck_model::{Matrices, Variant, modes, printed_eq7_departures};
 use serde_json::{Value, json};
 
+use ridecheck_assumptions::Assumption;
+
 use crate::ScenarioReport;
 use crate::evaluate::Row;
 
@@ -316,6 +318,18 @@ pub fn terminal(r: &ScenarioReport) -> String {
     }
     let rows: Vec<Vec<String>> = r.rows.iter().map(|row| row_cells(row).to_vec()).collect();
     out.push_str(&pad_table(&HEADERS, &rows));
+    for a in r.results.iter().flat_map(|c| &c.assumptions) {
+        let _ = writeln!(
+            out,
+            "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
+            a.assumption,
+            if a.holds { "holds" } else { "VIOLATED" },
+            num(a.value),
+            num(a.threshold),
+            a.unit,
+            a.detail
+        );
+    }
     for row in r.rows.iter().filter(|row| row.failed()) {
         let v = row.verdict.as_ref().expect("failed rows have a verdict");
         let _ = writeln!(
@@ -399,6 +413,11 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
         let cells = row_cells(row);
         let _ = writeln!(s, "| {} |", cells.join(" | "));
     }
+    let assumptions: Vec<&Assumption> = r.results.iter().flat_map(|c| &c.assumptions).collect();
+    if !assumptions.is_empty() {
+        s.push_str("\nAssumptions of the linear model (findings, not failures):\n\n");
+        s.push_str(&assumptions_table(&assumptions));
+    }
     let mut whys: Vec<(&str, &str)> = sc
         .checks
         .iter()
@@ -427,6 +446,38 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
         }
     }
     s
+}
+
+/// A markdown table of assumption verdicts.
+pub fn assumptions_table(list: &[&Assumption]) -> String {
+    let mut s = String::from("| assumption | holds | value | threshold | unit | detail |\n|---|---|---|---|---|---|\n");
+    for a in list {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} |",
+            a.assumption,
+            if a.holds { "yes" } else { "**no**" },
+            num(a.value),
+            num(a.threshold),
+            a.unit,
+            a.detail.replace('|', "/")
+        );
+    }
+    s
+}
+
+/// One assumption verdict as JSON: `scenario`, `assumption`, `value`, `threshold`, `unit`,
+/// `holds`, `detail`.
+pub fn assumption_json(a: &Assumption) -> Value {
+    json!({
+        "scenario": a.scenario,
+        "assumption": a.assumption,
+        "value": a.value,
+        "threshold": a.threshold,
+        "unit": a.unit,
+        "holds": a.holds,
+        "detail": a.detail,
+    })
 }
 
 /// A machine as JSON (resolved parameters, SI).

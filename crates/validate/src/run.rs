@@ -1,9 +1,10 @@
 //! Running both models on every case of the scenarios, on a small work queue of threads.
 
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
+use ridecheck_assumptions::{Assumption, ScenarioRun, Thresholds, check_scenario};
 use ridecheck_machine::Trace;
 use ridecheck_model::{Matrices, Modes, Variant, modes, response};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun, simulate};
@@ -16,7 +17,7 @@ use crate::scenario::{Case, Scenario};
 pub const IDENTIFY_DT_S: f64 = 2e-3;
 
 /// Settings of a run that come from the command line.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RunOptions {
     /// Twin step override, s (`--dt`).
     pub dt_s: Option<f64>,
@@ -24,6 +25,8 @@ pub struct RunOptions {
     pub compensate_damping: bool,
     /// Worker threads.
     pub workers: usize,
+    /// Thresholds of the assumption checks (issue 6); `None` skips them.
+    pub assumptions: Option<Arc<Thresholds>>,
 }
 
 impl Default for RunOptions {
@@ -32,6 +35,7 @@ impl Default for RunOptions {
             dt_s: None,
             compensate_damping: true,
             workers: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            assumptions: None,
         }
     }
 }
@@ -91,6 +95,11 @@ pub struct CaseResult {
     /// The twin's modes identified from its free response, in the order heave, pitch, roll
     /// (labelled by the nearest analytic pulsation), when the scenario asks for modes.
     pub identified: Option<Result<[IdentifiedMode; 3], IdentifyError>>,
+    /// Verdicts of the assumption checks ([`ridecheck_assumptions::check_scenario`]) for
+    /// single-run scenarios, when thresholds were given.
+    pub assumptions: Vec<Assumption>,
+    /// The unilateral twin's run of the assumption checks (scenarios with a road).
+    pub unilateral: Option<TwinRun>,
     /// The twin settings used.
     pub twin_config: TwinConfig,
     /// Sample step of both traces, s.
@@ -211,6 +220,28 @@ pub fn run_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Resul
         }
         twin = Some(run);
     }
+    let mut assumptions = Vec::new();
+    let mut unilateral = None;
+    // Single-run scenarios only: a sweep or a multi-case scenario repeats runs checked elsewhere.
+    if let (Some(th), Some(tw), None, None) = (&options.assumptions, &twin, &scenario.sweep, &case.case) {
+        let run = ScenarioRun {
+            scenario: &scenario.name,
+            machine: m,
+            terrain: &case.terrain,
+            initial: case.initial,
+            duration_s: case.duration_s,
+            twin_config: &config,
+            analytic: &analytic,
+            twin: &tw.trace,
+        };
+        let checked = check_scenario(&run, th).map_err(|error| RunError::Twin {
+            scenario: scenario.name.clone(),
+            file: scenario.file.clone(),
+            error,
+        })?;
+        assumptions = checked.assumptions;
+        unilateral = checked.unilateral;
+    }
     Ok(CaseResult {
         case: case.clone(),
         modes: derived,
@@ -218,6 +249,8 @@ pub fn run_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Resul
         analytic,
         twin,
         identified,
+        assumptions,
+        unilateral,
         twin_config: config,
         output_dt_s,
         wall_s: start.elapsed().as_secs_f64(),
@@ -255,7 +288,18 @@ pub fn run_all(
     // Longest first: simulated time of twin runs (analytic-only points are cheap).
     let cost = |&(s, c): &(usize, usize)| {
         let case = &scenarios[s].cases[c];
-        if case.twin { case.duration_s } else { 0.0 }
+        let sc = &scenarios[s];
+        // The assumption checks run the twin twice more (unilateral, a tenth of the input) on roads.
+        let reruns = if options.assumptions.is_some()
+            && sc.sweep.is_none()
+            && case.case.is_none()
+            && !matches!(case.terrain, ridecheck_machine::Terrain::Flat)
+        {
+            3.0
+        } else {
+            1.0
+        };
+        if case.twin { reruns * case.duration_s } else { 0.0 }
     };
     jobs.sort_by(|a, b| cost(b).total_cmp(&cost(a)).then(a.cmp(b)));
     let total = jobs.len();
