@@ -243,6 +243,15 @@ fn peaks(trace: &Trace) -> [f64; 4] {
 
 const PEAK_NAMES: [&str; 4] = ["heave", "pitch", "roll", "accel"];
 
+/// A coordinate whose peak corner excursion is below this fraction of the largest coordinate's is
+/// "not excited" for the linearity check: its relative error would divide round-off by round-off.
+const NEGLIGIBLE_EXCURSION_FRACTION: f64 = 1e-3;
+
+/// Lever arms that turn (z, th1, th2) into corner excursions, m: 1, max(l1, l2), l.
+fn excursion_levers_m(m: &Machine) -> [f64; 3] {
+    [1.0, m.l1_m.max(m.l2_m), m.half_track_m]
+}
+
 /// Whether the road and the initial state are left/right symmetric, so that roll must stay zero.
 fn is_symmetric(terrain: &Terrain, initial: &InitialState) -> bool {
     let road = match terrain {
@@ -311,7 +320,14 @@ pub fn check_scenario(run: &ScenarioRun, th: &Thresholds) -> Result<ScenarioAssu
         let uni = ridecheck_twin::simulate(run.machine, run.terrain, run.initial, run.duration_s, &config)?;
         let lin = peaks(run.analytic);
         let one = peaks(&uni.trace);
-        let rel: Vec<f64> = (0..4).map(|i| relative(lin[i], one[i])).collect();
+        // Coordinates compared as corner excursions; one that neither model excites (roll on a
+        // symmetric road: round-off) is left out, as in the linearity check. Acceleration always counts.
+        let lever_m = excursion_levers_m(run.machine);
+        let largest_m = (0..3).map(|i| lin[i].max(one[i]) * lever_m[i]).fold(0.0, f64::max);
+        let excited = |i: usize| i == 3 || lin[i].max(one[i]) * lever_m[i] >= NEGLIGIBLE_EXCURSION_FRACTION * largest_m;
+        let rel: Vec<f64> = (0..4)
+            .map(|i| if excited(i) { relative(lin[i], one[i]) } else { 0.0 })
+            .collect();
         let (worst_i, worst_rel) = rel
             .iter()
             .copied()
@@ -325,13 +341,17 @@ pub fn check_scenario(run: &ScenarioRun, th: &Thresholds) -> Result<ScenarioAssu
             .fold(f64::INFINITY, f64::min);
         let parts: Vec<String> = (0..4)
             .map(|i| {
-                format!(
-                    "{} linear {:.4e} vs unilateral {:.4e} ({:+.1}%)",
-                    PEAK_NAMES[i],
-                    lin[i],
-                    one[i],
-                    100.0 * rel[i]
-                )
+                if excited(i) {
+                    format!(
+                        "{} linear {:.4e} vs unilateral {:.4e} ({:+.1}%)",
+                        PEAK_NAMES[i],
+                        lin[i],
+                        one[i],
+                        100.0 * rel[i]
+                    )
+                } else {
+                    format!("{} not excited ({:.1e} vs {:.1e})", PEAK_NAMES[i], lin[i], one[i])
+                }
             })
             .collect();
         out.push(Assumption {
@@ -396,12 +416,24 @@ pub fn check_scenario(run: &ScenarioRun, th: &Thresholds) -> Result<ScenarioAssu
         let small_run = ridecheck_twin::simulate(m, &small_terrain, small_initial, run.duration_s, run.twin_config)?;
         let mut worst: (f64, &str) = (0.0, "heave");
         let n = run.twin.len().min(small_run.trace.len());
+        // Each coordinate's peak as a corner excursion (z; max(l1, l2) th1; l th2), so coordinates
+        // can be compared; one whose excursion is negligible against the largest (roll on a
+        // symmetric road: round-off) has no meaningful relative error and is left out.
+        let lever_m = excursion_levers_m(m);
+        let peaks: Vec<f64> = Coord::ALL
+            .iter()
+            .map(|c| peak_abs(run.twin.q[..n].iter().map(|q| q[c.index()])))
+            .collect();
+        let largest_m = (0..3).map(|i| peaks[i] * lever_m[i]).fold(0.0, f64::max);
         let mut parts = Vec::new();
         for c in Coord::ALL {
             let i = c.index();
-            let peak = peak_abs(run.twin.q[..n].iter().map(|q| q[i]));
+            if peaks[i] * lever_m[i] < NEGLIGIBLE_EXCURSION_FRACTION * largest_m || peaks[i] == 0.0 {
+                parts.push(format!("{} not excited", c.name()));
+                continue;
+            }
             let err = peak_abs((0..n).map(|k| run.twin.q[k][i] - small_run.trace.q[k][i] / SCALE));
-            let rel = if peak > 0.0 { err / peak } else { 0.0 };
+            let rel = err / peaks[i];
             parts.push(format!("{} {:.3e}", c.name(), rel));
             if rel > worst.0 {
                 worst = (rel, c.name());
