@@ -12,7 +12,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-RERUN_VERSION=0.36.3
 rrd=${1:-recordings/bump-front-right.rrd}
 png=${2:-docs/screenshot-bump-front-right.png}
 venv=${RIDECHECK_VENV:-$HOME/.cache/ridecheck/venv}
@@ -33,11 +32,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-if ! "$venv/bin/python" -c "import importlib.metadata as m, sys; sys.exit(m.version('rerun-sdk') != '$RERUN_VERSION')" 2>/dev/null; then
-  python3 -m venv "$venv"
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "rerun-sdk==$RERUN_VERSION"
-fi
-
+# The venv of .ci/verify-recordings (created there if missing).
+RIDECHECK_VENV=$venv .ci/verify-recordings --install-only
 mkdir -p "$(dirname "$png")"
 rm -f "$png"
 set +e

@@ -12,7 +12,7 @@ use rerun::RecordingStream;
 use rerun::blueprint::components::{ContainerKind, PanelState};
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, RecordingId};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimeAxis, TimePanelBlueprint, ViewBlueprint, ViewContents,
     ViewportBlueprint,
 };
 use rerun::external::re_sdk_types::blueprint::components as bpc;
@@ -338,6 +338,19 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
                     .with_space_origin(origin.as_str()),
             )
             .map_err(rerun_err)?;
+            if *class == "TimeSeries" {
+                // The whole range of the timeline, not a window that follows the time cursor (the
+                // default on a sequence timeline such as a sweep's).
+                let whole = rerun::datatypes::TimeRange {
+                    start: rerun::datatypes::TimeRangeBoundary::Infinite,
+                    end: rerun::datatypes::TimeRangeBoundary::Infinite,
+                };
+                bp.log(
+                    format!("{path}/TimeAxis"),
+                    &TimeAxis::new().with_view_range(bpc::TimeRange(whole)),
+                )
+                .map_err(rerun_err)?;
+            }
             if let Some(eye) = eye {
                 bp.log(
                     format!("{path}/EyeControls3D"),
@@ -428,7 +441,9 @@ pub fn send_blueprint(rec: &RecordingStream, content: &RecordingContent) -> Resu
         "time_panel",
         &TimePanelBlueprint::new()
             .with_state(PanelState::Collapsed)
-            .with_timeline(bpc::TimelineName(timeline.as_str().into())),
+            .with_timeline(bpc::TimelineName(timeline.as_str().into()))
+            // Paused, so that the plots show the whole run rather than follow a playing cursor.
+            .with_play_state(bpc::PlayState::Paused),
     )
     .map_err(rerun_err)?;
     bp.flush_blocking().map_err(rerun_err)?;

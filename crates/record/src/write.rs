@@ -525,8 +525,9 @@ fn log_bars(rec: &RecordingStream, bars: &crate::Bars) -> Result<(), RecordError
         )
         .map_err(rerun_err)?;
     }
+    // No heading: the view's title names the table, and the rows must fit a short view.
     let mut md = format!(
-        "## {}\n\n| | {} |\n|---|{}\n",
+        "| {} | {} |\n|---|{}\n",
         bars.name,
         bars.series
             .iter()
