@@ -17,7 +17,8 @@ use clap::Parser;
 #[command(name = "validate", version, about, long_about)]
 pub struct Args {
     /// Scenarios to run: names of files in the scenarios folder (`free-damped`) or paths to
-    /// scenario files.
+    /// scenario files. `validate assumptions` runs every scenario and reports only the assumption
+    /// checks (may the linear model be trusted?), per scenario, holds or violated.
     #[arg(value_name = "SCENARIO", required_unless_present_any = ["all", "list"])]
     pub scenarios: Vec<String>,
 

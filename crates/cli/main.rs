@@ -39,9 +39,20 @@ fn main() -> ExitCode {
     }
 }
 
+/// Whether the command is `validate assumptions`: every scenario, reporting the assumption checks
+/// (unless the scenarios folder holds a scenario of that name).
+fn is_assumptions_command(args: &Args) -> bool {
+    args.scenarios.len() == 1
+        && args.scenarios[0] == ASSUMPTIONS_COMMAND
+        && !args.scenarios_dir.join(format!("{ASSUMPTIONS_COMMAND}.toml")).is_file()
+}
+
+/// The positional word that asks for the assumption report.
+const ASSUMPTIONS_COMMAND: &str = "assumptions";
+
 /// The scenario files asked for: names in the folder or paths.
 fn scenario_files(args: &Args) -> anyhow::Result<Vec<PathBuf>> {
-    if args.all || args.list {
+    if args.all || args.list || is_assumptions_command(args) {
         let files = scenario::list_dir(&args.scenarios_dir)?;
         if files.is_empty() {
             bail!("{}: no scenario files (*.toml)", args.scenarios_dir.display());
@@ -89,6 +100,10 @@ fn run(args: Args) -> anyhow::Result<u8> {
     }
     if args.jobs == Some(0) {
         bail!("--jobs: must be >= 1");
+    }
+    let assumptions_only = is_assumptions_command(&args);
+    if assumptions_only && args.no_assumptions {
+        bail!("`validate assumptions` and --no-assumptions contradict each other");
     }
     let files = scenario_files(&args)?;
     let scenarios = ridecheck_validate::load_all(&files, args.machine.as_deref())?;
@@ -141,14 +156,20 @@ fn run(args: Args) -> anyhow::Result<u8> {
 
     let mut out = String::new();
     for r in &reports {
-        writeln!(out, "{}", report::terminal(r))?;
+        if assumptions_only {
+            writeln!(out, "{}", report::assumptions_terminal(r))?;
+        } else {
+            writeln!(out, "{}", report::terminal(r))?;
+        }
     }
-    writeln!(
-        out,
-        "== paper: printed eq. (7) and eq. (6) against the derivation (findings, not failures)"
-    )?;
-    for l in report::paper_markdown(&machine).lines() {
-        writeln!(out, "   {l}")?;
+    if !assumptions_only {
+        writeln!(
+            out,
+            "== paper: printed eq. (7) and eq. (6) against the derivation (findings, not failures)"
+        )?;
+        for l in report::paper_markdown(&machine).lines() {
+            writeln!(out, "   {l}")?;
+        }
     }
     let machine_assumptions = thresholds
         .as_ref()
@@ -157,16 +178,7 @@ fn run(args: Args) -> anyhow::Result<u8> {
     if !machine_assumptions.is_empty() {
         writeln!(out, "== assumptions of the machine (findings, not failures)")?;
         for a in &machine_assumptions {
-            writeln!(
-                out,
-                "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
-                a.assumption,
-                if a.holds { "holds" } else { "VIOLATED" },
-                report::num(a.value),
-                report::num(a.threshold),
-                a.unit,
-                a.detail
-            )?;
+            writeln!(out, "{}", report::assumption_line(a))?;
         }
     }
     let all_assumptions: Vec<&Assumption> = reports

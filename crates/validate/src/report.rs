@@ -319,16 +319,7 @@ pub fn terminal(r: &ScenarioReport) -> String {
     let rows: Vec<Vec<String>> = r.rows.iter().map(|row| row_cells(row).to_vec()).collect();
     out.push_str(&pad_table(&HEADERS, &rows));
     for a in r.results.iter().flat_map(|c| &c.assumptions) {
-        let _ = writeln!(
-            out,
-            "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
-            a.assumption,
-            if a.holds { "holds" } else { "VIOLATED" },
-            num(a.value),
-            num(a.threshold),
-            a.unit,
-            a.detail
-        );
+        let _ = writeln!(out, "{}", assumption_line(a));
     }
     for row in r.rows.iter().filter(|row| row.failed()) {
         let v = row.verdict.as_ref().expect("failed rows have a verdict");
@@ -340,6 +331,38 @@ pub fn terminal(r: &ScenarioReport) -> String {
             v.tolerance,
             v.why
         );
+    }
+    out
+}
+
+/// One assumption verdict as a terminal line.
+pub fn assumption_line(a: &Assumption) -> String {
+    format!(
+        "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
+        a.assumption,
+        if a.holds { "holds" } else { "VIOLATED" },
+        num(a.value),
+        num(a.threshold),
+        a.unit,
+        a.detail
+    )
+}
+
+/// The assumption verdicts of one scenario for the terminal (`validate assumptions`).
+pub fn assumptions_terminal(r: &ScenarioReport) -> String {
+    let s = &r.scenario;
+    let list: Vec<&Assumption> = r.results.iter().flat_map(|c| &c.assumptions).collect();
+    let violated = list.iter().filter(|a| !a.holds).count();
+    let mut out = format!(
+        "== {} [{}]  assumptions: {} checked, {} violated\n   {}\n",
+        s.name,
+        s.cites,
+        list.len(),
+        violated,
+        s.description
+    );
+    for a in list {
+        let _ = writeln!(out, "{}", assumption_line(a));
     }
     out
 }
