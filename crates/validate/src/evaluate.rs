@@ -3,7 +3,7 @@
 
 use ridecheck_machine::{Coord, Wheel};
 
-use crate::compare::{dlc, history_error, peak, relative_error, rms};
+use crate::compare::{dlc, history_error, peak, peak_like, relative_error, rms};
 use crate::run::CaseResult;
 use crate::scenario::{CheckSpec, ErrorKind, Scenario};
 
@@ -233,7 +233,7 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
         };
         if scenario.wants(q) {
             let pa = peak(t, &xa);
-            let pb = xb.as_ref().map(|xb| peak(&twin_trace.expect("twin").t_s, xb));
+            let pb = xb.as_ref().map(|xb| peak_like(pa, &twin_trace.expect("twin").t_s, xb));
             let mut row = Row::new(q, c.unit(), pa.value, pb.map(|p| p.value));
             row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
             rows.push(row);
@@ -243,7 +243,7 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     let acc = |tr: &ridecheck_machine::Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
     if scenario.wants("peak_accel_m_s2") {
         let pa = peak(t, &acc(a));
-        let pb = twin_trace.map(|tr| peak(&tr.t_s, &acc(tr)));
+        let pb = twin_trace.map(|tr| peak_like(pa, &tr.t_s, &acc(tr)));
         let mut row = Row::new("peak_accel_m_s2", "m/s^2", pa.value, pb.map(|p| p.value));
         row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
         rows.push(row);
