@@ -273,3 +273,57 @@ fn an_unwritable_output_folder_is_refused_before_any_run() {
     assert!(!String::from_utf8_lossy(&o.stdout).contains("peak_z_m"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
+    // Every scenario file of the folder, so that a new scenario (a multi-case one, a sweep) is
+    // recorded and read back too: each run's series hold one sample per tick of the default rate
+    // and the report is the scenario's.
+    let dir = temp_dir("every");
+    let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
+    assert!(files.len() >= 10, "{files:?}");
+    let reports = ridecheck_validate::validate(&files, None, &RunOptions::default(), &|_, _, _| {}).unwrap();
+    for r in &reports {
+        let labels = recording::labels(r);
+        let content = recording::content(r, &labels);
+        let (d, _) = write_and_read(r, &dir);
+        let name = &r.scenario.name;
+        assert_eq!(d.application_id.as_deref(), Some(name.as_str()));
+        assert_eq!(
+            d.entity("report").and_then(|e| e.text.clone()),
+            Some(content.report_markdown.clone())
+        );
+        assert!(d.blueprint_activated, "{name}");
+        for run in &content.runs {
+            let want = decimate(&run.trace.t_s, DEFAULT_RATE_HZ).len();
+            for q in ["heave", "pitch", "roll", "accel"] {
+                let e = d
+                    .entity(&format!("{q}/{}", run.label))
+                    .unwrap_or_else(|| panic!("{name}: no {q}/{}", run.label));
+                assert_eq!(e.scalars.len(), want, "{name}: {q}/{}", run.label);
+            }
+            let body = d.entity(&format!("world/{}/chassis", run.label));
+            assert!(
+                body.is_some_and(|b| !b.translations.is_empty()),
+                "{name}: {} has no pose",
+                run.label
+            );
+        }
+        for bars in &content.bars {
+            for (label, _) in &bars.series {
+                assert!(
+                    d.entity(&format!("bars/{}/{label}", bars.name)).is_some(),
+                    "{name}: bars {label}"
+                );
+            }
+        }
+        for sweep in &content.sweeps {
+            for (label, points) in &sweep.series {
+                let e = d.entity(&format!("sweeps/{}/{label}", sweep.name)).unwrap();
+                assert_eq!(e.scalars.len(), points.len(), "{name}: sweep {} {label}", sweep.name);
+            }
+        }
+        let _ = std::fs::remove_file(dir.join(format!("{name}.rrd")));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

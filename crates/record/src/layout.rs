@@ -338,9 +338,9 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
                     .with_space_origin(origin.as_str()),
             )
             .map_err(rerun_err)?;
-            if *class == "TimeSeries" {
-                // The whole range of the timeline, not a window that follows the time cursor (the
-                // default on a sequence timeline such as a sweep's).
+            if *class == "TimeSeries" && origin.starts_with("/sweeps/") {
+                // The whole range of the parameter, not a window around the time cursor (the
+                // default on a sequence timeline; on `sim_time` the default is the whole run).
                 let whole = rerun::datatypes::TimeRange {
                     start: rerun::datatypes::TimeRangeBoundary::Infinite,
                     end: rerun::datatypes::TimeRangeBoundary::Infinite,
