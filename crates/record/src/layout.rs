@@ -157,7 +157,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
         let eye = eye_for(content);
         left.push(Node::View {
             class: "3D",
-            name: "3-D scene (z up): twin solid, analytic see-through".to_string(),
+            name: "3-D scene (z up): twins solid, analytic see-through".to_string(),
             origin: "/world".to_string(),
             eye,
         });
@@ -442,8 +442,9 @@ pub fn send_blueprint(rec: &RecordingStream, content: &RecordingContent) -> Resu
         &TimePanelBlueprint::new()
             .with_state(PanelState::Collapsed)
             .with_timeline(bpc::TimelineName(timeline.as_str().into()))
-            // Paused, so that the plots show the whole run rather than follow a playing cursor.
-            .with_play_state(bpc::PlayState::Paused),
+            // Following: the time cursor opens at the end of the run (not playing from zero, where
+            // every body is at rest and they all coincide).
+            .with_play_state(bpc::PlayState::Following),
     )
     .map_err(rerun_err)?;
     bp.flush_blocking().map_err(rerun_err)?;
