@@ -146,9 +146,10 @@ impl std::error::Error for RecordError {}
 /// Writes `content` to `path` (under a temporary name, renamed when the file is finished).
 ///
 /// The stream is created with `.enabled(true)`, so `RERUN=off` in the environment cannot turn it
-/// into a no-op that leaves an empty file. The temporary file `.<name>.partial-<pid>` lives in the
-/// same folder (so the rename is atomic) and is removed if anything fails; it is renamed only after
-/// the stream was flushed and dropped, which is when rerun writes the file's footer.
+/// into a no-op that leaves an empty file. The temporary file `.<pid>-<name>.partial` (e.g.
+/// `.4242-bump.rrd.partial`, which `.gitignore` matches) lives in the same folder (so the rename is
+/// atomic) and is removed if anything fails; it is renamed only after the stream was flushed and
+/// dropped, which is when rerun writes the file's footer.
 pub fn write_recording(
     path: &Path,
     content: &RecordingContent,
@@ -168,7 +169,7 @@ pub fn write_recording(
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    let tmp = dir.join(format!(".{file_name}.partial-{}", std::process::id()));
+    let tmp = dir.join(format!(".{}-{file_name}.partial", std::process::id()));
     let written = write_stream(&tmp, content, options);
     if let Err(e) = written {
         let _ = std::fs::remove_file(&tmp);
