@@ -10,6 +10,9 @@
 //! corner rises by x sin th1 - y sin th2 cos th1, the springs act at the rotated corners), the model
 //! is its linearization. The test `paper_bump_difference_is_geometry_not_numerics` shows it: the
 //! difference does not move when the step shrinks, and falls as the square of the bump height.
+//!
+//! A kink of the road (a jump of its slope: the start of the forced sine, both ends of a bump) must
+//! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`).
 
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{Variant, response};
@@ -202,4 +205,157 @@ fn paper_bump_difference_is_geometry_not_numerics() {
         coarse[Coord::Roll.index()]
     );
     let _ = TireModel::Linear;
+}
+
+/// Relative agreement of the twin's peak |z''| with the model's: the tolerance the validate scenario
+/// sensitivity-damping uses for peak_accel (validation/scenarios, 2e-3 relative).
+const PEAK_ACCEL_TOLERANCE: f64 = 2e-3;
+
+/// Window around each road kink, in steps (t - t_kink in (-BEFORE, AFTER) dt), left out of the
+/// trace-wide z'' and force comparisons. The model takes the one-sided (post-kink) road rate and q''
+/// at the kink; the twin's road rate is the secant of the step before the sample and its q'' a
+/// central difference over two steps, so the samples whose difference spans the kink differ by up
+/// to half the jump; the road's centring impulse c (h/2) (jump) lies in the kink's step (or the
+/// two steps of the road's second difference when the kink falls between samples), whose mean
+/// acceleration the next sample's velocity correction uses: q'' two samples after an on-sample
+/// kink is off by about (h / 4 dt) (jump / 8), 0.8 % of the jump (measured 0.021 m/s^2 on the
+/// soft-tire sine at c = 5000).
+const KINK_BEFORE_STEPS: f64 = 1.0;
+/// See [`KINK_BEFORE_STEPS`].
+const KINK_AFTER_STEPS: f64 = 2.5;
+
+/// Largest |twin - model| of z'' and of each dynamic tire force over the run, relative to the
+/// model's peaks, outside the windows around the kink times (`KINK_BEFORE_STEPS`); and the peaks of |z''|.
+struct KinkComparison {
+    peak_accel_twin: f64,
+    peak_accel_model: f64,
+    accel_error_over_peak: f64,
+    force_error_over_peak: f64,
+}
+
+fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], duration_s: f64) -> KinkComparison {
+    let config = TwinConfig::default();
+    let twin = simulate(machine, terrain, InitialState::REST, duration_s, &config).expect("valid twin run");
+    let model = response(
+        machine,
+        Variant::Derived,
+        terrain,
+        InitialState::REST,
+        duration_s,
+        config.dt_s,
+    );
+    assert_eq!(twin.trace.len(), model.len());
+    let kink_times: Vec<f64> = ridecheck_machine::Wheel::ALL
+        .iter()
+        .flat_map(|&w| {
+            kinks_x_m
+                .iter()
+                .map(move |x| (x - machine.wheel_x_m(w)) / machine.speed_m_s)
+        })
+        .collect();
+    let near_kink = |t: f64| {
+        kink_times
+            .iter()
+            .any(|k| t - k > -KINK_BEFORE_STEPS * config.dt_s && t - k < KINK_AFTER_STEPS * config.dt_s)
+    };
+    let z = Coord::Heave.index();
+    let (mut pa_t, mut pa_m, mut ea, mut pf, mut ef) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for k in 0..twin.trace.len() {
+        let (a, b) = (twin.trace.qdd[k][z], model.qdd[k][z]);
+        pa_t = pa_t.max(a.abs());
+        pa_m = pa_m.max(b.abs());
+        let (ft, fm) = (twin.trace.dynamic_force_n(k), model.dynamic_force_n(k));
+        pf = fm.iter().fold(pf, |p, f| p.max(f.abs()));
+        // The twin's q'' is one-sided (first order) at the first and last sample: left out too.
+        let one_sided = k == 0 || k + 1 == twin.trace.len();
+        if !near_kink(twin.trace.t_s[k]) && !one_sided {
+            ea = ea.max((a - b).abs());
+            ef = ft.iter().zip(&fm).fold(ef, |e, (t, m)| e.max((t - m).abs()));
+        }
+    }
+    KinkComparison {
+        peak_accel_twin: pa_t,
+        peak_accel_model: pa_m,
+        accel_error_over_peak: ea / pa_m,
+        force_error_over_peak: ef / pf,
+    }
+}
+
+/// `linear`: the road is small enough for the model's linear geometry to hold the forces within
+/// ACCURACY (on the paper's stiff tires at 0.2 m the exact geometry moves them by up to 0.6 %,
+/// see `paper_bump_difference_is_geometry_not_numerics`), so they are compared too.
+fn check_kinks(case: &str, r: &KinkComparison, linear: bool) {
+    println!(
+        "{case}: peak |z''| twin {:.4} model {:.4} m/s^2; z'' error / peak {:.2e}, force error / peak {:.2e} (off kinks)",
+        r.peak_accel_twin, r.peak_accel_model, r.accel_error_over_peak, r.force_error_over_peak
+    );
+    let rel = (r.peak_accel_twin / r.peak_accel_model - 1.0).abs();
+    assert!(
+        rel < PEAK_ACCEL_TOLERANCE,
+        "{case}: peak |z''| differs by {rel:.3e} of the model's"
+    );
+    assert!(
+        r.accel_error_over_peak < ACCURACY,
+        "{case}: z'' error / peak {:.3e}",
+        r.accel_error_over_peak
+    );
+    assert!(
+        !linear || r.force_error_over_peak < ACCURACY,
+        "{case}: force error / peak {:.3e}",
+        r.force_error_over_peak
+    );
+}
+
+/// A kink of the road (the forced sine starting from flat: a jump of its slope) must not give the
+/// chassis a one-step spike of acceleration: the bug found by validate on the soft-tire machine
+/// (sensitivity-damping, c = 7000: twin peak z'' -45.3 m/s^2 at the kink, model +12 m/s^2).
+#[test]
+fn road_kinks_give_no_acceleration_spike() {
+    let soft_path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/machines/mmt45-soft-tires.toml");
+    let soft = Machine::load(&soft_path).expect("the soft-tire machine file loads");
+    let sine = |m: &Machine| {
+        TerrainSpec::Sinusoid {
+            amplitude_m: 0.2,
+            omega_rad_s: 5.5,
+            axle: Axle::Front,
+            reach_time_s: 0.1,
+            crest_angle_rad: 0.0,
+        }
+        .resolve(m)
+        .expect("the machine moves")
+    };
+    let sine_start = |t: &Terrain| match *t {
+        Terrain::Sinusoid { start_x_m, .. } => start_x_m,
+        _ => unreachable!(),
+    };
+    for c in [5000.0, 7000.0] {
+        let m = Machine {
+            c_n_s_m: c,
+            ..soft.clone()
+        };
+        let t = sine(&m);
+        let r = compare_at_kinks(&m, &t, &[sine_start(&t)], DURATION_S);
+        check_kinks(&format!("soft tires, c = {c}, 0.2 m forced sine"), &r, true);
+    }
+    let paper = Machine::paper_mmt45();
+    for scale in [0.1, 1.0] {
+        let t = sine(&paper).scaled(scale);
+        let r = compare_at_kinks(&paper, &t, &[sine_start(&t)], DURATION_S);
+        check_kinks(
+            &format!("paper machine, {:.2} m forced sine", 0.2 * scale),
+            &r,
+            scale < 1.0,
+        );
+    }
+    for h in [0.02, 0.2] {
+        let t = front_right_bump(&paper, h);
+        let Terrain::Bump {
+            start_x_m, length_m, ..
+        } = t
+        else {
+            unreachable!()
+        };
+        let r = compare_at_kinks(&paper, &t, &[start_x_m, start_x_m + length_m], DURATION_S);
+        check_kinks(&format!("paper machine, {h} m bump front right"), &r, h < 0.2);
+    }
 }

@@ -70,16 +70,36 @@
 //! Kick-drift keeps velocities half a substep behind positions (u_{n+1} = (d_{n+1} - d_n) / h is the
 //! rate at t_n + h/2), which costs first order in three places; a compensated run repairs each with
 //! second-order estimates. Measured on Fig. 2 with c = 800: pitch error over peak 9.5e-4 at
-//! dt = 1e-4 s and 2.9e-4 at 3e-5 s before (first order), 2.9e-5 and 1.5e-5 after (the rest is the
-//! exact geometry's nonlinearity; `examples/convergence.rs` prints the current table):
+//! dt = 1e-4 s and 2.9e-4 at 3e-5 s before (first order), 2.9e-5 and 2.4e-6 after (second order;
+//! `examples/convergence.rs` prints the current table):
 //! 1. *Damper at the wrong time.* The damper sees u(t_n + h/2) = u(t_n) + (h/2) u', which acts like a
-//!    mass (h/2) C added to M (relative error zeta p h / 2). Each tire point is raised by
-//!    c h a / (2 k) for the step, a = the joint's relative acceleration (the corner's over the last
-//!    step, the road's from its second difference), so the spring adds the missing + c (h/2) a.
+//!    mass (h/2) C added to M (relative error zeta p h / 2). For each step the motor's target (the
+//!    spring's rest length) is raised by c h a / (2 k), a = the joint's relative acceleration (the
+//!    corner's over the last step minus the road's over this one, from its second difference), so
+//!    the spring adds the missing + c (h/2) a. The road's part: the tire body's secant over the step
+//!    gives the damper the exact integral c (h_{n+1} - h_n) of the road's rate over the step, while
+//!    each substep's kick should integrate it over a window h/2 earlier; the shift takes off
+//!    c (h/2) (r_{n+1} - r_n), r the secant rates. At a kink of the profile (a jump dr of the road's
+//!    rate: the start of the forced sine, the ends of a bump, faintly every heightfield cell) the
+//!    second difference is dr / dt for one step (two when the kink falls between samples), and the
+//!    shift is the finite impulse -c (h/2) dr that puts the kink's onset half a substep earlier, as
+//!    the window does: a spring force c dr / (2 substeps) for one step (960 N on the soft tires at
+//!    c = 7000 N s/m for the 1.1 m/s kink of the 0.2 m forced sine). The shift moves no body, so the
+//!    damper, which sees only velocities, never sees it. An earlier version lifted the tire body
+//!    instead; rapier then gave the kinematic body the secant velocity of the lift, and the damper
+//!    added c (lift) / dt for one step and took it back in the next: c / (k dt) times the intended
+//!    correction (175 on those soft tires, 3.2 on the paper's), which at the sine's kink gave a
+//!    one-step z'' of -45 m/s^2 against the model's peak of +12 m/s^2, and on smooth roads an
+//!    error c^2 h a' / (2 k) that held the pitch error of Fig. 2 at 1.5e-5 at dt = 3e-5 s.
+//!    The tests `road_kinks_give_no_acceleration_spike` (tests/twin_vs_model.rs) and
+//!    `recorded_force_is_the_joint_impulse` check the scheme.
 //! 2. *Initial velocity.* The given q'(0) is read by the scheme as q'(-h/2); it is shifted by
 //!    -(h/2) q''(0), with q''(0) measured by one trial step of rapier that is then undone.
 //! 3. *Velocity output.* Samples report rapier's velocities plus (h/2) times the last step's
-//!    acceleration.
+//!    acceleration. The step's mean stands for the acceleration at its end; after a kink the step
+//!    that carries the onset impulse has a mean 1 / (2 substeps) of the jump short, so q'' (a central
+//!    difference) two samples after a kink is off by (h / 4 dt) / 8 of the jump of q'' there (0.8 %;
+//!    0.021 m/s^2 on the soft-tire sine at c = 5000 N s/m).
 //!
 //! # Output
 //! - q = (z, th1, th2): z = chassis height - RIDE_HEIGHT_M; th1, th2 from the chassis orientation
@@ -483,6 +503,8 @@ pub struct Twin {
     field_error: field::FieldErrorAcc,
     wheel_xy_m: [[f64; 2]; 4],
     static_load_n: [f64; 4],
+    /// Each motor's target without the centred-damper shift: RIDE_HEIGHT_M + F_i / k, m.
+    rest_target_m: [f64; 4],
     road_m: [f64; 4],
     road_rate_m_s: [f64; 4],
     /// Whether each tire's motor acted during the last step (always true for linear tires).
@@ -497,8 +519,8 @@ pub struct Twin {
     chassis_acc: (Vector, Vector),
     /// Chassis velocities now (rapier's): linear and angular.
     chassis_vel: (Vector, Vector),
-    /// Height of each tire body above the road (the centred-damper lift) at the end of the last step, m.
-    tire_lift_m: [f64; 4],
+    /// Centred-damper shift of each motor's target (the spring's rest length) in the last step, m.
+    centring_offset_m: [f64; 4],
 }
 
 impl Twin {
@@ -623,6 +645,7 @@ impl Twin {
             field_error,
             wheel_xy_m,
             static_load_n,
+            rest_target_m: static_load_n.map(|f| RIDE_HEIGHT_M + f / machine.k_n_m),
             road_m,
             road_rate_m_s,
             tire_on: [true; 4],
@@ -631,7 +654,7 @@ impl Twin {
             corner_acc_m_s2: [0.0; 4],
             chassis_acc: (Vector::ZERO, Vector::ZERO),
             chassis_vel: (Vector::ZERO, Vector::ZERO),
-            tire_lift_m: [0.0; 4],
+            centring_offset_m: [0.0; 4],
         })
         .map(|mut twin| {
             twin.corner_vz_m_s = twin.corner_vertical_velocities_m_s();
@@ -748,7 +771,7 @@ impl Twin {
             corner_vz_m_s: self.corner_vz_m_s,
             corner_acc_m_s2: self.corner_acc_m_s2,
             chassis_acc: self.chassis_acc,
-            tire_lift_m: self.tire_lift_m,
+            centring_offset_m: self.centring_offset_m,
         }
     }
 
@@ -767,7 +790,7 @@ impl Twin {
         self.corner_acc_m_s2 = s.corner_acc_m_s2;
         self.chassis_vel = s.chassis_vel;
         self.chassis_acc = s.chassis_acc;
-        self.tire_lift_m = s.tire_lift_m;
+        self.centring_offset_m = s.centring_offset_m;
     }
 
     /// One rapier step with the tires as they are.
@@ -777,22 +800,26 @@ impl Twin {
         let t_next = next as f64 * dt;
         let v = self.machine.speed_m_s;
         let mut road_next = [0.0; 4];
-        // Centred damper (see the crate docs): the tire point is raised by c h a / (2 k), a the
-        // joint's predicted relative acceleration over the step.
+        // Centred damper (crate docs, *Kick-drift* 1): the spring's rest length grows by c h a / (2 k),
+        // a the joint's relative acceleration (the corner's over the last step, the road's over this
+        // one from its second difference). The tire body itself stays on the road: the damper never
+        // sees the shift.
         let centre_gain_s2 = self.machine.c_n_s_m * substep_s(&self.config) / (2.0 * self.machine.k_n_m);
         for (i, &[xw, y]) in self.wheel_xy_m.iter().enumerate() {
             let x = xw + v * t_next;
             let (h, slope) = self.field.height_and_slope(x, y);
             RoadField::record_error(&mut self.field_error, &self.terrain, v, x, y, h, slope);
             road_next[i] = h;
-            let mut offset_m = 0.0;
             if self.kick_drift {
-                let road_acc = ((h - self.road_m[i]) / dt - self.road_rate_m_s[i]) / dt;
-                offset_m = centre_gain_s2 * (self.corner_acc_m_s2[i] - road_acc);
+                let road_acc_m_s2 = ((h - self.road_m[i]) / dt - self.road_rate_m_s[i]) / dt;
+                let offset_m = centre_gain_s2 * (self.corner_acc_m_s2[i] - road_acc_m_s2);
+                self.centring_offset_m[i] = offset_m;
+                if let Some(joint) = self.impulse_joints.get_mut(self.joints[i], false) {
+                    joint.data.motors[JointAxis::LinZ as usize].target_pos = self.rest_target_m[i] + offset_m;
+                }
             }
-            self.tire_lift_m[i] = offset_m;
             if let Some(tire) = self.bodies.get_mut(self.tires[i]) {
-                tire.set_next_kinematic_translation(Vector::new(x, y, h + offset_m));
+                tire.set_next_kinematic_translation(Vector::new(x, y, h));
             }
         }
         self.pipeline.step(
@@ -850,7 +877,7 @@ impl Twin {
         self.step_index = 0;
         self.road_m = road0;
         self.road_rate_m_s = rate0;
-        self.tire_lift_m = [0.0; 4];
+        self.centring_offset_m = [0.0; 4];
         self.field_error = error0;
         self.corner_vz_m_s = self.corner_vertical_velocities_m_s();
         self.corner_acc_m_s2 = corner_acc;
@@ -866,12 +893,12 @@ impl Twin {
             .map(|[x, y]| vz + omega.cross(r * Vector::new(x, y, 0.0)).z)
     }
 
-    /// How far each tire body stood above the road at the end of the last step, m: the
-    /// centred-damper lift c h a / (2 k) of a compensated run (zero otherwise). Tens of nanometres
-    /// on smooth roads; at a kink of the profile the road's rate jumps and the lift takes it as an
-    /// impulse c (h/2) (jump) for one step.
-    pub fn tire_lifts_m(&self) -> [f64; 4] {
-        self.tire_lift_m
+    /// The centred-damper shift of each motor's target in the last step, m: c h a / (2 k) with a the
+    /// corner's vertical acceleration over the step before, in a compensated run (zero otherwise).
+    /// The spring acts as if the tire point stood this much higher; the tire body does not move.
+    /// Tens of nanometres on the paper's roads.
+    pub fn centring_offsets_m(&self) -> [f64; 4] {
+        self.centring_offset_m
     }
 
     /// The force each joint's motor applied in the last substep of the last step, N (its impulse
@@ -922,9 +949,9 @@ impl Twin {
             } else {
                 0.0
             };
-            // The contact point on the road (the tire body stands the centred-damper lift above it).
+            // The contact point on the road: the tire body.
             let t = self.bodies[self.tires[i]].translation();
-            tire_points_m[i] = [t.x, t.y, self.road_m[i]];
+            tire_points_m[i] = [t.x, t.y, t.z];
         }
         TwinSample {
             t_s: self.time_s(),
@@ -953,7 +980,7 @@ struct Snapshot {
     corner_vz_m_s: [f64; 4],
     corner_acc_m_s2: [f64; 4],
     chassis_acc: (Vector, Vector),
-    tire_lift_m: [f64; 4],
+    centring_offset_m: [f64; 4],
 }
 
 /// Sign that turns the motor's impulse into the force on the chassis, up positive: rapier applies

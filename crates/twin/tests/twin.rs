@@ -237,10 +237,9 @@ fn compensation_off_shows_the_engine_damping_c_plus_k_h() {
 #[test]
 fn recorded_force_is_the_joint_impulse() {
     // The trace's force is the motor law at the end of the step. rapier's impulse over h is the
-    // force of the last substep: the spring at the start of that substep, h earlier, against a tire
-    // point lifted by the centred-damper term e (whose change over the step the damper also sees):
-    // F_impulse = F_law + k h u + k e + c (e_n - e_{n-1}) / dt, u = d' of the joint, up to
-    // c (h/2) a (the velocity correction of the sample, 0.2 N here).
+    // force of the last substep: the spring at the start of that substep, h earlier, with the
+    // motor's target shifted by the centred-damper term e: F_impulse = F_law + k h u + k e,
+    // u = d' of the joint, up to c (h/2) a (the velocity correction of the sample, 0.2 N here).
     let m = Machine::paper_mmt45();
     let config = TwinConfig::default();
     let bump = TerrainSpec::Bump {
@@ -253,22 +252,19 @@ fn recorded_force_is_the_joint_impulse() {
     .resolve(&m)
     .unwrap();
     let mut twin = Twin::new(&m, &bump, InitialState::PAPER_FIG2, 0.5, &config).unwrap();
-    let (h, dt) = (substep_s(&config), config.dt_s);
+    let h = substep_s(&config);
     const MATCH_N: f64 = 1.0;
     let mut worst = 0.0f64;
-    let mut lift_before = twin.tire_lifts_m();
     for _ in 0..twin.n_steps() {
         twin.step();
         let s = twin.sample();
         let f = twin.joint_forces_n();
-        let lift = twin.tire_lifts_m();
+        let shift = twin.centring_offsets_m();
         for i in 0..4 {
-            let lift_rate = (lift[i] - lift_before[i]) / dt;
-            let u = s.deflection_rate_m_s[i] - lift_rate;
-            let expected = s.tire_force_n[i] + m.k_n_m * (h * u + lift[i]) + m.c_n_s_m * lift_rate;
+            let u = s.deflection_rate_m_s[i];
+            let expected = s.tire_force_n[i] + m.k_n_m * (h * u + shift[i]);
             worst = worst.max((f[i] - expected).abs());
         }
-        lift_before = lift;
     }
     assert!(worst < MATCH_N, "impulse vs motor law: {worst} N");
 }
