@@ -434,13 +434,20 @@ fn box_geometry(machine: &Machine) -> (f64, [f64; 3]) {
     (center_x, half)
 }
 
-/// Stride (same along x and y) that keeps the terrain mesh under [`MAX_TERRAIN_VERTICES`].
-pub fn terrain_stride(grid: &HeightGrid) -> usize {
-    let mut stride = 1;
-    while grid.nx.div_ceil(stride) * grid.ny.div_ceil(stride) > MAX_TERRAIN_VERTICES {
-        stride += 1;
+/// Most rows of terrain drawn across the road: lateral rows are kept whole up to this many (the
+/// twin's field has a few rows 1 m apart, and dropping one would move a one-track bump's edge).
+pub const MAX_TERRAIN_ROWS: usize = 64;
+
+/// Strides (along x, along y) that keep the terrain mesh under [`MAX_TERRAIN_VERTICES`]: every row
+/// across the road up to [`MAX_TERRAIN_ROWS`], then the columns along the road thinned to fit.
+pub fn terrain_stride(grid: &HeightGrid) -> (usize, usize) {
+    let sy = grid.ny.div_ceil(MAX_TERRAIN_ROWS).max(1);
+    let rows = strided(grid.ny, sy).len();
+    let mut sx = 1;
+    while strided(grid.nx, sx).len() * rows > MAX_TERRAIN_VERTICES && sx < grid.nx {
+        sx += 1;
     }
-    stride
+    (sx, sy)
 }
 
 /// Indices 0, s, 2s, ... and always the last one.
@@ -452,11 +459,11 @@ fn strided(n: usize, stride: usize) -> Vec<usize> {
     v
 }
 
-/// The terrain as a triangle mesh of the twin's own heightfield (every [`terrain_stride`]-th point).
+/// The terrain as a triangle mesh of the twin's own heightfield (thinned by [`terrain_stride`]).
 pub fn terrain_mesh(grid: &HeightGrid) -> Mesh3D {
-    let stride = terrain_stride(grid);
-    let xs = strided(grid.nx, stride);
-    let ys = strided(grid.ny, stride);
+    let (sx, sy) = terrain_stride(grid);
+    let xs = strided(grid.nx, sx);
+    let ys = strided(grid.ny, sy);
     let peak = grid.heights_m.iter().fold(0.0_f64, |m, h| m.max(h.abs()));
     let h = |ix: usize, iy: usize| grid.heights_m[iy * grid.nx + ix];
     let mut positions = Vec::with_capacity(xs.len() * ys.len());
@@ -657,7 +664,7 @@ pub fn machine_markdown(m: &Machine) -> String {
 }
 
 /// How to read the recording: entities, colours, conventions.
-fn legend_markdown(content: &RecordingContent, stride: Option<usize>) -> String {
+fn legend_markdown(content: &RecordingContent, stride: Option<(usize, usize)>) -> String {
     let labels: Vec<&str> = content.runs.iter().map(|r| r.label).collect();
     let mut md = format!("# How to read `{}`\n\n", content.scenario);
     if !labels.is_empty() {
@@ -684,17 +691,17 @@ fn legend_markdown(content: &RecordingContent, stride: Option<usize>) -> String 
         ));
     }
     match (content.heightfield, stride) {
-        (Some(grid), Some(stride)) => md.push_str(&format!(
-            "- Terrain `world/terrain`: the heightfield the (first) twin run used, {} x {} points at {} m x {} m; drawn every \
-             {stride}-th point ({}) so that the file stays small.\n",
+        (Some(grid), Some((sx, sy))) => md.push_str(&format!(
+            "- Terrain `world/terrain`: the heightfield the (first) twin run used, {} x {} points (along x, across) \
+             {:.4} m x {:.4} m apart; drawn {} so that the file stays small.\n",
             grid.nx,
             grid.ny,
             grid.dx_m,
             grid.dy_m,
-            if stride == 1 {
-                "i.e. all of them".to_string()
+            if (sx, sy) == (1, 1) {
+                "whole".to_string()
             } else {
-                format!("{stride} x {stride} decimation")
+                format!("with one point in {sx} along x and one in {sy} across (and the last of each)")
             }
         )),
         _ => md.push_str("- No heightfield in this scenario.\n"),

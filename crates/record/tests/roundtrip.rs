@@ -291,18 +291,33 @@ fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
     }
     assert!(pulls.points.iter().any(|(_, p)| !p.is_empty()));
 
-    // The terrain is the heightfield, every `stride`-th point.
+    // The terrain is the heightfield, one point in `sx` along x and in `sy` across (and the last).
     let terrain = d.entity("world/terrain").unwrap();
-    let stride = terrain_stride(&f.grid);
-    let (mx, my) = (f.grid.nx.div_ceil(stride), f.grid.ny.div_ceil(stride));
-    let extra = |n: usize| usize::from(!(n - 1).is_multiple_of(stride));
-    let (mx, my) = (mx + extra(f.grid.nx), my + extra(f.grid.ny));
+    let (sx, sy) = terrain_stride(&f.grid);
+    let kept = |n: usize, s: usize| n.div_ceil(s) + usize::from(!(n - 1).is_multiple_of(s));
+    let (mx, my) = (kept(f.grid.nx, sx), kept(f.grid.ny, sy));
     assert_eq!(terrain.mesh_vertices.len(), mx * my);
-    assert!(terrain.mesh_vertices.len() <= ridecheck_record::write::MAX_TERRAIN_VERTICES + f.grid.nx + f.grid.ny);
+    assert!(terrain.mesh_vertices.len() <= ridecheck_record::write::MAX_TERRAIN_VERTICES);
     assert_eq!(terrain.mesh_triangles, 2 * (mx - 1) * (my - 1));
-    let v = terrain.mesh_vertices[1]; // ix = stride, iy = 0
-    assert!((v[0] as f64 - (f.grid.x0_m + stride as f64 * f.grid.dx_m)).abs() < 1e-5);
-    assert!((v[2] as f64 - f.grid.heights_m[stride]).abs() < 1e-7);
+    let v = terrain.mesh_vertices[1]; // ix = sx, iy = 0
+    assert!((v[0] as f64 - (f.grid.x0_m + sx as f64 * f.grid.dx_m)).abs() < 1e-5);
+    assert!((v[2] as f64 - f.grid.heights_m[sx]).abs() < 1e-7);
+    let v = terrain.mesh_vertices[mx]; // ix = 0, iy = sy
+    assert!((v[1] as f64 - (f.grid.y0_m + sy as f64 * f.grid.dy_m)).abs() < 1e-5);
+    // A field of few rows (the twin's: 5 rows 1 m apart) keeps every row.
+    let narrow = HeightGrid {
+        x0_m: 0.0,
+        dx_m: 0.002,
+        nx: 5229,
+        y0_m: -2.0,
+        dy_m: 1.0,
+        ny: 5,
+        heights_m: vec![0.0; 5229 * 5],
+    };
+    let (sx, sy) = terrain_stride(&narrow);
+    assert_eq!(sy, 1);
+    assert!(kept(narrow.nx, sx) * narrow.ny <= ridecheck_record::write::MAX_TERRAIN_VERTICES);
+    assert!(sx <= 3, "{sx}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
