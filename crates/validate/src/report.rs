@@ -228,7 +228,7 @@ fn modes_table(r: &ScenarioReport) -> Option<String> {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| mode | p (rad/s) | p (Hz) | printed eq. 7 p (rad/s) | printed (Hz) | damped w_d (rad/s) | w_d (Hz) | zeta | twin |lambda| (rad/s) | twin w_d (rad/s) | twin zeta |"
+        "| mode | p (rad/s) | p (Hz) | printed eq. 7 p (rad/s) | printed (Hz) | damped w_d (rad/s) | w_d (Hz) | zeta | twin omega_n = abs(lambda) (rad/s) | twin w_d (rad/s) | twin zeta |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     let ident = c.identified.as_ref().and_then(|i| i.as_ref().ok());
