@@ -218,16 +218,28 @@ fn run(args: Args) -> anyhow::Result<u8> {
         );
         write_atomic(json_path, &serde_json::to_string_pretty(&doc)?)?;
     }
+    let mut recorded = String::new();
     if record {
         for r in &reports {
             let labels = recording::labels(r);
             let content = recording::content(r, &labels);
             let path = args.out.join(format!("{}.rrd", r.scenario.name));
-            write_recording(&path, &content, &RecordOptions::default())
+            let stats = write_recording(&path, &content, &RecordOptions::default())
                 .map_err(|e| anyhow!("recording {}: {e}", path.display()))?;
+            writeln!(
+                recorded,
+                "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)",
+                path.display(),
+                stats.bytes as f64 / 1e6,
+                stats.write_secs,
+                r.wall_s()
+            )?;
         }
     }
 
+    if !recorded.is_empty() {
+        writeln!(out, "== recordings (Rerun .rrd)\n{}", recorded.trim_end())?;
+    }
     writeln!(
         out,
         "\n{}: {total} checks, {failed} failed, {} scenarios; assumptions {} checked, {} violated{}; report {}; wall time {:.1} s (runs {:.1} s)",
