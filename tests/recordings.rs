@@ -143,7 +143,21 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
                 &format!("{base}/force/{label}"),
                 &expected(tr, DEFAULT_RATE_HZ, |i| tr.tire_force_n[i][wi]),
             );
+            assert_series(
+                &d,
+                &format!("{base}/lift_off/{label}"),
+                &expected(tr, DEFAULT_RATE_HZ, |i| {
+                    f64::from(u8::from(tr.tire_force_n[i][wi] <= 0.0))
+                }),
+            );
         }
+    }
+    // The paper's 0.2 m bump lifts the front-right wheel of the linear model off the road (issue 6):
+    // its lift-off series is 1 somewhere, and the unilateral twin's wheel leaves the road too.
+    for label in ["analytic", "unilateral"] {
+        let path = format!("tires/front_right/lift_off/{label}");
+        let e = d.entity(&path).unwrap_or_else(|| panic!("no entity {path}"));
+        assert!(e.scalars.iter().any(|&(_, v)| v == 1.0), "{path}: never lifts off");
     }
     // Both runs share their sample grid (up to the rounding of the twin's accumulated time), so the
     // error at the analytic's times is the difference of the samples of the same index; the file's

@@ -78,7 +78,7 @@ pub const BODY_QUANTITIES: [Quantity; 4] = [
 pub type TireQuantity = (&'static str, &'static str, fn(&Trace, usize, usize) -> f64);
 
 /// The tire quantities, in the order of the views.
-pub const TIRE_QUANTITIES: [TireQuantity; 3] = [
+pub const TIRE_QUANTITIES: [TireQuantity; 4] = [
     ("road", "road input z_r (m)", |t, i, w| t.road_m[i][w]),
     ("deflection", "deflection delta (m, + = less compressed)", |t, i, w| {
         t.deflection_m[i][w]
@@ -86,6 +86,13 @@ pub const TIRE_QUANTITIES: [TireQuantity; 3] = [
     ("force", "total tire force (N, < 0 = pulls the ground)", |t, i, w| {
         t.tire_force_n[i][w]
     }),
+    // Lift-off intervals (issue 6) as a series: a linear tire whose force is below zero pulls the
+    // ground; a unilateral tire that carries exactly nothing has left the road.
+    (
+        "lift_off",
+        "lift-off: 1 while the tire does not push (total force <= 0)",
+        |t, i, w| if t.tire_force_n[i][w] <= 0.0 { 1.0 } else { 0.0 },
+    ),
 ];
 
 /// Entity path of a body quantity of a model: `heave/twin`.
