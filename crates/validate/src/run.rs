@@ -168,6 +168,18 @@ fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(T
     Ok((a, b, kept))
 }
 
+/// Every `every`-th sample of `trace`, from the first.
+fn thin(trace: &Trace, every: usize) -> Trace {
+    let mut out = Trace {
+        static_load_n: trace.static_load_n,
+        ..Trace::default()
+    };
+    for i in (0..trace.len()).step_by(every.max(1)) {
+        push(&mut out, trace, i);
+    }
+    out
+}
+
 fn push(out: &mut Trace, from: &Trace, i: usize) {
     out.t_s.push(from.t_s[i]);
     out.q.push(from.q[i]);
@@ -186,14 +198,18 @@ pub fn run_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Resul
     let m = &case.machine;
     let derived = modes(&Matrices::new(m, Variant::Derived));
     let printed_modes = modes(&Matrices::new(m, Variant::PrintedEq7));
-    let mut analytic = response(
+    // The exact response is computed at the twin's own step and thinned to the output grid: its
+    // first-order hold then interpolates the road every dt (as the twin feels it), not every output
+    // step, whose interpolation of the 0.2 m bump would alone differ by 2.5e-4 of the pitch peak.
+    let fine = response(
         m,
         Variant::Derived,
         &case.terrain,
         case.initial,
         case.duration_s,
-        output_dt_s,
+        config.dt_s,
     );
+    let mut analytic = thin(&fine, config.sample_every);
     let mut twin = None;
     let mut identified = None;
     if case.twin {
