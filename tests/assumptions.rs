@@ -250,3 +250,98 @@ fn paper_coefficients_and_coupling() {
         find(&a, "heave_pitch_coupling")
     );
 }
+
+/// The `validate` binary on the soft-tire machine (k = 4e5 N/m, the paper's sensitivity range):
+/// the twin and the linear model still agree (exit 0), while the assumption report shows where
+/// the linear model breaks (the 0.2 m inputs lift wheels) and where it holds (free vibrations).
+#[test]
+fn soft_tires_run_every_scenario_and_report_where_assumptions_break() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("ridecheck-soft-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("soft.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_validate"))
+        .args([
+            "--all",
+            "--no-record",
+            "--machine",
+            "validation/machines/mmt45-soft-tires.toml",
+            "--json",
+        ])
+        .arg(&json)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .current_dir(root)
+        .env("CI", "true")
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let list = doc["assumptions"].as_array().expect("an assumptions list");
+    let verdict = |scenario: &str, assumption: &str| {
+        list.iter()
+            .find(|a| a["scenario"] == scenario && a["assumption"] == assumption)
+            .unwrap_or_else(|| panic!("no {assumption} for {scenario}"))["holds"]
+            .as_bool()
+            .unwrap()
+    };
+    for s in [
+        "bump-front-right",
+        "bump-rear-right",
+        "bump-front-axle",
+        "bump-rear-axle",
+        "forced-sine",
+    ] {
+        assert!(
+            !verdict(s, "tires_push_only"),
+            "{s}: soft tires must lift off on 0.2 m inputs"
+        );
+        assert!(!verdict(s, "unilateral_twin"), "{s}");
+    }
+    for s in ["free-undamped", "free-damped"] {
+        assert!(verdict(s, "tires_push_only"), "{s}");
+        assert!(verdict(s, "linearity"), "{s}");
+        assert!(verdict(s, "small_angles"), "{s}");
+    }
+    for a in list {
+        for key in ["scenario", "assumption", "value", "threshold", "holds"] {
+            assert!(a.get(key).is_some(), "assumption without `{key}`: {a}");
+        }
+    }
+}
+
+/// `validate assumptions` runs every scenario and prints only the verdicts; violations are findings.
+#[test]
+fn assumptions_command_reports_per_scenario() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("ridecheck-assumptions-cmd-{}", std::process::id()));
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_validate"))
+        .args(["assumptions", "--no-record", "--out"])
+        .arg(&dir)
+        .current_dir(root)
+        .env("CI", "true")
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{out}");
+    for s in [
+        "eigen",
+        "free-undamped",
+        "bump-front-right",
+        "forced-sine",
+        "sensitivity-damping",
+    ] {
+        assert!(out.contains(&format!("== {s} [")), "no section for {s}:\n{out}");
+    }
+    assert!(out.contains("assumption tires_push_only      VIOLATED"), "{out}");
+    assert!(
+        !out.contains("max_error_over_peak"),
+        "only assumptions are printed:\n{out}"
+    );
+}
