@@ -132,6 +132,34 @@
 //! dt = 1e-4 s, rates seen on the paper's bump). The motors are
 //! touched (`ImpulseJointSet::get_mut`) only when a tire changes state.
 //!
+//! # Solver settings
+//! Three of rapier's `IntegrationParameters` are changed from their defaults, each only to skip work
+//! that this world (no contacts: the only collider is the fixed field, the chassis and tires carry
+//! none) never needs; the step's numbers are unchanged to the last bit (the benchmark's run compared
+//! after 20 000 steps) and rapier does about 2 % fewer instructions per step:
+//! - `max_ccd_substeps = 0` turns CCD off world-wide (`integration_parameters.rs`); rapier then skips
+//!   the fast-body test and CCD velocity of each dynamic body after every step
+//!   (`solver/staged_island_solver/worker.rs`, velocity writeback; `pipeline/physics_pipeline/substep.rs`).
+//!   CCD sweeps colliders, and no moving body has one.
+//! - `warmstart_coefficient = 0` scales only contact impulses carried to the next step
+//!   (`worker.rs`: the warm-start stage is skipped when it is 0; `contact_constraint/`); joint rows
+//!   use it only when `warmstart_joints` is on, which it is not (default false), so the motors start
+//!   every substep from a zero impulse as before.
+//! - `normalized_max_linear_velocity = Real::MAX` removes the cap on a body's speed after each substep
+//!   (default 400 m/s, `worker.rs`, position integration stage; `max_linear_velocity` returns
+//!   `Real::MAX` unscaled). The chassis moves at a few m/s; a run reaching 400 m/s has blown up, and
+//!   the cap would only hide it.
+//!
+//! Measured and not kept: `num_internal_stabilization_iterations = 0` (or
+//! `num_internal_pgs_iterations = 0`) saves 5 % of the instructions but changes the numbers (z after
+//! 2 s of the benchmark's run moves by 1e-5 m, 0.1 %): a motor row's rhs has no bias part
+//! (`joint_constraint/joint_constraint_helper.rs`, `motor_linear`: rhs = rhs_wo_bias), so the
+//! stabilization pass is one more Gauss-Seidel sweep of the four motor rows, which share the
+//! chassis. Leaving the field's collider out of the world saves 0.1 % and is not worth it. What is
+//! left is rapier's per-substep rebuild of each joint's rows (`JointConstraintBuilder::update`,
+//! about a third of a step), its solver stages and, outside rapier, the four ray casts (about 5 %).
+//! `examples/steps.rs` measures the rate.
+//!
 //! # Time step limit
 //! The explicit spring of the compensated scheme is stable for p h < 2 ([`STABLE_P_H`]), p the
 //! pulsation of a mode; [`p_max_rad_s`] is the largest eigenpulsation of the twin's own linear
@@ -143,7 +171,7 @@
 mod field;
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
-use rapier3d::math::{Pose, Rotation, Vector};
+use rapier3d::math::{Pose, Real, Rotation, Vector};
 use rapier3d::prelude::{
     BroadPhaseBvh, CCDSolver, ColliderBuilder, ColliderSet, GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet,
     IntegrationParameters, IslandManager, JointAxesMask, JointAxis, LockedAxes, MassProperties, MotorModel,
@@ -537,9 +565,17 @@ impl Twin {
             .map_err(|reason| invalid("heightfield_cell_m", reason))?;
         let n_steps = ((duration_s / config.dt_s).round() as usize).max(1);
 
+        // Solver settings that only skip work this world never needs (crate docs, *Solver settings*):
+        // the same numbers to the last bit, measured on the benchmark's run.
         let params = IntegrationParameters {
             dt: config.dt_s,
             num_solver_iterations: config.substeps,
+            // No body carries a collider (the field's is fixed): no CCD to do.
+            max_ccd_substeps: 0,
+            // Scales contact impulses only; joints warm-start only with `warmstart_joints` (off).
+            warmstart_coefficient: 0.0,
+            // No speed cap: a velocity of 400 m/s would be a blow-up, which the cap would hide.
+            normalized_max_linear_velocity: Real::MAX,
             ..IntegrationParameters::default()
         };
 
