@@ -216,7 +216,7 @@ impl RoadField {
     }
 
     /// Road height and slope dh/dx of the field at world (x, y), by a vertical ray cast into the
-    /// parry shape (retried [`EDGE_RETRY_OFFSET_M`] to either side if it slips between triangles).
+    /// parry shape (retried 1e-9 m, `EDGE_RETRY_OFFSET_M`, to either side if it slips between triangles).
     /// Panics if the point is outside the field (the field is built to cover every wheel path).
     pub fn height_and_slope(&self, x_m: f64, y_m: f64) -> (f64, f64) {
         self.cast(x_m, y_m)

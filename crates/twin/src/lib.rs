@@ -155,9 +155,12 @@
 //! 2 s of the benchmark's run moves by 1e-5 m, 0.1 %): a motor row's rhs has no bias part
 //! (`joint_constraint/joint_constraint_helper.rs`, `motor_linear`: rhs = rhs_wo_bias), so the
 //! stabilization pass is one more Gauss-Seidel sweep of the four motor rows, which share the
-//! chassis. Leaving the field's collider out of the world saves 0.1 % and is not worth it. What is
-//! left is rapier's per-substep rebuild of each joint's rows (`JointConstraintBuilder::update`,
-//! about a third of a step), its solver stages and, outside rapier, the four ray casts (about 5 %).
+//! chassis. Both fail the accuracy tests: with the stabilization pass off, 3 of the 11 tests of
+//! `tests/twin.rs`, 4 of the 5 `twin_vs_model` tests and the scenario checks (heave error over peak
+//! 1.3e-4 against a tolerance of 2e-5) fail; with no PGS pass, 6 of 11 and 5 of 5. Leaving the
+//! field's collider out of the world saves 0.1 % and is not worth it. What is left is rapier's
+//! per-substep rebuild of each joint's rows (`JointConstraintBuilder::update`, about a third of a
+//! step), its solver stages and, outside rapier, the four ray casts (about 5 %).
 //! `examples/steps.rs` measures the rate.
 //!
 //! # Time step limit
