@@ -11,7 +11,7 @@
 //! `REFERENCE_DT_S`, a divisor of every step studied, so that its own first-order-hold error stays
 //! out of the table.
 
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
+use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{Variant, response};
 use ridecheck_twin::{TwinConfig, simulate};
 
@@ -46,15 +46,9 @@ struct Case {
 }
 
 fn bump(machine: &Machine, height_m: f64) -> Terrain {
-    TerrainSpec::Bump {
-        height_m,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(machine)
-    .expect("the paper's machine moves")
+    TerrainSpec::paper_bump(height_m, Track::Right)
+        .resolve(machine)
+        .expect("the paper's machine moves")
 }
 
 fn main() {

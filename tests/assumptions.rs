@@ -10,7 +10,7 @@
 use std::path::Path;
 
 use ridecheck_assumptions::{Assumption, ScenarioRun, Thresholds, check_machine, check_scenario};
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
+use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{Variant, response};
 use ridecheck_twin::{TwinConfig, simulate};
 
@@ -20,15 +20,7 @@ fn thresholds() -> Thresholds {
 
 /// A half-sine bump of the paper (omega 11 rad/s at the machine's speed), front axle reaches it at 0.1 s.
 fn bump(machine: &Machine, height_m: f64, track: Track) -> Terrain {
-    TerrainSpec::Bump {
-        height_m,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track,
-    }
-    .resolve(machine)
-    .unwrap()
+    TerrainSpec::paper_bump(height_m, track).resolve(machine).unwrap()
 }
 
 struct Case {

@@ -46,15 +46,9 @@ fn compare(machine: &Machine, terrain: &Terrain, initial: InitialState, config: 
 }
 
 fn front_right_bump(machine: &Machine, height_m: f64) -> Terrain {
-    TerrainSpec::Bump {
-        height_m,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(machine)
-    .expect("the machine moves")
+    TerrainSpec::paper_bump(height_m, Track::Right)
+        .resolve(machine)
+        .expect("the machine moves")
 }
 
 fn assert_within(case: &str, e: [f64; 3], tolerance: f64) {

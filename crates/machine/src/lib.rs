@@ -29,6 +29,6 @@ mod trace;
 
 pub use machine::{Coord, MACHINE_KEYS, Machine, Wheel};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
-pub use terrain::{Axle, Terrain, TerrainSpec, Track};
+pub use terrain::{Axle, PAPER_BUMP_OMEGA_RAD_S, Terrain, TerrainSpec, Track};
 pub use toml_table::LoadError;
 pub use trace::{InitialState, Trace};

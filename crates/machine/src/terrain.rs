@@ -234,6 +234,9 @@ impl Terrain {
     }
 }
 
+/// Pulsation of the paper's bumps, rad/s: section 4, z_i = 0.2 sin(11 t) (Fig. 5).
+pub const PAPER_BUMP_OMEGA_RAD_S: f64 = 11.0;
+
 /// A road as written in a scenario file, before it is placed for a machine (its speed and axle
 /// positions). Table keys:
 /// - `kind = "flat"`;
@@ -275,6 +278,18 @@ pub enum TerrainSpec {
 }
 
 impl TerrainSpec {
+    /// The half-sine bump of section 4 and Fig. 5 (z_i = A sin(11 t) while a wheel crosses it), of
+    /// height `height_m` on `track`, met by the front axle at t = 0.1 s as in the scenario files.
+    pub fn paper_bump(height_m: f64, track: Track) -> TerrainSpec {
+        TerrainSpec::Bump {
+            height_m,
+            omega_rad_s: PAPER_BUMP_OMEGA_RAD_S,
+            axle: Axle::Front,
+            reach_time_s: 0.1,
+            track,
+        }
+    }
+
     /// Reads a `[terrain]` table (see the type's docs for the keys) and checks its values.
     pub fn from_table(t: &mut TomlTable) -> Result<TerrainSpec, LoadError> {
         let kind = t.choice("kind", &["flat", "sinusoid", "bump"])?;
@@ -377,13 +392,7 @@ mod tests {
     #[test]
     fn bump_under_front_right_only() {
         let m = Machine::paper_mmt45();
-        let spec = TerrainSpec::Bump {
-            height_m: 0.2,
-            omega_rad_s: 11.0,
-            axle: Axle::Front,
-            reach_time_s: 0.1,
-            track: Track::Right,
-        };
+        let spec = TerrainSpec::paper_bump(0.2, Track::Right);
         let terrain = spec.resolve(&m).unwrap();
         // Top of the bump: half the passage (pi / 22 s) after the front reaches it at 0.1 s.
         let t_top = 0.1 + PI / 22.0;

@@ -7,7 +7,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
+use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{ExactStepper, Matrices, Variant, output_steps, response, road_inputs};
 
 /// Timed runs per case; the median is reported.
@@ -38,15 +38,9 @@ fn median_ms(mut f: impl FnMut() -> usize) -> ((f64, f64), usize) {
 
 fn main() {
     let machine = Machine::paper_mmt45();
-    let bump = TerrainSpec::Bump {
-        height_m: 0.2,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(&machine)
-    .expect("the paper's machine moves");
+    let bump = TerrainSpec::paper_bump(0.2, Track::Right)
+        .resolve(&machine)
+        .expect("the paper's machine moves");
     let cases: [(&str, Terrain, InitialState); 2] = [
         ("free (Fig. 2)", Terrain::Flat, InitialState::PAPER_FIG2),
         ("bump front-right (sec. 4)", bump, InitialState::REST),

@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use ridecheck_machine::{Axle, InitialState, Machine, TerrainSpec, Track};
+use ridecheck_machine::{InitialState, Machine, TerrainSpec, Track};
 use ridecheck_twin::{Twin, TwinConfig, simulate};
 
 /// Length of the benchmarked run, s.
@@ -16,15 +16,9 @@ const REPEATS: usize = 3;
 
 fn main() {
     let machine = Machine::paper_mmt45();
-    let terrain = TerrainSpec::Bump {
-        height_m: 0.2,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(&machine)
-    .expect("the paper's machine moves");
+    let terrain = TerrainSpec::paper_bump(0.2, Track::Right)
+        .resolve(&machine)
+        .expect("the paper's machine moves");
     let config = TwinConfig::default();
     let mut best_steps_per_s = 0.0f64;
     let mut best_run_s = f64::INFINITY;

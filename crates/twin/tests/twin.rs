@@ -272,15 +272,7 @@ fn recorded_force_is_the_joint_impulse() {
 #[test]
 fn heightfield_follows_the_terrain() {
     let m = Machine::paper_mmt45();
-    let bump = TerrainSpec::Bump {
-        height_m: 0.2,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(&m)
-    .unwrap();
+    let bump = TerrainSpec::paper_bump(0.2, Track::Right).resolve(&m).unwrap();
     let run = simulate(&m, &bump, InitialState::REST, 1.5, &TwinConfig::default()).unwrap();
     // Height: h'' dx^2 / 8 with h'' = A (pi / L)^2 = 0.78 m^-1 at dx = 2 mm: 4e-7 m.
     const HEIGHT_ERROR_M: f64 = 1e-6;

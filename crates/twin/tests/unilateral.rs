@@ -3,19 +3,11 @@
 //! below zero: the wheel would leave the road); the unilateral tire carries no force instead, and
 //! takes load again on contact. While every tire stays loaded the two models are the same.
 
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
+use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{TireModel, Twin, TwinConfig, simulate};
 
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
-    TerrainSpec::Bump {
-        height_m,
-        omega_rad_s: 11.0,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        track: Track::Right,
-    }
-    .resolve(m)
-    .unwrap()
+    TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()
 }
 
 fn unilateral() -> TwinConfig {
