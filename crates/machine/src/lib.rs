@@ -8,6 +8,8 @@
 //!   ([`TerrainSpec`] is its file form, resolved against a machine).
 //! - [`Trace`]: the sampled response both models produce; [`Scene`], [`BodyPose`] and [`HeightGrid`]:
 //!   plain data for 3-D views.
+//! - [`Quantity`], [`Focus`], [`SweepParameter`], [`Model`] and [`Series`]: the typed vocabulary the
+//!   crates exchange (names and units once, here); [`NUMERIC_KEYS`]: the one table of machine keys.
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
 //!
 //! # Frame and signs
@@ -22,13 +24,17 @@
 #![deny(missing_docs)]
 
 mod machine;
+mod quantity;
 mod scene;
+mod series;
 mod terrain;
 pub mod toml_table;
 mod trace;
 
-pub use machine::{Coord, MACHINE_KEYS, Machine, Wheel};
+pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, Wheel, is_machine_key};
+pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
+pub use series::{Model, Series};
 pub use terrain::{Axle, PAPER_BUMP_OMEGA_RAD_S, Terrain, TerrainSpec, Track};
 pub use toml_table::LoadError;
 pub use trace::{InitialState, Trace};

@@ -185,26 +185,24 @@ impl Machine {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default()
         });
-        let machine = Machine {
+        let mut machine = Machine {
             name,
-            mass_kg: t.positive("mass_kg")?,
-            j1_pitch_kg_m2: t.positive("j1_pitch_kg_m2")?,
-            j2_roll_kg_m2: t.positive("j2_roll_kg_m2")?,
-            k_n_m: t.positive("k_n_m")?,
-            c_n_s_m: t.non_negative("c_n_s_m")?,
-            l1_m: t.positive("l1_m")?,
-            l2_m: t.positive("l2_m")?,
-            half_track_m: t.positive("half_track_m")?,
-            speed_m_s: t.non_negative("speed_km_h")? / 3.6,
-            g_m_s2: t.non_negative("g_m_s2")?,
-            assumed: Vec::new(),
             source: Some(t.file().to_path_buf()),
+            ..Machine::paper_mmt45()
         };
+        machine.assumed.clear();
+        for key in &NUMERIC_KEYS {
+            let value = match key.rule {
+                KeyRule::Positive => t.positive(key.name)?,
+                KeyRule::NonNegative => t.non_negative(key.name)?,
+            };
+            (key.set)(&mut machine, value);
+        }
         let mut assumed = Vec::new();
         if let Some(mut a) = t.opt_table("assumed")? {
             for key in a.keys() {
                 let reason = a.string(&key)?;
-                if !MACHINE_KEYS.contains(&key.as_str()) {
+                if !is_machine_key(&key) {
                     return Err(a.error(&key, "not a machine key, so it cannot be marked as assumed"));
                 }
                 assumed.push((key, reason));
@@ -214,32 +212,26 @@ impl Machine {
         Ok(Machine { assumed, ..machine })
     }
 
-    /// Checks the values a machine built in code must satisfy (the same rules as [`Machine::load`]);
-    /// returns the offending key and the reason.
+    /// Checks the values a machine built in code must satisfy (the rules of [`NUMERIC_KEYS`], the
+    /// same as [`Machine::load`]); returns the offending key and the reason.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
-        let values = [
-            ("mass_kg", self.mass_kg, true),
-            ("j1_pitch_kg_m2", self.j1_pitch_kg_m2, true),
-            ("j2_roll_kg_m2", self.j2_roll_kg_m2, true),
-            ("k_n_m", self.k_n_m, true),
-            ("c_n_s_m", self.c_n_s_m, false),
-            ("l1_m", self.l1_m, true),
-            ("l2_m", self.l2_m, true),
-            ("half_track_m", self.half_track_m, true),
-            ("speed_km_h", self.speed_m_s, false),
-            ("g_m_s2", self.g_m_s2, false),
-        ];
-        for (key, x, strictly_positive) in values {
-            if !x.is_finite() {
-                return Err((key, format!("must be finite, found {x}")));
-            }
-            if strictly_positive && x <= 0.0 {
-                return Err((key, format!("must be > 0, found {x}")));
-            }
-            if x < 0.0 {
-                return Err((key, format!("must be >= 0, found {x}")));
-            }
+        for key in &NUMERIC_KEYS {
+            key.check((key.get)(self)).map_err(|reason| (key.name, reason))?;
         }
+        Ok(())
+    }
+
+    /// Sets the numeric key `name` to `value` (in the file's unit: `speed_km_h` in km/h) and checks
+    /// it by its rule; an unknown key or an impossible value gives the reason.
+    pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let key = MachineKey::find(name).ok_or_else(|| {
+            format!(
+                "not a numeric machine key (known: {})",
+                NUMERIC_KEYS.map(|k| k.name).join(", ")
+            )
+        })?;
+        key.check(value)?;
+        (key.set)(self, value);
         Ok(())
     }
 
@@ -290,20 +282,142 @@ impl Machine {
     }
 }
 
-/// The keys of a machine file.
-pub const MACHINE_KEYS: [&str; 11] = [
-    "name",
-    "mass_kg",
-    "j1_pitch_kg_m2",
-    "j2_roll_kg_m2",
-    "k_n_m",
-    "c_n_s_m",
-    "l1_m",
-    "l2_m",
-    "half_track_m",
-    "speed_km_h",
-    "g_m_s2",
+/// How a numeric machine key is bounded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KeyRule {
+    /// Finite and > 0 (a mass, a stiffness, a length).
+    Positive,
+    /// Finite and >= 0 (a damping, a speed, gravity: zero is a meaningful limit case).
+    NonNegative,
+}
+
+/// One numeric key of a machine file: its name (with the unit, as in the file), unit, rule and
+/// meaning, and how it reads and sets the [`Machine`]. [`NUMERIC_KEYS`] is the one list of them that
+/// loading, checking, scenario overrides, sweeps, reports and JSON use.
+#[derive(Debug, Clone, Copy)]
+pub struct MachineKey {
+    /// The key in files and reports, e.g. `k_n_m`.
+    pub name: &'static str,
+    /// SI unit of the file's value (`km/h` for the speed, the one non-SI input of the paper).
+    pub unit: &'static str,
+    /// Its bounds.
+    pub rule: KeyRule,
+    /// What it is, with the paper's symbol.
+    pub meaning: &'static str,
+    /// The value in the file's unit.
+    pub get: fn(&Machine) -> f64,
+    /// Sets the value given in the file's unit.
+    pub set: fn(&mut Machine, f64),
+}
+
+impl MachineKey {
+    /// The numeric key of a name.
+    pub fn find(name: &str) -> Option<&'static MachineKey> {
+        NUMERIC_KEYS.iter().find(|k| k.name == name)
+    }
+
+    /// Whether `value` obeys the rule; the reason when it does not.
+    pub fn check(&self, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("must be finite, found {value}"));
+        }
+        match self.rule {
+            KeyRule::Positive if value <= 0.0 => Err(format!("must be > 0, found {value}")),
+            KeyRule::NonNegative if value < 0.0 => Err(format!("must be >= 0, found {value}")),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Every numeric key of a machine file, in the order of the file and the reports (section 3 of the
+/// paper; the half track is not in the paper).
+pub const NUMERIC_KEYS: [MachineKey; 10] = [
+    MachineKey {
+        name: "mass_kg",
+        unit: "kg",
+        rule: KeyRule::Positive,
+        meaning: "m, mass",
+        get: |m| m.mass_kg,
+        set: |m, v| m.mass_kg = v,
+    },
+    MachineKey {
+        name: "j1_pitch_kg_m2",
+        unit: "kg m^2",
+        rule: KeyRule::Positive,
+        meaning: "J1, pitch inertia (th1)",
+        get: |m| m.j1_pitch_kg_m2,
+        set: |m, v| m.j1_pitch_kg_m2 = v,
+    },
+    MachineKey {
+        name: "j2_roll_kg_m2",
+        unit: "kg m^2",
+        rule: KeyRule::Positive,
+        meaning: "J2, roll inertia (th2)",
+        get: |m| m.j2_roll_kg_m2,
+        set: |m, v| m.j2_roll_kg_m2 = v,
+    },
+    MachineKey {
+        name: "k_n_m",
+        unit: "N/m",
+        rule: KeyRule::Positive,
+        meaning: "k, tire stiffness",
+        get: |m| m.k_n_m,
+        set: |m, v| m.k_n_m = v,
+    },
+    MachineKey {
+        name: "c_n_s_m",
+        unit: "N s/m",
+        rule: KeyRule::NonNegative,
+        meaning: "c, tire damping",
+        get: |m| m.c_n_s_m,
+        set: |m, v| m.c_n_s_m = v,
+    },
+    MachineKey {
+        name: "l1_m",
+        unit: "m",
+        rule: KeyRule::Positive,
+        meaning: "l1, centre of mass to front axle",
+        get: |m| m.l1_m,
+        set: |m, v| m.l1_m = v,
+    },
+    MachineKey {
+        name: "l2_m",
+        unit: "m",
+        rule: KeyRule::Positive,
+        meaning: "l2, centre of mass to rear axle",
+        get: |m| m.l2_m,
+        set: |m, v| m.l2_m = v,
+    },
+    MachineKey {
+        name: "half_track_m",
+        unit: "m",
+        rule: KeyRule::Positive,
+        meaning: "l, half track (not given in the paper)",
+        get: |m| m.half_track_m,
+        set: |m, v| m.half_track_m = v,
+    },
+    MachineKey {
+        name: "speed_km_h",
+        unit: "km/h",
+        rule: KeyRule::NonNegative,
+        meaning: "v, travel speed",
+        get: |m| m.speed_m_s * 3.6,
+        set: |m, v| m.speed_m_s = v / 3.6,
+    },
+    MachineKey {
+        name: "g_m_s2",
+        unit: "m/s^2",
+        rule: KeyRule::NonNegative,
+        meaning: "g, gravity",
+        get: |m| m.g_m_s2,
+        set: |m, v| m.g_m_s2 = v,
+    },
 ];
+
+/// Whether `key` is a key of a machine file (`name` or a numeric key).
+pub fn is_machine_key(key: &str) -> bool {
+    key == "name" || MachineKey::find(key).is_some()
+}
 
 #[cfg(test)]
 mod tests {

@@ -1,0 +1,263 @@
+//! The typed vocabulary shared by the crates: the quantities a scenario reports, the quantity of
+//! interest of a recording, the swept machine parameter. Each is named once here (its file and
+//! report name, its SI unit, its coordinate); strings appear only at the edges (scenario files, the
+//! terminal, JSON, entity paths), converted with `name()` / `from_name()`.
+
+use crate::machine::Coord;
+
+/// Which family a quantity belongs to, i.e. which run produces it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum QuantityGroup {
+    /// Modes identified from a free response (eq. 7-8).
+    Mode,
+    /// Time-history metrics of a response.
+    Time,
+    /// Dynamic load coefficients per tire (eq. 9).
+    Dlc,
+    /// Sensitivities over a stiffness sweep (Fig. 3).
+    Sensitivity,
+}
+
+/// A reported quantity: the names of a scenario file's `outputs`, `[[check]] quantity` and
+/// `[reference]` keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Quantity {
+    /// p: undamped pulsation of the mode of a coordinate (eq. 8), rad/s: `p_heave_rad_s`.
+    Pulsation(Coord),
+    /// Damped pulsation w_d of the mode, rad/s: `pd_heave_rad_s`.
+    DampedPulsation(Coord),
+    /// Damping ratio zeta of the mode: `zeta_heave`.
+    DampingRatio(Coord),
+    /// Largest |twin - analytic| over the analytic peak, per coordinate.
+    MaxErrorOverPeak,
+    /// RMS of twin - analytic over the analytic RMS, per coordinate.
+    NrmsError,
+    /// Peak heave z, m.
+    PeakZ,
+    /// Peak pitch th1, rad.
+    PeakPitch,
+    /// Peak roll th2, rad.
+    PeakRoll,
+    /// Peak vertical acceleration z'' of the centre of mass, m/s^2.
+    PeakAccel,
+    /// RMS of z'', m/s^2.
+    RmsAccel,
+    /// Peak total tire force over the static load, per tire (eq. 9).
+    PeakDlc,
+    /// RMS of the dynamic tire force over the static load, per tire (eq. 9).
+    RmsDlc,
+    /// d(ln p)/d(ln k) of the mode of a coordinate over a stiffness sweep (Fig. 3): `dlnp_dlnk_heave`.
+    Sensitivity(Coord),
+}
+
+impl Quantity {
+    /// Every quantity, in the order of the reports.
+    pub const ALL: [Quantity; 21] = [
+        Quantity::Pulsation(Coord::Heave),
+        Quantity::Pulsation(Coord::Pitch),
+        Quantity::Pulsation(Coord::Roll),
+        Quantity::DampedPulsation(Coord::Heave),
+        Quantity::DampedPulsation(Coord::Pitch),
+        Quantity::DampedPulsation(Coord::Roll),
+        Quantity::DampingRatio(Coord::Heave),
+        Quantity::DampingRatio(Coord::Pitch),
+        Quantity::DampingRatio(Coord::Roll),
+        Quantity::MaxErrorOverPeak,
+        Quantity::NrmsError,
+        Quantity::PeakZ,
+        Quantity::PeakPitch,
+        Quantity::PeakRoll,
+        Quantity::PeakAccel,
+        Quantity::RmsAccel,
+        Quantity::PeakDlc,
+        Quantity::RmsDlc,
+        Quantity::Sensitivity(Coord::Heave),
+        Quantity::Sensitivity(Coord::Pitch),
+        Quantity::Sensitivity(Coord::Roll),
+    ];
+
+    /// The name in files and reports (`p_heave_rad_s`, `max_error_over_peak`, ...).
+    pub fn name(self) -> &'static str {
+        use Coord::*;
+        match self {
+            Quantity::Pulsation(Heave) => "p_heave_rad_s",
+            Quantity::Pulsation(Pitch) => "p_pitch_rad_s",
+            Quantity::Pulsation(Roll) => "p_roll_rad_s",
+            Quantity::DampedPulsation(Heave) => "pd_heave_rad_s",
+            Quantity::DampedPulsation(Pitch) => "pd_pitch_rad_s",
+            Quantity::DampedPulsation(Roll) => "pd_roll_rad_s",
+            Quantity::DampingRatio(Heave) => "zeta_heave",
+            Quantity::DampingRatio(Pitch) => "zeta_pitch",
+            Quantity::DampingRatio(Roll) => "zeta_roll",
+            Quantity::MaxErrorOverPeak => "max_error_over_peak",
+            Quantity::NrmsError => "nrms_error",
+            Quantity::PeakZ => "peak_z_m",
+            Quantity::PeakPitch => "peak_pitch_rad",
+            Quantity::PeakRoll => "peak_roll_rad",
+            Quantity::PeakAccel => "peak_accel_m_s2",
+            Quantity::RmsAccel => "rms_accel_m_s2",
+            Quantity::PeakDlc => "peak_dlc",
+            Quantity::RmsDlc => "rms_dlc",
+            Quantity::Sensitivity(Heave) => "dlnp_dlnk_heave",
+            Quantity::Sensitivity(Pitch) => "dlnp_dlnk_pitch",
+            Quantity::Sensitivity(Roll) => "dlnp_dlnk_roll",
+        }
+    }
+
+    /// The quantity of a name, `None` for an unknown one.
+    pub fn from_name(name: &str) -> Option<Quantity> {
+        Quantity::ALL.into_iter().find(|q| q.name() == name)
+    }
+
+    /// Every name, comma-separated (for error messages).
+    pub fn known_names() -> String {
+        Quantity::ALL.map(Quantity::name).join(", ")
+    }
+
+    /// SI unit (`1` for ratios).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Pulsation(_) | Quantity::DampedPulsation(_) => "rad/s",
+            Quantity::PeakZ => "m",
+            Quantity::PeakPitch | Quantity::PeakRoll => "rad",
+            Quantity::PeakAccel | Quantity::RmsAccel => "m/s^2",
+            Quantity::DampingRatio(_)
+            | Quantity::MaxErrorOverPeak
+            | Quantity::NrmsError
+            | Quantity::PeakDlc
+            | Quantity::RmsDlc
+            | Quantity::Sensitivity(_) => "1",
+        }
+    }
+
+    /// The mode's coordinate, for the per-mode quantities.
+    pub fn mode(self) -> Option<Coord> {
+        match self {
+            Quantity::Pulsation(c)
+            | Quantity::DampedPulsation(c)
+            | Quantity::DampingRatio(c)
+            | Quantity::Sensitivity(c) => Some(c),
+            _ => None,
+        }
+    }
+
+    /// The family of the quantity.
+    pub fn group(self) -> QuantityGroup {
+        match self {
+            Quantity::Pulsation(_) | Quantity::DampedPulsation(_) | Quantity::DampingRatio(_) => QuantityGroup::Mode,
+            Quantity::PeakDlc | Quantity::RmsDlc => QuantityGroup::Dlc,
+            Quantity::Sensitivity(_) => QuantityGroup::Sensitivity,
+            _ => QuantityGroup::Time,
+        }
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The quantity of interest a recording opens on, beside the 3-D scene (`focus` of a scenario file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Focus {
+    /// A generalized coordinate: heave z, pitch th1 or roll th2.
+    Coord(Coord),
+    /// The vertical acceleration z'' of the centre of mass.
+    Accel,
+}
+
+impl Focus {
+    /// Every focus, in the order of the file format's documentation.
+    pub const ALL: [Focus; 4] = [
+        Focus::Coord(Coord::Heave),
+        Focus::Coord(Coord::Pitch),
+        Focus::Coord(Coord::Roll),
+        Focus::Accel,
+    ];
+
+    /// The name in scenario files: `heave`, `pitch`, `roll`, `accel`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Focus::Coord(c) => c.name(),
+            Focus::Accel => "accel",
+        }
+    }
+
+    /// The focus of a name, `None` for an unknown one (no aliases: a scenario file uses the names).
+    pub fn from_name(name: &str) -> Option<Focus> {
+        Focus::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+impl Default for Focus {
+    /// Heave, the paper's first coordinate.
+    fn default() -> Self {
+        Focus::Coord(Coord::Heave)
+    }
+}
+
+/// The machine parameter a sweep varies (Fig. 3: tire stiffness, Fig. 4: tire damping).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SweepParameter {
+    /// k, N/m, must be > 0.
+    TireStiffness,
+    /// c, N s/m, must be >= 0.
+    TireDamping,
+}
+
+impl SweepParameter {
+    /// Both parameters.
+    pub const ALL: [SweepParameter; 2] = [SweepParameter::TireStiffness, SweepParameter::TireDamping];
+
+    /// The machine key it sets, as in machine files: `k_n_m`, `c_n_s_m`.
+    pub fn key(self) -> &'static str {
+        match self {
+            SweepParameter::TireStiffness => "k_n_m",
+            SweepParameter::TireDamping => "c_n_s_m",
+        }
+    }
+
+    /// SI unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            SweepParameter::TireStiffness => "N/m",
+            SweepParameter::TireDamping => "N s/m",
+        }
+    }
+
+    /// The parameter of a machine key, `None` for a key that cannot be swept.
+    pub fn from_key(key: &str) -> Option<SweepParameter> {
+        SweepParameter::ALL.into_iter().find(|p| p.key() == key)
+    }
+}
+
+impl std::fmt::Display for SweepParameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.key())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip_and_are_distinct() {
+        for q in Quantity::ALL {
+            assert_eq!(Quantity::from_name(q.name()), Some(q), "{q}");
+        }
+        let mut names: Vec<&str> = Quantity::ALL.map(Quantity::name).to_vec();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), Quantity::ALL.len());
+        for f in Focus::ALL {
+            assert_eq!(Focus::from_name(f.name()), Some(f));
+        }
+        for p in SweepParameter::ALL {
+            assert_eq!(SweepParameter::from_key(p.key()), Some(p));
+        }
+        assert_eq!(Focus::from_name("acceleration"), None, "no aliases");
+        assert_eq!(Quantity::from_name("p_heave"), None);
+    }
+}
