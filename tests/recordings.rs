@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use ridecheck_machine::{Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::resample::decimate;
-use ridecheck_record::write::MAX_SCENE_RATE_HZ;
+use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
 use ridecheck_record::{DEFAULT_RATE_HZ, RecordOptions, write_recording};
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::{ScenarioReport, recording};
@@ -152,7 +152,7 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
             );
         }
     }
-    // The paper's 0.2 m bump lifts the front-right wheel of the linear model off the road (issue 6):
+    // The paper's 0.2 m bump lifts the front-right wheel of the linear model off the road:
     // its lift-off series is 1 somewhere, and the unilateral twin's wheel leaves the road too.
     for label in ["analytic", "unilateral"] {
         let path = format!("tires/front_right/lift_off/{label}");
@@ -210,36 +210,36 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
 }
 
 fn write_and_read(r: &ScenarioReport, dir: &Path) -> (Decoded, f64) {
-    let labels = recording::labels(r);
-    let content = recording::content(r, &labels);
+    let content = recording::content(r);
     let path = dir.join(format!("{}.rrd", r.scenario.name));
     let stats = write_recording(&path, &content, &RecordOptions::default()).unwrap();
     eprintln!(
         "{}: {} bytes written in {:.3} s; its runs took {:.3} s",
         r.scenario.name,
         stats.bytes,
-        stats.write_secs,
+        stats.write_s,
         r.wall_s()
     );
-    (read_recording(&path).unwrap(), stats.write_secs)
+    (read_recording(&path).unwrap(), stats.write_s)
 }
 
 #[test]
 fn eigen_recording_holds_the_pulsations_of_analytic_twin_and_printed_eq7() {
     let dir = temp_dir("eigen");
     let r = run_scenario("eigen");
-    let labels = recording::labels(&r);
-    let content = recording::content(&r, &labels);
+    let content = recording::content(&r);
     let (d, _) = write_and_read(&r, &dir);
     let bars = &content.bars[0];
     assert_eq!(bars.categories, ["heave", "pitch", "roll"]);
-    for (label, values) in &bars.series {
+    for (series, values) in &bars.series {
+        let label = series.label();
         let e = d
             .entity(&format!("bars/{}/{label}", bars.name))
             .unwrap_or_else(|| panic!("bars of {label}"));
         assert_eq!(e.bar_values.as_ref(), Some(values), "{label}");
     }
-    assert!(bars.series.iter().any(|(l, _)| l == "printed_eq7"));
+    let labels: Vec<String> = bars.series.iter().map(|(s, _)| s.label()).collect();
+    assert_eq!(labels, ["analytic", "twin", "printed_eq7"]);
     assert!(d.blueprint_view_classes.iter().any(|c| c == "BarChart"));
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -248,20 +248,21 @@ fn eigen_recording_holds_the_pulsations_of_analytic_twin_and_printed_eq7() {
 fn sweep_recording_holds_each_curve_on_the_parameter_timeline() {
     let dir = temp_dir("sweep");
     let r = run_scenario("sensitivity-stiffness");
-    let labels = recording::labels(&r);
-    let content = recording::content(&r, &labels);
+    let content = recording::content(&r);
     assert!(!content.sweeps.is_empty(), "the stiffness sweep has curves");
     let (d, _) = write_and_read(&r, &dir);
     for sweep in &content.sweeps {
-        let (timeline, scale) = ridecheck_record::write::sweep_timeline(sweep);
-        for (label, points) in &sweep.series {
+        let (timeline, scale) = ridecheck_record::charts::sweep_timeline(sweep);
+        let name = sweep.name();
+        for (series, points) in &sweep.series {
+            let label = series.label();
             let e = d
-                .entity(&format!("sweeps/{}/{label}", sweep.name))
-                .unwrap_or_else(|| panic!("{} {label}", sweep.name));
+                .entity(&format!("sweeps/{name}/{label}"))
+                .unwrap_or_else(|| panic!("{name} {label}"));
             assert!(e.timelines.contains(&timeline), "{:?} vs {timeline}", e.timelines);
             let mut want: Vec<(f64, f64)> = points.iter().map(|&(x, y)| ((x * scale).round(), y)).collect();
             want.sort_by(|a, b| a.0.total_cmp(&b.0));
-            assert_eq!(e.scalars, want, "{} {label}", sweep.name);
+            assert_eq!(e.scalars, want, "{name} {label}");
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
@@ -298,8 +299,7 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
     assert!(files.len() >= 10, "{files:?}");
     let reports = ridecheck_validate::validate(&files, None, &RunOptions::default(), &|_, _, _| {}).unwrap();
     for r in &reports {
-        let labels = recording::labels(r);
-        let content = recording::content(r, &labels);
+        let content = recording::content(r);
         let (d, _) = write_and_read(r, &dir);
         let name = &r.scenario.name;
         assert_eq!(d.application_id.as_deref(), Some(name.as_str()));
@@ -309,22 +309,23 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
         );
         assert!(d.blueprint_activated, "{name}");
         for run in &content.runs {
+            let label = run.series.label();
             let want = decimate(&run.trace.t_s, DEFAULT_RATE_HZ).len();
             for q in ["heave", "pitch", "roll", "accel"] {
                 let e = d
-                    .entity(&format!("{q}/{}", run.label))
-                    .unwrap_or_else(|| panic!("{name}: no {q}/{}", run.label));
-                assert_eq!(e.scalars.len(), want, "{name}: {q}/{}", run.label);
+                    .entity(&format!("{q}/{label}"))
+                    .unwrap_or_else(|| panic!("{name}: no {q}/{label}"));
+                assert_eq!(e.scalars.len(), want, "{name}: {q}/{label}");
             }
-            let body = d.entity(&format!("world/{}/chassis", run.label));
+            let body = d.entity(&format!("world/{label}/chassis"));
             assert!(
                 body.is_some_and(|b| !b.translations.is_empty()),
-                "{name}: {} has no pose",
-                run.label
+                "{name}: {label} has no pose"
             );
         }
         for bars in &content.bars {
-            for (label, _) in &bars.series {
+            for (series, _) in &bars.series {
+                let label = series.label();
                 assert!(
                     d.entity(&format!("bars/{}/{label}", bars.name)).is_some(),
                     "{name}: bars {label}"
@@ -332,9 +333,11 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
             }
         }
         for sweep in &content.sweeps {
-            for (label, points) in &sweep.series {
-                let e = d.entity(&format!("sweeps/{}/{label}", sweep.name)).unwrap();
-                assert_eq!(e.scalars.len(), points.len(), "{name}: sweep {} {label}", sweep.name);
+            let sweep_name = sweep.name();
+            for (series, points) in &sweep.series {
+                let label = series.label();
+                let e = d.entity(&format!("sweeps/{sweep_name}/{label}")).unwrap();
+                assert_eq!(e.scalars.len(), points.len(), "{name}: sweep {sweep_name} {label}");
             }
         }
         let _ = std::fs::remove_file(dir.join(format!("{name}.rrd")));

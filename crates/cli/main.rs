@@ -221,8 +221,7 @@ fn run(args: Args) -> anyhow::Result<u8> {
     let mut recorded = String::new();
     if record {
         for r in &reports {
-            let labels = recording::labels(r);
-            let content = recording::content(r, &labels);
+            let content = recording::content(r);
             let path = args.out.join(format!("{}.rrd", r.scenario.name));
             let stats = write_recording(&path, &content, &RecordOptions::default())
                 .map_err(|e| anyhow!("recording {}: {e}", path.display()))?;
@@ -231,7 +230,7 @@ fn run(args: Args) -> anyhow::Result<u8> {
                 "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)",
                 path.display(),
                 stats.bytes as f64 / 1e6,
-                stats.write_secs,
+                stats.write_s,
                 r.wall_s()
             )?;
         }

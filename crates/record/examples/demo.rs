@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use ridecheck_machine::{InitialState, Machine, Terrain, Track};
+use ridecheck_machine::{Focus, InitialState, Machine, Model, Series, Terrain, Track};
 use ridecheck_model::{Variant, response};
 use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, write_recording};
 use ridecheck_twin::{TwinConfig, simulate};
@@ -80,20 +80,22 @@ fn main() {
         report_markdown: report,
         runs: vec![
             ModelRun {
-                label: "analytic",
+                series: Series::of(Model::Analytic),
                 trace: &analytic,
                 scene: None,
+                reference: None,
             },
             ModelRun {
-                label: "twin",
+                series: Series::of(Model::Twin),
                 trace: twin,
                 scene: Some(scene),
+                reference: Some(0),
             },
         ],
         heightfield: Some(grid),
         bars: Vec::new(),
         sweeps: Vec::new(),
-        focus: "accel",
+        focus: Focus::Accel,
     };
     if let Some(dir) = out.parent() {
         ridecheck_record::check_output_dir(dir).unwrap_or_else(|e| panic!("{e}"));
@@ -105,7 +107,7 @@ fn main() {
         out.display(),
         stats.bytes,
         stats.bytes as f64 / 1e6,
-        stats.write_secs,
+        stats.write_s,
         duration_s,
         analytic.len(),
         twin.len(),

@@ -1,60 +1,81 @@
-//! Colours and names shared by every view, so that a model has one colour everywhere.
+//! Colours shared by every view, so that a series has one colour everywhere in a recording.
 
 use rerun::Color;
+use ridecheck_machine::{Model, Series};
 
-/// The colour of a model's series, boxes and bars: the same for a label in every recording.
-///
-/// `analytic` is blue, `twin` orange, `unilateral` green, the printed eq. (7) red (the
-/// matplotlib "tab10" colours, easy to tell apart). A label `<model>_<case>` (multi-case scenarios)
-/// gets a lighter or darker shade of its model's colour, fixed by the case name; any other label a
-/// fixed colour from its name.
-pub fn model_rgb(label: &str) -> [u8; 3] {
-    if let Some(rgb) = base_rgb(label) {
-        return rgb;
-    }
-    if let Some((model, case)) = label.split_once('_')
-        && let Some(rgb) = base_rgb(model)
-    {
-        // Shades from 55 % to 145 % of the base colour's distance from mid grey.
-        const SHADES: [f64; 5] = [0.55, 1.45, 0.775, 1.225, 1.0];
-        let s = SHADES[name_hash(case) % SHADES.len()];
-        return rgb.map(|c| (128.0 + s * (c as f64 - 128.0)).clamp(0.0, 255.0).round() as u8);
-    }
-    const OTHERS: [[u8; 3]; 5] = [
-        [148, 103, 189],
-        [140, 86, 75],
-        [227, 119, 194],
-        [127, 127, 127],
-        [23, 190, 207],
-    ];
-    OTHERS[name_hash(label) % OTHERS.len()]
-}
+use crate::RecordingContent;
 
-fn base_rgb(label: &str) -> Option<[u8; 3]> {
-    match label {
-        "analytic" => Some([31, 119, 180]),
-        "twin" => Some([255, 127, 14]),
-        "unilateral" => Some([44, 160, 44]),
-        "printed" | "printed_eq7" | "eq7" => Some([214, 39, 40]),
-        _ => None,
+/// The base colour of a model's series, boxes and bars: `analytic` blue, `twin` orange,
+/// `unilateral` green, the printed eq. (7) red (the matplotlib "tab10" colours, easy to tell apart).
+pub fn model_rgb(model: Model) -> [u8; 3] {
+    match model {
+        Model::Analytic => [31, 119, 180],
+        Model::Twin => [255, 127, 14],
+        Model::Unilateral => [44, 160, 44],
+        Model::PrintedEq7 => [214, 39, 40],
     }
 }
 
-fn name_hash(s: &str) -> usize {
-    s.bytes()
-        .fold(0usize, |h, b| h.wrapping_mul(31).wrapping_add(b as usize))
+/// Shades of a case, as multiples of the base colour's distance from mid grey: case 0 at 55 %,
+/// case 1 at 145 %, ..., repeating after five cases.
+const CASE_SHADES: [f64; 5] = [0.55, 1.45, 0.775, 1.225, 1.0];
+
+/// The shade of `rgb` for the case of index `case` (see [`CASE_SHADES`]).
+pub fn shade(rgb: [u8; 3], case: usize) -> [u8; 3] {
+    let s = CASE_SHADES[case % CASE_SHADES.len()];
+    rgb.map(|c| (128.0 + s * (c as f64 - 128.0)).clamp(0.0, 255.0).round() as u8)
 }
 
-/// [`model_rgb`] as a rerun colour.
-pub fn model_color(label: &str) -> Color {
-    let [r, g, b] = model_rgb(label);
-    Color::from_rgb(r, g, b)
+/// The colours of one recording: each model its base colour ([`model_rgb`]), and in a multi-case
+/// scenario each case a shade of it ([`shade`]) by the case's index, the order in which the cases
+/// first appear in the runs, bars and sweeps.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Palette {
+    cases: Vec<String>,
 }
 
-/// [`model_rgb`] with transparency `alpha` (0 transparent, 255 opaque).
-pub fn model_color_alpha(label: &str, alpha: u8) -> Color {
-    let [r, g, b] = model_rgb(label);
-    Color::from_unmultiplied_rgba(r, g, b, alpha)
+impl Palette {
+    /// The palette of `content`.
+    pub fn of(content: &RecordingContent) -> Palette {
+        let series = content
+            .runs
+            .iter()
+            .map(|r| &r.series)
+            .chain(content.bars.iter().flat_map(|b| b.series.iter().map(|(s, _)| s)))
+            .chain(content.sweeps.iter().flat_map(|s| s.series.iter().map(|(s, _)| s)));
+        let mut cases: Vec<String> = Vec::new();
+        for case in series.filter_map(|s| s.case.as_ref()) {
+            if !cases.contains(case) {
+                cases.push(case.clone());
+            }
+        }
+        Palette { cases }
+    }
+
+    /// The colour of `series`: its model's, shaded by its case if it has one.
+    pub fn rgb(&self, series: &Series) -> [u8; 3] {
+        let base = model_rgb(series.model);
+        match &series.case {
+            None => base,
+            Some(case) => {
+                // A case not met by `of` (a palette built for other content) comes after the known ones.
+                let index = self.cases.iter().position(|c| c == case).unwrap_or(self.cases.len());
+                shade(base, index)
+            }
+        }
+    }
+
+    /// [`Palette::rgb`] as a rerun colour.
+    pub fn color(&self, series: &Series) -> Color {
+        let [r, g, b] = self.rgb(series);
+        Color::from_rgb(r, g, b)
+    }
+
+    /// [`Palette::rgb`] with transparency `alpha` (0 transparent, 255 opaque).
+    pub fn color_alpha(&self, series: &Series, alpha: u8) -> Color {
+        let [r, g, b] = self.rgb(series);
+        Color::from_unmultiplied_rgba(r, g, b, alpha)
+    }
 }
 
 /// Colour of a tire by its total force relative to its static load (`ratio` = F / F_static):
@@ -104,14 +125,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn models_have_distinct_fixed_colours() {
-        let labels = ["analytic", "twin", "unilateral", "printed"];
-        for (i, a) in labels.iter().enumerate() {
-            for b in &labels[i + 1..] {
-                assert_ne!(model_rgb(a), model_rgb(b), "{a} {b}");
+    fn models_have_distinct_colours_and_cases_distinct_shades() {
+        for (i, a) in Model::ALL.iter().enumerate() {
+            for b in &Model::ALL[i + 1..] {
+                assert_ne!(model_rgb(*a), model_rgb(*b), "{a} {b}");
             }
         }
-        assert_eq!(model_rgb("other"), model_rgb("other"));
+        let palette = Palette {
+            cases: vec!["forced-sine".into(), "bump-front-right".into()],
+        };
+        let twin = |case: Option<&str>| palette.rgb(&Series::with_case(Model::Twin, case));
+        assert_eq!(twin(None), [255, 127, 14], "a single case keeps the base colour");
+        assert_eq!(twin(Some("forced-sine")), shade([255, 127, 14], 0));
+        assert_ne!(twin(Some("forced-sine")), twin(Some("bump-front-right")));
+        assert_ne!(twin(Some("forced-sine")), twin(None));
     }
 
     #[test]

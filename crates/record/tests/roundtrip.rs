@@ -6,10 +6,12 @@
 //! scene are all exercised.
 
 use std::path::{Path, PathBuf};
+use std::process::Command;
 
-use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace, Wheel};
+use ridecheck_machine::{BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
-use ridecheck_record::write::{MAX_SCENE_RATE_HZ, terrain_stride};
+use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
+use ridecheck_record::terrain::{MAX_TERRAIN_VERTICES, terrain_stride};
 use ridecheck_record::{
     Bars, ModelRun, RecordError, RecordOptions, RecordingContent, Sweep, check_output_dir, resample, write_recording,
 };
@@ -101,39 +103,43 @@ fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
         report_markdown: format!("# {scenario}\n\n| check | verdict |\n|---|---|\n| peak | pass |\n"),
         runs: vec![
             ModelRun {
-                label: "analytic",
+                series: Series::of(Model::Analytic),
                 trace: &f.analytic,
                 scene: None,
+                reference: None,
             },
             ModelRun {
-                label: "twin",
+                series: Series::of(Model::Twin),
                 trace: &f.twin,
                 scene: Some(&f.scene),
+                reference: Some(0),
             },
         ],
         heightfield: Some(&f.grid),
         bars: vec![Bars {
             name: "pulsations_rad_s".to_string(),
             series: vec![
-                ("analytic".to_string(), vec![50.0, 100.0, 200.0]),
-                ("twin".to_string(), vec![50.1, 99.8, 200.5]),
-                ("printed_eq7".to_string(), vec![50.0, 141.4, 100.0]),
+                (Series::of(Model::Analytic), vec![50.0, 100.0, 200.0]),
+                (Series::of(Model::Twin), vec![50.1, 99.8, 200.5]),
+                (Series::of(Model::PrintedEq7), vec![50.0, 141.4, 100.0]),
             ],
             categories: vec!["heave".into(), "pitch".into(), "roll".into()],
         }],
         sweeps: vec![Sweep {
-            name: "p_heave_vs_k".to_string(),
-            parameter: "k_n_m".to_string(),
-            quantity: "p_heave_rad_s".to_string(),
+            parameter: SweepParameter::TireStiffness,
+            quantity: Quantity::Pulsation(ridecheck_machine::Coord::Heave),
             series: vec![
                 (
-                    "analytic".to_string(),
+                    Series::of(Model::Analytic),
                     vec![(1.0e6, 31.6), (2.5e6, 50.0), (4.0e6, 63.2)],
                 ),
-                ("twin".to_string(), vec![(2.5e6, 50.1), (1.0e6, 31.7), (4.0e6, 63.0)]),
+                (
+                    Series::of(Model::Twin),
+                    vec![(2.5e6, 50.1), (1.0e6, 31.7), (4.0e6, 63.0)],
+                ),
             ],
         }],
-        focus: "accel",
+        focus: Focus::Accel,
     }
 }
 
@@ -230,6 +236,75 @@ fn series_hold_the_traces_values_at_the_recording_rate() {
 }
 
 #[test]
+fn each_error_is_measured_against_the_reference_its_run_names() {
+    // Two cases: the twin of case `b` names the analytic run of `b` (index 2) as its reference, so
+    // its error is against that run and not against the first one.
+    let f = fixture();
+    let analytic_b = trace(&f.machine, 1e-3, 0.3);
+    let mut c = content(&f, "cases");
+    let case = |model, name| Series::with_case(model, Some(name));
+    c.runs = vec![
+        ModelRun {
+            series: case(Model::Analytic, "a"),
+            trace: &f.analytic,
+            scene: None,
+            reference: None,
+        },
+        ModelRun {
+            series: case(Model::Twin, "a"),
+            trace: &f.twin,
+            scene: Some(&f.scene),
+            reference: Some(0),
+        },
+        ModelRun {
+            series: case(Model::Analytic, "b"),
+            trace: &analytic_b,
+            scene: None,
+            reference: None,
+        },
+        ModelRun {
+            series: case(Model::Twin, "b"),
+            trace: &f.twin,
+            scene: Some(&f.scene),
+            reference: Some(2),
+        },
+    ];
+    let dir = temp_dir("cases");
+    let path = dir.join("cases.rrd");
+    write_recording(&path, &c, &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    let d = read_recording(&path).unwrap();
+    for (label, reference) in [("twin_a", &f.analytic), ("twin_b", &analytic_b)] {
+        let want: Vec<(f64, f64)> = resample::decimate(&reference.t_s, RATE_HZ)
+            .into_iter()
+            .map(|i| {
+                let j = (reference.t_s[i] / 1e-4).round() as usize;
+                (reference.t_s[i], f.twin.q[j][0] - reference.q[i][0])
+            })
+            .collect();
+        let got = &d.entity(&format!("error/heave/{label}")).unwrap().scalars;
+        assert_eq!(got.len(), want.len(), "{label}");
+        for ((t, v), (_, vw)) in got.iter().zip(&want) {
+            assert!((v - vw).abs() <= 1e-15, "{label} at {t}: {v} vs {vw}");
+        }
+    }
+    assert!(d.entity("error/heave/analytic_b").is_none(), "a reference has no error");
+    let legend = d.entity("legend").unwrap().text.clone().unwrap();
+    assert!(legend.contains("`twin_b` - `analytic_b`"), "{legend}");
+
+    // A reference that is not another run, and two runs of one label, are refused.
+    let mut bad = c.clone();
+    bad.runs[3].reference = Some(3);
+    let err = write_recording(&dir.join("bad.rrd"), &bad, &RecordOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("twin_b") && err.to_string().contains("reference"), "{err}");
+    let mut twice = c.clone();
+    twice.runs[3].series = case(Model::Twin, "a");
+    let err = write_recording(&dir.join("twice.rrd"), &twice, &RecordOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("two runs are labelled `twin_a`"), "{err}");
+    assert!(!dir.join("bad.rrd").exists() && !dir.join("twice.rrd").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
     let f = fixture();
     let dir = temp_dir("scene");
@@ -297,7 +372,7 @@ fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
     let kept = |n: usize, s: usize| n.div_ceil(s) + usize::from(!(n - 1).is_multiple_of(s));
     let (mx, my) = (kept(f.grid.nx, sx), kept(f.grid.ny, sy));
     assert_eq!(terrain.mesh_vertices.len(), mx * my);
-    assert!(terrain.mesh_vertices.len() <= ridecheck_record::write::MAX_TERRAIN_VERTICES);
+    assert!(terrain.mesh_vertices.len() <= MAX_TERRAIN_VERTICES);
     assert_eq!(terrain.mesh_triangles, 2 * (mx - 1) * (my - 1));
     let v = terrain.mesh_vertices[1]; // ix = sx, iy = 0
     assert!((v[0] as f64 - (f.grid.x0_m + sx as f64 * f.grid.dx_m)).abs() < 1e-5);
@@ -316,7 +391,7 @@ fn scene_holds_poses_tires_terrain_and_marks_pulling_tires() {
     };
     let (sx, sy) = terrain_stride(&narrow);
     assert_eq!(sy, 1);
-    assert!(kept(narrow.nx, sx) * narrow.ny <= ridecheck_record::write::MAX_TERRAIN_VERTICES);
+    assert!(kept(narrow.nx, sx) * narrow.ny <= MAX_TERRAIN_VERTICES);
     assert!(sx <= 3, "{sx}");
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -345,15 +420,17 @@ fn documents_bars_sweeps_and_blueprint_are_stored() {
             .unwrap()
             .contains("pulls_ground")
     );
-    for (label, values) in &c.bars[0].series {
+    for (series, values) in &c.bars[0].series {
+        let label = series.label();
         let e = d.entity(&format!("bars/pulsations_rad_s/{label}")).unwrap();
         assert_eq!(e.bar_values.as_ref(), Some(values), "{label}");
     }
     // Sweeps on a sequence timeline named after the parameter, sorted by the parameter.
-    let e = d.entity("sweeps/p_heave_vs_k/twin").unwrap();
+    assert_eq!(c.sweeps[0].name(), "p_heave_rad_s_vs_k_n_m");
+    let e = d.entity("sweeps/p_heave_rad_s_vs_k_n_m/twin").unwrap();
     assert!(e.timelines.contains("k_n_m"), "{:?}", e.timelines);
     assert_eq!(e.scalars, vec![(1.0e6, 31.7), (2.5e6, 50.1), (4.0e6, 63.0)]);
-    assert!(d.entity("tables/p_heave_vs_k").unwrap().text.is_some());
+    assert!(d.entity("tables/p_heave_rad_s_vs_k_n_m").unwrap().text.is_some());
     // The layout travels in the file and is activated.
     assert!(d.blueprint_activated);
     assert!(d.blueprint_entities.contains("/viewport"));
@@ -367,16 +444,40 @@ fn documents_bars_sweeps_and_blueprint_are_stored() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Set in the child process of [`rerun_off_in_the_environment_still_writes_a_whole_file`].
+const RERUN_OFF_CHILD: &str = "RIDECHECK_RECORD_RERUN_OFF_CHILD";
+
 #[test]
 fn rerun_off_in_the_environment_still_writes_a_whole_file() {
-    // RERUN=off turns streams without `.enabled(true)` into no-ops; ours must not be one. Setting the
-    // variable affects the other tests of this binary too, which must pass with it all the same.
-    unsafe { std::env::set_var("RERUN", "off") };
-    let f = fixture();
-    let dir = temp_dir("rerun-off");
-    let d = write_and_read(&f, &dir, "off");
-    assert_eq!(d.entity("heave/twin").unwrap().scalars.len(), 201);
-    let _ = std::fs::remove_dir_all(&dir);
+    // RERUN=off turns streams without `.enabled(true)` into no-ops; ours must not be one. The
+    // variable is set only in a child process (this test binary, running this one test), so that it
+    // reaches no other test of this binary.
+    const NAME: &str = "rerun_off_in_the_environment_still_writes_a_whole_file";
+    if std::env::var_os(RERUN_OFF_CHILD).is_some() {
+        assert_eq!(std::env::var("RERUN").as_deref(), Ok("off"));
+        let f = fixture();
+        let dir = temp_dir("rerun-off");
+        let d = write_and_read(&f, &dir, "off");
+        assert_eq!(d.entity("heave/twin").unwrap().scalars.len(), 201);
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
+    let o = Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", NAME, "--test-threads", "1"])
+        .env("RERUN", "off")
+        .env(RERUN_OFF_CHILD, "1")
+        .output()
+        .expect("the test binary runs again");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{:?}\n{stdout}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    // The child ran this very test (a filter that matched nothing would pass too).
+    assert!(stdout.contains(&format!("test {NAME} ... ok")), "{stdout}");
+    assert!(stdout.contains("1 passed"), "{stdout}");
 }
 
 #[test]
@@ -399,7 +500,7 @@ fn only_the_finished_file_is_left_and_a_failed_write_leaves_none() {
     c.runs[1].scene = None;
     let bad = dir.join("broken.rrd");
     let err = write_recording(&bad, &c, &RecordOptions::default()).unwrap_err();
-    assert!(matches!(err, RecordError::Invalid(_)), "{err}");
+    assert!(matches!(err, RecordError::Invalid { .. }), "{err}");
     assert!(err.to_string().contains("twin"), "{err}");
     // A rate that is not a positive number is refused too.
     let err = write_recording(&bad, &content(&f, "broken"), &RecordOptions { rate_hz: 0.0 }).unwrap_err();

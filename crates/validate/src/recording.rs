@@ -1,78 +1,70 @@
-//! What a scenario's recording holds, handed to [`ridecheck_record::write_recording`].
+//! What a scenario's recording holds, handed to [`ridecheck_record::write_recording`]: each run with
+//! its typed [`Series`] and, for a compared run, the analytic run of its case as its reference; the
+//! sweep curves built from the report's typed rows.
 
-use ridecheck_machine::Coord;
+use ridecheck_machine::{Coord, Focus, Model, Quantity, QuantityGroup, Series, SweepParameter};
 use ridecheck_record::{Bars, ModelRun, RecordingContent, Sweep};
 
 use crate::ScenarioReport;
+use crate::evaluate::Row;
 use crate::report::scenario_markdown;
+use crate::scenario::Scenario;
 
-/// Series labels of the runs of case `case` (the case name is appended for multi-case scenarios).
-fn label(base: &str, case: Option<&str>) -> String {
-    match case {
-        Some(c) => format!("{base}_{c}"),
-        None => base.to_string(),
-    }
+/// The quantity of a report row.
+fn quantity_of(row: &Row) -> Option<Quantity> {
+    Quantity::from_name(&row.quantity)
 }
 
-/// Owned labels the content borrows.
-pub struct Labels(Vec<(String, String)>);
-
-/// The labels of a report's runs (call first, keep alive while the content is used).
-pub fn labels(r: &ScenarioReport) -> Labels {
-    Labels(
-        r.results
-            .iter()
-            .map(|c| {
-                (
-                    label("analytic", c.case.case.as_deref()),
-                    label("twin", c.case.case.as_deref()),
-                )
-            })
-            .collect(),
-    )
+/// The recording's quantity of interest: the scenario's `focus`, which loading restricts to the
+/// names of [`Focus`].
+fn focus_of(sc: &Scenario) -> Focus {
+    Focus::from_name(&sc.focus).expect("scenario::load accepts only Focus names")
 }
 
-/// The recording of one scenario: the time histories of both models (single runs and multi-case
-/// scenarios; a sweep records its first and last twin run), the heightfield, bars of the
-/// pulsations (analytic, twin, printed eq. 7) and the sweep curves.
-pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingContent<'a> {
+/// The swept parameter of the scenario, if it sweeps one (loading accepts only its keys).
+fn sweep_parameter_of(sc: &Scenario) -> Option<SweepParameter> {
+    let s = sc.sweep.as_ref()?;
+    Some(SweepParameter::from_key(&s.parameter).expect("scenario::load accepts only SweepParameter keys"))
+}
+
+/// The recording of one scenario: the time histories of both models (single runs and every case of
+/// a multi-case scenario; a sweep records only its first twin run, beside the curves), the
+/// heightfield, bars of the pulsations (analytic, twin, printed eq. 7) and the sweep curves.
+pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
     let sc = &r.scenario;
-    let mut runs = Vec::new();
     let sweep = sc.sweep.is_some();
-    let twin_cases: Vec<usize> = (0..r.results.len()).filter(|&i| r.results[i].twin.is_some()).collect();
     let picked: Vec<usize> = if sweep {
-        let mut v: Vec<usize> = twin_cases
-            .first()
-            .into_iter()
-            .chain(twin_cases.last())
-            .copied()
-            .collect();
-        v.dedup();
         // One pair of series is enough beside the sweep curves: the first twin run.
-        v.truncate(1);
-        v
+        r.results.iter().position(|c| c.twin.is_some()).into_iter().collect()
     } else {
         (0..r.results.len()).collect()
     };
+    let mut runs = Vec::new();
     for &i in &picked {
         let c = &r.results[i];
+        let case = c.case.case.as_deref();
+        // The analytic run is the reference of the other runs of its case.
+        let reference = runs.len();
         runs.push(ModelRun {
-            label: &labels.0[i].0,
+            series: Series::with_case(Model::Analytic, case),
             trace: &c.analytic,
             scene: None,
+            reference: None,
         });
         if let Some(t) = &c.twin {
             runs.push(ModelRun {
-                label: &labels.0[i].1,
+                series: Series::with_case(Model::Twin, case),
                 trace: &t.trace,
                 scene: Some(&t.scene),
+                reference: Some(reference),
             });
         }
         if let Some(u) = &c.unilateral {
             runs.push(ModelRun {
-                label: "unilateral",
+                series: Series::with_case(Model::Unilateral, case),
                 trace: &u.trace,
                 scene: Some(&u.scene),
+                reference: Some(reference),
             });
         }
     }
@@ -83,16 +75,16 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
         let categories: Vec<String> = Coord::ALL.iter().map(|c| c.name().to_string()).collect();
         let mut series = vec![
             (
-                "analytic".to_string(),
+                Series::of(Model::Analytic),
                 c.modes.damped.iter().map(|d| d.omega_n_rad_s).collect(),
             ),
             (
-                "printed_eq7".to_string(),
+                Series::of(Model::PrintedEq7),
                 c.printed_modes.undamped.iter().map(|u| u.p_rad_s).collect(),
             ),
         ];
         if let Some(Ok(m)) = &c.identified {
-            series.insert(1, ("twin".to_string(), m.iter().map(|m| m.omega_n_rad_s).collect()));
+            series.insert(1, (Series::of(Model::Twin), m.iter().map(|m| m.omega_n_rad_s).collect()));
         }
         bars.push(Bars {
             name: "pulsations_rad_s".to_string(),
@@ -101,33 +93,39 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
         });
     }
     let mut sweeps = Vec::new();
-    if let Some(s) = &sc.sweep {
-        let mut quantities: Vec<&str> = Vec::new();
-        for row in &r.rows {
-            if row.parameter.is_some()
-                && !row.quantity.starts_with("dlnp")
-                && !quantities.contains(&row.quantity.as_str())
+    if let Some(parameter) = sweep_parameter_of(sc) {
+        // The swept quantities in report order; the sensitivities are derived from the sweep
+        // (one value per mode, not a curve).
+        let mut quantities: Vec<Quantity> = Vec::new();
+        for row in r.rows.iter().filter(|row| row.parameter.is_some()) {
+            if let Some(q) = quantity_of(row)
+                && q.group() != QuantityGroup::Sensitivity
+                && !quantities.contains(&q)
             {
-                quantities.push(&row.quantity);
+                quantities.push(q);
             }
         }
-        for q in quantities {
-            let pts = |twin: bool| -> Vec<(f64, f64)> {
+        for quantity in quantities {
+            let points = |model: Model| -> Vec<(f64, f64)> {
                 r.rows
                     .iter()
-                    .filter(|row| row.quantity == q)
+                    .filter(|row| quantity_of(row) == Some(quantity))
                     .filter_map(|row| {
                         let x = row.parameter.as_ref()?.1;
-                        let y = if twin { row.twin? } else { row.analytic };
+                        let y = match model {
+                            Model::Twin => row.twin?,
+                            _ => row.analytic,
+                        };
                         Some((x, y))
                     })
                     .collect()
             };
             sweeps.push(Sweep {
-                name: format!("{q}_vs_{}", s.parameter),
-                parameter: s.parameter.clone(),
-                quantity: q.to_string(),
-                series: vec![("analytic".to_string(), pts(false)), ("twin".to_string(), pts(true))],
+                parameter,
+                quantity,
+                series: [Model::Analytic, Model::Twin]
+                    .map(|m| (Series::of(m), points(m)))
+                    .to_vec(),
             });
         }
     }
@@ -139,6 +137,6 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
         heightfield,
         bars,
         sweeps,
-        focus: &sc.focus,
+        focus: focus_of(sc),
     }
 }

@@ -1,0 +1,165 @@
+//! What a recording holds, as the caller hands it over: the runs (each with its [`Series`] and, for
+//! a compared run, the index of its reference), bars, sweeps and documents; and the checks that
+//! refuse content which cannot be written before any file is created.
+
+use ridecheck_machine::{Focus, HeightGrid, Machine, Quantity, Scene, Series, SweepParameter, Trace};
+
+use crate::RecordError;
+
+/// One model's run as the recorder sees it.
+#[derive(Debug, Clone)]
+pub struct ModelRun<'a> {
+    /// Which model (and case) produced it; its [`Series::label`] names its entities.
+    pub series: Series,
+    /// Its trace.
+    pub trace: &'a Trace,
+    /// Its 3-D motion, when it has one (the twins); the analytic pose is drawn from q.
+    pub scene: Option<&'a Scene>,
+    /// Index in [`RecordingContent::runs`] of the run this one is measured against
+    /// (`error/<q>/<label>` = this run - that run); `None` for a reference.
+    pub reference: Option<usize>,
+}
+
+/// A swept quantity against a parameter (Fig. 3, Fig. 4), one series per model.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    /// The swept machine parameter.
+    pub parameter: SweepParameter,
+    /// The quantity plotted against it.
+    pub quantity: Quantity,
+    /// (series, points (parameter in its unit, value)).
+    pub series: Vec<(Series, Vec<(f64, f64)>)>,
+}
+
+impl Sweep {
+    /// Entity name of the sweep, `<quantity>_vs_<parameter>`: `p_heave_rad_s_vs_k_n_m`.
+    pub fn name(&self) -> String {
+        format!("{}_vs_{}", self.quantity.name(), self.parameter.key())
+    }
+}
+
+/// Bars of one quantity per model (e.g. pulsations of analytic, twin, printed eq. 7).
+#[derive(Debug, Clone)]
+pub struct Bars {
+    /// Entity-friendly name.
+    pub name: String,
+    /// (series, values in the order of `categories`).
+    pub series: Vec<(Series, Vec<f64>)>,
+    /// Category names (e.g. heave, pitch, roll).
+    pub categories: Vec<String>,
+}
+
+/// Everything one scenario's recording holds.
+#[derive(Debug, Clone)]
+pub struct RecordingContent<'a> {
+    /// Scenario name (also the application/recording id).
+    pub scenario: &'a str,
+    /// The machine.
+    pub machine: &'a Machine,
+    /// The scenario's report as markdown.
+    pub report_markdown: String,
+    /// Time-domain runs, each reference before the runs measured against it.
+    pub runs: Vec<ModelRun<'a>>,
+    /// The heightfield the twin used.
+    pub heightfield: Option<&'a HeightGrid>,
+    /// Bar charts (eigen scenario).
+    pub bars: Vec<Bars>,
+    /// Sweeps.
+    pub sweeps: Vec<Sweep>,
+    /// The quantity of interest to put next to the 3-D view.
+    pub focus: Focus,
+}
+
+/// Recording settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordOptions {
+    /// Samples per second of simulated time written for long series (the time series; the 3-D scene
+    /// is capped at [`crate::scene::MAX_SCENE_RATE_HZ`]). Default [`DEFAULT_RATE_HZ`].
+    pub rate_hz: f64,
+}
+
+/// Default recording rate of the time series, Hz: 12 samples per period of the fastest mode of the
+/// paper's machine (pitch, p = 200 rad/s, ~32 Hz), and about 4 MB for a 10 s run of two models.
+pub const DEFAULT_RATE_HZ: f64 = 400.0;
+
+impl Default for RecordOptions {
+    fn default() -> Self {
+        RecordOptions {
+            rate_hz: DEFAULT_RATE_HZ,
+        }
+    }
+}
+
+impl RecordingContent<'_> {
+    /// Refuses content that cannot be written as given: a rate that is not a positive number, a
+    /// trace whose vectors differ in length or whose times do not increase, a label that is not an
+    /// entity name or that two runs share, a reference that is not another run, a scene or a
+    /// heightfield of the wrong size.
+    pub fn check(&self, options: &RecordOptions) -> Result<(), RecordError> {
+        let invalid = |reason: String| RecordError::Invalid {
+            scenario: self.scenario.to_string(),
+            reason,
+        };
+        if !(options.rate_hz.is_finite() && options.rate_hz > 0.0) {
+            return Err(invalid(format!(
+                "recording rate must be a positive number of samples per second, found {}",
+                options.rate_hz
+            )));
+        }
+        for (i, run) in self.runs.iter().enumerate() {
+            let label = run.series.label();
+            if !run.trace.is_consistent() {
+                return Err(invalid(format!("run `{label}`: its trace vectors differ in length")));
+            }
+            if run
+                .trace
+                .t_s
+                .windows(2)
+                .any(|w| w[1].partial_cmp(&w[0]).is_none_or(|o| o.is_lt()))
+            {
+                return Err(invalid(format!("run `{label}`: sample times are not increasing")));
+            }
+            if label.contains(['/', ' ']) || run.series.case.as_deref() == Some("") {
+                return Err(invalid(format!(
+                    "run label `{label}` cannot be an entity name (empty case, or has '/' or ' ')"
+                )));
+            }
+            if self.runs[..i].iter().any(|r| r.series == run.series) {
+                return Err(invalid(format!("two runs are labelled `{label}`")));
+            }
+            if let Some(r) = run.reference
+                && (r >= self.runs.len() || r == i)
+            {
+                return Err(invalid(format!(
+                    "run `{label}`: its reference {r} is not another of the {} runs",
+                    self.runs.len()
+                )));
+            }
+            if let Some(scene) = run.scene {
+                let n = run.trace.len();
+                if scene.chassis.len() != n || scene.corners_m.len() != n || scene.tire_points_m.len() != n {
+                    return Err(invalid(format!(
+                        "run `{label}`: its scene has {} poses for {n} trace samples",
+                        scene.chassis.len()
+                    )));
+                }
+            }
+        }
+        if let Some(g) = self.heightfield
+            && (g.nx < 2 || g.ny < 2 || g.heights_m.len() != g.nx * g.ny)
+        {
+            return Err(invalid(format!(
+                "heightfield of {} x {} points holds {} heights",
+                g.nx,
+                g.ny,
+                g.heights_m.len()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Whether any run is measured against a reference (so that error series exist).
+    pub fn has_errors(&self) -> bool {
+        self.runs.iter().any(|r| r.reference.is_some())
+    }
+}

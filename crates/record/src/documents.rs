@@ -1,0 +1,126 @@
+//! The documents of a recording: the scenario's report (`report`), the machine's parameters
+//! (`machine`, from the one table of machine keys) and how to read the file (`legend`).
+
+use rerun::{RecordingStream, TextDocument};
+use ridecheck_machine::{Machine, NUMERIC_KEYS, RIDE_HEIGHT_M, Wheel};
+
+use crate::terrain::terrain_stride;
+use crate::{RecordError, RecordingContent};
+
+fn rerun_err(e: impl std::fmt::Display) -> RecordError {
+    RecordError::rerun("documents", e)
+}
+
+/// Logs the report, the machine and the legend as static text documents.
+pub fn log_documents(rec: &RecordingStream, content: &RecordingContent) -> Result<(), RecordError> {
+    rec.log_static("report", &TextDocument::from_markdown(content.report_markdown.clone()))
+        .map_err(rerun_err)?;
+    rec.log_static(
+        "machine",
+        &TextDocument::from_markdown(machine_markdown(content.machine)),
+    )
+    .map_err(rerun_err)?;
+    rec.log_static("legend", &TextDocument::from_markdown(legend_markdown(content)))
+        .map_err(rerun_err)
+}
+
+/// The machine parameters as a markdown table, one row per key of [`NUMERIC_KEYS`] (in the file's
+/// unit), assumed values flagged.
+pub fn machine_markdown(m: &Machine) -> String {
+    let mut md = format!("# Machine: {}\n\n", m.name);
+    if let Some(src) = &m.source {
+        md.push_str(&format!("From `{}`.\n\n", src.display()));
+    }
+    md.push_str("| key | meaning | value | unit | |\n|---|---|---|---|---|\n");
+    for key in &NUMERIC_KEYS {
+        let note = m
+            .assumed
+            .iter()
+            .find(|(k, _)| k == key.name)
+            .map_or(String::new(), |(_, why)| format!("assumed: {why}"));
+        md.push_str(&format!(
+            "| `{}` | {} | {} | {} | {note} |\n",
+            key.name,
+            key.meaning,
+            (key.get)(m),
+            key.unit
+        ));
+    }
+    let loads = m.static_loads_n();
+    md.push_str(&format!(
+        "\nStatic load of each tire (N): front {:.1}, rear {:.1}.\n",
+        loads[Wheel::FrontRight.index()],
+        loads[Wheel::RearRight.index()]
+    ));
+    md
+}
+
+/// How to read the recording: entities, colours, conventions.
+pub fn legend_markdown(content: &RecordingContent) -> String {
+    let stride = content.heightfield.map(terrain_stride);
+    let labels: Vec<String> = content.runs.iter().map(|r| r.series.label()).collect();
+    let mut md = format!("# How to read `{}`\n\n", content.scenario);
+    if !labels.is_empty() {
+        md.push_str(&format!(
+            "Models: {}. Each model has one colour everywhere: analytic blue, twin orange, unilateral \
+             green, printed eq. (7) red (cases of a multi-case scenario in shades of their model's colour). \
+             The analytic line is drawn wider: where the models agree it shows as a blue border around the \
+             twin's line.\n\n",
+            labels.iter().map(|l| format!("`{l}`")).collect::<Vec<_>>().join(", ")
+        ));
+        let pairs: Vec<String> = content
+            .runs
+            .iter()
+            .filter_map(|run| {
+                let r = content.runs.get(run.reference?)?;
+                Some(format!("`{}` - `{}`", run.series.label(), r.series.label()))
+            })
+            .collect();
+        if !pairs.is_empty() {
+            md.push_str(&format!(
+                "Errors `error/<q>/<model>`, each run minus its reference: {}.\n\n",
+                pairs.join(", ")
+            ));
+        }
+        md.push_str(
+            "- Time series on the timeline `sim_time` (s): `heave/<model>` z (m), `pitch/<model>` th1 (rad, nose up +), \
+             `roll/<model>` th2 (rad, right side up +), `accel/<model>` z'' of the centre of mass (m/s²); \
+             `error/<q>/<model>` = model - reference; `tires/<wheel>/{road,deflection,force}/<model>` per tire \
+             (wheels front_right, front_left, rear_right, rear_left; force = total vertical force, N).\n",
+        );
+        md.push_str(&format!(
+            "- 3-D scene `world/` (z up, x = direction of travel, y to the left): the chassis boxes move with each \
+             model's pose, the reference's box is see-through; the centre of mass is drawn {RIDE_HEIGHT_M} m above \
+             the road (the paper's model has no height). Tires are lines from the chassis corner to the road point, \
+             coloured by total force over static load: yellow 0, green 1 (static), blue 2; magenta with a large \
+             marker `pulls_ground` when the force is below zero (the tire would pull the ground).\n",
+        ));
+    }
+    match (content.heightfield, stride) {
+        (Some(grid), Some((sx, sy))) => md.push_str(&format!(
+            "- Terrain `world/terrain`: the heightfield the (first) twin run used, {} x {} points (along x, across) \
+             {:.4} m x {:.4} m apart; drawn {} so that the file stays small.\n",
+            grid.nx,
+            grid.ny,
+            grid.dx_m,
+            grid.dy_m,
+            if (sx, sy) == (1, 1) {
+                "whole".to_string()
+            } else {
+                format!("with one point in {sx} along x and one in {sy} across (and the last of each)")
+            }
+        )),
+        _ => md.push_str("- No heightfield in this scenario.\n"),
+    }
+    if !content.bars.is_empty() {
+        md.push_str("- Bars `bars/<name>/<model>`: categories at x = 0, 1, 2, ... (see the tables `tables/<name>`).\n");
+    }
+    if !content.sweeps.is_empty() {
+        md.push_str(
+            "- Sweeps `sweeps/<name>/<model>`: plotted on their own timeline named after the parameter, on which \
+             the file opens; pick `sim_time` in the time panel for the time histories (their plots are empty \
+             on the parameter timeline). Values in `tables/<name>`.\n",
+        );
+    }
+    md
+}

@@ -1,0 +1,223 @@
+//! The 3-D scene under `world/` (paper frame, z up): the terrain mesh, each run's chassis box moving
+//! with its pose, and for the twins their tires (corner to road point, coloured by load), contact
+//! points and a marker on every tire that pulls the ground.
+
+use rerun::{
+    Boxes3D, Color, FillMode, LineStrip3D, LineStrips3D, Points3D, RecordingStream, Transform3D, ViewCoordinates,
+};
+use ridecheck_machine::{BodyPose, Machine};
+
+use crate::style::{self, Palette};
+use crate::terrain::terrain_mesh;
+use crate::timeseries::time_column;
+use crate::{ModelRun, RecordError, RecordingContent};
+
+/// Highest rate of the 3-D scene (poses, tires, contacts), Hz: the viewer plays at most 60 frames a
+/// second, and 100 Hz still gives three poses per period of the fastest mode of the paper's machine
+/// (pitch, ~32 Hz); the time series keep the full [`crate::RecordOptions::rate_hz`].
+pub const MAX_SCENE_RATE_HZ: f64 = 100.0;
+
+/// How far the chassis box reaches beyond the axles, m (a drawing choice: the paper's body is a
+/// rigid body with no stated outline).
+const BOX_OVERHANG_M: f64 = 0.4;
+/// Half height of the chassis box, m (drawing only).
+const BOX_HALF_HEIGHT_M: f64 = 0.3;
+/// Opacity of the analytic model's box (0-255): see-through, so the twin's box shows inside it.
+const ANALYTIC_BOX_ALPHA: u8 = 90;
+/// Radius of the edges of the analytic box's outline, m (drawing only).
+const OUTLINE_RADIUS_M: f32 = 0.02;
+/// Radius of the tire lines, m (drawing only).
+const TIRE_RADIUS_M: f32 = 0.06;
+/// Radius of the contact points, m (drawing only).
+const CONTACT_RADIUS_M: f32 = 0.08;
+/// Radius of the marker of a tire whose total force is below zero, m (drawing only).
+const PULL_MARKER_RADIUS_M: f32 = 0.2;
+
+/// Poses of a run per kept sample: the twin's own (its scene), or the analytic pose from q with the
+/// centre of mass at x = v t ([`BodyPose::from_q`]).
+fn run_poses(run: &ModelRun, machine: &Machine, kept: &[usize]) -> Vec<BodyPose> {
+    match run.scene {
+        Some(scene) if scene.chassis.len() == run.trace.len() => kept.iter().map(|&i| scene.chassis[i]).collect(),
+        _ => kept
+            .iter()
+            .map(|&i| BodyPose::from_q(machine.speed_m_s * run.trace.t_s[i], run.trace.q[i]))
+            .collect(),
+    }
+}
+
+/// Corner and road point of each tire per kept sample: the twin's scene, or for a run without one the
+/// corners of its pose above the road height of its trace.
+fn run_tires(run: &ModelRun, machine: &Machine, kept: &[usize], poses: &[BodyPose]) -> Vec<[[[f64; 3]; 2]; 4]> {
+    match run.scene {
+        Some(scene) if scene.corners_m.len() == run.trace.len() && scene.tire_points_m.len() == run.trace.len() => kept
+            .iter()
+            .map(|&i| [0, 1, 2, 3].map(|w| [scene.corners_m[i][w], scene.tire_points_m[i][w]]))
+            .collect(),
+        _ => kept
+            .iter()
+            .zip(poses)
+            .map(|(&i, pose)| {
+                let corners = pose.corners_m(machine);
+                [0, 1, 2, 3].map(|w| {
+                    let c = corners[w];
+                    [c, [c[0], c[1], run.trace.road_m[i][w]]]
+                })
+            })
+            .collect(),
+    }
+}
+
+fn f32x3(p: [f64; 3]) -> [f32; 3] {
+    p.map(|x| x as f32)
+}
+
+fn rerun_err(e: impl std::fmt::Display) -> RecordError {
+    RecordError::rerun("scene", e)
+}
+
+/// Logs the scene of `content`, each run at its `kept` samples (the scene rate).
+pub fn log_scene(
+    rec: &RecordingStream,
+    content: &RecordingContent,
+    kept: &[Vec<usize>],
+    palette: &Palette,
+) -> Result<(), RecordError> {
+    rec.log_static("world", &ViewCoordinates::RIGHT_HAND_Z_UP())
+        .map_err(rerun_err)?;
+    if let Some(grid) = content.heightfield {
+        rec.log_static("world/terrain", &terrain_mesh(grid))
+            .map_err(rerun_err)?;
+    }
+    let machine = content.machine;
+    let any_scene = content.runs.iter().any(|r| r.scene.is_some());
+    for (n, (run, kept)) in content.runs.iter().zip(kept).enumerate() {
+        let trace = run.trace;
+        let times: Vec<f64> = kept.iter().map(|&i| trace.t_s[i]).collect();
+        let poses = run_poses(run, machine, kept);
+        let label = run.series.label();
+        let chassis = format!("world/{label}/chassis");
+        let (center_x, half) = box_geometry(machine);
+        // Poses drawn from q (the analytic model) are see-through; the twins' own poses are solid.
+        let color = if run.scene.is_none() {
+            palette.color_alpha(&run.series, ANALYTIC_BOX_ALPHA)
+        } else {
+            palette.color(&run.series)
+        };
+        rec.log_static(
+            chassis.as_str(),
+            &Boxes3D::from_centers_and_half_sizes([[center_x as f32, 0.0, 0.0]], [half.map(|h| h as f32)])
+                .with_colors([color])
+                .with_fill_mode(FillMode::Solid)
+                .with_labels([label.as_str()]),
+        )
+        .map_err(rerun_err)?;
+        if run.scene.is_none() {
+            // An outline on the see-through box, so that it shows where it coincides with a twin's.
+            rec.log_static(
+                format!("{chassis}/outline"),
+                &Boxes3D::from_centers_and_half_sizes([[center_x as f32, 0.0, 0.0]], [half.map(|h| h as f32)])
+                    .with_colors([palette.color(&run.series)])
+                    .with_fill_mode(FillMode::MajorWireframe)
+                    .with_radii([OUTLINE_RADIUS_M]),
+            )
+            .map_err(rerun_err)?;
+        }
+        let transforms = Transform3D::update_fields()
+            .with_many_translation(poses.iter().map(|p| f32x3(p.translation_m)))
+            .with_many_quaternion(
+                poses
+                    .iter()
+                    .map(|p| rerun::Quaternion::from_xyzw(p.quaternion_xyzw.map(|x| x as f32))),
+            )
+            .columns_of_unit_batches()
+            .map_err(rerun_err)?;
+        rec.send_columns(chassis.as_str(), [time_column(times.iter().copied())], transforms)
+            .map_err(rerun_err)?;
+
+        // Tires and contacts: for the twins (runs with a scene); for the reference only when no run
+        // has a scene, so that two sets of nearly identical lines do not hide each other.
+        if run.scene.is_none() && (any_scene || n > 0) {
+            continue;
+        }
+        let tires = run_tires(run, machine, kept, &poses);
+        let ratios: Vec<[f64; 4]> = kept
+            .iter()
+            .map(|&i| [0, 1, 2, 3].map(|w| trace.tire_force_n[i][w] / trace.static_load_n[w]))
+            .collect();
+        // Radii are static (one value, applied to every line and point at every time).
+        rec.log_static(
+            format!("world/{label}/tires"),
+            &LineStrips3D::update_fields().with_radii([TIRE_RADIUS_M]),
+        )
+        .map_err(rerun_err)?;
+        rec.log_static(
+            format!("world/{label}/contacts"),
+            &Points3D::update_fields().with_radii([CONTACT_RADIUS_M]),
+        )
+        .map_err(rerun_err)?;
+        let strips = tires
+            .iter()
+            .flat_map(|t| t.iter().map(|[c, p]| LineStrip3D::from_iter([f32x3(*c), f32x3(*p)])));
+        let colors: Vec<Color> = ratios.iter().flat_map(|r| r.map(style::tire_color)).collect();
+        let columns = LineStrips3D::update_fields()
+            .with_strips(strips)
+            .with_colors(colors.iter().copied())
+            .columns(std::iter::repeat_n(4usize, kept.len()))
+            .map_err(rerun_err)?;
+        rec.send_columns(
+            format!("world/{label}/tires"),
+            [time_column(times.iter().copied())],
+            columns,
+        )
+        .map_err(rerun_err)?;
+        let columns = Points3D::update_fields()
+            .with_positions(tires.iter().flat_map(|t| t.iter().map(|[_, p]| f32x3(*p))))
+            .with_colors(colors.iter().copied())
+            .columns(std::iter::repeat_n(4usize, kept.len()))
+            .map_err(rerun_err)?;
+        rec.send_columns(
+            format!("world/{label}/contacts"),
+            [time_column(times.iter().copied())],
+            columns,
+        )
+        .map_err(rerun_err)?;
+        // A marker on every tire whose total force is below zero; rows without one clear it.
+        if ratios.iter().any(|r| r.iter().any(|&x| x < 0.0)) {
+            let mut lengths = Vec::with_capacity(kept.len());
+            let mut positions = Vec::new();
+            for (t, r) in tires.iter().zip(&ratios) {
+                let pulling: Vec<[f32; 3]> = (0..4).filter(|&w| r[w] < 0.0).map(|w| f32x3(t[w][1])).collect();
+                lengths.push(pulling.len());
+                positions.extend(pulling);
+            }
+            let count = positions.len();
+            let columns = Points3D::update_fields()
+                .with_positions(positions)
+                .with_colors(std::iter::repeat_n(style::tire_color(-1.0), count))
+                .with_radii(std::iter::repeat_n(PULL_MARKER_RADIUS_M, count))
+                .with_labels(std::iter::repeat_n("F < 0: pulls the ground", count))
+                .columns(lengths)
+                .map_err(rerun_err)?;
+            rec.send_columns(
+                format!("world/{label}/pulls_ground"),
+                [time_column(times.iter().copied())],
+                columns,
+            )
+            .map_err(rerun_err)?;
+        }
+    }
+    Ok(())
+}
+
+/// Centre offset along x and half sizes of the chassis box, m: from behind the rear axle to ahead of
+/// the front axle, as wide as the track, centred on the centre of mass laterally and vertically.
+fn box_geometry(machine: &Machine) -> (f64, [f64; 3]) {
+    let center_x = 0.5 * (machine.l1_m - machine.l2_m);
+    let half = [
+        0.5 * machine.wheelbase_m() + BOX_OVERHANG_M,
+        machine.half_track_m,
+        BOX_HALF_HEIGHT_M,
+    ];
+    (center_x, half)
+}
+
