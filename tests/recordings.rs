@@ -79,10 +79,12 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
         .env("RERUN", "off") // must not turn the recording into an empty file
         .output()
         .expect("the validate binary runs");
-    assert!(
-        matches!(o.status.code(), Some(0 | 1)),
-        "{:?}\n{}",
-        o.status,
+    // Every check of the bump passes (`validate --all` reports none failed), so the run exits 0.
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}\n{}",
+        String::from_utf8_lossy(&o.stdout),
         String::from_utf8_lossy(&o.stderr)
     );
     let mut names: Vec<String> = std::fs::read_dir(&out)

@@ -69,6 +69,7 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
             name,
             origin,
             eye,
+            whole_range,
         } => {
             let path = format!("view/{}", ids.next());
             bp.log(
@@ -83,9 +84,7 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
                     .with_space_origin(origin.as_str()),
             )
             .map_err(rerun_err)?;
-            if *class == "TimeSeries" && origin.starts_with("/sweeps/") {
-                // The whole range of the parameter, not a window around the time cursor (the
-                // default on a sequence timeline; on `sim_time` the default is the whole run).
+            if *whole_range {
                 let whole = rerun::datatypes::TimeRange {
                     start: rerun::datatypes::TimeRangeBoundary::Infinite,
                     end: rerun::datatypes::TimeRangeBoundary::Infinite,

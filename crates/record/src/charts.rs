@@ -136,4 +136,3 @@ pub fn log_sweep(rec: &RecordingStream, scenario: &str, sweep: &Sweep, palette: 
     rec.log_static(format!("tables/{name}"), &TextDocument::from_markdown(md))
         .map_err(rerun_err)
 }
-

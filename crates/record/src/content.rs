@@ -58,7 +58,7 @@ pub struct RecordingContent<'a> {
     pub machine: &'a Machine,
     /// The scenario's report as markdown.
     pub report_markdown: String,
-    /// Time-domain runs, each reference before the runs measured against it.
+    /// Time-domain runs, in the order of the legends (the analytic run of a case first).
     pub runs: Vec<ModelRun<'a>>,
     /// The heightfield the twin used.
     pub heightfield: Option<&'a HeightGrid>,

@@ -16,12 +16,7 @@ pub fn error_path(quantity: &str, label: &str) -> String {
 
 /// `other - reference` at the reference's kept times within `other`'s time range; the other trace
 /// is interpolated linearly (exact when both share their sample times).
-pub fn error_series(
-    reference: &Trace,
-    other: &Trace,
-    kept: &[usize],
-    quantity: &BodyQuantity,
-) -> (Vec<f64>, Vec<f64>) {
+pub fn error_series(reference: &Trace, other: &Trace, kept: &[usize], quantity: &BodyQuantity) -> (Vec<f64>, Vec<f64>) {
     let other_values: Vec<f64> = (0..other.len()).map(|i| (quantity.value)(other, i)).collect();
     let mut times = Vec::with_capacity(kept.len());
     let mut errors = Vec::with_capacity(kept.len());

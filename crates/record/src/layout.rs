@@ -33,6 +33,9 @@ pub enum Node {
         origin: String,
         /// For a 3-D view: the camera (eye position, look target, tracked entity).
         eye: Option<Eye>,
+        /// For a time series view: show the whole range of the timeline, not the viewer's default
+        /// (on a sequence timeline, a window around the time cursor; on `sim_time`, the whole run).
+        whole_range: bool,
     },
 }
 
@@ -83,6 +86,7 @@ fn view(class: &'static str, name: impl Into<String>, origin: impl Into<String>)
         name: name.into(),
         origin: origin.into(),
         eye: None,
+        whole_range: false,
     }
 }
 
@@ -125,6 +129,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
             name: "3-D scene (z up): twins solid, analytic see-through".to_string(),
             origin: "/world".to_string(),
             eye,
+            whole_range: false,
         });
     }
     left.push(docs);
@@ -149,10 +154,14 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     }
     for sweep in &content.sweeps {
         let (timeline, _) = sweep_timeline(sweep);
-        right.push(series_view(
-            &format!("{} against {} (timeline {timeline})", sweep.quantity, sweep.parameter),
-            &format!("/sweeps/{}", sweep.name()),
-        ));
+        right.push(Node::View {
+            class: "TimeSeries",
+            name: format!("{} against {} (timeline {timeline})", sweep.quantity, sweep.parameter),
+            origin: format!("/sweeps/{}", sweep.name()),
+            eye: None,
+            // The parameter's whole range: all points of the curve.
+            whole_range: true,
+        });
         right_shares.push(2.0);
     }
     if has_runs {
@@ -238,4 +247,3 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     };
     (root, timeline)
 }
-

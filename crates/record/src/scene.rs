@@ -220,4 +220,3 @@ fn box_geometry(machine: &Machine) -> (f64, [f64; 3]) {
     ];
     (center_x, half)
 }
-

@@ -90,4 +90,3 @@ pub fn terrain_mesh(grid: &HeightGrid) -> Mesh3D {
         .with_vertex_colors(colors)
         .with_triangle_indices(triangles)
 }
-

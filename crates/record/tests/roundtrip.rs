@@ -8,7 +8,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use ridecheck_machine::{BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace, Wheel};
+use ridecheck_machine::{
+    BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace, Wheel,
+};
+use ridecheck_record::layout::{Node, layout};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
 use ridecheck_record::terrain::{MAX_TERRAIN_VERTICES, terrain_stride};
@@ -295,7 +298,10 @@ fn each_error_is_measured_against_the_reference_its_run_names() {
     let mut bad = c.clone();
     bad.runs[3].reference = Some(3);
     let err = write_recording(&dir.join("bad.rrd"), &bad, &RecordOptions::default()).unwrap_err();
-    assert!(err.to_string().contains("twin_b") && err.to_string().contains("reference"), "{err}");
+    assert!(
+        err.to_string().contains("twin_b") && err.to_string().contains("reference"),
+        "{err}"
+    );
     let mut twice = c.clone();
     twice.runs[3].series = case(Model::Twin, "a");
     let err = write_recording(&dir.join("twice.rrd"), &twice, &RecordOptions::default()).unwrap_err();
@@ -431,6 +437,21 @@ fn documents_bars_sweeps_and_blueprint_are_stored() {
     assert!(e.timelines.contains("k_n_m"), "{:?}", e.timelines);
     assert_eq!(e.scalars, vec![(1.0e6, 31.7), (2.5e6, 50.1), (4.0e6, 63.0)]);
     assert!(d.entity("tables/p_heave_rad_s_vs_k_n_m").unwrap().text.is_some());
+    // The layout opens on the sweep's timeline, with the sweep's whole range and the focus (z'').
+    let (root, timeline) = layout(&c);
+    assert_eq!(timeline, "k_n_m");
+    let views = views_of(&root);
+    let sweep_view = views
+        .iter()
+        .find(|v| v.0 == "/sweeps/p_heave_rad_s_vs_k_n_m")
+        .expect("a view of the sweep");
+    assert!(sweep_view.2, "the sweep view shows the parameter's whole range");
+    assert!(
+        views.iter().filter(|v| v.2).count() == 1,
+        "only the sweep's view: {views:?}"
+    );
+    let focus = views.iter().find(|v| v.0 == "/accel").expect("a view of the focus");
+    assert!(focus.1.starts_with("vertical acceleration"), "{focus:?}");
     // The layout travels in the file and is activated.
     assert!(d.blueprint_activated);
     assert!(d.blueprint_entities.contains("/viewport"));
@@ -442,6 +463,19 @@ fn documents_bars_sweeps_and_blueprint_are_stored() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The views of a layout: (origin, title, whole range).
+fn views_of(node: &Node) -> Vec<(String, String, bool)> {
+    match node {
+        Node::Container { children, .. } => children.iter().flat_map(views_of).collect(),
+        Node::View {
+            name,
+            origin,
+            whole_range,
+            ..
+        } => vec![(origin.clone(), name.clone(), *whole_range)],
+    }
 }
 
 /// Set in the child process of [`rerun_off_in_the_environment_still_writes_a_whole_file`].

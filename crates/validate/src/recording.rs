@@ -84,7 +84,10 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
             ),
         ];
         if let Some(Ok(m)) = &c.identified {
-            series.insert(1, (Series::of(Model::Twin), m.iter().map(|m| m.omega_n_rad_s).collect()));
+            series.insert(
+                1,
+                (Series::of(Model::Twin), m.iter().map(|m| m.omega_n_rad_s).collect()),
+            );
         }
         bars.push(Bars {
             name: "pulsations_rad_s".to_string(),
