@@ -308,12 +308,24 @@ pub struct MachineKey {
     pub get: fn(&Machine) -> f64,
     /// Sets the value given in the file's unit.
     pub set: fn(&mut Machine, f64),
+    /// For a key whose file unit is not SI (the speed, in km/h): the SI name and value that reports
+    /// give ([`MachineKey::si`]).
+    pub si: Option<(&'static str, fn(&Machine) -> f64)>,
 }
 
 impl MachineKey {
     /// The numeric key of a name.
     pub fn find(name: &str) -> Option<&'static MachineKey> {
         NUMERIC_KEYS.iter().find(|k| k.name == name)
+    }
+
+    /// The name and value in SI units, as the JSON report gives them: the key and value of the file,
+    /// except for the speed, `speed_m_s` in m/s (the field itself, not a conversion of km/h).
+    pub fn si(&self, m: &Machine) -> (&'static str, f64) {
+        match self.si {
+            Some((name, get)) => (name, get(m)),
+            None => (self.name, (self.get)(m)),
+        }
     }
 
     /// Whether `value` obeys the rule; the reason when it does not.
@@ -339,6 +351,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "m, mass",
         get: |m| m.mass_kg,
         set: |m, v| m.mass_kg = v,
+        si: None,
     },
     MachineKey {
         name: "j1_pitch_kg_m2",
@@ -347,6 +360,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "J1, pitch inertia (th1)",
         get: |m| m.j1_pitch_kg_m2,
         set: |m, v| m.j1_pitch_kg_m2 = v,
+        si: None,
     },
     MachineKey {
         name: "j2_roll_kg_m2",
@@ -355,6 +369,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "J2, roll inertia (th2)",
         get: |m| m.j2_roll_kg_m2,
         set: |m, v| m.j2_roll_kg_m2 = v,
+        si: None,
     },
     MachineKey {
         name: "k_n_m",
@@ -363,6 +378,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "k, tire stiffness",
         get: |m| m.k_n_m,
         set: |m, v| m.k_n_m = v,
+        si: None,
     },
     MachineKey {
         name: "c_n_s_m",
@@ -371,6 +387,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "c, tire damping",
         get: |m| m.c_n_s_m,
         set: |m, v| m.c_n_s_m = v,
+        si: None,
     },
     MachineKey {
         name: "l1_m",
@@ -379,6 +396,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "l1, centre of mass to front axle",
         get: |m| m.l1_m,
         set: |m, v| m.l1_m = v,
+        si: None,
     },
     MachineKey {
         name: "l2_m",
@@ -387,6 +405,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "l2, centre of mass to rear axle",
         get: |m| m.l2_m,
         set: |m, v| m.l2_m = v,
+        si: None,
     },
     MachineKey {
         name: "half_track_m",
@@ -395,6 +414,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "l, half track (not given in the paper)",
         get: |m| m.half_track_m,
         set: |m, v| m.half_track_m = v,
+        si: None,
     },
     MachineKey {
         name: "speed_km_h",
@@ -403,6 +423,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "v, travel speed",
         get: |m| m.speed_m_s * 3.6,
         set: |m, v| m.speed_m_s = v / 3.6,
+        si: Some(("speed_m_s", |m| m.speed_m_s)),
     },
     MachineKey {
         name: "g_m_s2",
@@ -411,6 +432,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "g, gravity",
         get: |m| m.g_m_s2,
         set: |m, v| m.g_m_s2 = v,
+        si: None,
     },
 ];
 

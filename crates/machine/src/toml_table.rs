@@ -2,13 +2,13 @@
 //! and every error names the file, the key (with its table path) and the reason.
 
 use std::collections::BTreeSet;
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// An input file that cannot be used. The message names the file, the key and the reason.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum LoadError {
     /// The file cannot be read.
+    #[error("{}: cannot read the file: {reason}", .file.display())]
     Io {
         /// The file.
         file: PathBuf,
@@ -16,6 +16,7 @@ pub enum LoadError {
         reason: String,
     },
     /// The file is not valid TOML.
+    #[error("{}: not valid TOML: {}", .file.display(), .reason.trim_end())]
     Syntax {
         /// The file.
         file: PathBuf,
@@ -23,6 +24,7 @@ pub enum LoadError {
         reason: String,
     },
     /// A key is unknown, missing, of the wrong type or has an impossible value.
+    #[error("{}: key `{key}`: {reason}", .file.display())]
     Key {
         /// The file.
         file: PathBuf,
@@ -49,20 +51,6 @@ impl LoadError {
         }
     }
 }
-
-impl fmt::Display for LoadError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LoadError::Io { file, reason } => write!(f, "{}: cannot read the file: {reason}", file.display()),
-            LoadError::Syntax { file, reason } => {
-                write!(f, "{}: not valid TOML: {}", file.display(), reason.trim_end())
-            }
-            LoadError::Key { file, key, reason } => write!(f, "{}: key `{key}`: {reason}", file.display()),
-        }
-    }
-}
-
-impl std::error::Error for LoadError {}
 
 /// Reads a whole file as a TOML table.
 pub fn read_file(path: &Path) -> Result<TomlTable, LoadError> {
@@ -333,6 +321,28 @@ mod tests {
         let err = sub.finish().unwrap_err();
         assert_eq!(err.key(), Some("sub.d"));
         t.finish().unwrap();
+    }
+
+    #[test]
+    fn messages_name_file_key_and_reason() {
+        let file = PathBuf::from("dir/m.toml");
+        let io = LoadError::Io {
+            file: file.clone(),
+            reason: "no such file".into(),
+        };
+        assert_eq!(io.to_string(), "dir/m.toml: cannot read the file: no such file");
+        let syntax = LoadError::Syntax {
+            file: file.clone(),
+            reason: "expected a value\n".into(),
+        };
+        assert_eq!(syntax.to_string(), "dir/m.toml: not valid TOML: expected a value");
+        let key = LoadError::Key {
+            file,
+            key: "terrain.height_m".into(),
+            reason: "must be > 0".into(),
+        };
+        assert_eq!(key.to_string(), "dir/m.toml: key `terrain.height_m`: must be > 0");
+        assert_eq!((key.key(), io.key()), (Some("terrain.height_m"), None));
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! From the runs of a scenario to its rows: each quantity of its `outputs`, analytic beside twin, with
 //! the scenario's checks applied.
 
-use ridecheck_machine::{Coord, Wheel};
+use ridecheck_machine::{Coord, Quantity, SweepParameter, Trace, Wheel};
 
 use crate::compare::{dlc, history_error, peak, peak_like, relative_error, rms};
+use crate::identify::nearest_pulsation;
 use crate::run::CaseResult;
 use crate::scenario::{CheckSpec, ErrorKind, Scenario};
 
@@ -25,9 +26,9 @@ pub struct Verdict {
 /// One reported quantity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
-    /// Quantity name (`p_heave_rad_s`, `max_error_over_peak`, ...).
-    pub quantity: String,
-    /// SI unit (`rad/s`, `m`, `1` for ratios).
+    /// The quantity (`p_heave_rad_s`, `max_error_over_peak`, ...).
+    pub quantity: Quantity,
+    /// SI unit (`rad/s`, `m`, `1` for ratios): [`Quantity::unit`].
     pub unit: &'static str,
     /// The coordinate, for per-coordinate quantities.
     pub coordinate: Option<Coord>,
@@ -36,7 +37,7 @@ pub struct Row {
     /// The case (sibling scenario), for multi-case scenarios.
     pub case: Option<String>,
     /// The swept parameter and its value.
-    pub parameter: Option<(String, f64)>,
+    pub parameter: Option<(SweepParameter, f64)>,
     /// The analytic model's value (for error metrics: the analytic peak or rms they are relative to).
     pub analytic: f64,
     /// The twin's value, when the twin ran and the quantity could be measured.
@@ -54,10 +55,10 @@ pub struct Row {
 }
 
 impl Row {
-    fn new(quantity: &str, unit: &'static str, analytic: f64, twin: Option<f64>) -> Row {
+    fn new(quantity: Quantity, analytic: f64, twin: Option<f64>) -> Row {
         Row {
-            quantity: quantity.to_string(),
-            unit,
+            quantity,
+            unit: quantity.unit(),
             coordinate: None,
             tire: None,
             case: None,
@@ -82,7 +83,7 @@ impl Row {
     pub fn label(&self) -> String {
         let q = self.qualifier();
         if q.is_empty() {
-            self.quantity.clone()
+            self.quantity.name().to_string()
         } else {
             format!("{} ({q})", self.quantity)
         }
@@ -110,10 +111,6 @@ impl Row {
         }
         parts.join(" ")
     }
-}
-
-fn mode_label(i: usize) -> &'static str {
-    Coord::ALL[i].name()
 }
 
 /// The rows of a scenario from its case results, checks applied.
@@ -166,92 +163,91 @@ fn apply_checks(checks: &[CheckSpec], row: &mut Row) {
     });
 }
 
+/// The peak of a coordinate: z, th1 or th2.
+fn peak_of(c: Coord) -> Quantity {
+    match c {
+        Coord::Heave => Quantity::PeakZ,
+        Coord::Pitch => Quantity::PeakPitch,
+        Coord::Roll => Quantity::PeakRoll,
+    }
+}
+
 fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     let twin_trace = r.twin.as_ref().map(|t| &t.trace);
     // Modes (eq. 7-8 and the damped state matrix; the twin's from its free response).
     let ident = r.identified.as_ref().and_then(|i| i.as_ref().ok());
-    for i in 0..3 {
-        let name = mode_label(i);
+    for c in Coord::ALL {
+        let i = c.index();
         let d = r.modes.damped[i];
         let tw = ident.map(|m| m[i]);
-        let q = format!("p_{name}_rad_s");
-        if scenario.wants(&q) {
+        if scenario.wants(Quantity::Pulsation(c)) {
             // The undamped p of eq. (8) against the twin's |lambda|: equal when C is proportional to
             // K, as it is for four identical tires (C = (c/k) K). The twin's mode is the identified
-            // one nearest to this p (the labels of the undamped and damped modes may differ when
-            // l1 != l2 mixes heave and pitch).
+            // one nearest to this p.
             let p = r.modes.undamped[i].p_rad_s;
-            let twin = ident.and_then(|m| {
-                m.iter()
-                    .map(|x| x.omega_n_rad_s)
-                    .min_by(|a, b| (a / p).ln().abs().total_cmp(&(b / p).ln().abs()))
-            });
-            let mut row = Row::new(&q, "rad/s", p, twin);
+            let twin = ident.and_then(|m| nearest_pulsation(m, p));
+            let mut row = Row::new(Quantity::Pulsation(c), p, twin);
             row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
             rows.push(row);
         }
-        let q = format!("pd_{name}_rad_s");
-        if scenario.wants(&q) {
-            rows.push(Row::new(&q, "rad/s", d.omega_d_rad_s, tw.map(|m| m.omega_d_rad_s)));
+        if scenario.wants(Quantity::DampedPulsation(c)) {
+            rows.push(Row::new(
+                Quantity::DampedPulsation(c),
+                d.omega_d_rad_s,
+                tw.map(|m| m.omega_d_rad_s),
+            ));
         }
-        let q = format!("zeta_{name}");
-        if scenario.wants(&q) {
-            rows.push(Row::new(&q, "1", d.zeta, tw.map(|m| m.zeta)));
+        if scenario.wants(Quantity::DampingRatio(c)) {
+            rows.push(Row::new(Quantity::DampingRatio(c), d.zeta, tw.map(|m| m.zeta)));
         }
     }
     let a = &r.analytic;
     let t = &a.t_s;
     // Time histories, per coordinate.
+    let wants_max = scenario.wants(Quantity::MaxErrorOverPeak);
+    let wants_nrms = scenario.wants(Quantity::NrmsError);
     for c in Coord::ALL {
         let i = c.index();
         let xa = a.q_series(i);
         let xb = twin_trace.map(|tr| tr.q_series(i));
-        if (scenario.wants("max_error_over_peak") || scenario.wants("nrms_error"))
+        if (wants_max || wants_nrms)
             && let Some(xb) = &xb
         {
-            {
-                let e = history_error(t, &xa, xb);
-                if scenario.wants("max_error_over_peak") {
-                    let mut row = Row::new("max_error_over_peak", "1", e.reference_peak, Some(e.other_peak));
-                    row.coordinate = Some(c);
-                    row.metric_error = Some(e.max_error_over_peak);
-                    row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
-                    rows.push(row);
-                }
-                if scenario.wants("nrms_error") {
-                    let mut row = Row::new("nrms_error", "1", rms(&xa), Some(rms(xb)));
-                    row.coordinate = Some(c);
-                    row.metric_error = Some(e.nrms_error);
-                    rows.push(row);
-                }
+            let e = history_error(t, &xa, xb);
+            if wants_max {
+                let mut row = Row::new(Quantity::MaxErrorOverPeak, e.reference_peak, Some(e.other_peak));
+                row.coordinate = Some(c);
+                row.metric_error = Some(e.max_error_over_peak);
+                row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
+                rows.push(row);
+            }
+            if wants_nrms {
+                let mut row = Row::new(Quantity::NrmsError, rms(&xa), Some(rms(xb)));
+                row.coordinate = Some(c);
+                row.metric_error = Some(e.nrms_error);
+                rows.push(row);
             }
         }
-        let q = match c {
-            Coord::Heave => "peak_z_m",
-            Coord::Pitch => "peak_pitch_rad",
-            Coord::Roll => "peak_roll_rad",
-        };
-        if scenario.wants(q) {
+        if scenario.wants(peak_of(c)) {
             let pa = peak(t, &xa);
             let pb = xb.as_ref().map(|xb| peak_like(pa, &twin_trace.expect("twin").t_s, xb));
-            let mut row = Row::new(q, c.unit(), pa.value, pb.map(|p| p.value));
+            let mut row = Row::new(peak_of(c), pa.value, pb.map(|p| p.value));
             row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
             rows.push(row);
         }
     }
     // Vertical acceleration of the centre of mass (Fig. 5).
-    let acc = |tr: &ridecheck_machine::Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
-    if scenario.wants("peak_accel_m_s2") {
+    let acc = |tr: &Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
+    if scenario.wants(Quantity::PeakAccel) {
         let pa = peak(t, &acc(a));
         let pb = twin_trace.map(|tr| peak_like(pa, &tr.t_s, &acc(tr)));
-        let mut row = Row::new("peak_accel_m_s2", "m/s^2", pa.value, pb.map(|p| p.value));
+        let mut row = Row::new(Quantity::PeakAccel, pa.value, pb.map(|p| p.value));
         row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
         rows.push(row);
     }
-    if scenario.wants("rms_accel_m_s2") {
+    if scenario.wants(Quantity::RmsAccel) {
         rows.push(Row::new(
-            "rms_accel_m_s2",
-            "m/s^2",
+            Quantity::RmsAccel,
             rms(&acc(a)),
             twin_trace.map(|tr| rms(&acc(tr))),
         ));
@@ -259,17 +255,17 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     // Dynamic load coefficient per tire (eq. 9).
     for w in Wheel::ALL {
         let i = w.index();
-        let f = |tr: &ridecheck_machine::Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
+        let f = |tr: &Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
         let da = dlc(t, &f(a), a.static_load_n[i]);
         let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
-        if scenario.wants("peak_dlc") {
-            let mut row = Row::new("peak_dlc", "1", da.peak, db.map(|d| d.peak));
+        if scenario.wants(Quantity::PeakDlc) {
+            let mut row = Row::new(Quantity::PeakDlc, da.peak, db.map(|d| d.peak));
             row.tire = Some(w);
             row.at_s = Some((da.t_peak_s, db.map(|d| d.t_peak_s)));
             rows.push(row);
         }
-        if scenario.wants("rms_dlc") {
-            let mut row = Row::new("rms_dlc", "1", da.rms_dynamic, db.map(|d| d.rms_dynamic));
+        if scenario.wants(Quantity::RmsDlc) {
+            let mut row = Row::new(Quantity::RmsDlc, da.rms_dynamic, db.map(|d| d.rms_dynamic));
             row.tire = Some(w);
             rows.push(row);
         }
@@ -288,28 +284,28 @@ fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) 
         return;
     }
     let dlnk = (k(hi) / k(lo)).ln();
-    for i in 0..3 {
-        let q = format!("dlnp_dlnk_{}", mode_label(i));
-        if !scenario.wants(&q) {
+    for c in Coord::ALL {
+        let i = c.index();
+        if !scenario.wants(Quantity::Sensitivity(c)) {
             continue;
         }
         let pa = |r: &CaseResult| r.modes.undamped[i].p_rad_s;
+        // The twin's p at a sweep point: the identified mode nearest to the analytic p, as the
+        // pulsation rows take it.
         let pt = |r: &CaseResult| {
-            let p = pa(r);
-            r.identified.as_ref().and_then(|x| x.as_ref().ok()).and_then(|m| {
-                m.iter()
-                    .map(|x| x.omega_n_rad_s)
-                    .min_by(|a, b| (a / p).ln().abs().total_cmp(&(b / p).ln().abs()))
-            })
+            r.identified
+                .as_ref()
+                .and_then(|x| x.as_ref().ok())
+                .and_then(|m| nearest_pulsation(m, pa(r)))
         };
         let analytic = (pa(hi) / pa(lo)).ln() / dlnk;
         let twin = match (pt(lo), pt(hi)) {
             (Some(a), Some(b)) => Some((b / a).ln() / dlnk),
             _ => None,
         };
-        let mut row = Row::new(&q, "1", analytic, twin);
+        let mut row = Row::new(Quantity::Sensitivity(c), analytic, twin);
         // A summary of the sweep, not a point of it: named by its range rather than a parameter.
-        row.case = Some(format!("k_n_m {}..{}", k(lo), k(hi)));
+        row.case = Some(format!("{} {}..{}", SweepParameter::TireStiffness.key(), k(lo), k(hi)));
         rows.push(row);
     }
 }
@@ -376,6 +372,9 @@ mod tests {
         crate::scenario::load(&dir.join(format!("{name}.toml")), None).unwrap()
     }
 
+    /// A 1e-3 error passes the 5e-3 checks of pitch and fails the 2e-5 / 5e-5 checks of heave and
+    /// acceleration of `bump-front-axle.toml`; roll stays zero in both models, within its absolute
+    /// 1e-6.
     #[test]
     fn scaled_twin_gives_the_scale_as_error() {
         let s = scenario("bump-front-axle");
@@ -383,13 +382,31 @@ mod tests {
         let rows = evaluate(&s, &results);
         let row = rows
             .iter()
-            .find(|r| r.quantity == "max_error_over_peak" && r.coordinate == Some(Coord::Heave))
+            .find(|r| r.quantity == Quantity::MaxErrorOverPeak && r.coordinate == Some(Coord::Heave))
             .unwrap();
         assert!((row.metric_error.unwrap() - 1e-3).abs() < 1e-12, "{row:?}");
-        let accel = rows.iter().find(|r| r.quantity == "peak_accel_m_s2").unwrap();
-        let v = accel.verdict.as_ref().unwrap();
-        assert!((v.error - 1e-3).abs() < 1e-12);
-        assert_eq!(v.pass, v.tolerance >= 1e-3);
+        let verdicts: Vec<(String, bool)> = rows
+            .iter()
+            .filter_map(|r| r.verdict.as_ref().map(|v| (r.label(), v.pass)))
+            .collect();
+        let expected = [
+            ("max_error_over_peak (heave)", false),
+            ("nrms_error (heave)", false),
+            ("peak_z_m", false),
+            ("max_error_over_peak (pitch)", true),
+            ("nrms_error (pitch)", true),
+            ("peak_pitch_rad", true),
+            ("peak_roll_rad", true),
+            ("peak_accel_m_s2", false),
+            ("rms_accel_m_s2", false),
+        ]
+        .map(|(l, p)| (l.to_string(), p));
+        assert_eq!(verdicts, expected);
+        for r in rows.iter().filter(|r| r.verdict.is_some()) {
+            let v = r.verdict.as_ref().unwrap();
+            let want = if r.quantity == Quantity::PeakRoll { 0.0 } else { 1e-3 };
+            assert!((v.error - want).abs() < 1e-12, "{}: {v:?}", r.label());
+        }
         let report = ScenarioReport {
             scenario: s,
             results,
@@ -397,7 +414,12 @@ mod tests {
         };
         let text = crate::report::terminal(&report);
         println!("{text}");
-        assert!(text.contains("peak_accel_m_s2"));
+        assert!(
+            text.starts_with("== bump-front-axle [Fig. 5 c)]  FAIL  (9 checks, 5 failed)\n"),
+            "{text}"
+        );
+        assert!(text.contains("\n   FAILED peak_accel_m_s2: error "), "{text}");
+        assert!(!text.contains("FAILED peak_pitch_rad"), "{text}");
     }
 
     #[test]
@@ -406,12 +428,16 @@ mod tests {
         let results = fake_results(&s, 0.1);
         let rows = evaluate(&s, &results);
         let failed: Vec<&Row> = rows.iter().filter(|r| r.failed()).collect();
-        assert!(failed.iter().any(|r| r.quantity == "max_error_over_peak"));
+        assert!(failed.iter().any(|r| r.quantity == Quantity::MaxErrorOverPeak));
         // The modes of a scaled response are the same modes: those checks pass.
+        let pulsations: Vec<&Row> = rows
+            .iter()
+            .filter(|r| matches!(r.quantity, Quantity::Pulsation(_)))
+            .collect();
+        assert_eq!(pulsations.len(), 3);
         assert!(
-            rows.iter()
-                .filter(|r| r.quantity.starts_with("p_"))
-                .all(|r| !r.failed())
+            pulsations.iter().all(|r| r.verdict.as_ref().is_some_and(|v| v.pass)),
+            "{pulsations:#?}"
         );
         let report = ScenarioReport {
             scenario: s,

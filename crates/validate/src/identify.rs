@@ -34,9 +34,10 @@ pub struct IdentifiedMode {
 }
 
 /// Why identification failed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IdentifyError {
     /// Too few samples for the requested model order.
+    #[error("{samples} samples per channel, the matrix pencil needs at least {needed}")]
     TooShort {
         /// Samples per channel.
         samples: usize,
@@ -44,6 +45,7 @@ pub enum IdentifyError {
         needed: usize,
     },
     /// Fewer oscillating modes were found than asked for.
+    #[error("found {found} oscillating modes in the free response, expected {wanted}")]
     ModesMissing {
         /// Asked for.
         wanted: usize,
@@ -52,31 +54,10 @@ pub enum IdentifyError {
     },
 }
 
-impl std::fmt::Display for IdentifyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            IdentifyError::TooShort { samples, needed } => {
-                write!(
-                    f,
-                    "{samples} samples per channel, the matrix pencil needs at least {needed}"
-                )
-            }
-            IdentifyError::ModesMissing { wanted, found } => {
-                write!(
-                    f,
-                    "found {found} oscillating modes in the free response, expected {wanted}"
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for IdentifyError {}
-
 /// Identifies `n_modes` underdamped modes from the channels `channels` (each sampled every `dt_s`,
 /// all of the same length), using every `decimate`-th sample. With `with_offset`, one extra real
-/// exponential (a constant offset, z = 1) is allowed for, when the data hold one, and discarded. Modes are returned sorted
-/// by increasing omega_n.
+/// exponential (a constant offset, z = 1) is allowed for, when the data hold one, and discarded.
+/// Modes are returned sorted by increasing omega_n.
 pub fn matrix_pencil(
     channels: &[Vec<f64>],
     dt_s: f64,
@@ -162,8 +143,25 @@ pub fn matrix_pencil(
     Ok(modes)
 }
 
+/// How far a pulsation is from a reference, on a log scale: |ln(omega / reference)|. Both pairings
+/// below use it, so that 10% above and 10% below count alike whatever the mode's pulsation.
+fn log_distance(omega_rad_s: f64, reference_rad_s: f64) -> f64 {
+    (omega_rad_s / reference_rad_s).ln().abs()
+}
+
+/// The omega_n of the identified mode nearest to `reference_rad_s` ([`log_distance`]), `None` when
+/// there is none. Each reference picks on its own (two may pick the same mode): used to set the
+/// undamped p of eq. (8) beside the twin's |lambda|, whose labels may differ from the damped modes'
+/// when l1 != l2 mixes heave and pitch.
+pub fn nearest_pulsation(modes: &[IdentifiedMode], reference_rad_s: f64) -> Option<f64> {
+    modes
+        .iter()
+        .map(|m| m.omega_n_rad_s)
+        .min_by(|a, b| log_distance(*a, reference_rad_s).total_cmp(&log_distance(*b, reference_rad_s)))
+}
+
 /// Pairs identified modes with reference pulsations: returns, for each reference, the index of the
-/// identified mode, choosing the one-to-one assignment that minimizes sum |ln(omega / reference)|.
+/// identified mode, choosing the one-to-one assignment that minimizes the sum of [`log_distance`].
 /// Used to label black-box modes (heave, pitch, roll) by the nearest analytic pulsation.
 pub fn match_to_reference(modes: &[IdentifiedMode], reference_rad_s: &[f64]) -> Vec<usize> {
     fn permute(
@@ -195,7 +193,7 @@ pub fn match_to_reference(modes: &[IdentifiedMode], reference_rad_s: &[f64]) -> 
         assign
             .iter()
             .zip(reference_rad_s)
-            .map(|(&i, &r)| (modes[i].omega_n_rad_s / r).ln().abs())
+            .map(|(&i, &r)| log_distance(modes[i].omega_n_rad_s, r))
             .sum()
     };
     let mut best = (f64::INFINITY, Vec::new());
@@ -284,6 +282,11 @@ mod tests {
         check(&found[2], w3, z3);
         let idx = match_to_reference(&found, &[w2 * 1.001, w3 * 0.99, w1]);
         assert_eq!(idx, vec![1, 2, 0]);
+        // Nearest on its own: both references near w1 pick it, one-to-one or not.
+        assert_eq!(nearest_pulsation(&found, w1 * 1.005), Some(found[0].omega_n_rad_s));
+        assert_eq!(nearest_pulsation(&found, w1 * 0.9), Some(found[0].omega_n_rad_s));
+        assert_eq!(nearest_pulsation(&found, w3 * 3.0), Some(found[2].omega_n_rad_s));
+        assert_eq!(nearest_pulsation(&[], w1), None);
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! What a scenario's recording holds, handed to [`ridecheck_record::write_recording`].
 
-use ridecheck_machine::Coord;
+use ridecheck_machine::{Coord, Quantity, QuantityGroup};
 use ridecheck_record::{Bars, ModelRun, RecordingContent, Sweep};
 
 use crate::ScenarioReport;
@@ -102,13 +102,13 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
     }
     let mut sweeps = Vec::new();
     if let Some(s) = &sc.sweep {
-        let mut quantities: Vec<&str> = Vec::new();
+        let mut quantities: Vec<Quantity> = Vec::new();
         for row in &r.rows {
             if row.parameter.is_some()
-                && !row.quantity.starts_with("dlnp")
-                && !quantities.contains(&row.quantity.as_str())
+                && row.quantity.group() != QuantityGroup::Sensitivity
+                && !quantities.contains(&row.quantity)
             {
-                quantities.push(&row.quantity);
+                quantities.push(row.quantity);
             }
         }
         for q in quantities {
@@ -124,9 +124,9 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
                     .collect()
             };
             sweeps.push(Sweep {
-                name: format!("{q}_vs_{}", s.parameter),
-                parameter: s.parameter.clone(),
-                quantity: q.to_string(),
+                name: format!("{}_vs_{}", q.name(), s.parameter.key()),
+                parameter: s.parameter.key().to_string(),
+                quantity: q.name().to_string(),
                 series: vec![("analytic".to_string(), pts(false)), ("twin".to_string(), pts(true))],
             });
         }
@@ -139,6 +139,6 @@ pub fn content<'a>(r: &'a ScenarioReport, labels: &'a Labels) -> RecordingConten
         heightfield,
         bars,
         sweeps,
-        focus: &sc.focus,
+        focus: sc.focus.name(),
     }
 }

@@ -1,0 +1,173 @@
+//! The JSON document of a run (`--json`): the machine, the paper section, every scenario with its
+//! resolved parameters, cases and informational values, every checked row, the assumption verdicts
+//! and a summary. Names are those of the files (`Quantity::name`, the machine keys).
+
+use ridecheck_assumptions::Assumption;
+use ridecheck_machine::{Machine, NUMERIC_KEYS, SweepParameter};
+use serde_json::{Map, Value, json};
+
+use super::paper::paper_findings;
+use crate::ScenarioReport;
+use crate::evaluate::Row;
+
+/// One assumption verdict as JSON: `scenario`, `assumption`, `value`, `threshold`, `unit`,
+/// `holds`, `detail`.
+pub fn assumption_json(a: &Assumption) -> Value {
+    json!({
+        "scenario": a.scenario,
+        "assumption": a.assumption,
+        "value": a.value,
+        "threshold": a.threshold,
+        "unit": a.unit,
+        "holds": a.holds,
+        "detail": a.detail,
+    })
+}
+
+/// A machine as JSON (resolved parameters, SI): `name`, every key of
+/// [`ridecheck_machine::NUMERIC_KEYS`] in SI units ([`ridecheck_machine::MachineKey::si`]: the speed
+/// as `speed_m_s`), `assumed` and `source`.
+pub fn machine_json(m: &Machine) -> Value {
+    let mut map = Map::new();
+    map.insert("name".into(), json!(m.name));
+    for key in &NUMERIC_KEYS {
+        let (name, value) = key.si(m);
+        map.insert(name.into(), json!(value));
+    }
+    map.insert(
+        "assumed".into(),
+        json!(
+            m.assumed
+                .iter()
+                .map(|(k, r)| json!({"key": k, "reason": r}))
+                .collect::<Vec<_>>()
+        ),
+    );
+    map.insert(
+        "source".into(),
+        json!(m.source.as_ref().map(|p| p.display().to_string())),
+    );
+    Value::Object(map)
+}
+
+/// A sweep point as JSON: `{"k_n_m": 350000.0}`.
+fn parameter_json((p, v): &(SweepParameter, f64)) -> Value {
+    json!({ p.key(): v })
+}
+
+fn row_json(scenario: &str, row: &Row) -> Value {
+    let mut o = json!({
+        "scenario": scenario,
+        "quantity": row.quantity.name(),
+        "unit": row.unit,
+        "analytic": row.analytic,
+        "twin": row.twin,
+    });
+    let map = o.as_object_mut().expect("object");
+    match &row.verdict {
+        Some(v) => {
+            map.insert("error".into(), json!(v.error));
+            map.insert("error_kind".into(), json!(v.error_kind.name()));
+            map.insert("tolerance".into(), json!(v.tolerance));
+            map.insert("pass".into(), json!(v.pass));
+            map.insert("why".into(), json!(v.why));
+        }
+        None => {
+            map.insert("error".into(), json!(row.default_error()));
+        }
+    }
+    if let Some(c) = row.coordinate {
+        map.insert("coordinate".into(), json!(c.name()));
+    }
+    if let Some(w) = row.tire {
+        map.insert("tire".into(), json!(w.name()));
+    }
+    if let Some(c) = &row.case {
+        map.insert("case".into(), json!(c));
+    }
+    if let Some(p) = &row.parameter {
+        map.insert("parameter".into(), parameter_json(p));
+    }
+    if let Some(p) = row.paper {
+        map.insert("paper".into(), json!(p));
+    }
+    if let Some((a, b)) = row.at_s {
+        map.insert("t_analytic_s".into(), json!(a));
+        map.insert("t_twin_s".into(), json!(b));
+    }
+    o
+}
+
+/// The JSON document of a run: `machine`, `paper`, `scenarios` (with their resolved parameters and
+/// informational values), `checks` (every checked row), `assumptions` (the verdicts of
+/// [`ridecheck_assumptions`], as [`assumption_json`]) and `summary`. No timings: two runs of the same files give the same document.
+pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Value>) -> Value {
+    let findings = paper_findings(machine);
+    let mut checks = Vec::new();
+    let mut scenarios = Vec::new();
+    for r in reports {
+        let sc = &r.scenario;
+        let c0 = &r.results[0];
+        let cfg = &c0.twin_config;
+        let values: Vec<Value> = r
+            .rows
+            .iter()
+            .filter(|row| row.verdict.is_none())
+            .map(|row| row_json(&sc.name, row))
+            .collect();
+        checks.extend(
+            r.rows
+                .iter()
+                .filter(|row| row.verdict.is_some())
+                .map(|row| row_json(&sc.name, row)),
+        );
+        scenarios.push(json!({
+            "name": sc.name,
+            "file": sc.file.display().to_string(),
+            "description": sc.description,
+            "cites": sc.cites,
+            "machine_file": sc.machine_file.display().to_string(),
+            "machine": machine_json(&sc.machine),
+            "machine_overrides": sc.machine_overrides.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "twin": {
+                "dt_s": cfg.dt_s,
+                "substeps": cfg.substeps,
+                "compensate_damping": cfg.compensate_damping,
+                "heightfield_cell_m": cfg.heightfield_cell_m,
+                "sample_every": cfg.sample_every,
+            },
+            "output_dt_s": c0.output_dt_s,
+            "sweep": sc.sweep.as_ref().map(|s| json!({"parameter": s.parameter.key(), "values": s.values, "twin": s.twin})),
+            "cases": r.results.iter().map(|c| json!({
+                "case": c.case.case,
+                "parameter": c.case.parameter.as_ref().map(parameter_json),
+                "terrain": c.case.terrain.describe(),
+                "initial": {"q": c.case.initial.q, "qd": c.case.initial.qd},
+                "duration_s": c.case.duration_s,
+                "twin": c.twin.is_some(),
+                "field_error": c.twin.as_ref().map(|t| json!({
+                    "max_height_error_m": t.field_error.max_height_error_m,
+                    "max_rate_error_m_s": t.field_error.max_rate_error_m_s,
+                })),
+                "identification_error": c.identified.as_ref().and_then(|i| i.as_ref().err()).map(|e| e.to_string()),
+            })).collect::<Vec<_>>(),
+            "values": values,
+            "checks": r.check_count(),
+            "failed": r.failed_count(),
+            "pass": r.failed_count() == 0,
+        }));
+    }
+    let failed = checks.iter().filter(|c| c["pass"] == json!(false)).count();
+    json!({
+        "tool": "ridecheck validate",
+        "machine": machine_json(machine),
+        "paper": {
+            "pulsations": findings.pulsations.iter().map(|(m, d, p)| json!({"mode": m.name(), "derived_rad_s": d, "printed_eq7_rad_s": p, "ratio": p / d})).collect::<Vec<_>>(),
+            "departures": findings.departures.iter().map(|d| json!({"entry": d.entry, "derived": d.derived, "printed": d.printed})).collect::<Vec<_>>(),
+        },
+        "scenarios": scenarios,
+        "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0},
+        "checks": checks,
+        "assumptions": assumptions,
+    })
+}

@@ -1,0 +1,23 @@
+//! Reports of a validation run: a terminal table per scenario, a markdown report and a JSON document.
+//! Every number comes from the run; the only values typed in are the paper's own (`[reference]`).
+//! Quantities, coordinates and machine keys become text here, by their names.
+//!
+//! - `format`: how numbers and plain-text tables look ([`num`]).
+//! - `table`: what the terminal and markdown share (setup line, row cells, modes table).
+//! - `terminal`: the terminal text ([`terminal`], [`assumptions_terminal`]).
+//! - `markdown`: `report.md` ([`markdown`], [`scenario_markdown`]).
+//! - `json`: the `--json` document ([`json`], [`machine_json`]).
+//! - `paper`: printed eq. (6)-(7) against the derivation ([`paper_findings`], [`paper_markdown`]).
+
+mod format;
+mod json;
+mod markdown;
+mod paper;
+mod table;
+mod terminal;
+
+pub use self::format::num;
+pub use self::json::{assumption_json, json, machine_json};
+pub use self::markdown::{assumptions_table, markdown, scenario_markdown};
+pub use self::paper::{Departure, PaperFindings, paper_findings, paper_markdown};
+pub use self::terminal::{assumption_line, assumptions_terminal, terminal};

@@ -1,0 +1,167 @@
+//! The pieces the terminal and markdown reports share: the setup line of a scenario, the cells of a
+//! row, the modes table.
+
+use std::fmt::Write as _;
+
+use ridecheck_machine::Coord;
+
+use super::format::{num, opt};
+use crate::ScenarioReport;
+use crate::evaluate::Row;
+use crate::scenario::{ErrorKind, Scenario};
+
+/// Columns of the tables; `at (s)` is the time of the peaks (analytic / twin) or of the largest error.
+pub(super) const HEADERS: [&str; 10] = [
+    "quantity",
+    "of",
+    "unit",
+    "analytic",
+    "twin",
+    "error",
+    "tolerance",
+    "result",
+    "paper",
+    "at (s)",
+];
+
+/// Whether the scenario runs the cases of sibling scenarios (`over`), each with its own road and
+/// duration.
+pub(super) fn is_multi_case(s: &Scenario) -> bool {
+    s.cases.len() > 1 && s.cases[0].case.is_some()
+}
+
+/// The setup line of a scenario: machine, overrides, road, duration, twin settings, output step.
+pub(super) fn setup(r: &ScenarioReport) -> String {
+    let s = &r.scenario;
+    let c = &r.results[0];
+    let m = &c.case.machine;
+    let overrides: Vec<String> = s.machine_overrides.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+    let cfg = &c.twin_config;
+    let multi = is_multi_case(s);
+    format!(
+        "machine {} ({}){}; road: {}; {}; twin dt {} s x {} substeps, {}; output every {} s",
+        m.name,
+        s.machine_file.display(),
+        if overrides.is_empty() {
+            String::new()
+        } else {
+            format!(", overrides {}", overrides.join(", "))
+        },
+        if multi {
+            "per case (below)".to_string()
+        } else {
+            c.case.terrain.describe()
+        },
+        if multi {
+            "durations per case".to_string()
+        } else {
+            format!("{} s", c.case.duration_s)
+        },
+        cfg.dt_s,
+        cfg.substeps,
+        if cfg.compensate_damping {
+            "damping compensated"
+        } else {
+            "UNCOMPENSATED joints"
+        },
+        c.output_dt_s
+    )
+}
+
+/// `case <name>: <road>, <duration> s` for each case of a multi-case scenario (none otherwise).
+pub(super) fn case_lines(s: &Scenario) -> Vec<String> {
+    if !is_multi_case(s) {
+        return Vec::new();
+    }
+    s.cases
+        .iter()
+        .map(|c| {
+            format!(
+                "case {}: {}, {} s",
+                c.case.as_deref().unwrap_or(""),
+                c.terrain.describe(),
+                c.duration_s
+            )
+        })
+        .collect()
+}
+
+/// The cells of a row under [`HEADERS`].
+pub(super) fn row_cells(row: &Row) -> [String; 10] {
+    let (err, tol, result) = match &row.verdict {
+        Some(v) => (
+            num(v.error),
+            format!(
+                "{:e} {}",
+                v.tolerance,
+                match v.error_kind {
+                    ErrorKind::Absolute => "abs",
+                    ErrorKind::Relative => "rel",
+                }
+            ),
+            if v.pass { "pass".to_string() } else { "FAIL".to_string() },
+        ),
+        None => (opt(row.default_error()), "-".to_string(), "info".to_string()),
+    };
+    let at = match row.at_s {
+        Some((a, Some(b))) if a != b => format!("{} / {}", num(a), num(b)),
+        Some((a, _)) => num(a),
+        None => String::new(),
+    };
+    [
+        row.quantity.name().to_string(),
+        row.qualifier(),
+        row.unit.to_string(),
+        num(row.analytic),
+        opt(row.twin),
+        err,
+        tol,
+        result,
+        row.paper.map(num).unwrap_or_default(),
+        at,
+    ]
+}
+
+/// The modes table of a scenario that identifies modes on a single run: undamped p (eq. 8) and
+/// damped pulsations in rad/s and Hz, damping ratios, the printed eq. (7) beside them, and the
+/// twin's identified modes.
+pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
+    if !r.scenario.wants_modes() || r.results.len() != 1 {
+        return None;
+    }
+    let c = &r.results[0];
+    let tau = std::f64::consts::TAU;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "| mode | p (rad/s) | p (Hz) | printed eq. 7 p (rad/s) | printed (Hz) | damped w_d (rad/s) | w_d (Hz) | zeta | twin omega_n = abs(lambda) (rad/s) | twin w_d (rad/s) | twin zeta |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let ident = c.identified.as_ref().and_then(|i| i.as_ref().ok());
+    for coord in Coord::ALL {
+        let i = coord.index();
+        let u = c.modes.undamped[i];
+        let d = c.modes.damped[i];
+        let p = c.printed_modes.undamped[i];
+        let t = ident.map(|m| m[i]);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            coord.name(),
+            num(u.p_rad_s),
+            num(u.p_rad_s / tau),
+            num(p.p_rad_s),
+            num(p.p_rad_s / tau),
+            num(d.omega_d_rad_s),
+            num(d.omega_d_rad_s / tau),
+            num(d.zeta),
+            opt(t.map(|m| m.omega_n_rad_s)),
+            opt(t.map(|m| m.omega_d_rad_s)),
+            opt(t.map(|m| m.zeta)),
+        );
+    }
+    if let Some(Err(e)) = &c.identified {
+        let _ = writeln!(s, "\nidentification of the twin's modes failed: {e}");
+    }
+    Some(s)
+}

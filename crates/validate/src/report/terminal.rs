@@ -1,0 +1,85 @@
+//! The terminal text: one block per scenario (headline, setup, modes table, rows, assumptions,
+//! failed checks) and the assumption lines of `validate assumptions`.
+
+use std::fmt::Write as _;
+
+use ridecheck_assumptions::Assumption;
+
+use super::format::{num, pad_table};
+use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
+use crate::ScenarioReport;
+
+/// The terminal text of one scenario.
+pub fn terminal(r: &ScenarioReport) -> String {
+    let s = &r.scenario;
+    let mut out = String::new();
+    let failed = r.failed_count();
+    let _ = writeln!(
+        out,
+        "== {} [{}]  {}  ({} checks, {} failed)",
+        s.name,
+        s.cites,
+        if failed == 0 { "PASS" } else { "FAIL" },
+        r.check_count(),
+        failed
+    );
+    let _ = writeln!(out, "   {}", s.description);
+    let _ = writeln!(out, "   {}", setup(r));
+    for l in case_lines(s) {
+        let _ = writeln!(out, "   {l}");
+    }
+    if let Some(t) = modes_table(r) {
+        for l in t.lines() {
+            let _ = writeln!(out, "   {l}");
+        }
+    }
+    let rows: Vec<Vec<String>> = r.rows.iter().map(|row| row_cells(row).to_vec()).collect();
+    out.push_str(&pad_table(&HEADERS, &rows));
+    for a in r.results.iter().flat_map(|c| &c.assumptions) {
+        let _ = writeln!(out, "{}", assumption_line(a));
+    }
+    for row in r.rows.iter().filter(|row| row.failed()) {
+        let v = row.verdict.as_ref().expect("failed rows have a verdict");
+        let _ = writeln!(
+            out,
+            "   FAILED {}: error {} > tolerance {:e} ({})",
+            row.label(),
+            num(v.error),
+            v.tolerance,
+            v.why
+        );
+    }
+    out
+}
+
+/// One assumption verdict as a terminal line.
+pub fn assumption_line(a: &Assumption) -> String {
+    format!(
+        "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
+        a.assumption,
+        if a.holds { "holds" } else { "VIOLATED" },
+        num(a.value),
+        num(a.threshold),
+        a.unit,
+        a.detail
+    )
+}
+
+/// The assumption verdicts of one scenario for the terminal (`validate assumptions`).
+pub fn assumptions_terminal(r: &ScenarioReport) -> String {
+    let s = &r.scenario;
+    let list: Vec<&Assumption> = r.results.iter().flat_map(|c| &c.assumptions).collect();
+    let violated = list.iter().filter(|a| !a.holds).count();
+    let mut out = format!(
+        "== {} [{}]  assumptions: {} checked, {} violated\n   {}\n",
+        s.name,
+        s.cites,
+        list.len(),
+        violated,
+        s.description
+    );
+    for a in list {
+        let _ = writeln!(out, "{}", assumption_line(a));
+    }
+    out
+}

@@ -1,0 +1,204 @@
+//! Scenario files (`validation/scenarios/*.toml`): one per item of the paper.
+//!
+//! # Format
+//! Every key is required unless marked optional; unknown keys, missing keys and impossible values are
+//! rejected with a [`LoadError`] naming the file and the key.
+//! ```toml
+//! description = "free vibration of Fig. 2 with c = 0"  # for the report
+//! cites = "Fig. 2, eq. (7)"                           # the paper's equation or figure
+//! machine = "../machines/mmt45.toml"                  # relative to THIS file (--machine overrides)
+//! duration_s = 2.0                                    # simulated time per run (not with `over`)
+//! dt_s = 1e-4                                         # optional: twin step (default the twin's; --dt overrides)
+//! substeps = 4                                        # optional: twin substeps (default the twin's)
+//! output_dt_s = 1e-3                                  # optional: sample step of both traces (default 1e-3)
+//! outputs = ["max_error_over_peak", "peak_z_m"]       # quantities computed and reported
+//! focus = "heave"                                     # optional: heave, pitch, roll or accel (recording)
+//! over = ["forced-sine"]                              # optional: run these sibling scenarios' cases
+//!                                                     # instead of an own terrain (e.g. the DLC)
+//! [machine_overrides]                                 # optional: machine keys replaced here
+//! c_n_s_m = 0.0
+//! [initial]                                           # optional (default rest): about equilibrium
+//! q = [0.0, 0.0, 0.0]                                 # (z m, th1 rad, th2 rad)
+//! qd = [0.1, 0.1, 0.1]                                # (m/s, rad/s, rad/s)
+//! [terrain]                                           # ridecheck_machine::TerrainSpec (not with `over`)
+//! kind = "flat"
+//! [sweep]                                             # optional: one run per parameter value
+//! parameter = "k_n_m"                                 # k_n_m or c_n_s_m
+//! values = [3.5e5, 4.0e5]                             # or from / to / step
+//! twin_at = [3.5e5]                                   # optional: values where the twin runs too (default all)
+//! [reference]                                         # optional: the paper's printed values, per quantity
+//! peak_dlc = 1.6
+//! [[check]]                                           # any number
+//! quantity = "max_error_over_peak"                    # one of `outputs`
+//! coordinates = ["heave"]                             # optional filter (heave, pitch, roll)
+//! error = "relative"                                  # optional: relative (default) or absolute
+//! tolerance = 1e-3
+//! why = "reason for this tolerance"
+//! ```
+//! `machine` paths are relative to the scenario file so that the folder can be run from anywhere.
+//! Names (`outputs`, `focus`, `[[check]] quantity`, `[reference]` keys, `sweep.parameter`) are read
+//! into [`Quantity`], [`Focus`] and [`SweepParameter`] at once: a misspelled name is a [`LoadError`]
+//! listing the known names, never a silent default.
+//!
+//! Loading runs in stages, one module each: `pipeline` reads the top-level keys, the timing, the
+//! machine and its overrides, the initial state and the road, and calls the others in the order of
+//! the format; `outputs` reads the quantities, the focus and the `[reference]` values and checks that
+//! the runs can produce them; `sweep` reads the `[sweep]` table; `checks` the `[[check]]` tables;
+//! `cases` turns all of it into the runs ([`Case`]).
+
+mod cases;
+mod checks;
+mod outputs;
+mod pipeline;
+mod sweep;
+#[cfg(test)]
+mod tests;
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::{
+    Coord, Focus, InitialState, LoadError, Machine, Quantity, QuantityGroup, SweepParameter, Terrain, TerrainSpec,
+};
+
+/// Default sample step of the traces that are compared, s: fine enough for the 200 rad/s pitch mode
+/// (31 samples per period), coarse enough to keep 10 s runs small.
+pub const DEFAULT_OUTPUT_DT_S: f64 = 1e-3;
+
+/// How a check measures the error of a quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// |twin - analytic| / |analytic| (metrics that are errors already are used as they are).
+    Relative,
+    /// |twin - analytic|.
+    Absolute,
+}
+
+impl ErrorKind {
+    /// `relative` or `absolute`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ErrorKind::Relative => "relative",
+            ErrorKind::Absolute => "absolute",
+        }
+    }
+}
+
+/// One check of a scenario file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckSpec {
+    /// The quantity checked.
+    pub quantity: Quantity,
+    /// Only these coordinates (empty: all).
+    pub coordinates: Vec<Coord>,
+    /// How the error is measured.
+    pub error: ErrorKind,
+    /// Largest error that passes.
+    pub tolerance: f64,
+    /// Why this tolerance.
+    pub why: String,
+}
+
+/// The swept machine parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// Tire stiffness `k_n_m` or tire damping `c_n_s_m`.
+    pub parameter: SweepParameter,
+    /// Values, in order.
+    pub values: Vec<f64>,
+    /// Whether the twin runs at each value.
+    pub twin: Vec<bool>,
+}
+
+/// One run of both models: a machine, a road, an initial state and a duration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// The case name for multi-case scenarios (the sibling scenario it came from), else `None`.
+    pub case: Option<String>,
+    /// The swept parameter and its value, for sweep points.
+    pub parameter: Option<(SweepParameter, f64)>,
+    /// The machine with the scenario's overrides (and the sweep value) applied.
+    pub machine: Machine,
+    /// The road as written.
+    pub terrain_spec: TerrainSpec,
+    /// The road placed for this machine.
+    pub terrain: Terrain,
+    /// Initial state about static equilibrium.
+    pub initial: InitialState,
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Whether the twin runs (false for analytic-only sweep points).
+    pub twin: bool,
+}
+
+/// A loaded scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// File stem, e.g. `free-damped`.
+    pub name: String,
+    /// The file.
+    pub file: PathBuf,
+    /// What it is.
+    pub description: String,
+    /// The paper's equation or figure.
+    pub cites: String,
+    /// The machine file used (after `--machine`).
+    pub machine_file: PathBuf,
+    /// The machine overrides of the file, (key, value as written).
+    pub machine_overrides: Vec<(String, f64)>,
+    /// The machine with the overrides applied (before any sweep value).
+    pub machine: Machine,
+    /// Twin step from the file, s.
+    pub dt_s: Option<f64>,
+    /// Twin substeps from the file.
+    pub substeps: Option<usize>,
+    /// Sample step of the compared traces, s.
+    pub output_dt_s: f64,
+    /// Quantities computed.
+    pub outputs: Vec<Quantity>,
+    /// Quantity to show beside the 3-D view.
+    pub focus: Focus,
+    /// The sweep, if any.
+    pub sweep: Option<Sweep>,
+    /// The runs.
+    pub cases: Vec<Case>,
+    /// The paper's printed values, (quantity, value).
+    pub reference: Vec<(Quantity, f64)>,
+    /// Checks.
+    pub checks: Vec<CheckSpec>,
+}
+
+impl Scenario {
+    /// Whether the scenario identifies modes (and so needs free responses).
+    pub fn wants_modes(&self) -> bool {
+        wants_group(&self.outputs, QuantityGroup::Mode)
+    }
+
+    /// Whether `quantity` is one of the outputs.
+    pub fn wants(&self, quantity: Quantity) -> bool {
+        self.outputs.contains(&quantity)
+    }
+}
+
+/// Whether `outputs` hold a quantity of `group`.
+fn wants_group(outputs: &[Quantity], group: QuantityGroup) -> bool {
+    outputs.iter().any(|q| q.group() == group)
+}
+
+/// The scenario files of a folder (`*.toml`), sorted by name.
+pub fn list_dir(dir: &Path) -> Result<Vec<PathBuf>, LoadError> {
+    let entries = std::fs::read_dir(dir).map_err(|e| LoadError::Io {
+        file: dir.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Loads a scenario file. `machine_override` replaces the machine file the scenario names.
+pub fn load(path: &Path, machine_override: Option<&Path>) -> Result<Scenario, LoadError> {
+    pipeline::load_depth(path, machine_override, 0)
+}

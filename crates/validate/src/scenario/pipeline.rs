@@ -1,0 +1,224 @@
+//! The loading pipeline of a scenario file: the top-level keys and the timing, the machine and its
+//! overrides, the initial state and the road, then the stages of the sibling modules in the order
+//! of the format. The first unusable key stops the load with a [`LoadError`] naming file and key.
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::toml_table::{self, TomlTable};
+use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
+
+use super::{DEFAULT_OUTPUT_DT_S, Scenario, cases, checks, outputs, sweep};
+
+/// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
+pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Result<Scenario, LoadError> {
+    let mut t = toml_table::read_file(path)?;
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let description = t.string("description")?;
+    let cites = t.string("cites")?;
+    let (machine_file, base_machine) = read_machine(&mut t, dir, machine_override)?;
+    let timing = read_timing(&mut t)?;
+    let outputs = outputs::read_outputs(&mut t)?;
+    let focus = outputs::read_focus(&mut t)?;
+    let (machine, machine_overrides) = read_overrides(&mut t, &base_machine)?;
+    let initial = read_initial(&mut t)?;
+    let road = read_road(&mut t)?;
+    let sweep = sweep::read_sweep(&mut t)?;
+    let reference = outputs::read_reference(&mut t, &outputs)?;
+    let checks = checks::read_checks(&mut t, &outputs)?;
+    let cases = match road {
+        Road::Over(names) => cases::over_cases(
+            &t,
+            dir,
+            &names,
+            machine_override,
+            depth,
+            &machine_overrides,
+            sweep.as_ref(),
+        )?,
+        Road::Own(spec) => cases::own_cases(&t, &machine, spec, sweep.as_ref(), initial, timing.duration_s)?,
+    };
+    outputs::check_runs_give_outputs(&t, &outputs, sweep.as_ref(), &cases)?;
+    t.finish()?;
+    Ok(Scenario {
+        name,
+        file: path.to_path_buf(),
+        description,
+        cites,
+        machine_file,
+        machine_overrides,
+        machine,
+        dt_s: timing.dt_s,
+        substeps: timing.substeps,
+        output_dt_s: timing.output_dt_s,
+        outputs,
+        focus,
+        sweep,
+        cases,
+        reference,
+        checks,
+    })
+}
+
+/// `machine`: the machine file (relative to the scenario's folder, or `--machine`) and the machine.
+fn read_machine(
+    t: &mut TomlTable,
+    dir: &Path,
+    machine_override: Option<&Path>,
+) -> Result<(PathBuf, Machine), LoadError> {
+    let machine_rel = t.string("machine")?;
+    let machine_file = match machine_override {
+        Some(p) => p.to_path_buf(),
+        None => lexically_normal(&dir.join(&machine_rel)),
+    };
+    match Machine::load(&machine_file) {
+        Ok(m) => Ok((machine_file, m)),
+        Err(LoadError::Io { file, reason }) => {
+            let key = if machine_override.is_some() {
+                "machine (--machine)"
+            } else {
+                "machine"
+            };
+            Err(t.error(
+                key,
+                format!("cannot read the machine file {}: {reason}", file.display()),
+            ))
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// The timing keys of a scenario.
+struct Timing {
+    /// `duration_s`; infinite with `over`, where each case keeps the duration of its own file.
+    duration_s: f64,
+    /// `dt_s`, the twin's step.
+    dt_s: Option<f64>,
+    /// `substeps` of the twin.
+    substeps: Option<usize>,
+    /// `output_dt_s`, the sample step of both traces.
+    output_dt_s: f64,
+}
+
+/// `duration_s`, `dt_s`, `substeps` and `output_dt_s`.
+fn read_timing(t: &mut TomlTable) -> Result<Timing, LoadError> {
+    // With `over`, each case keeps the duration of the scenario it comes from.
+    let duration_s = if t.has("over") {
+        if t.has("duration_s") {
+            return Err(t.error("duration_s", "not used with `over`: each case keeps its own duration"));
+        }
+        f64::INFINITY
+    } else {
+        t.positive("duration_s")?
+    };
+    let dt_s = match t.opt_f64("dt_s")? {
+        Some(x) if x <= 0.0 => return Err(t.error("dt_s", format!("must be > 0, found {x}"))),
+        x => x,
+    };
+    let substeps = match t.opt_usize("substeps")? {
+        Some(0) => return Err(t.error("substeps", "must be >= 1, found 0")),
+        x => x,
+    };
+    let output_dt_s = match t.opt_f64("output_dt_s")? {
+        Some(x) if x <= 0.0 || x > duration_s / 10.0 => {
+            return Err(t.error(
+                "output_dt_s",
+                format!(
+                    "must be > 0 and at most duration_s / 10 = {}, found {x}",
+                    duration_s / 10.0
+                ),
+            ));
+        }
+        Some(x) => x,
+        None => DEFAULT_OUTPUT_DT_S,
+    };
+    Ok(Timing {
+        duration_s,
+        dt_s,
+        substeps,
+        output_dt_s,
+    })
+}
+
+/// `[machine_overrides]`: numeric machine keys ([`ridecheck_machine::NUMERIC_KEYS`]) set by
+/// [`Machine::set_key`], which checks each value by the key's rule. Returns the machine with the
+/// overrides applied and the overrides as written.
+fn read_overrides(t: &mut TomlTable, base: &Machine) -> Result<(Machine, Vec<(String, f64)>), LoadError> {
+    let mut machine = base.clone();
+    let mut overrides = Vec::new();
+    if let Some(mut o) = t.opt_table("machine_overrides")? {
+        for key in o.keys() {
+            let value = o.f64(&key)?;
+            machine.set_key(&key, value).map_err(|reason| o.error(&key, reason))?;
+            overrides.push((key, value));
+        }
+        o.finish()?;
+    }
+    Ok((machine, overrides))
+}
+
+/// `[initial]`: q and qd about static equilibrium (default rest).
+fn read_initial(t: &mut TomlTable) -> Result<InitialState, LoadError> {
+    let Some(mut i) = t.opt_table("initial")? else {
+        return Ok(InitialState::REST);
+    };
+    let vec3 = |i: &mut TomlTable, key: &str| -> Result<[f64; 3], LoadError> {
+        match i.opt_f64_list(key)? {
+            None => Ok([0.0; 3]),
+            Some(v) if v.len() == 3 => Ok([v[0], v[1], v[2]]),
+            Some(v) => Err(i.error(key, format!("needs 3 numbers (z, th1, th2), found {}", v.len()))),
+        }
+    };
+    let state = InitialState {
+        q: vec3(&mut i, "q")?,
+        qd: vec3(&mut i, "qd")?,
+    };
+    i.finish()?;
+    Ok(state)
+}
+
+/// Where the runs of a scenario drive: its own `[terrain]`, or the cases of sibling scenarios.
+pub(super) enum Road {
+    /// `[terrain]`.
+    Own(TerrainSpec),
+    /// `over = [...]`: the names of sibling scenario files.
+    Over(Vec<String>),
+}
+
+/// `over` or `[terrain]`, exactly one of them.
+fn read_road(t: &mut TomlTable) -> Result<Road, LoadError> {
+    let over = t.opt_string_list("over")?;
+    match (t.opt_table("terrain")?, over) {
+        (Some(_), Some(_)) => Err(t.error("over", "give either `over` or a [terrain] table, not both")),
+        (None, None) => Err(t.error("terrain", "missing (a [terrain] table or `over` is required)")),
+        (Some(mut tt), None) => {
+            let spec = TerrainSpec::from_table(&mut tt)?;
+            tt.finish()?;
+            Ok(Road::Own(spec))
+        }
+        (None, Some(names)) => Ok(Road::Over(names)),
+    }
+}
+
+/// `a/b/../c` as `a/c` (lexically, for messages and reports; `..` at the start is kept).
+pub(super) fn lexically_normal(path: &Path) -> PathBuf {
+    use std::path::Component;
+    let mut out: Vec<Component> = Vec::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    if out.is_empty() {
+        PathBuf::from(".")
+    } else {
+        out.iter().collect()
+    }
+}

@@ -1,0 +1,89 @@
+//! `[sweep]`: one run per value of a machine parameter (Fig. 3: tire stiffness, Fig. 4: tire
+//! damping), with the twin at every value or at the listed ones.
+
+use ridecheck_machine::toml_table::TomlTable;
+use ridecheck_machine::{LoadError, MachineKey, SweepParameter};
+
+use super::Sweep;
+
+/// Sweep values are built as `from + i step`: a value of `twin_at` matches one of them within this
+/// relative slack, a part per billion, far below any step of a sweep.
+const SWEEP_VALUE_RELATIVE_SLACK: f64 = 1e-9;
+
+/// `(to - from) / step` is a whole number up to round-off: a billionth of a step keeps `to` itself
+/// among the values.
+const STEP_COUNT_SLACK: f64 = 1e-9;
+
+/// `[sweep]`, if any.
+pub(super) fn read_sweep(t: &mut TomlTable) -> Result<Option<Sweep>, LoadError> {
+    let Some(mut s) = t.opt_table("sweep")? else {
+        return Ok(None);
+    };
+    let parameter = read_parameter(&mut s)?;
+    let values = read_values(&mut s)?;
+    // The rule of the machine key (k > 0, c >= 0) bounds its sweep values.
+    let rule = MachineKey::find(parameter.key()).expect("every sweep parameter is a numeric machine key");
+    for &v in &values {
+        if rule.check(v).is_err() {
+            return Err(s.error("values", format!("impossible {parameter} = {v}")));
+        }
+    }
+    let twin = read_twin_at(&mut s, &values)?;
+    s.finish()?;
+    Ok(Some(Sweep {
+        parameter,
+        values,
+        twin,
+    }))
+}
+
+/// `parameter`: the machine key of a [`SweepParameter`].
+fn read_parameter(s: &mut TomlTable) -> Result<SweepParameter, LoadError> {
+    let key = s.string("parameter")?;
+    SweepParameter::from_key(&key).ok_or_else(|| {
+        let known: Vec<&str> = SweepParameter::ALL.iter().map(|p| p.key()).collect();
+        s.error("parameter", format!("`{key}` is not one of {}", known.join(", ")))
+    })
+}
+
+/// `values`, or `from` / `to` / `step` (both ends included): at least one value.
+fn read_values(s: &mut TomlTable) -> Result<Vec<f64>, LoadError> {
+    let values = match s.opt_f64_list("values")? {
+        Some(v) => {
+            if s.has("from") || s.has("to") || s.has("step") {
+                return Err(s.error("values", "give either `values` or from / to / step, not both"));
+            }
+            v
+        }
+        None => {
+            let from = s.positive("from")?;
+            let to = s.positive("to")?;
+            let step = s.positive("step")?;
+            if to < from {
+                return Err(s.error("to", format!("must be >= from = {from}, found {to}")));
+            }
+            let n = ((to - from) / step + STEP_COUNT_SLACK).floor() as usize;
+            (0..=n).map(|i| from + i as f64 * step).collect()
+        }
+    };
+    if values.is_empty() {
+        return Err(s.error("values", "must hold at least one value"));
+    }
+    Ok(values)
+}
+
+/// `twin_at` (default every value): whether the twin runs at each value.
+fn read_twin_at(s: &mut TomlTable, values: &[f64]) -> Result<Vec<bool>, LoadError> {
+    let Some(at) = s.opt_f64_list("twin_at")? else {
+        return Ok(vec![true; values.len()]);
+    };
+    let mut flags = vec![false; values.len()];
+    for a in at {
+        let near = |v: &f64| (v - a).abs() <= SWEEP_VALUE_RELATIVE_SLACK * v.abs().max(1.0);
+        match values.iter().position(near) {
+            Some(i) => flags[i] = true,
+            None => return Err(s.error("twin_at", format!("{a} is not one of the sweep values"))),
+        }
+    }
+    Ok(flags)
+}

@@ -1,0 +1,220 @@
+//! Loading scenario files: what loads, and that every unusable key is an error naming the file and
+//! the key (misspelled names included: nothing falls back to a default).
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::{Coord, Focus, Quantity, SweepParameter};
+
+use super::load;
+use super::pipeline::lexically_normal;
+
+const MACHINE: &str = r#"
+name = "t"
+mass_kg = 4000
+j1_pitch_kg_m2 = 1000.0
+j2_roll_kg_m2 = 1000.0
+k_n_m = 2.5e6
+c_n_s_m = 800.0
+l1_m = 2.0
+l2_m = 2.0
+half_track_m = 1.0
+speed_km_h = 20.0
+g_m_s2 = 9.81
+"#;
+
+const GOOD: &str = r#"
+description = "free"
+cites = "Fig. 2"
+machine = "m.toml"
+duration_s = 2.0
+outputs = ["p_heave_rad_s", "max_error_over_peak"]
+[machine_overrides]
+c_n_s_m = 0.0
+[initial]
+qd = [0.1, 0.1, 0.1]
+[terrain]
+kind = "flat"
+[[check]]
+quantity = "p_heave_rad_s"
+tolerance = 1e-3
+why = "reason"
+"#;
+
+fn dir_with(files: &[(&str, &str)]) -> PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "ridecheck-scenario-test-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("m.toml"), MACHINE).unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn machine_paths_are_shown_without_dot_dot() {
+    assert_eq!(
+        lexically_normal(Path::new("validation/scenarios/../machines/m.toml")),
+        PathBuf::from("validation/machines/m.toml")
+    );
+    assert_eq!(lexically_normal(Path::new("../m.toml")), PathBuf::from("../m.toml"));
+    assert_eq!(lexically_normal(Path::new("./s/../m.toml")), PathBuf::from("m.toml"));
+}
+
+#[test]
+fn good_file_loads_with_overrides() {
+    let dir = dir_with(&[("s.toml", GOOD)]);
+    let s = load(&dir.join("s.toml"), None).unwrap();
+    assert_eq!(s.name, "s");
+    assert_eq!(s.cases.len(), 1);
+    assert_eq!(s.cases[0].machine.c_n_s_m, 0.0);
+    assert_eq!(s.cases[0].initial.qd, [0.1; 3]);
+    assert!(s.wants_modes());
+}
+
+#[test]
+fn errors_name_file_and_key() {
+    let cases = [
+        (GOOD.replace("cites", "citez"), "cites"),
+        (GOOD.replace("duration_s = 2.0", "duration_s = -2.0"), "duration_s"),
+        (GOOD.replace("\"m.toml\"", "\"nope.toml\""), "machine"),
+        (
+            GOOD.replace("c_n_s_m = 0.0", "c_n_s_m = -1.0"),
+            "machine_overrides.c_n_s_m",
+        ),
+        (GOOD.replace("c_n_s_m = 0.0", "color = 1.0"), "machine_overrides.color"),
+        (GOOD.replace("tolerance = 1e-3", "tolerance = 0"), "check[0].tolerance"),
+        (
+            GOOD.replace("quantity = \"p_heave_rad_s\"", "quantity = \"peak_z_m\""),
+            "check[0].quantity",
+        ),
+        (
+            GOOD.replace("kind = \"flat\"", "kind = \"flat\"\nheight_m = 1"),
+            "terrain.height_m",
+        ),
+        (GOOD.replace("qd = [0.1, 0.1, 0.1]", "qd = [0.1, 0.0, 0.1]"), "initial"),
+    ];
+    for (text, key) in cases {
+        let dir = dir_with(&[("s.toml", &text)]);
+        let err = load(&dir.join("s.toml"), None).unwrap_err();
+        assert_eq!(err.key(), Some(key), "{err}");
+        assert!(err.to_string().contains("s.toml: key"), "{err}");
+    }
+}
+
+#[test]
+fn misspelled_names_are_errors_naming_file_key_and_known_names() {
+    let three_checks = GOOD.replace(
+        "[[check]]",
+        "[[check]]\nquantity = \"max_error_over_peak\"\ntolerance = 1e-3\nwhy = \"r\"\n\
+         [[check]]\nquantity = \"p_heave_rad_s\"\ntolerance = 1e-3\nwhy = \"r\"\n[[check]]",
+    );
+    let all_quantities = Quantity::known_names();
+    let cases = [
+        (
+            GOOD.replace("\"max_error_over_peak\"]", "\"max_eror_over_peak\"]"),
+            "outputs",
+            "unknown quantity `max_eror_over_peak`",
+            all_quantities.as_str(),
+        ),
+        (
+            GOOD.replace("[machine_overrides]", "focus = \"acceleration\"\n[machine_overrides]"),
+            "focus",
+            "`acceleration`",
+            "heave, pitch, roll, accel",
+        ),
+        (
+            three_checks.replace(
+                "quantity = \"p_heave_rad_s\"\ntolerance = 1e-3\nwhy = \"reason\"",
+                "quantity = \"p_heave\"\ntolerance = 1e-3\nwhy = \"reason\"",
+            ),
+            "check[2].quantity",
+            "unknown quantity `p_heave`",
+            all_quantities.as_str(),
+        ),
+        (
+            GOOD.replace(
+                "[[check]]",
+                "[sweep]\nparameter = \"k\"\nvalues = [1e6, 2e6]\n[[check]]",
+            ),
+            "sweep.parameter",
+            "`k`",
+            "k_n_m, c_n_s_m",
+        ),
+        (
+            GOOD.replace("[[check]]", "[reference]\np_heave = 50.0\n[[check]]"),
+            "reference.p_heave",
+            "unknown quantity `p_heave`",
+            all_quantities.as_str(),
+        ),
+    ];
+    for (text, key, what, known) in cases {
+        let dir = dir_with(&[("s.toml", &text)]);
+        let err = load(&dir.join("s.toml"), None).unwrap_err();
+        assert_eq!(err.key(), Some(key), "{err}");
+        let message = err.to_string();
+        assert!(message.contains(&format!("s.toml: key `{key}`")), "{message}");
+        assert!(message.contains(what) && message.contains(known), "{message}");
+    }
+}
+
+#[test]
+fn names_are_read_into_their_types() {
+    let dir = dir_with(&[("s.toml", GOOD)]);
+    let s = load(&dir.join("s.toml"), None).unwrap();
+    assert_eq!(
+        s.outputs,
+        vec![Quantity::Pulsation(Coord::Heave), Quantity::MaxErrorOverPeak]
+    );
+    assert_eq!(s.focus, Focus::Coord(Coord::Heave), "default focus");
+    assert_eq!(s.checks[0].quantity, Quantity::Pulsation(Coord::Heave));
+    let damping = GOOD
+        .replace("[machine_overrides]", "focus = \"accel\"\n[machine_overrides]")
+        .replace(
+            "[[check]]",
+            "[sweep]\nparameter = \"c_n_s_m\"\nvalues = [0.0, 800.0]\n[[check]]",
+        );
+    std::fs::write(dir.join("s.toml"), damping).unwrap();
+    let s = load(&dir.join("s.toml"), None).unwrap();
+    assert_eq!(s.focus, Focus::Accel);
+    assert_eq!(s.sweep.as_ref().unwrap().parameter, SweepParameter::TireDamping);
+    assert_eq!(s.cases[1].parameter, Some((SweepParameter::TireDamping, 800.0)));
+    assert_eq!(s.cases[1].machine.c_n_s_m, 800.0);
+}
+
+#[test]
+fn sweep_and_over() {
+    let sweep = GOOD.replace(
+        "[[check]]",
+        "[sweep]\nparameter = \"k_n_m\"\nfrom = 3.5e5\nto = 4.5e5\nstep = 1e4\ntwin_at = [3.5e5, 4.0e5, 4.5e5]\n[[check]]",
+    );
+    let over = r#"
+description = "dlc"
+cites = "eq. (9)"
+machine = "m.toml"
+outputs = ["peak_dlc"]
+over = ["s"]
+[machine_overrides]
+c_n_s_m = 800.0
+[reference]
+peak_dlc = 1.6
+"#;
+    let dir = dir_with(&[("s.toml", &sweep), ("d.toml", over)]);
+    let s = load(&dir.join("s.toml"), None).unwrap();
+    assert_eq!(s.cases.len(), 11);
+    assert_eq!(s.cases.iter().filter(|c| c.twin).count(), 3);
+    assert_eq!(s.cases[10].machine.k_n_m, 4.5e5);
+    // A sweep is not a single run: `over` refuses it.
+    let err = load(&dir.join("d.toml"), None).unwrap_err();
+    assert_eq!(err.key(), Some("over"));
+    std::fs::write(dir.join("s.toml"), GOOD).unwrap();
+    let d = load(&dir.join("d.toml"), None).unwrap();
+    assert_eq!(d.cases.len(), 1);
+    assert_eq!(d.cases[0].machine.c_n_s_m, 800.0);
+    assert_eq!(d.reference, vec![(Quantity::PeakDlc, 1.6)]);
+}
