@@ -31,7 +31,7 @@ mod terrain;
 pub mod toml_table;
 mod trace;
 
-pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, Wheel, is_machine_key};
+pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, SiForm, Wheel, is_machine_key};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use series::{Model, Series};

@@ -308,9 +308,18 @@ pub struct MachineKey {
     pub get: fn(&Machine) -> f64,
     /// Sets the value given in the file's unit.
     pub set: fn(&mut Machine, f64),
-    /// For a key whose file unit is not SI (the speed, in km/h): the SI name and value that reports
+    /// For a key whose file unit is not SI (the speed, in km/h): the name and value that reports
     /// give ([`MachineKey::si`]).
-    pub si: Option<(&'static str, fn(&Machine) -> f64)>,
+    pub si: Option<SiForm>,
+}
+
+/// The SI form of a machine key whose file unit is not SI.
+#[derive(Debug, Clone, Copy)]
+pub struct SiForm {
+    /// The name with the SI unit, e.g. `speed_m_s`.
+    pub name: &'static str,
+    /// The value in SI units (the field itself, not a conversion of the file's value).
+    pub get: fn(&Machine) -> f64,
 }
 
 impl MachineKey {
@@ -320,10 +329,10 @@ impl MachineKey {
     }
 
     /// The name and value in SI units, as the JSON report gives them: the key and value of the file,
-    /// except for the speed, `speed_m_s` in m/s (the field itself, not a conversion of km/h).
+    /// except for the speed, `speed_m_s` in m/s ([`SiForm`]).
     pub fn si(&self, m: &Machine) -> (&'static str, f64) {
         match self.si {
-            Some((name, get)) => (name, get(m)),
+            Some(si) => (si.name, (si.get)(m)),
             None => (self.name, (self.get)(m)),
         }
     }
@@ -423,7 +432,10 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         meaning: "v, travel speed",
         get: |m| m.speed_m_s * 3.6,
         set: |m, v| m.speed_m_s = v / 3.6,
-        si: Some(("speed_m_s", |m| m.speed_m_s)),
+        si: Some(SiForm {
+            name: "speed_m_s",
+            get: |m| m.speed_m_s,
+        }),
     },
     MachineKey {
         name: "g_m_s2",

@@ -121,7 +121,7 @@ pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
         case_rows(scenario, r, &mut rows);
         for row in &mut rows[before..] {
             row.case = r.case.case.clone();
-            row.parameter = r.case.parameter.clone();
+            row.parameter = r.case.parameter;
             row.twin_ran = r.twin.is_some();
         }
     }
