@@ -2,30 +2,11 @@
 //! its typed [`Series`] and, for a compared run, the analytic run of its case as its reference; the
 //! sweep curves built from the report's typed rows.
 
-use ridecheck_machine::{Coord, Focus, Model, Quantity, QuantityGroup, Series, SweepParameter};
+use ridecheck_machine::{Coord, Model, Quantity, QuantityGroup, Series};
 use ridecheck_record::{Bars, ModelRun, RecordingContent, Sweep};
 
 use crate::ScenarioReport;
-use crate::evaluate::Row;
 use crate::report::scenario_markdown;
-use crate::scenario::Scenario;
-
-/// The quantity of a report row.
-fn quantity_of(row: &Row) -> Option<Quantity> {
-    Quantity::from_name(&row.quantity)
-}
-
-/// The recording's quantity of interest: the scenario's `focus`, which loading restricts to the
-/// names of [`Focus`].
-fn focus_of(sc: &Scenario) -> Focus {
-    Focus::from_name(&sc.focus).expect("scenario::load accepts only Focus names")
-}
-
-/// The swept parameter of the scenario, if it sweeps one (loading accepts only its keys).
-fn sweep_parameter_of(sc: &Scenario) -> Option<SweepParameter> {
-    let s = sc.sweep.as_ref()?;
-    Some(SweepParameter::from_key(&s.parameter).expect("scenario::load accepts only SweepParameter keys"))
-}
 
 /// The recording of one scenario: the time histories of both models (single runs and every case of
 /// a multi-case scenario; a sweep records only its first twin run, beside the curves), the
@@ -96,15 +77,13 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
         });
     }
     let mut sweeps = Vec::new();
-    if let Some(parameter) = sweep_parameter_of(sc) {
+    if let Some(parameter) = sc.sweep.as_ref().map(|s| s.parameter) {
         // The swept quantities in report order; the sensitivities are derived from the sweep
         // (one value per mode, not a curve).
         let mut quantities: Vec<Quantity> = Vec::new();
         for row in r.rows.iter().filter(|row| row.parameter.is_some()) {
-            if let Some(q) = quantity_of(row)
-                && q.group() != QuantityGroup::Sensitivity
-                && !quantities.contains(&q)
-            {
+            let q = row.quantity;
+            if q.group() != QuantityGroup::Sensitivity && !quantities.contains(&q) {
                 quantities.push(q);
             }
         }
@@ -112,7 +91,7 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
             let points = |model: Model| -> Vec<(f64, f64)> {
                 r.rows
                     .iter()
-                    .filter(|row| quantity_of(row) == Some(quantity))
+                    .filter(|row| row.quantity == quantity)
                     .filter_map(|row| {
                         let x = row.parameter.as_ref()?.1;
                         let y = match model {
@@ -140,6 +119,6 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
         heightfield,
         bars,
         sweeps,
-        focus: focus_of(sc),
+        focus: sc.focus,
     }
 }
