@@ -50,11 +50,14 @@ const EDGE_RETRY_OFFSET_M: f64 = 1e-9;
 /// kink the slope is undefined and the field's triangle may belong to either side.
 const KINK_SIDE_M: f64 = 1e-9;
 
-/// Field error along the wheel paths: the largest height and rate errors seen.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub(crate) struct FieldErrorAcc {
-    pub height_m: f64,
-    pub rate_m_s: f64,
+/// Error of the heightfield against the exact terrain along the four wheel paths: the largest
+/// height and rate errors seen at the wheel points the twin visited.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FieldError {
+    /// Largest |h_field - h_exact|, m.
+    pub max_height_error_m: f64,
+    /// Largest |v dh/dx_field - v dh/dx_exact|, m/s.
+    pub max_rate_error_m_s: f64,
 }
 
 /// The road of a run: the parry3d shape, its placement, and the same data as a [`HeightGrid`].
@@ -227,7 +230,7 @@ impl RoadField {
 
     /// Accumulates the field's error at a wheel point against the exact terrain.
     pub(crate) fn record_error(
-        acc: &mut FieldErrorAcc,
+        acc: &mut FieldError,
         terrain: &Terrain,
         speed_m_s: f64,
         x_m: f64,
@@ -236,11 +239,11 @@ impl RoadField {
         field_slope: f64,
     ) {
         let exact = terrain.height_m(x_m, y_m);
-        acc.height_m = acc.height_m.max((field_height_m - exact).abs());
+        acc.max_height_error_m = acc.max_height_error_m.max((field_height_m - exact).abs());
         // At a kink the slope is one-sided and the field's triangle may lie on either side.
         let rate_err = |s: f64| (speed_m_s * (field_slope - s)).abs();
         let err = rate_err(terrain.slope(x_m - KINK_SIDE_M, y_m)).min(rate_err(terrain.slope(x_m + KINK_SIDE_M, y_m)));
-        acc.rate_m_s = acc.rate_m_s.max(err);
+        acc.max_rate_error_m_s = acc.max_rate_error_m_s.max(err);
     }
 }
 

@@ -9,11 +9,30 @@
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{
-    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, p_max_rad_s, simulate, stiffness_matrix, substep_s,
+    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, p_max_rad_s, simulate, stiffness_matrix,
 };
 
-/// The accuracy target of the issue: largest error over largest response, per coordinate.
+/// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
 const ACCURACY: f64 = 1e-3;
+
+/// K of four vertical corner springs for small motion, written out: the potential energy of eq. (4),
+/// V = (k/2) sum_w delta_w^2 with delta_w = z + x_w th1 + s_w l th2 (eq. 2; x_w = +l1 front, -l2 rear,
+/// s_w = +1 right, -1 left), gives K = k B^T B:
+/// ```text
+/// K = k [ 4           2 (l1 - l2)        0     ]
+///       [ 2 (l1 - l2) 2 (l1^2 + l2^2)    0     ]
+///       [ 0           0                  4 l^2 ]
+/// ```
+fn corner_spring_stiffness(m: &Machine) -> Matrix3<f64> {
+    let (k, l1, l2, l) = (m.k_n_m, m.l1_m, m.l2_m, m.half_track_m);
+    #[rustfmt::skip]
+    let stiffness = Matrix3::new(
+        4.0 * k,             2.0 * k * (l1 - l2),           0.0,
+        2.0 * k * (l1 - l2), 2.0 * k * (l1 * l1 + l2 * l2), 0.0,
+        0.0,                 0.0,                           4.0 * k * l * l,
+    );
+    stiffness
+}
 
 fn undamped() -> Machine {
     Machine {
@@ -38,15 +57,42 @@ fn error_over_peak(a: impl Iterator<Item = f64>, b: impl Iterator<Item = f64>) -
     err / peak
 }
 
-/// (p, zeta) of the three decoupled modes of a machine with l1 = l2 (C = c B^T B, K = k B^T B).
+/// (p, zeta) of the three decoupled modes of a machine with l1 = l2, from eq. (6)-(8) derived
+/// (K = k B^T B, C = c B^T B, M = diag(m, J1, J2)): the diagonal of K over the inertia,
+/// p_z = sqrt(4 k / m), p_th1 = sqrt(2 k (l1^2 + l2^2) / J1), p_th2 = sqrt(4 k l^2 / J2), and the
+/// modal dampings 4 c, 2 c (l1^2 + l2^2), 4 c l^2, so zeta = (modal damping) / (2 inertia p).
 fn decoupled_modes(m: &Machine) -> [(f64, f64); 3] {
+    assert_eq!(m.l1_m, m.l2_m, "heave and pitch decouple only for l1 = l2");
+    let (k, c, l1, l2, l) = (m.k_n_m, m.c_n_s_m, m.l1_m, m.l2_m, m.half_track_m);
+    let arm2 = [4.0, 2.0 * (l1 * l1 + l2 * l2), 4.0 * l * l];
     let inertia = [m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2];
-    let k = stiffness_matrix(m);
     [0, 1, 2].map(|i| {
-        let p = (k[(i, i)] / inertia[i]).sqrt();
-        let c = k[(i, i)] / m.k_n_m * m.c_n_s_m;
-        (p, c / (2.0 * (k[(i, i)] * inertia[i]).sqrt()))
+        let p = (k * arm2[i] / inertia[i]).sqrt();
+        (p, c * arm2[i] / (2.0 * inertia[i] * p))
     })
+}
+
+#[test]
+fn linear_stiffness_about_rest_is_the_corner_springs() {
+    // The crate's K (used for the step limit) against the written-out form, for l1 != l2 where
+    // every entry is non-zero but the roll coupling.
+    let m = Machine {
+        l1_m: 1.5,
+        l2_m: 2.5,
+        ..Machine::paper_mmt45()
+    };
+    let expected = corner_spring_stiffness(&m);
+    // Sums of four products of the machine values: rounding only.
+    const ENTRY_REL_TOL: f64 = 1e-14;
+    let err = (stiffness_matrix(&m) - expected).norm() / expected.norm();
+    assert!(
+        err < ENTRY_REL_TOL,
+        "K relative error {err:e}\n{}",
+        stiffness_matrix(&m)
+    );
+    // The paper's machine: the closed forms give 50, 200 and 100 rad/s.
+    let p = decoupled_modes(&Machine::paper_mmt45()).map(|(p, _)| p);
+    assert_eq!(p, [50.0, 200.0, 100.0]);
 }
 
 #[test]
@@ -137,7 +183,7 @@ fn heave_and_pitch_couple_for_offset_centre_of_mass() {
     };
     let mass = Vector3::new(m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2);
     let s = Matrix3::from_diagonal(&mass.map(|x| 1.0 / x.sqrt()));
-    let eig = SymmetricEigen::new(s * stiffness_matrix(&m) * s);
+    let eig = SymmetricEigen::new(s * corner_spring_stiffness(&m) * s);
     let qd0 = Vector3::from(InitialState::PAPER_FIG2.qd);
     let exact = |t: f64| {
         let mut q = Vector3::zeros();
@@ -192,7 +238,7 @@ fn heave_envelope(config: &TwinConfig) -> (f64, f64, Vec<f64>) {
 
 #[test]
 fn compensation_keeps_the_amplitude_of_an_undamped_vibration() {
-    // Pins rapier's implicit motor (see the crate docs): with motor damping c - k h the spring is
+    // Pins rapier's implicit motor (`docs/twin-numerics.md`): with motor damping c - k h the spring is
     // explicit and the damper is c = 0, so nothing decays.
     let config = TwinConfig {
         dt_s: 1e-3,
@@ -216,7 +262,7 @@ fn compensation_off_shows_the_engine_damping_c_plus_k_h() {
         ..TwinConfig::default()
     };
     let m = undamped();
-    let h = substep_s(&config);
+    let h = config.substep_s();
     let (first, last, t) = heave_envelope(&config);
     let sigma = 4.0 * m.k_n_m * h / (2.0 * m.mass_kg);
     // The two windows' peaks are about 1.8 s apart (each window spans 1.6 periods of p_z).
@@ -252,7 +298,7 @@ fn recorded_force_is_the_joint_impulse() {
     .resolve(&m)
     .unwrap();
     let mut twin = Twin::new(&m, &bump, InitialState::PAPER_FIG2, 0.5, &config).unwrap();
-    let h = substep_s(&config);
+    let h = config.substep_s();
     const MATCH_N: f64 = 1.0;
     let mut worst = 0.0f64;
     for _ in 0..twin.n_steps() {

@@ -1,4 +1,4 @@
-//! Unilateral tires (issue 6): a tire pushes only. On the paper's 0.2 m bump under the front-right
+//! Unilateral tires: a tire pushes only. On the paper's 0.2 m bump under the front-right
 //! wheel (k = 25e5 N/m, c = 800 N s/m) the linear tire would pull the ground (its total force goes
 //! below zero: the wheel would leave the road); the unilateral tire carries no force instead, and
 //! takes load again on contact. While every tire stays loaded the two models are the same.

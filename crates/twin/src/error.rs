@@ -1,0 +1,40 @@
+//! Why a twin run is refused: [`TwinError`].
+
+use thiserror::Error;
+
+/// Why a twin run was refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TwinError {
+    /// The time step is too large for the stiffest mode (see [`MAX_P_H`](crate::MAX_P_H)).
+    #[error(
+        "time step dt = {dt_s} s ({substeps} substeps) is too large: p_max h = {p_h:.3} for p_max = {p_max_rad_s:.1} rad/s, the stable limit used is {limit}"
+    )]
+    StepTooLarge {
+        /// Requested step, s.
+        dt_s: f64,
+        /// Substeps.
+        substeps: usize,
+        /// Stiffest undamped pulsation, rad/s.
+        p_max_rad_s: f64,
+        /// p_max h with h = dt / substeps.
+        p_h: f64,
+        /// The largest p_max h allowed.
+        limit: f64,
+    },
+    /// A setting is impossible.
+    #[error("twin setting `{key}`: {reason}")]
+    InvalidConfig {
+        /// The setting.
+        key: &'static str,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// A [`TwinError::InvalidConfig`] for `key`.
+pub(crate) fn invalid(key: &'static str, reason: impl Into<String>) -> TwinError {
+    TwinError::InvalidConfig {
+        key,
+        reason: reason.into(),
+    }
+}

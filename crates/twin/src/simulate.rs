@@ -1,0 +1,86 @@
+//! A whole run: [`simulate`] builds the [`Twin`], steps it for the duration and collects the
+//! samples into the same [`Trace`] the analytic model produces (q'' by central differences of q'
+//! over the two steps around each sample), with the [`Scene`] and the heightfield for 3-D views.
+
+use ridecheck_machine::{HeightGrid, InitialState, Machine, Scene, Terrain, Trace};
+
+use crate::config::TwinConfig;
+use crate::error::TwinError;
+use crate::field::FieldError;
+use crate::world::Twin;
+
+/// The result of a twin run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TwinRun {
+    /// The response, in the same form as the analytic model's.
+    pub trace: Trace,
+    /// Poses for 3-D views, sampled like `trace`.
+    pub scene: Scene,
+    /// The heightfield the world held.
+    pub heightfield: HeightGrid,
+    /// Field error along the wheel paths.
+    pub field_error: FieldError,
+}
+
+/// Runs the twin for `duration_s` from `initial` (about static equilibrium).
+pub fn simulate(
+    machine: &Machine,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    config: &TwinConfig,
+) -> Result<TwinRun, TwinError> {
+    let mut twin = Twin::new(machine, terrain, initial, duration_s, config)?;
+    let n_steps = twin.n_steps();
+    let every = config.sample_every;
+    let dt = config.dt_s;
+    let capacity = n_steps / every + 1;
+    let mut trace = Trace::with_capacity(machine, capacity);
+    let mut scene = Scene {
+        chassis: Vec::with_capacity(capacity),
+        corners_m: Vec::with_capacity(capacity),
+        tire_points_m: Vec::with_capacity(capacity),
+    };
+    // q'' by central differences needs q' one step before and after each sample.
+    let mut qd_prev: Option<[f64; 3]> = None;
+    let mut pending: Option<(usize, Option<[f64; 3]>, [f64; 3])> = None;
+    let diff = |a: [f64; 3], b: [f64; 3], span_s: f64| [0, 1, 2].map(|j| (a[j] - b[j]) / span_s);
+    for n in 0..=n_steps {
+        if n > 0 {
+            twin.step();
+        }
+        let s = twin.sample();
+        if let Some((idx, before, at)) = pending.take() {
+            trace.qdd[idx] = match before {
+                Some(b) => diff(s.qd, b, 2.0 * dt),
+                None => diff(s.qd, at, dt),
+            };
+        }
+        if n % every == 0 {
+            let idx = trace.t_s.len();
+            trace.t_s.push(s.t_s);
+            trace.q.push(s.q);
+            trace.qd.push(s.qd);
+            trace.qdd.push(match qd_prev {
+                Some(b) => diff(s.qd, b, dt),
+                None => [0.0; 3],
+            });
+            trace.road_m.push(s.road_m);
+            trace.deflection_m.push(s.deflection_m);
+            trace.tire_force_n.push(s.tire_force_n);
+            scene.chassis.push(s.chassis);
+            scene.corners_m.push(s.corners_m);
+            scene.tire_points_m.push(s.tire_points_m);
+            if n < n_steps {
+                pending = Some((idx, qd_prev, s.qd));
+            }
+        }
+        qd_prev = Some(s.qd);
+    }
+    Ok(TwinRun {
+        trace,
+        scene,
+        heightfield: twin.field().grid().clone(),
+        field_error: twin.field_error(),
+    })
+}

@@ -1,0 +1,115 @@
+//! The state of the world in the paper's terms ([`TwinSample`]): q, q' (velocities brought to the
+//! sample time, second order), road heights and rates, tire deflections (eq. 2 sense) and the motor
+//! law's tire forces at the end of the step; and what rapier really applied
+//! ([`Twin::joint_forces_n`]). The definitions in full are in `docs/twin-numerics.md`, *Output*.
+
+use rapier3d::math::Vector;
+use rapier3d::prelude::JointAxis;
+use ridecheck_machine::{BodyPose, RIDE_HEIGHT_M};
+
+use super::Twin;
+use crate::angles::pitch_roll_rates;
+use crate::motor::JOINT_IMPULSE_SIGN;
+
+/// The state of the twin at one instant, in the terms of the paper.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwinSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// q = (z, th1, th2).
+    pub q: [f64; 3],
+    /// q'.
+    pub qd: [f64; 3],
+    /// Road height under each wheel (field), m.
+    pub road_m: [f64; 4],
+    /// Rate of the road under each wheel as the tire body moved (secant over the last step), m/s.
+    pub road_rate_m_s: [f64; 4],
+    /// Deflection delta_i (eq. 2 sense), m.
+    pub deflection_m: [f64; 4],
+    /// delta_i', m/s.
+    pub deflection_rate_m_s: [f64; 4],
+    /// Total tire force by the motor law at this state (0 for a unilateral tire off in the last step), N.
+    pub tire_force_n: [f64; 4],
+    /// Chassis pose.
+    pub chassis: BodyPose,
+    /// Chassis corners above the wheels (world), m.
+    pub corners_m: [[f64; 3]; 4],
+    /// Tire contact points on the road under the wheels (world), m.
+    pub tire_points_m: [[f64; 3]; 4],
+}
+
+impl Twin {
+    /// The centred-damper shift of each motor's target in the last step, m: c h a / (2 k) with a the
+    /// corner's vertical acceleration over the step before, in a compensated run (zero otherwise).
+    /// The spring acts as if the tire point stood this much higher; the tire body does not move.
+    /// Tens of nanometres on the paper's roads.
+    pub fn centring_offsets_m(&self) -> [f64; 4] {
+        self.centring_offset_m
+    }
+
+    /// The force each joint's motor applied in the last substep of the last step, N (its impulse
+    /// over h), positive when it pushes the chassis up. Zero before the first step.
+    pub fn joint_forces_n(&self) -> [f64; 4] {
+        let h = self.config.substep_s();
+        self.joints.map(|j| {
+            self.impulse_joints.get(j).map_or(0.0, |joint| {
+                JOINT_IMPULSE_SIGN * joint.data.motors[JointAxis::LinZ as usize].impulse / h
+            })
+        })
+    }
+
+    /// The state now.
+    pub fn sample(&self) -> TwinSample {
+        let rb = &self.bodies[self.chassis];
+        let p = rb.translation();
+        let r = rb.rotation();
+        // Kick-drift: rapier's velocities lag the positions by half a substep; (h/2) times the last
+        // step's acceleration brings them to the sample time (second order).
+        let lag_s = if self.kick_drift {
+            0.5 * self.config.substep_s()
+        } else {
+            0.0
+        };
+        let vel = rb.linvel() + lag_s * self.chassis_acc.0;
+        let omega = rb.angvel() + lag_s * self.chassis_acc.1;
+        let chassis = BodyPose {
+            translation_m: [p.x, p.y, p.z],
+            quaternion_xyzw: [r.x, r.y, r.z, r.w],
+        };
+        let (th1, th2) = chassis.pitch_roll_rad();
+        let (th1d, th2d) = pitch_roll_rates(&chassis, [omega.x, omega.y, omega.z]);
+        let corners_m = chassis.corners_m(&self.machine);
+        let mut deflection_m = [0.0; 4];
+        let mut deflection_rate_m_s = [0.0; 4];
+        let mut tire_force_n = [0.0; 4];
+        let mut tire_points_m = [[0.0; 3]; 4];
+        let (k, c) = (self.machine.k_n_m, self.machine.c_n_s_m);
+        for i in 0..4 {
+            let arm = [corners_m[i][0] - p.x, corners_m[i][1] - p.y, corners_m[i][2] - p.z];
+            let corner_vz = vel.z + omega.cross(Vector::from(arm)).z;
+            deflection_m[i] = corners_m[i][2] - RIDE_HEIGHT_M - self.road_m[i];
+            deflection_rate_m_s[i] = corner_vz - self.road_rate_m_s[i];
+            tire_force_n[i] = if self.tire_on[i] {
+                self.static_load_n[i] - k * deflection_m[i] - c * deflection_rate_m_s[i]
+            } else {
+                0.0
+            };
+            // The contact point on the road: the tire body.
+            let t = self.bodies[self.tires[i]].translation();
+            tire_points_m[i] = [t.x, t.y, t.z];
+        }
+        TwinSample {
+            t_s: self.time_s(),
+            q: [p.z - RIDE_HEIGHT_M, th1, th2],
+            qd: [vel.z, th1d, th2d],
+            road_m: self.road_m,
+            road_rate_m_s: self.road_rate_m_s,
+            deflection_m,
+            deflection_rate_m_s,
+            tire_force_n,
+            chassis,
+            corners_m,
+            tire_points_m,
+        }
+    }
+}
