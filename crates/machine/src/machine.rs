@@ -445,11 +445,41 @@ half_track_m = "guess"
 
     #[test]
     fn good_file_loads() {
-        let m = load(GOOD).unwrap();
-        assert_eq!(m.mass_kg, 4000.0);
-        assert!((m.speed_m_s - 20.0 / 3.6).abs() < 1e-15);
-        assert!(m.is_assumed("half_track_m"));
-        assert!(m.check().is_ok());
+        // Every value differs from the paper's machine (which `from_table` starts from) and from
+        // every other, so a key that is not read, or read into the wrong field, shows.
+        const DISTINCT: &str = r#"
+name = "t"
+mass_kg = 4100
+j1_pitch_kg_m2 = 1100.0
+j2_roll_kg_m2 = 1200.0
+k_n_m = 2.6e6
+c_n_s_m = 810.0
+l1_m = 2.1
+l2_m = 1.9
+half_track_m = 0.9
+speed_km_h = 18.0
+g_m_s2 = 9.8
+[assumed]
+half_track_m = "guess"
+"#;
+        let expected = Machine {
+            name: "t".to_string(),
+            mass_kg: 4100.0,
+            j1_pitch_kg_m2: 1100.0,
+            j2_roll_kg_m2: 1200.0,
+            k_n_m: 2.6e6,
+            c_n_s_m: 810.0,
+            l1_m: 2.1,
+            l2_m: 1.9,
+            half_track_m: 0.9,
+            speed_m_s: 18.0 / 3.6,
+            g_m_s2: 9.8,
+            assumed: vec![("half_track_m".to_string(), "guess".to_string())],
+            source: Some(PathBuf::from("m.toml")),
+        };
+        assert_eq!(load(DISTINCT).unwrap(), expected);
+        // The shared text (an integer where a float is expected) loads too.
+        assert_eq!(load(GOOD).unwrap().mass_kg, 4000.0);
     }
 
     #[test]

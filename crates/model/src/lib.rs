@@ -22,6 +22,8 @@
 //! - [`modes`]: the undamped modes of eq. (8) (K phi = p^2 M phi, mass-normalized shapes labelled by
 //!   their dominant kinetic-energy share) and the damped modes of the 6x6 state matrix
 //!   (omega_n, omega_d, zeta).
+//! - [`energy_shares`], [`assign_labels`]: how a mode is labelled by its dominant coordinate;
+//!   [`nearest_pulsation`]: how a mode of another model is paired with one of this model.
 //! - [`response`] (on a [`Terrain`]) and [`response_with_inputs`] (on any road inputs): the exact
 //!   response, discretized once per output step with the matrix exponential and a first-order hold
 //!   on the road heights ([`ExactStepper`]), as a [`Trace`] with q, q', q'', road heights, tire
@@ -51,7 +53,8 @@
 //!
 //! # References
 //! The paper: *Sensitivity analysis on the vertical motion of heavy machine due to changing tires
-//! characteristics* (`/work/shared/paper/heavy-machine-tires-sensitivity.md`):
+//! characteristics* (the case study of the MMT 45 wheel loader; its text is not part of this
+//! repository):
 //! - eq. (2): tire deflections (written with l2 for the rear axle, as eq. 6 does) -> [`wheel_matrix`];
 //! - eq. (3): kinetic energy -> M; eq. (4): potential energy -> K, Kr; eq. (5): dissipation
 //!   function -> C, Cr ([`Matrices::new`]);
@@ -69,15 +72,14 @@
 
 mod matrices;
 mod modes;
+mod pairing;
 mod response;
 
 pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
-pub use modes::{
-    DampedMode, ModalRow, Mode, Modes, assign_labels, damped_modes, energy_shares, modal_table, modes, state_matrix,
-    undamped_modes,
-};
+pub use modes::{DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, undamped_modes};
+pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs, road_inputs};
 
 #[doc(no_inline)]

@@ -4,6 +4,7 @@ use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
 use ridecheck_machine::Coord;
 
 use crate::matrices::Matrices;
+use crate::pairing::{assign_labels, energy_shares};
 
 /// An undamped mode (eq. 8).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,30 +56,6 @@ impl Modes {
     pub fn damped_of(&self, c: Coord) -> &DampedMode {
         &self.damped[c.index()]
     }
-}
-
-/// Kinetic-energy share of each coordinate in a mode, m_i |phi_i|^2 / sum_j m_j |phi_j|^2: the
-/// labelling criterion (dimensionless, so it does not depend on units of length and angle).
-pub fn energy_shares(mass_diagonal: [f64; 3], shape_abs2: [f64; 3]) -> [f64; 3] {
-    let e = [0, 1, 2].map(|i| mass_diagonal[i] * shape_abs2[i]);
-    let total: f64 = e.iter().sum();
-    e.map(|x| x / total)
-}
-
-/// The six orderings of the three coordinates.
-const PERMUTATIONS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
-
-/// Labels three modes with distinct coordinates: the assignment (of the 6 permutations) that
-/// maximizes the total kinetic-energy share; `labels[mode]` is a coordinate index.
-pub fn assign_labels(shares: &[[f64; 3]; 3]) -> [usize; 3] {
-    let score = |p: &[usize; 3]| (0..3).map(|m| shares[m][p[m]]).sum::<f64>();
-    let mut best = PERMUTATIONS[0];
-    for p in PERMUTATIONS {
-        if score(&p) > score(&best) {
-            best = p;
-        }
-    }
-    best
 }
 
 /// Undamped modes of eq. (8): the generalized symmetric eigenproblem K phi = p^2 M phi, solved as

@@ -1,12 +1,11 @@
-//! The analytic model against closed forms and an independent integration.
+//! The analytic model against closed forms, and against Newton-Euler on its own trace.
 //!
 //! For l1 = l2 the three coordinates of eq. (6) decouple into single-degree-of-freedom oscillators
 //! m z'' + 4c z' + 4k z = ..., J1 th1'' + 2c(l1^2 + l2^2) th1' + 2k(l1^2 + l2^2) th1 = ..., and
 //! J2 th2'' + 4c l^2 th2' + 4k l^2 th2 = ..., whose free and ramp responses are known in closed form.
 //! The exact discretization (matrix exponential, first-order hold) must reproduce them to rounding.
-//! For l1 != l2 heave and pitch couple; there the reference is a classical RK4 integration of
-//! M q'' + C q' + K q = Kr z_r + Cr z_r' written here from scratch (no change of variables), at a
-//! step ten times smaller than the model's output step.
+//! For l1 != l2 heave and pitch couple; there the reference is a classical RK4 integration of the
+//! equations of motion written out by hand (`tests/rk4.rs`).
 
 use nalgebra::{SMatrix, Vector3, Vector4};
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace, Track, Wheel};
@@ -23,10 +22,6 @@ const RECOMPOSE_REL_TOL: f64 = 1e-12;
 const EXACT_REL_TOL: f64 = 1e-9;
 /// Energy drift for c = 0 over the run, relative to the initial energy: rounding only (as above).
 const ENERGY_REL_TOL: f64 = 1e-9;
-/// Exact model (FOH, dt = 1e-4 s) vs RK4 at 1e-5 s, as a fraction of the peak: on a bump the FOH
-/// interpolates z_r linearly, an O(dt^2) input error (h^2/8 max|z_r''| ~ 3e-8 m on 0.2 m); measured
-/// 1.0e-7 at dt = 1e-4 s and 2.6e-8 at 5e-5 s (RK4's own error is ~1e-12 here).
-const RK4_REL_TOL: f64 = 1e-6;
 /// Closed-form damping ratio of a decoupled mode vs the state-matrix eigenvalues.
 const ZETA_ABS_TOL: f64 = 1e-12;
 /// omega_n, omega_d from the Schur form of the 6x6 state matrix, relative to p: its eigenvalues are
@@ -423,97 +418,6 @@ fn sample_times_round_the_duration() {
         assert_eq!(trace.t_s[steps], steps as f64 * 1e-4);
         assert_eq!(trace.static_load_n, m.static_loads_n());
     }
-}
-
-/// Fraction of an RK4 step by which the end stages move inside it (the road is evaluated at the
-/// one-sided limits); moves the input by ~1e-9 h |z_r'|, far below the tolerance.
-const INSIDE_STEP: f64 = 1e-9;
-
-/// RK4 on M q'' + C q' + K q = Kr z_r(t) + Cr z_r'(t) in the plain state (q, q'). Its step must
-/// put every kink of the road (where z_r' jumps) on a step boundary.
-fn rk4(m: &Machine, terrain: &Terrain, initial: InitialState, duration_s: f64, h: f64, every: usize) -> Vec<[f64; 6]> {
-    let mats = Matrices::new(m, Variant::Derived);
-    let minv = mats.mass.try_inverse().unwrap();
-    let f = |t: f64, x: &[f64; 6]| -> [f64; 6] {
-        let q = Vector3::new(x[0], x[1], x[2]);
-        let qd = Vector3::new(x[3], x[4], x[5]);
-        let z = Vector4::from(terrain.wheel_heights_m(m, t));
-        let zd = Vector4::from(terrain.wheel_rates_m_s(m, t));
-        let qdd: Vector3<f64> =
-            minv * (mats.road_stiffness * z + mats.road_damping * zd - mats.damping * qd - mats.stiffness * q);
-        [qd[0], qd[1], qd[2], qdd[0], qdd[1], qdd[2]]
-    };
-    let add = |x: &[f64; 6], k: &[f64; 6], s: f64| -> [f64; 6] { std::array::from_fn(|i| x[i] + s * k[i]) };
-    let mut x = [
-        initial.q[0],
-        initial.q[1],
-        initial.q[2],
-        initial.qd[0],
-        initial.qd[1],
-        initial.qd[2],
-    ];
-    let steps = (duration_s / h).round() as usize;
-    let mut out = vec![x];
-    for n in 0..steps {
-        let t = n as f64 * h;
-        // The end stages see the road from inside the step, so a kink of the road on a step
-        // boundary does not cost RK4 its order.
-        let k1 = f(t + INSIDE_STEP * h, &x);
-        let k2 = f(t + h / 2.0, &add(&x, &k1, h / 2.0));
-        let k3 = f(t + h / 2.0, &add(&x, &k2, h / 2.0));
-        let k4 = f(t + (1.0 - INSIDE_STEP) * h, &add(&x, &k3, h));
-        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-        if (n + 1) % every == 0 {
-            out.push(x);
-        }
-    }
-    out
-}
-
-fn compare_with_rk4(m: &Machine, terrain: &Terrain, initial: InitialState, what: &str) {
-    let (duration, dt, substeps) = (2.0, 1e-4, 10);
-    let trace = response(m, Variant::Derived, terrain, initial, duration, dt);
-    let reference = rk4(m, terrain, initial, duration, dt / substeps as f64, substeps);
-    assert_eq!(reference.len(), trace.len());
-    for i in 0..3 {
-        let exact = trace.q_series(i);
-        let rk: Vec<f64> = reference.iter().map(|x| x[i]).collect();
-        let peak = rk.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        let err = max_abs_diff(&exact, &rk) / peak;
-        assert!(
-            err < RK4_REL_TOL,
-            "{what}, coord {i}: max |exact - rk4| / peak = {err:e} (peak {peak:e})"
-        );
-        let exact_v: Vec<f64> = trace.qd.iter().map(|q| q[i]).collect();
-        let rk_v: Vec<f64> = reference.iter().map(|x| x[3 + i]).collect();
-        let peak_v = rk_v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        let err_v = max_abs_diff(&exact_v, &rk_v) / peak_v;
-        eprintln!("{what}, coord {i}: |exact - rk4| / peak: q {err:e}, q' {err_v:e}");
-        assert!(
-            err_v < RK4_REL_TOL,
-            "{what}, coord {i}: velocity error / peak = {err_v:e}"
-        );
-    }
-}
-
-#[test]
-fn coupled_free_response_matches_rk4() {
-    compare_with_rk4(&coupled(), &Terrain::Flat, InitialState::PAPER_FIG2, "coupled free");
-}
-
-#[test]
-fn coupled_bump_response_matches_rk4() {
-    let m = coupled();
-    // Section 4: z = 0.2 sin(w t) under the front-right wheel with w ~ 11 rad/s, the passage made
-    // exactly 0.28 s (w = 11.22 rad/s) so that the four kinks of the road (front at 0.1 s and
-    // 0.38 s, rear at 0.82 s and 1.10 s: l1 + l2 = 4 m at 20 km/h takes 0.72 s) fall on RK4 steps.
-    let terrain = Terrain::Bump {
-        height_m: 0.2,
-        length_m: m.speed_m_s * 0.28,
-        start_x_m: m.l1_m + m.speed_m_s * 0.1,
-        track: Track::Right,
-    };
-    compare_with_rk4(&m, &terrain, InitialState::REST, "coupled bump");
 }
 
 #[test]
