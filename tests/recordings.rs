@@ -5,9 +5,8 @@
 //! scenarios hold their bars and curves. The runs are repeated through the library in the test
 //! (they are deterministic) to know what the file must contain.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use ridecheck_machine::{Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
@@ -17,21 +16,7 @@ use ridecheck_record::{DEFAULT_RATE_HZ, RecordOptions, write_recording};
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::{ScenarioReport, recording};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn temp_dir(tag: &str) -> PathBuf {
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!(
-        "ridecheck-recordings-{tag}-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use crate::util::{root, temp_dir};
 
 /// Runs one scenario of `validation/scenarios` through the library.
 fn run_scenario(name: &str) -> ScenarioReport {

@@ -7,3 +7,4 @@ mod model_vs_closed_forms;
 mod recordings;
 mod scenarios;
 mod twin_vs_model;
+mod util;

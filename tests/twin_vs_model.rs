@@ -18,7 +18,9 @@ use ridecheck_machine::{Axle, Coord, InitialState, Machine, Terrain, TerrainSpec
 use ridecheck_model::{Variant, response};
 use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
-/// The accuracy target of the issue: largest error over largest response, per coordinate.
+use crate::util::root;
+
+/// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
 const ACCURACY: f64 = 1e-3;
 
 /// Length of every comparison, s.
@@ -305,7 +307,7 @@ fn check_kinks(case: &str, r: &KinkComparison, linear: bool) {
 /// (sensitivity-damping, c = 7000: twin peak z'' -45.3 m/s^2 at the kink, model +12 m/s^2).
 #[test]
 fn road_kinks_give_no_acceleration_spike() {
-    let soft_path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/machines/mmt45-soft-tires.toml");
+    let soft_path = root().join("validation/machines/mmt45-soft-tires.toml");
     let soft = Machine::load(&soft_path).expect("the soft-tire machine file loads");
     let sine = |m: &Machine| {
         TerrainSpec::Sinusoid {

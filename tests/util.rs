@@ -1,0 +1,25 @@
+//! Helpers shared by the end-to-end test modules: where the repository is, and fresh temporary
+//! folders.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The repository root (the root package's folder): `validation/`, `recordings/` and the binary's
+/// working directory are relative to it.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A new, empty folder under the system's temporary folder, unique to this test process and call:
+/// `ridecheck-<tag>-<process id>-<call number>`.
+pub fn temp_dir(tag: &str) -> PathBuf {
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "ridecheck-{tag}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
