@@ -9,7 +9,7 @@
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{
-    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, p_max_rad_s, simulate, stiffness_matrix,
+    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
 };
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
@@ -45,6 +45,11 @@ fn undamped() -> Machine {
 fn damped_free(v0: f64, p: f64, zeta: f64, t: f64) -> f64 {
     let wd = p * (1.0 - zeta * zeta).sqrt();
     v0 / wd * (-zeta * p * t).exp() * (wd * t).sin()
+}
+
+/// The free vibration of Fig. 2 (the paper's initial velocities), 2 s at the default settings.
+fn fig2(m: &Machine) -> TwinRun {
+    simulate(m, &Terrain::Flat, InitialState::PAPER_FIG2, 2.0, &TwinConfig::default()).unwrap()
 }
 
 /// Largest |a - b| over largest |b|.
@@ -118,14 +123,7 @@ fn rest_stays_at_rest_under_gravity() {
 fn chassis_travels_at_speed() {
     // A locked axis keeps the velocity it is given: x = v t, y = 0, and no yaw.
     let m = Machine::paper_mmt45();
-    let run = simulate(
-        &m,
-        &Terrain::Flat,
-        InitialState::PAPER_FIG2,
-        2.0,
-        &TwinConfig::default(),
-    )
-    .unwrap();
+    let run = fig2(&m);
     const POSITION_ROUNDING_M: f64 = 1e-9;
     for (t, pose) in run.trace.t_s.iter().zip(&run.scene.chassis) {
         assert!((pose.translation_m[0] - m.speed_m_s * t).abs() < POSITION_ROUNDING_M);
@@ -146,14 +144,7 @@ fn chassis_travels_at_speed() {
 #[test]
 fn free_vibration_matches_closed_forms() {
     for m in [undamped(), Machine::paper_mmt45()] {
-        let run = simulate(
-            &m,
-            &Terrain::Flat,
-            InitialState::PAPER_FIG2,
-            2.0,
-            &TwinConfig::default(),
-        )
-        .unwrap();
+        let run = fig2(&m);
         let modes = decoupled_modes(&m);
         for c in Coord::ALL {
             let i = c.index();
@@ -194,14 +185,7 @@ fn heave_and_pitch_couple_for_offset_centre_of_mass() {
         }
         q
     };
-    let run = simulate(
-        &m,
-        &Terrain::Flat,
-        InitialState::PAPER_FIG2,
-        2.0,
-        &TwinConfig::default(),
-    )
-    .unwrap();
+    let run = fig2(&m);
     for c in Coord::ALL {
         let i = c.index();
         let e = error_over_peak(
