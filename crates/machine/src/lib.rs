@@ -11,6 +11,7 @@
 //! - [`Quantity`], [`Focus`], [`SweepParameter`], [`Model`] and [`Series`]: the typed vocabulary the
 //!   crates exchange (names and units once, here); [`NUMERIC_KEYS`]: the one table of machine keys.
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
+//! - [`atomic_file`]: files written under a temporary name and renamed whole ([`write_atomic`]).
 //!
 //! # Frame and signs
 //! World frame: x forward (direction of travel), y to the left, z up; right-handed. The centre of
@@ -23,6 +24,7 @@
 
 #![deny(missing_docs)]
 
+pub mod atomic_file;
 mod machine;
 mod quantity;
 mod scene;
@@ -31,6 +33,7 @@ mod terrain;
 pub mod toml_table;
 mod trace;
 
+pub use atomic_file::{AtomicFile, WriteError, write_atomic};
 pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, Wheel, is_machine_key};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
