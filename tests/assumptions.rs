@@ -1,18 +1,23 @@
-//! Assumption checks (issue 6): each check that can fail is shown holding in one case and violated
+//! Assumption checks: each check that can fail is shown holding in one case and violated
 //! in another, on real runs of the analytic model and the rapier twin.
 //!
 //! The cases: a 0.01 m half-sine bump on the paper's machine (small: no lift-off, linear, roll zero
 //! for an axle bump) against the paper's own 0.2 m bump (the linear tires pull the ground; the
 //! unilateral twin, whose wheels leave the road, differs); a large-angle roll on soft tires
 //! (small-angle geometry and linearity break); uncompensated joints at a coarse step (the engine's
-//! own damping exceeds 5% of c); the printed eq. (7).
+//! own damping exceeds 5% of c); the printed eq. (7). The twin runs are those validate's scheduler
+//! makes for a scenario (the linear twin and [`CheckRun::needed`]); the crate only evaluates them.
 
 use std::path::Path;
 
-use ridecheck_assumptions::{Assumption, ScenarioRun, Thresholds, check_machine, check_scenario};
+use ridecheck_assumptions::{
+    Assumption, AssumptionKind, CheckRun, ScenarioAssumptions, ScenarioRun, Thresholds, check_machine, check_scenario,
+};
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{Variant, response};
 use ridecheck_twin::{TwinConfig, simulate};
+
+use AssumptionKind::*;
 
 fn thresholds() -> Thresholds {
     Thresholds::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("validation/assumptions.toml")).unwrap()
@@ -23,50 +28,72 @@ fn bump(machine: &Machine, height_m: f64, track: Track) -> Terrain {
     TerrainSpec::paper_bump(height_m, track).resolve(machine).unwrap()
 }
 
+/// A scenario's runs as validate's scheduler makes them: the analytic model, the linear twin and
+/// the extra twin runs the checks ask for ([`CheckRun::needed`]).
 struct Case {
     machine: Machine,
     terrain: Terrain,
     initial: InitialState,
-    duration_s: f64,
     config: TwinConfig,
     analytic: Trace,
     twin: Trace,
+    unilateral: Option<Trace>,
+    small: Option<Trace>,
 }
 
 fn run(machine: Machine, terrain: Terrain, initial: InitialState, duration_s: f64, config: TwinConfig) -> Case {
-    let twin = simulate(&machine, &terrain, initial, duration_s, &config)
-        .unwrap()
-        .trace;
+    let twin_of = |terrain: &Terrain, initial, config: &TwinConfig| {
+        simulate(&machine, terrain, initial, duration_s, config).unwrap().trace
+    };
+    let twin = twin_of(&terrain, initial, &config);
+    let (mut unilateral, mut small) = (None, None);
+    for extra in CheckRun::needed(&terrain, &initial) {
+        let input = extra.input(&terrain, initial, &config);
+        let trace = Some(twin_of(&input.terrain, input.initial, &input.config));
+        match extra {
+            CheckRun::Unilateral => unilateral = trace,
+            CheckRun::Small => small = trace,
+        }
+    }
     let analytic = response(&machine, Variant::Derived, &terrain, initial, duration_s, config.dt_s);
     Case {
         machine,
         terrain,
         initial,
-        duration_s,
         config,
         analytic,
         twin,
+        unilateral,
+        small,
     }
 }
 
-fn check(case: &Case) -> Vec<Assumption> {
-    let run = ScenarioRun {
+fn scenario_run(case: &Case) -> ScenarioRun<'_> {
+    ScenarioRun {
         scenario: "test",
         machine: &case.machine,
         terrain: &case.terrain,
         initial: case.initial,
-        duration_s: case.duration_s,
         twin_config: &case.config,
         analytic: &case.analytic,
         twin: &case.twin,
-    };
-    check_scenario(&run, &thresholds()).unwrap().assumptions
+        unilateral: case.unilateral.as_ref(),
+        small: case.small.as_ref(),
+    }
 }
 
-fn find<'a>(list: &'a [Assumption], name: &str) -> &'a Assumption {
+fn check_all(case: &Case) -> ScenarioAssumptions {
+    check_scenario(&scenario_run(case), &thresholds()).unwrap()
+}
+
+fn check(case: &Case) -> Vec<Assumption> {
+    check_all(case).assumptions
+}
+
+fn find(list: &[Assumption], kind: AssumptionKind) -> &Assumption {
     list.iter()
-        .find(|a| a.assumption == name)
-        .unwrap_or_else(|| panic!("no `{name}` in {list:#?}"))
+        .find(|a| a.assumption == kind)
+        .unwrap_or_else(|| panic!("no `{kind}` in {list:#?}"))
 }
 
 #[test]
@@ -80,9 +107,9 @@ fn small_bump_holds_and_paper_bump_lifts_the_bumped_wheel() {
         TwinConfig::default(),
     );
     let a = check(&small);
-    for name in ["tires_push_only", "unilateral_twin", "linearity", "small_angles"] {
-        let x = find(&a, name);
-        assert!(x.holds, "0.01 m bump: `{name}` should hold: {x:#?}");
+    for kind in [TiresPushOnly, UnilateralTwin, Linearity, SmallAngles] {
+        let x = find(&a, kind);
+        assert!(x.holds, "0.01 m bump: `{kind}` should hold: {x:#?}");
     }
 
     let big = run(
@@ -92,33 +119,24 @@ fn small_bump_holds_and_paper_bump_lifts_the_bumped_wheel() {
         0.8,
         TwinConfig::default(),
     );
-    let th = thresholds();
-    let run = ScenarioRun {
-        scenario: "test",
-        machine: &big.machine,
-        terrain: &big.terrain,
-        initial: big.initial,
-        duration_s: big.duration_s,
-        twin_config: &big.config,
-        analytic: &big.analytic,
-        twin: &big.twin,
-    };
-    let out = check_scenario(&run, &th).unwrap();
-    let push = find(&out.assumptions, "tires_push_only");
+    let out = check_all(&big);
+    let push = find(&out.assumptions, TiresPushOnly);
     assert!(
         !push.holds,
         "0.2 m bump: the linear front-right tire must pull the ground: {push:#?}"
     );
     let fr = &out.lift_off[Wheel::FrontRight.index()];
     assert!(fr.min_force_n < 0.0 && !fr.intervals_s.is_empty(), "{fr:#?}");
-    let uni = find(&out.assumptions, "unilateral_twin");
+    let uni = find(&out.assumptions, UnilateralTwin);
     assert!(
         !uni.holds,
         "0.2 m bump: the unilateral twin must differ from the linear model: {uni:#?}"
     );
-    let uni_run = out.unilateral.expect("a road scenario runs the unilateral twin");
+    let uni_run = big
+        .unilateral
+        .as_ref()
+        .expect("a road scenario runs the unilateral twin");
     let min_uni = uni_run
-        .trace
         .tire_force_n
         .iter()
         .flat_map(|f| f.iter().copied())
@@ -140,7 +158,7 @@ fn axle_bump_keeps_roll_at_zero() {
         TwinConfig::default(),
     );
     let a = check(&case);
-    let roll = find(&a, "roll_decoupled");
+    let roll = find(&a, RollDecoupled);
     assert!(roll.holds, "{roll:#?}");
     // A right-track bump is not symmetric: no roll verdict is made.
     let case = run(
@@ -150,7 +168,7 @@ fn axle_bump_keeps_roll_at_zero() {
         0.8,
         TwinConfig::default(),
     );
-    assert!(check(&case).iter().all(|a| a.assumption != "roll_decoupled"));
+    assert!(check(&case).iter().all(|a| a.assumption != RollDecoupled));
     // A twin that rolled under a symmetric input would be caught.
     let mut rolled = run(
         m.clone(),
@@ -160,7 +178,7 @@ fn axle_bump_keeps_roll_at_zero() {
         TwinConfig::default(),
     );
     rolled.twin.q.iter_mut().for_each(|q| q[2] += 1e-3);
-    assert!(!find(&check(&rolled), "roll_decoupled").holds);
+    assert!(!find(&check(&rolled), RollDecoupled).holds);
 }
 
 #[test]
@@ -174,8 +192,8 @@ fn large_roll_on_soft_tires_breaks_small_angles_and_linearity() {
     };
     let case = run(soft, Terrain::Flat, initial, 1.0, TwinConfig::default());
     let a = check(&case);
-    assert!(!find(&a, "small_angles").holds, "{:#?}", find(&a, "small_angles"));
-    assert!(!find(&a, "linearity").holds, "{:#?}", find(&a, "linearity"));
+    assert!(!find(&a, SmallAngles).holds, "{:#?}", find(&a, SmallAngles));
+    assert!(!find(&a, Linearity).holds, "{:#?}", find(&a, Linearity));
 }
 
 #[test]
@@ -189,12 +207,8 @@ fn engine_damping_and_step_margin() {
         TwinConfig::default(),
     );
     let a = check(&compensated);
-    assert!(find(&a, "engine_damping").holds);
-    assert!(
-        find(&a, "stability_margin").holds,
-        "{:#?}",
-        find(&a, "stability_margin")
-    );
+    assert!(find(&a, EngineDamping).holds);
+    assert!(find(&a, StabilityMargin).holds, "{:#?}", find(&a, StabilityMargin));
 
     let coarse = TwinConfig {
         dt_s: 2e-3,
@@ -203,10 +217,10 @@ fn engine_damping_and_step_margin() {
     };
     let case = run(m.clone(), Terrain::Flat, InitialState::REST, 0.01, coarse);
     let a = check(&case);
-    let e = find(&a, "engine_damping");
+    let e = find(&a, EngineDamping);
     // k h = 2.5e6 N/m * 2e-3 s / 4 = 1250 N s/m, far above 5% of c = 800 N s/m; p_max h = 0.1.
     assert!(!e.holds && (e.value - 1250.0).abs() < 1e-9, "{e:#?}");
-    assert!(!find(&a, "stability_margin").holds);
+    assert!(!find(&a, StabilityMargin).holds);
 }
 
 #[test]
@@ -214,10 +228,10 @@ fn paper_coefficients_and_coupling() {
     let th = thresholds();
     let m = Machine::paper_mmt45();
     let a = check_machine("machine", &m, &th);
-    let paper = find(&a, "paper_coefficients");
+    let paper = find(&a, PaperCoefficients);
     // Printed eq. (7) doubles every pulsation: ratio 2, deviation 1.
     assert!(!paper.holds && (paper.value - 1.0).abs() < 1e-9, "{paper:#?}");
-    assert!(find(&a, "heave_pitch_coupling").holds);
+    assert!(find(&a, HeavePitchCoupling).holds);
 
     // l1 = 1.5, l2 = 2.5: heave (48 rad/s) and pitch (207 rad/s) lie far apart, coupling share 0.4%.
     let mild = Machine {
@@ -226,8 +240,8 @@ fn paper_coefficients_and_coupling() {
         ..Machine::paper_mmt45()
     };
     let a = check_machine("machine", &mild, &th);
-    let share = find(&a, "heave_pitch_coupling").value;
-    assert!(share > 0.0 && share < th.decoupling_max_heave_pitch_share, "{share}");
+    let share = find(&a, HeavePitchCoupling).value;
+    assert!(share > 0.0 && share < th.limit(HeavePitchCoupling), "{share}");
     // A long-nosed machine with its pitch inertia raised towards heave couples strongly.
     let coupled = Machine {
         l1_m: 1.0,
@@ -237,24 +251,26 @@ fn paper_coefficients_and_coupling() {
     };
     let a = check_machine("machine", &coupled, &th);
     assert!(
-        !find(&a, "heave_pitch_coupling").holds,
+        !find(&a, HeavePitchCoupling).holds,
         "{:#?}",
-        find(&a, "heave_pitch_coupling")
+        find(&a, HeavePitchCoupling)
     );
 }
 
-/// The `validate` binary on the soft-tire machine (k = 4e5 N/m, the paper's sensitivity range):
-/// the twin and the linear model still agree (exit 0), while the assumption report shows where
-/// the linear model breaks (the 0.2 m inputs lift wheels) and where it holds (free vibrations).
+/// `validate assumptions` on the soft-tire machine (k = 4e5 N/m, the paper's sensitivity range):
+/// every scenario runs, only the assumption verdicts are printed, one section per scenario; the twin
+/// and the linear model still agree (exit 0), while the verdicts show where the linear model breaks
+/// (the 0.2 m inputs lift wheels) and where it holds (free vibrations). One run of every scenario
+/// covers the command and the verdicts.
 #[test]
-fn soft_tires_run_every_scenario_and_report_where_assumptions_break() {
+fn assumptions_command_on_soft_tires_reports_where_assumptions_break() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = std::env::temp_dir().join(format!("ridecheck-soft-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let json = dir.join("soft.json");
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_validate"))
         .args([
-            "--all",
+            "assumptions",
             "--no-record",
             "--machine",
             "validation/machines/mmt45-soft-tires.toml",
@@ -274,54 +290,6 @@ fn soft_tires_run_every_scenario_and_report_where_assumptions_break() {
         "{out}\n{}",
         String::from_utf8_lossy(&o.stderr)
     );
-    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    let list = doc["assumptions"].as_array().expect("an assumptions list");
-    let verdict = |scenario: &str, assumption: &str| {
-        list.iter()
-            .find(|a| a["scenario"] == scenario && a["assumption"] == assumption)
-            .unwrap_or_else(|| panic!("no {assumption} for {scenario}"))["holds"]
-            .as_bool()
-            .unwrap()
-    };
-    for s in [
-        "bump-front-right",
-        "bump-rear-right",
-        "bump-front-axle",
-        "bump-rear-axle",
-        "forced-sine",
-    ] {
-        assert!(
-            !verdict(s, "tires_push_only"),
-            "{s}: soft tires must lift off on 0.2 m inputs"
-        );
-        assert!(!verdict(s, "unilateral_twin"), "{s}");
-    }
-    for s in ["free-undamped", "free-damped"] {
-        assert!(verdict(s, "tires_push_only"), "{s}");
-        assert!(verdict(s, "linearity"), "{s}");
-        assert!(verdict(s, "small_angles"), "{s}");
-    }
-    for a in list {
-        for key in ["scenario", "assumption", "value", "threshold", "holds"] {
-            assert!(a.get(key).is_some(), "assumption without `{key}`: {a}");
-        }
-    }
-}
-
-/// `validate assumptions` runs every scenario and prints only the verdicts; violations are findings.
-#[test]
-fn assumptions_command_reports_per_scenario() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = std::env::temp_dir().join(format!("ridecheck-assumptions-cmd-{}", std::process::id()));
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_validate"))
-        .args(["assumptions", "--no-record", "--out"])
-        .arg(&dir)
-        .current_dir(root)
-        .env("CI", "true")
-        .output()
-        .unwrap();
-    let out = String::from_utf8_lossy(&o.stdout);
-    assert_eq!(o.status.code(), Some(0), "{out}");
     for s in [
         "eigen",
         "free-undamped",
@@ -336,4 +304,37 @@ fn assumptions_command_reports_per_scenario() {
         !out.contains("max_error_over_peak"),
         "only assumptions are printed:\n{out}"
     );
+
+    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let list = doc["assumptions"].as_array().expect("an assumptions list");
+    let verdict = |scenario: &str, assumption: AssumptionKind| {
+        list.iter()
+            .find(|a| a["scenario"] == scenario && a["assumption"] == assumption.name())
+            .unwrap_or_else(|| panic!("no {assumption} for {scenario}"))["holds"]
+            .as_bool()
+            .unwrap()
+    };
+    for s in [
+        "bump-front-right",
+        "bump-rear-right",
+        "bump-front-axle",
+        "bump-rear-axle",
+        "forced-sine",
+    ] {
+        assert!(
+            !verdict(s, TiresPushOnly),
+            "{s}: soft tires must lift off on 0.2 m inputs"
+        );
+        assert!(!verdict(s, UnilateralTwin), "{s}");
+    }
+    for s in ["free-undamped", "free-damped"] {
+        assert!(verdict(s, TiresPushOnly), "{s}");
+        assert!(verdict(s, Linearity), "{s}");
+        assert!(verdict(s, SmallAngles), "{s}");
+    }
+    for a in list {
+        for key in ["scenario", "assumption", "value", "threshold", "holds"] {
+            assert!(a.get(key).is_some(), "assumption without `{key}`: {a}");
+        }
+    }
 }

@@ -175,7 +175,7 @@ fn json_report_has_the_fields_and_is_deterministic() {
     assert_eq!(v["machine"]["k_n_m"], serde_json::json!(2.5e6));
     assert_eq!(v["scenarios"].as_array().unwrap().len(), 2);
     assert!(v["scenarios"][0]["machine"]["mass_kg"].is_number());
-    // Issue 6: the assumption verdicts of the linear model (findings, not failures).
+    // The assumption verdicts of the linear model (findings, not failures).
     let assumptions = v["assumptions"].as_array().unwrap();
     assert!(!assumptions.is_empty(), "no assumption verdicts");
     for a in assumptions {

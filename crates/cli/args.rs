@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use clap::Parser;
+use clap::{Parser, Subcommand};
 
 /// Validate the paper's analytic 3-DOF wheel-loader model against its rapier twin.
 ///
@@ -14,11 +14,14 @@ use clap::Parser;
 /// Exit codes: 0 every check passed, 1 a check failed, 2 bad input or usage (the message names the
 /// file and the key).
 #[derive(Debug, Parser)]
-#[command(name = "validate", version, about, long_about)]
+#[command(name = "validate", version, about, long_about, subcommand_negates_reqs = true)]
 pub struct Args {
+    /// What to report instead of every table.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+
     /// Scenarios to run: names of files in the scenarios folder (`free-damped`) or paths to
-    /// scenario files. `validate assumptions` runs every scenario and reports only the assumption
-    /// checks (may the linear model be trusted?), per scenario, holds or violated.
+    /// scenario files.
     #[arg(value_name = "SCENARIO", required_unless_present_any = ["all", "list"])]
     pub scenarios: Vec<String>,
 
@@ -30,54 +33,78 @@ pub struct Args {
     #[arg(long)]
     pub list: bool,
 
+    /// Settings of the run (accepted before and after a command).
+    #[command(flatten)]
+    pub options: Options,
+}
+
+/// A command instead of scenario names.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run every scenario and report only the assumption checks (may the linear model be trusted?),
+    /// per scenario, holds or violated.
+    ///
+    /// The word is always this command: a scenario file named assumptions.toml is run by its path
+    /// (`validate validation/scenarios/assumptions.toml`).
+    Assumptions,
+}
+
+/// The settings every form of the command takes.
+#[derive(Debug, clap::Args)]
+pub struct Options {
     /// Run the scenarios on this machine file instead of the one each scenario names (the
     /// scenarios' machine overrides still apply).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", global = true)]
     pub machine: Option<PathBuf>,
 
     /// Folder of the scenario files (names given as SCENARIO are looked up here).
-    #[arg(long = "scenarios", value_name = "DIR", default_value = "validation/scenarios")]
+    #[arg(
+        long = "scenarios",
+        value_name = "DIR",
+        default_value = "validation/scenarios",
+        global = true
+    )]
     pub scenarios_dir: PathBuf,
 
     /// Folder for the recordings (.rrd) and report.md; created if missing.
-    #[arg(long, value_name = "DIR", default_value = "recordings")]
+    #[arg(long, value_name = "DIR", default_value = "recordings", global = true)]
     pub out: PathBuf,
 
     /// Also write the whole report as one JSON document to FILE (machine, scenarios with their
     /// resolved parameters, checks, assumptions).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", global = true)]
     pub json: Option<PathBuf>,
 
     /// Time step of the twin, s, for every scenario (overrides the scenario files and the twin's
     /// default of 1e-4 s). The twin refuses steps too large for the stiffest mode (exit 2).
-    #[arg(long, value_name = "SECS")]
+    #[arg(long, value_name = "SECS", global = true)]
     pub dt: Option<f64>,
 
     /// Run the twin's tire joints without the damping compensation: the implicit joint motor then
     /// adds a damping k h (h = dt / substeps) to the tire's c. Meant to show that the checks catch it.
-    #[arg(long)]
+    #[arg(long, global = true)]
     pub uncompensated: bool,
 
     /// Do not write recordings (report.md is still written).
-    #[arg(long)]
+    #[arg(long, global = true)]
     pub no_record: bool,
 
     /// Thresholds of the assumption checks of the linear model (tires push only, small angles,
     /// linearity, roll decoupling, engine damping, step margin, the paper's coefficients). Default:
     /// assumptions.toml beside the scenarios folder, when it exists. Violated assumptions are
     /// findings, reported beside the checks, not failures (see --strict-assumptions).
-    #[arg(long, value_name = "FILE", conflicts_with = "no_assumptions")]
+    #[arg(long, value_name = "FILE", conflicts_with = "no_assumptions", global = true)]
     pub assumptions: Option<PathBuf>,
 
     /// Skip the assumption checks.
-    #[arg(long)]
+    #[arg(long, global = true)]
     pub no_assumptions: bool,
 
     /// Count a violated assumption as a failure (exit code 1).
-    #[arg(long, conflicts_with = "no_assumptions")]
+    #[arg(long, conflicts_with = "no_assumptions", global = true)]
     pub strict_assumptions: bool,
 
     /// Worker threads for the runs (default: the available parallelism).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", global = true)]
     pub jobs: Option<usize>,
 }

@@ -13,6 +13,9 @@ pub struct Bar {
 /// Width of the bar in characters.
 const WIDTH: usize = 30;
 
+/// Characters of the job label shown (scenario and job, e.g. `bump-front-right: unilateral twin`).
+const LABEL: usize = 40;
+
 impl Bar {
     /// A bar that draws only if stderr is a terminal.
     pub fn new() -> Bar {
@@ -22,8 +25,8 @@ impl Bar {
         }
     }
 
-    /// Shows `done` of `total` jobs, the last from `scenario`.
-    pub fn update(&self, done: usize, total: usize, scenario: &str) {
+    /// Shows `done` of `total` jobs, `label` the one just finished.
+    pub fn update(&self, done: usize, total: usize, label: &str) {
         if !self.enabled || total == 0 {
             return;
         }
@@ -36,13 +39,13 @@ impl Bar {
         let mut err = std::io::stderr().lock();
         let _ = write!(
             err,
-            "\r[{}{}] {done}/{total} {:<28}",
+            "\r[{}{}] {done}/{total} {:<LABEL$}",
             "#".repeat(filled),
             ".".repeat(WIDTH - filled),
-            scenario.chars().take(28).collect::<String>()
+            label.chars().take(LABEL).collect::<String>()
         );
         if done == total {
-            let _ = write!(err, "\r{}\r", " ".repeat(WIDTH + 40));
+            let _ = write!(err, "\r{}\r", " ".repeat(WIDTH + LABEL + 12));
         }
         let _ = err.flush();
     }

@@ -1,5 +1,5 @@
 //! Wall time of every default scenario (what `validate --all` runs, without recordings) on 1 worker
-//! and on the available parallelism, to measure the work queue's speed-up. The goal of issue 4:
+//! and on the available parallelism, to measure the work queue's speed-up. The goal:
 //! `validate --all` under 30 s in release.
 //!
 //! `cargo run --release -p ridecheck-validate --example timing` (from the repository root).

@@ -343,7 +343,7 @@ pub fn assumption_line(a: &Assumption) -> String {
         if a.holds { "holds" } else { "VIOLATED" },
         num(a.value),
         num(a.threshold),
-        a.unit,
+        a.unit(),
         a.detail
     )
 }
@@ -482,7 +482,7 @@ pub fn assumptions_table(list: &[&Assumption]) -> String {
             if a.holds { "yes" } else { "**no**" },
             num(a.value),
             num(a.threshold),
-            a.unit,
+            a.unit(),
             a.detail.replace('|', "/")
         );
     }
@@ -494,10 +494,10 @@ pub fn assumptions_table(list: &[&Assumption]) -> String {
 pub fn assumption_json(a: &Assumption) -> Value {
     json!({
         "scenario": a.scenario,
-        "assumption": a.assumption,
+        "assumption": a.assumption.name(),
         "value": a.value,
         "threshold": a.threshold,
-        "unit": a.unit,
+        "unit": a.unit(),
         "holds": a.holds,
         "detail": a.detail,
     })

@@ -1,16 +1,30 @@
 //! Running both models on every case of the scenarios, on a small work queue of threads.
+//!
+//! Stage by stage:
+//! - [`plan`]: the jobs of each scenario (analytic model, linear twin, and the extra twin runs of the
+//!   assumption checks), ordered longest first;
+//! - `queue`: the work queue ([`run_all`]) that runs them on `--jobs` threads, with progress;
+//! - `case`: one job's run, and a case put together once all its jobs are done (alignment of the
+//!   traces, the twin's identified modes, the assumption checks on the traces);
+//! - `grid`: the analytic trace thinned and aligned to the twin's output grid.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
-use std::time::Instant;
+mod case;
+mod grid;
+pub mod plan;
+mod queue;
 
-use ridecheck_assumptions::{Assumption, ScenarioRun, Thresholds, check_scenario};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use ridecheck_assumptions::{Assumption, ScenarioError, Thresholds};
 use ridecheck_machine::Trace;
-use ridecheck_model::{Matrices, Modes, Variant, modes, response};
-use ridecheck_twin::{TwinConfig, TwinError, TwinRun, simulate};
+use ridecheck_model::Modes;
+use ridecheck_twin::{TwinConfig, TwinError, TwinRun};
 
 use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil};
 use crate::scenario::{Case, Scenario};
+
+pub use queue::run_all;
 
 /// Sample step of the signals the matrix pencil sees, s. Decimating the 1 ms traces to 2 ms keeps
 /// 15 samples per period of the stiffest (200 rad/s) mode and a small SVD.
@@ -25,7 +39,7 @@ pub struct RunOptions {
     pub compensate_damping: bool,
     /// Worker threads.
     pub workers: usize,
-    /// Thresholds of the assumption checks (issue 6); `None` skips them.
+    /// Thresholds of the assumption checks; `None` skips them.
     pub assumptions: Option<Arc<Thresholds>>,
 }
 
@@ -41,43 +55,38 @@ impl Default for RunOptions {
 }
 
 /// Why a run could not be made (bad input, not a failed check).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RunError {
     /// The twin refused the settings.
+    #[error("{} (scenario {scenario}): {}", file.display(), twin_reason(error))]
     Twin {
         /// The scenario.
         scenario: String,
         /// The scenario file.
-        file: std::path::PathBuf,
+        file: PathBuf,
         /// The twin's reason.
         error: TwinError,
     },
     /// The two traces are not on the same time grid.
+    #[error("scenario {scenario}: {reason}")]
     Grid {
         /// The scenario.
         scenario: String,
         /// What differs.
         reason: String,
     },
+    /// The traces handed to the assumption checks do not match the runs they need.
+    #[error(transparent)]
+    Assumptions(#[from] ScenarioError),
 }
 
-impl std::fmt::Display for RunError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            RunError::Twin { scenario, file, error } => match error {
-                TwinError::StepTooLarge { .. } => write!(
-                    f,
-                    "{} (scenario {scenario}): key `dt_s` (or --dt): {error}; use a smaller step",
-                    file.display()
-                ),
-                _ => write!(f, "{} (scenario {scenario}): {error}", file.display()),
-            },
-            RunError::Grid { scenario, reason } => write!(f, "scenario {scenario}: {reason}"),
-        }
+/// The twin's reason, with the key to change when the step is too large.
+fn twin_reason(error: &TwinError) -> String {
+    match error {
+        TwinError::StepTooLarge { .. } => format!("key `dt_s` (or --dt): {error}; use a smaller step"),
+        _ => error.to_string(),
     }
 }
-
-impl std::error::Error for RunError {}
 
 /// Both models on one case.
 #[derive(Debug, Clone)]
@@ -104,7 +113,7 @@ pub struct CaseResult {
     pub twin_config: TwinConfig,
     /// Sample step of both traces, s.
     pub output_dt_s: f64,
-    /// Wall time of the case, s (kept out of the JSON report).
+    /// Wall time of the case's jobs, s (summed; kept out of the JSON report).
     pub wall_s: f64,
 }
 
@@ -123,154 +132,15 @@ pub fn twin_config(scenario: &Scenario, options: &RunOptions) -> TwinConfig {
     }
 }
 
-/// Keeps the samples of `analytic` at the times of `twin` (both start at 0 on grids of the same
-/// step); fails when a twin sample has no analytic sample at its time.
-fn align(analytic: &Trace, twin: &Trace, dt_s: f64, scenario: &str) -> Result<(Trace, Trace, Vec<usize>), RunError> {
-    // Times agree to round-off of k * dt; a thousandth of a step is far from the next sample.
-    let slack_s = 1e-3 * dt_s;
-    let mut a = Trace {
-        static_load_n: analytic.static_load_n,
-        ..Trace::default()
-    };
-    let mut b = Trace {
-        static_load_n: twin.static_load_n,
-        ..Trace::default()
-    };
-    let mut kept = Vec::with_capacity(twin.len());
-    for (j, &t) in twin.t_s.iter().enumerate() {
-        let i = (t / dt_s).round() as usize;
-        if i >= analytic.len() {
-            break;
-        }
-        if (analytic.t_s[i] - t).abs() > slack_s {
-            return Err(RunError::Grid {
-                scenario: scenario.to_string(),
-                reason: format!(
-                    "twin sample at t = {t} s has no analytic sample (nearest {})",
-                    analytic.t_s[i]
-                ),
-            });
-        }
-        push(&mut a, analytic, i);
-        push(&mut b, twin, j);
-        kept.push(j);
-    }
-    if a.len() < analytic.len().min(twin.len()).saturating_sub(1) || a.is_empty() {
-        return Err(RunError::Grid {
-            scenario: scenario.to_string(),
-            reason: format!(
-                "only {} of {} twin samples match the analytic grid",
-                a.len(),
-                twin.len()
-            ),
-        });
-    }
-    Ok((a, b, kept))
-}
-
-/// Every `every`-th sample of `trace`, from the first.
-fn thin(trace: &Trace, every: usize) -> Trace {
-    let mut out = Trace {
-        static_load_n: trace.static_load_n,
-        ..Trace::default()
-    };
-    for i in (0..trace.len()).step_by(every.max(1)) {
-        push(&mut out, trace, i);
-    }
-    out
-}
-
-fn push(out: &mut Trace, from: &Trace, i: usize) {
-    out.t_s.push(from.t_s[i]);
-    out.q.push(from.q[i]);
-    out.qd.push(from.qd[i]);
-    out.qdd.push(from.qdd[i]);
-    out.road_m.push(from.road_m[i]);
-    out.deflection_m.push(from.deflection_m[i]);
-    out.tire_force_n.push(from.tire_force_n[i]);
-}
-
-/// Runs one case: the analytic modes and response, the twin, and the twin's identified modes.
+/// Runs one case's jobs one after the other on this thread (what [`run_all`] does in parallel).
 pub fn run_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<CaseResult, RunError> {
-    let start = Instant::now();
-    let config = twin_config(scenario, options);
-    let output_dt_s = config.dt_s * config.sample_every as f64;
-    let m = &case.machine;
-    let derived = modes(&Matrices::new(m, Variant::Derived));
-    let printed_modes = modes(&Matrices::new(m, Variant::PrintedEq7));
-    // The exact response is computed at the twin's own step and thinned to the output grid: its
-    // first-order hold then interpolates the road every dt (as the twin feels it), not every output
-    // step, whose interpolation of the 0.2 m bump would alone differ by 2.5e-4 of the pitch peak.
-    let fine = response(
-        m,
-        Variant::Derived,
-        &case.terrain,
-        case.initial,
-        case.duration_s,
-        config.dt_s,
-    );
-    let mut analytic = thin(&fine, config.sample_every);
-    let mut twin = None;
-    let mut identified = None;
-    if case.twin {
-        let mut run =
-            simulate(m, &case.terrain, case.initial, case.duration_s, &config).map_err(|error| RunError::Twin {
-                scenario: scenario.name.clone(),
-                file: scenario.file.clone(),
-                error,
-            })?;
-        let (a, b, kept) = align(&analytic, &run.trace, output_dt_s, &scenario.name)?;
-        analytic = a;
-        run.trace = b;
-        if run.scene.chassis.len() > kept.len() {
-            fn pick<T: Clone>(v: &mut Vec<T>, kept: &[usize]) {
-                let old = std::mem::take(v);
-                *v = kept.iter().filter_map(|&j| old.get(j).cloned()).collect();
-            }
-            pick(&mut run.scene.chassis, &kept);
-            pick(&mut run.scene.corners_m, &kept);
-            pick(&mut run.scene.tire_points_m, &kept);
-        }
-        if scenario.wants_modes() {
-            identified = Some(identify_twin(&run.trace, output_dt_s, &derived));
-        }
-        twin = Some(run);
+    let mut outputs = case::CaseOutputs::default();
+    for kind in plan::case_jobs(scenario, case, options) {
+        let start = std::time::Instant::now();
+        let output = case::run_job(scenario, case, kind, options)?;
+        outputs.put(kind, output, start.elapsed().as_secs_f64());
     }
-    let mut assumptions = Vec::new();
-    let mut unilateral = None;
-    // Single-run scenarios only: a sweep or a multi-case scenario repeats runs checked elsewhere.
-    if let (Some(th), Some(tw), None, None) = (&options.assumptions, &twin, &scenario.sweep, &case.case) {
-        let run = ScenarioRun {
-            scenario: &scenario.name,
-            machine: m,
-            terrain: &case.terrain,
-            initial: case.initial,
-            duration_s: case.duration_s,
-            twin_config: &config,
-            analytic: &analytic,
-            twin: &tw.trace,
-        };
-        let checked = check_scenario(&run, th).map_err(|error| RunError::Twin {
-            scenario: scenario.name.clone(),
-            file: scenario.file.clone(),
-            error,
-        })?;
-        assumptions = checked.assumptions;
-        unilateral = checked.unilateral;
-    }
-    Ok(CaseResult {
-        case: case.clone(),
-        modes: derived,
-        printed_modes,
-        analytic,
-        twin,
-        identified,
-        assumptions,
-        unilateral,
-        twin_config: config,
-        output_dt_s,
-        wall_s: start.elapsed().as_secs_f64(),
-    })
+    case::assemble(scenario, case, outputs, options)
 }
 
 /// The twin's modes from its free response, as a black box: the matrix pencil on q = (z, th1, th2),
@@ -285,93 +155,15 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
     Ok([found[idx[0]], found[idx[1]], found[idx[2]]])
 }
 
-/// Progress of a run: jobs done, jobs in all, and the scenario of the job just finished.
+/// Progress of a run: jobs done, jobs in all, and the label of the job just finished (scenario and
+/// job, e.g. `bump-front-right: unilateral twin`).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize, &str) + Sync);
-
-/// Runs every case of every scenario on `options.workers` threads (a shared queue, longest jobs
-/// first). Results come back in scenario and case order whatever the scheduling, so reports are
-/// deterministic.
-pub fn run_all(
-    scenarios: &[Scenario],
-    options: &RunOptions,
-    progress: Progress,
-) -> Result<Vec<Vec<CaseResult>>, RunError> {
-    let mut jobs: Vec<(usize, usize)> = scenarios
-        .iter()
-        .enumerate()
-        .flat_map(|(s, sc)| (0..sc.cases.len()).map(move |c| (s, c)))
-        .collect();
-    // Longest first: simulated time of twin runs (analytic-only points are cheap).
-    let cost = |&(s, c): &(usize, usize)| {
-        let case = &scenarios[s].cases[c];
-        let sc = &scenarios[s];
-        // The assumption checks run the twin twice more (unilateral, a tenth of the input) on roads.
-        let reruns = if options.assumptions.is_some()
-            && sc.sweep.is_none()
-            && case.case.is_none()
-            && !matches!(case.terrain, ridecheck_machine::Terrain::Flat)
-        {
-            3.0
-        } else {
-            1.0
-        };
-        if case.twin { reruns * case.duration_s } else { 0.0 }
-    };
-    jobs.sort_by(|a, b| cost(b).total_cmp(&cost(a)).then(a.cmp(b)));
-    let total = jobs.len();
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<CaseResult, RunError>>>> = Mutex::new((0..total).map(|_| None).collect());
-    let workers = options.workers.clamp(1, total.max(1));
-    std::thread::scope(|scope| {
-        for _ in 0..workers {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    if k >= total {
-                        break;
-                    }
-                    let (s, c) = jobs[k];
-                    let r = run_case(&scenarios[s], &scenarios[s].cases[c], options);
-                    let failed = r.is_err();
-                    results.lock().expect("no worker panics holding the lock")[k] = Some(r);
-                    let n = done.fetch_add(1, Ordering::SeqCst) + 1;
-                    progress(n, total, &scenarios[s].name);
-                    if failed {
-                        // Stop handing out work; the error is reported below.
-                        next.store(total, Ordering::SeqCst);
-                    }
-                }
-            });
-        }
-    });
-    let mut by_job = results.into_inner().expect("workers finished");
-    let mut out: Vec<Vec<Option<CaseResult>>> = scenarios.iter().map(|s| vec![None; s.cases.len()]).collect();
-    let mut first_error: Option<(usize, usize, RunError)> = None;
-    for (k, r) in by_job.iter_mut().enumerate() {
-        let (s, c) = jobs[k];
-        match r.take() {
-            Some(Ok(res)) => out[s][c] = Some(res),
-            Some(Err(e)) if first_error.as_ref().is_none_or(|(fs, fc, _)| (s, c) < (*fs, *fc)) => {
-                first_error = Some((s, c, e));
-            }
-            Some(Err(_)) => {}
-            None => {}
-        }
-    }
-    if let Some((_, _, e)) = first_error {
-        return Err(e);
-    }
-    Ok(out
-        .into_iter()
-        .map(|v| v.into_iter().map(|c| c.expect("every job ran")).collect())
-        .collect())
-}
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use ridecheck_machine::{InitialState, Machine, Terrain};
+    use ridecheck_model::{Matrices, Variant, modes, response};
 
     /// The exact response is a sum of damped exponentials sampled without error; what is left is
     /// the conditioning of the pencil, far below the 0.1% / 5% goals.

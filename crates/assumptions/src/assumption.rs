@@ -1,0 +1,126 @@
+//! What the checks judge: the kinds of assumption ([`AssumptionKind`]) and one verdict
+//! ([`Assumption`]).
+
+use std::fmt;
+
+/// An assumption of the linear 3-DOF model that a check judges. Its [`name`](Self::name) is the
+/// label of reports and JSON; its [`unit`](Self::unit) that of the value and threshold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum AssumptionKind {
+    /// Tires never pull the ground (the linear model's lowest total tire force).
+    TiresPushOnly,
+    /// The linear model's peaks against the twin whose tires push only.
+    UnilateralTwin,
+    /// eq. (2)'s `l th` against the rigid body's `l sin th` at the angles reached.
+    SmallAngles,
+    /// The twin's response against ten times its response to a tenth of the input.
+    Linearity,
+    /// Roll stays zero under left/right-symmetric inputs (paper, conclusion).
+    RollDecoupled,
+    /// Heave and pitch modes keep to their own coordinate (l1 != l2 couples them, eq. 7).
+    HeavePitchCoupling,
+    /// The engine's own damping k h of the implicit joint motors.
+    EngineDamping,
+    /// The twin's step resolves the stiffest mode (p_max h).
+    StabilityMargin,
+    /// The printed eq. (7) against the derivation from eq. (2)-(5).
+    PaperCoefficients,
+}
+
+impl AssumptionKind {
+    /// Every kind, in the order of the thresholds file and of the reports.
+    pub const ALL: [AssumptionKind; 9] = [
+        AssumptionKind::TiresPushOnly,
+        AssumptionKind::UnilateralTwin,
+        AssumptionKind::SmallAngles,
+        AssumptionKind::Linearity,
+        AssumptionKind::RollDecoupled,
+        AssumptionKind::HeavePitchCoupling,
+        AssumptionKind::EngineDamping,
+        AssumptionKind::StabilityMargin,
+        AssumptionKind::PaperCoefficients,
+    ];
+
+    /// The short name of reports and JSON (`tires_push_only`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            AssumptionKind::TiresPushOnly => "tires_push_only",
+            AssumptionKind::UnilateralTwin => "unilateral_twin",
+            AssumptionKind::SmallAngles => "small_angles",
+            AssumptionKind::Linearity => "linearity",
+            AssumptionKind::RollDecoupled => "roll_decoupled",
+            AssumptionKind::HeavePitchCoupling => "heave_pitch_coupling",
+            AssumptionKind::EngineDamping => "engine_damping",
+            AssumptionKind::StabilityMargin => "stability_margin",
+            AssumptionKind::PaperCoefficients => "paper_coefficients",
+        }
+    }
+
+    /// Unit of a verdict's value and threshold (`N`, `rad`, `1`, `N s/m`).
+    pub fn unit(self) -> &'static str {
+        match self {
+            AssumptionKind::TiresPushOnly => "N",
+            AssumptionKind::RollDecoupled => "rad",
+            AssumptionKind::EngineDamping => "N s/m",
+            AssumptionKind::UnilateralTwin
+            | AssumptionKind::SmallAngles
+            | AssumptionKind::Linearity
+            | AssumptionKind::HeavePitchCoupling
+            | AssumptionKind::StabilityMargin
+            | AssumptionKind::PaperCoefficients => "1",
+        }
+    }
+
+    /// Position in [`AssumptionKind::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+impl fmt::Display for AssumptionKind {
+    /// The name, padded as the format asks (`{:<20}`).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+/// One assumption's verdict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Assumption {
+    /// Scenario it was checked on (or `machine` for machine-level checks).
+    pub scenario: String,
+    /// Which assumption.
+    pub assumption: AssumptionKind,
+    /// The measured value.
+    pub value: f64,
+    /// The threshold it is held against (`holds` says in which direction).
+    pub threshold: f64,
+    /// Whether the assumption holds.
+    pub holds: bool,
+    /// The numbers behind the verdict, in words.
+    pub detail: String,
+}
+
+impl Assumption {
+    /// Unit of value and threshold: the kind's.
+    pub fn unit(&self) -> &'static str {
+        self.assumption.unit()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_distinct_and_indices_follow_all() {
+        for (i, k) in AssumptionKind::ALL.iter().enumerate() {
+            assert_eq!(k.index(), i);
+            assert_eq!(format!("{k:<22}|"), format!("{:<22}|", k.name()));
+        }
+        let mut names: Vec<&str> = AssumptionKind::ALL.iter().map(|k| k.name()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), AssumptionKind::ALL.len());
+    }
+}

@@ -1,0 +1,87 @@
+//! The pipeline of a validation: scenario files loaded ([`load_all`], all before any run), run
+//! ([`run_scenarios`]) and evaluated into one [`ScenarioReport`] each; [`validate`] does all three.
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::LoadError;
+
+use crate::evaluate::{Row, evaluate};
+use crate::run::{CaseResult, Progress, RunError, RunOptions, run_all};
+use crate::scenario;
+use crate::scenario::Scenario;
+
+/// One scenario after its runs: the cases' results and the rows with their checks.
+#[derive(Debug, Clone)]
+pub struct ScenarioReport {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// One result per case, in case order.
+    pub results: Vec<CaseResult>,
+    /// The reported quantities.
+    pub rows: Vec<Row>,
+}
+
+impl ScenarioReport {
+    /// Number of checked rows.
+    pub fn check_count(&self) -> usize {
+        self.rows.iter().filter(|r| r.verdict.is_some()).count()
+    }
+
+    /// Number of failed checks.
+    pub fn failed_count(&self) -> usize {
+        self.rows.iter().filter(|r| r.failed()).count()
+    }
+
+    /// Wall time of the scenario's runs, s (summed over cases).
+    pub fn wall_s(&self) -> f64 {
+        self.results.iter().map(|c| c.wall_s).sum()
+    }
+}
+
+/// Why a validation could not be carried out (exit code 2), as opposed to a failed check.
+#[derive(Debug, thiserror::Error)]
+pub enum ValidateError {
+    /// A scenario or machine file is unusable.
+    #[error(transparent)]
+    Load(#[from] LoadError),
+    /// A run was refused (e.g. the twin's step is too large).
+    #[error(transparent)]
+    Run(#[from] RunError),
+}
+
+/// Loads every file (all before any run, so that a bad file stops the run at once).
+pub fn load_all(files: &[PathBuf], machine: Option<&Path>) -> Result<Vec<Scenario>, LoadError> {
+    files.iter().map(|f| scenario::load(f, machine)).collect()
+}
+
+/// Runs and evaluates loaded scenarios.
+pub fn run_scenarios(
+    scenarios: Vec<Scenario>,
+    options: &RunOptions,
+    progress: Progress,
+) -> Result<Vec<ScenarioReport>, RunError> {
+    let results = run_all(&scenarios, options, progress)?;
+    Ok(scenarios
+        .into_iter()
+        .zip(results)
+        .map(|(scenario, results)| {
+            let rows = evaluate(&scenario, &results);
+            ScenarioReport {
+                scenario,
+                results,
+                rows,
+            }
+        })
+        .collect())
+}
+
+/// Loads, runs and evaluates the scenario files.
+pub fn validate(
+    files: &[PathBuf],
+    machine: Option<&Path>,
+    options: &RunOptions,
+    progress: Progress,
+) -> Result<Vec<ScenarioReport>, ValidateError> {
+    let scenarios = load_all(files, machine)?;
+    Ok(run_scenarios(scenarios, options, progress)?)
+}

@@ -1,0 +1,165 @@
+//! One job's run ([`run_job`]) and a case put together from its jobs' outputs ([`assemble`]): the
+//! analytic trace aligned with the twin's, the twin's modes identified, the assumption checks.
+
+use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
+use ridecheck_machine::Trace;
+use ridecheck_model::{Matrices, Modes, Variant, modes, response};
+use ridecheck_twin::{TwinRun, simulate};
+
+use crate::run::grid::{align, pick, thin};
+use crate::run::plan::{JobKind, checks_assumptions};
+use crate::run::{CaseResult, RunError, RunOptions, identify_twin, twin_config};
+use crate::scenario::{Case, Scenario};
+
+/// The analytic model on one case: the modes of both matrix variants and the response.
+#[derive(Debug, Clone)]
+pub(crate) struct AnalyticRun {
+    /// Modes of the derived matrices (eq. 2-5).
+    modes: Modes,
+    /// Modes of the matrices as printed in eq. (7).
+    printed_modes: Modes,
+    /// The response on the twin's output grid (before alignment).
+    trace: Trace,
+}
+
+/// What one job produced.
+#[derive(Debug, Clone)]
+pub(crate) enum JobOutput {
+    /// [`JobKind::Analytic`].
+    Analytic(AnalyticRun),
+    /// A twin run: [`JobKind::Twin`] or [`JobKind::Check`].
+    Twin(TwinRun),
+}
+
+/// Runs one job of a case.
+pub(crate) fn run_job(
+    scenario: &Scenario,
+    case: &Case,
+    kind: JobKind,
+    options: &RunOptions,
+) -> Result<JobOutput, RunError> {
+    let config = twin_config(scenario, options);
+    let m = &case.machine;
+    let twin_error = |error| RunError::Twin {
+        scenario: scenario.name.clone(),
+        file: scenario.file.clone(),
+        error,
+    };
+    match kind {
+        JobKind::Analytic => {
+            // The exact response is computed at the twin's own step and thinned to the output
+            // grid: its first-order hold then interpolates the road every dt (as the twin feels
+            // it), not every output step, whose interpolation of the 0.2 m bump would alone differ
+            // by 2.5e-4 of the pitch peak.
+            let fine = response(
+                m,
+                Variant::Derived,
+                &case.terrain,
+                case.initial,
+                case.duration_s,
+                config.dt_s,
+            );
+            Ok(JobOutput::Analytic(AnalyticRun {
+                modes: modes(&Matrices::new(m, Variant::Derived)),
+                printed_modes: modes(&Matrices::new(m, Variant::PrintedEq7)),
+                trace: thin(&fine, config.sample_every),
+            }))
+        }
+        JobKind::Twin => simulate(m, &case.terrain, case.initial, case.duration_s, &config)
+            .map(JobOutput::Twin)
+            .map_err(twin_error),
+        JobKind::Check(run) => {
+            let input = run.input(&case.terrain, case.initial, &config);
+            simulate(m, &input.terrain, input.initial, case.duration_s, &input.config)
+                .map(JobOutput::Twin)
+                .map_err(twin_error)
+        }
+    }
+}
+
+/// The outputs of a case's jobs, collected as they finish.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct CaseOutputs {
+    analytic: Option<AnalyticRun>,
+    twin: Option<TwinRun>,
+    unilateral: Option<TwinRun>,
+    small: Option<TwinRun>,
+    /// Summed wall time of the jobs, s.
+    wall_s: f64,
+}
+
+impl CaseOutputs {
+    /// Stores the output of a job of kind `kind` that took `wall_s`.
+    pub(crate) fn put(&mut self, kind: JobKind, output: JobOutput, wall_s: f64) {
+        self.wall_s += wall_s;
+        match (kind, output) {
+            (JobKind::Analytic, JobOutput::Analytic(a)) => self.analytic = Some(a),
+            (JobKind::Twin, JobOutput::Twin(t)) => self.twin = Some(t),
+            (JobKind::Check(CheckRun::Unilateral), JobOutput::Twin(t)) => self.unilateral = Some(t),
+            (JobKind::Check(CheckRun::Small), JobOutput::Twin(t)) => self.small = Some(t),
+            (kind, _) => unreachable!("a {} job produces its own kind of output", kind.name()),
+        }
+    }
+}
+
+/// Puts a case together from the outputs of all its jobs: aligns the analytic trace with the
+/// twin's, identifies the twin's modes when the scenario asks for them, and runs the assumption
+/// checks on the traces when the case has them.
+pub(crate) fn assemble(
+    scenario: &Scenario,
+    case: &Case,
+    outputs: CaseOutputs,
+    options: &RunOptions,
+) -> Result<CaseResult, RunError> {
+    let start = std::time::Instant::now();
+    let config = twin_config(scenario, options);
+    let output_dt_s = config.dt_s * config.sample_every as f64;
+    let AnalyticRun {
+        modes: derived,
+        printed_modes,
+        trace: mut analytic,
+    } = outputs.analytic.expect("every case has an analytic job");
+    let mut twin = outputs.twin;
+    let mut identified = None;
+    if let Some(run) = &mut twin {
+        let (a, b, kept) = align(&analytic, &run.trace, output_dt_s, &scenario.name)?;
+        analytic = a;
+        run.trace = b;
+        if run.scene.chassis.len() > kept.len() {
+            pick(&mut run.scene.chassis, &kept);
+            pick(&mut run.scene.corners_m, &kept);
+            pick(&mut run.scene.tire_points_m, &kept);
+        }
+        if scenario.wants_modes() {
+            identified = Some(identify_twin(&run.trace, output_dt_s, &derived));
+        }
+    }
+    let mut assumptions = Vec::new();
+    if let (Some(th), Some(tw), true) = (&options.assumptions, &twin, checks_assumptions(scenario, case, options)) {
+        let run = ScenarioRun {
+            scenario: &scenario.name,
+            machine: &case.machine,
+            terrain: &case.terrain,
+            initial: case.initial,
+            twin_config: &config,
+            analytic: &analytic,
+            twin: &tw.trace,
+            unilateral: outputs.unilateral.as_ref().map(|r| &r.trace),
+            small: outputs.small.as_ref().map(|r| &r.trace),
+        };
+        assumptions = check_scenario(&run, th)?.assumptions;
+    }
+    Ok(CaseResult {
+        case: case.clone(),
+        modes: derived,
+        printed_modes,
+        analytic,
+        twin,
+        identified,
+        assumptions,
+        unilateral: outputs.unilateral,
+        twin_config: config,
+        output_dt_s,
+        wall_s: outputs.wall_s + start.elapsed().as_secs_f64(),
+    })
+}
