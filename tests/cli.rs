@@ -166,7 +166,13 @@ fn json_report_has_the_fields_and_is_deterministic() {
             ],
             &dir,
         );
+        // The 0.2 m bump's violated assumptions are findings, not failures: exit 0.
         assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        assert!(
+            String::from_utf8_lossy(&o.stdout).contains("assumption tires_push_only      VIOLATED"),
+            "{}",
+            text(&o)
+        );
         assert!(dir.join("out/report.md").is_file(), "report.md not written");
         docs.push(std::fs::read_to_string(&json).unwrap());
     }
@@ -183,6 +189,12 @@ fn json_report_has_the_fields_and_is_deterministic() {
             assert!(a.get(field).is_some(), "assumption without `{field}`: {a}");
         }
     }
+    assert!(
+        assumptions.iter().any(|a| a["scenario"] == "bump-front-right"
+            && a["assumption"] == "tires_push_only"
+            && a["holds"] == false),
+        "the lift-off of the 0.2 m bump is not in the JSON"
+    );
     let checks = v["checks"].as_array().unwrap();
     assert!(!checks.is_empty());
     for c in checks {
@@ -298,20 +310,50 @@ fn coupled_modes_of_a_machine_with_l1_ne_l2_are_identified() {
 #[test]
 fn strict_assumptions_turn_violations_into_exit_1() {
     // The paper's 0.2 m bump makes the linear tires pull the ground (a violated assumption): a
-    // finding by default (exit 0), a failure with --strict-assumptions.
+    // finding by default (exit 0, see json_report_has_the_fields_and_is_deterministic), a failure
+    // with --strict-assumptions.
     let dir = temp_dir("strict");
-    let o = validate(&["bump-front-right", "--no-record"], &dir);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    assert!(
-        String::from_utf8_lossy(&o.stdout).contains("tires_push_only"),
-        "{}",
-        text(&o)
-    );
     let o = validate(&["bump-front-right", "--no-record", "--strict-assumptions"], &dir);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("violated assumptions"), "{}", text(&o));
+    assert!(out.contains("  bump-front-right tires_push_only: "), "{}", text(&o));
+}
+
+#[test]
+fn assumptions_is_a_command_and_a_scenario_of_that_name_runs_by_path() {
+    // A scenarios folder holding a scenario file named assumptions.toml: the word stays the command
+    // (every scenario of the folder, assumption verdicts only); the file runs when given by path.
+    let dir = temp_dir("shadow");
+    let scenarios = dir.join("scenarios");
+    std::fs::create_dir_all(&scenarios).unwrap();
+    let edited = edited_scenario(&dir, "free-undamped", |t| t);
+    std::fs::rename(&edited, scenarios.join("assumptions.toml")).unwrap();
+    let thresholds = root().join("validation/assumptions.toml");
+    let common = [
+        "--no-record",
+        "--scenarios",
+        scenarios.to_str().unwrap(),
+        "--assumptions",
+        thresholds.to_str().unwrap(),
+    ];
+    let o = validate(&[&["assumptions"][..], &common].concat(), &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
     assert!(
-        String::from_utf8_lossy(&o.stdout).contains("violated assumptions"),
-        "{}",
+        out.contains("== assumptions [") && out.contains("assumptions: "),
+        "{out}"
+    );
+    assert!(
+        !out.contains("max_error_over_peak"),
+        "the command printed tables:\n{out}"
+    );
+    let path = scenarios.join("assumptions.toml");
+    let o = validate(&[&[path.to_str().unwrap()][..], &common].concat(), &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("max_error_over_peak"),
+        "the scenario file did not run: {}",
         text(&o)
     );
 }

@@ -22,13 +22,13 @@ pub(crate) struct AnalyticRun {
     trace: Trace,
 }
 
-/// What one job produced.
+/// What one job produced (boxed: the outputs differ much in size and move between threads).
 #[derive(Debug, Clone)]
 pub(crate) enum JobOutput {
     /// [`JobKind::Analytic`].
-    Analytic(AnalyticRun),
+    Analytic(Box<AnalyticRun>),
     /// A twin run: [`JobKind::Twin`] or [`JobKind::Check`].
-    Twin(TwinRun),
+    Twin(Box<TwinRun>),
 }
 
 /// Runs one job of a case.
@@ -59,19 +59,19 @@ pub(crate) fn run_job(
                 case.duration_s,
                 config.dt_s,
             );
-            Ok(JobOutput::Analytic(AnalyticRun {
+            Ok(JobOutput::Analytic(Box::new(AnalyticRun {
                 modes: modes(&Matrices::new(m, Variant::Derived)),
                 printed_modes: modes(&Matrices::new(m, Variant::PrintedEq7)),
                 trace: thin(&fine, config.sample_every),
-            }))
+            })))
         }
         JobKind::Twin => simulate(m, &case.terrain, case.initial, case.duration_s, &config)
-            .map(JobOutput::Twin)
+            .map(|run| JobOutput::Twin(Box::new(run)))
             .map_err(twin_error),
         JobKind::Check(run) => {
             let input = run.input(&case.terrain, case.initial, &config);
             simulate(m, &input.terrain, input.initial, case.duration_s, &input.config)
-                .map(JobOutput::Twin)
+                .map(|run| JobOutput::Twin(Box::new(run)))
                 .map_err(twin_error)
         }
     }
@@ -93,10 +93,10 @@ impl CaseOutputs {
     pub(crate) fn put(&mut self, kind: JobKind, output: JobOutput, wall_s: f64) {
         self.wall_s += wall_s;
         match (kind, output) {
-            (JobKind::Analytic, JobOutput::Analytic(a)) => self.analytic = Some(a),
-            (JobKind::Twin, JobOutput::Twin(t)) => self.twin = Some(t),
-            (JobKind::Check(CheckRun::Unilateral), JobOutput::Twin(t)) => self.unilateral = Some(t),
-            (JobKind::Check(CheckRun::Small), JobOutput::Twin(t)) => self.small = Some(t),
+            (JobKind::Analytic, JobOutput::Analytic(a)) => self.analytic = Some(*a),
+            (JobKind::Twin, JobOutput::Twin(t)) => self.twin = Some(*t),
+            (JobKind::Check(CheckRun::Unilateral), JobOutput::Twin(t)) => self.unilateral = Some(*t),
+            (JobKind::Check(CheckRun::Small), JobOutput::Twin(t)) => self.small = Some(*t),
             (kind, _) => unreachable!("a {} job produces its own kind of output", kind.name()),
         }
     }

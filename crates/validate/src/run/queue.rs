@@ -90,9 +90,8 @@ pub fn run_all(
             });
         }
     });
-    let mut errors = errors.into_inner().expect("workers finished");
-    errors.sort_by(|a, b| a.0.cmp(&b.0));
-    if let Some((_, e)) = errors.into_iter().next() {
+    let errors = errors.into_inner().expect("workers finished");
+    if let Some((_, e)) = errors.into_iter().min_by_key(|(at, _)| *at) {
         return Err(e);
     }
     Ok(slots
