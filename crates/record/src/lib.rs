@@ -25,10 +25,10 @@ pub mod resample;
 pub mod style;
 pub mod write;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use ridecheck_machine::{AtomicFile, HeightGrid, Machine, Scene, Trace, WriteError};
+use ridecheck_machine::{HeightGrid, Machine, Scene, Trace};
 
 /// One model's run as the recorder sees it.
 #[derive(Debug, Clone, Copy)]
@@ -157,17 +157,28 @@ pub fn write_recording(
 ) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     check_content(content, options)?;
-    // One scheme for every output (ridecheck_machine::atomic_file): the temporary file is removed
-    // if anything below fails, and renamed only once the stream is finished.
-    let file = AtomicFile::new(path).map_err(|_| RecordError::Unwritable {
-        path: path.to_path_buf(),
-        reason: "not a file name".to_string(),
-    })?;
-    let tmp = file.temp_path();
-    write_stream(tmp, content, options)?;
-    let bytes = match std::fs::metadata(tmp) {
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| RecordError::Unwritable {
+            path: path.to_path_buf(),
+            reason: "not a file name".to_string(),
+        })?
+        .to_string_lossy()
+        .into_owned();
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let tmp = dir.join(format!(".{}-{file_name}.partial", std::process::id()));
+    let written = write_stream(&tmp, content, options);
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    let bytes = match std::fs::metadata(&tmp) {
         Ok(m) if m.len() > 0 => m.len(),
         Ok(_) => {
+            let _ = std::fs::remove_file(&tmp);
             return Err(RecordError::Rerun(format!(
                 "{}: the stream wrote an empty file",
                 tmp.display()
@@ -175,17 +186,17 @@ pub fn write_recording(
         }
         Err(e) => {
             return Err(RecordError::Unwritable {
-                path: tmp.to_path_buf(),
+                path: tmp,
                 reason: e.to_string(),
             });
         }
     };
-    file.commit().map_err(|e| RecordError::Unwritable {
-        path: path.to_path_buf(),
-        reason: match e {
-            WriteError::Rename { reason, .. } => format!("cannot rename the finished temporary file: {reason}"),
-            other => other.to_string(),
-        },
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        RecordError::Unwritable {
+            path: path.to_path_buf(),
+            reason: format!("cannot rename the finished temporary file: {e}"),
+        }
     })?;
     Ok(RecordStats {
         bytes,

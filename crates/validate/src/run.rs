@@ -162,6 +162,8 @@ pub type Progress<'a> = &'a (dyn Fn(usize, usize, &str) + Sync);
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::Mutex;
+
     use ridecheck_machine::{InitialState, Machine, Terrain};
     use ridecheck_model::{Matrices, Variant, modes, response};
 
@@ -194,6 +196,56 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_queue_runs_the_plan_as_one_case_after_the_other_would() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let scenario = crate::scenario::load(&root.join("validation/scenarios/bump-front-right.toml"), None).unwrap();
+        let options = RunOptions {
+            // A coarse step keeps the test fast; p_max h = 200 rad/s x 2.5e-4 s = 0.05 is still stable.
+            dt_s: Some(1e-3),
+            workers: 3,
+            assumptions: Some(Arc::new(
+                Thresholds::load(&root.join("validation/assumptions.toml")).unwrap(),
+            )),
+            ..RunOptions::default()
+        };
+        let jobs: Vec<plan::JobKind> = plan::plan(0, &scenario, &options).iter().map(|j| j.kind).collect();
+        use ridecheck_assumptions::CheckRun;
+        assert_eq!(
+            jobs,
+            [
+                plan::JobKind::Analytic,
+                plan::JobKind::Twin,
+                plan::JobKind::Check(CheckRun::Unilateral),
+                plan::JobKind::Check(CheckRun::Small)
+            ]
+        );
+        let labels = Mutex::new(Vec::new());
+        let queued = run_all(std::slice::from_ref(&scenario), &options, &|done, total, label| {
+            labels.lock().unwrap().push((done, total, label.to_string()));
+        })
+        .unwrap();
+        let one = run_case(&scenario, &scenario.cases[0], &options).unwrap();
+        let q = &queued[0][0];
+        assert_eq!(q.analytic, one.analytic);
+        assert_eq!(q.twin.as_ref().map(|t| &t.trace), one.twin.as_ref().map(|t| &t.trace));
+        assert_eq!(
+            q.unilateral.as_ref().map(|t| &t.trace),
+            one.unilateral.as_ref().map(|t| &t.trace)
+        );
+        assert_eq!(q.assumptions, one.assumptions);
+        assert_eq!(q.assumptions.len(), 6, "{:#?}", q.assumptions);
+        let mut labels = labels.into_inner().unwrap();
+        labels.sort();
+        assert_eq!(labels.len(), 4);
+        assert_eq!(labels[3].0, 4);
+        assert!(
+            labels
+                .iter()
+                .any(|(_, n, l)| *n == 4 && l == "bump-front-right: linearity at A/10")
+        );
     }
 
     #[test]
