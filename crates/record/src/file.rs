@@ -2,8 +2,10 @@
 //! once finished (atomic within one folder), so an interrupted run never leaves a truncated file
 //! under the final name; and the output folder is checked before any simulation runs.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
+
+use ridecheck_machine::{AtomicFile, WriteError};
 
 use crate::{RecordError, RecordOptions, RecordingContent, stream};
 
@@ -30,27 +32,17 @@ pub fn write_recording(
 ) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     content.check(options)?;
-    let file_name = path
-        .file_name()
-        .ok_or_else(|| RecordError::Unwritable {
-            path: path.to_path_buf(),
-            reason: "not a file name".to_string(),
-        })?
-        .to_string_lossy()
-        .into_owned();
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let tmp = dir.join(format!(".{}-{file_name}.partial", std::process::id()));
-    if let Err(e) = stream::write_stream(&tmp, content, options) {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    let bytes = match std::fs::metadata(&tmp) {
+    // One scheme for every output (ridecheck_machine::atomic_file): the temporary file is removed
+    // when `file` is dropped uncommitted (any error below), renamed once the stream is finished.
+    let file = AtomicFile::new(path).map_err(|_| RecordError::Unwritable {
+        path: path.to_path_buf(),
+        reason: "not a file name".to_string(),
+    })?;
+    let tmp = file.temp_path();
+    stream::write_stream(tmp, content, options)?;
+    let bytes = match std::fs::metadata(tmp) {
         Ok(m) if m.len() > 0 => m.len(),
         Ok(_) => {
-            let _ = std::fs::remove_file(&tmp);
             return Err(RecordError::rerun(
                 "file",
                 format!("{}: the stream wrote an empty file", tmp.display()),
@@ -58,17 +50,17 @@ pub fn write_recording(
         }
         Err(e) => {
             return Err(RecordError::Unwritable {
-                path: tmp,
+                path: tmp.to_path_buf(),
                 reason: e.to_string(),
             });
         }
     };
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        RecordError::Unwritable {
-            path: path.to_path_buf(),
-            reason: format!("cannot rename the finished temporary file: {e}"),
-        }
+    file.commit().map_err(|e| RecordError::Unwritable {
+        path: path.to_path_buf(),
+        reason: match e {
+            WriteError::Rename { reason, .. } => format!("cannot rename the finished temporary file: {reason}"),
+            other => other.to_string(),
+        },
     })?;
     Ok(RecordStats {
         bytes,

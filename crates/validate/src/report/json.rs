@@ -15,10 +15,10 @@ use crate::evaluate::Row;
 pub fn assumption_json(a: &Assumption) -> Value {
     json!({
         "scenario": a.scenario,
-        "assumption": a.assumption,
+        "assumption": a.assumption.name(),
         "value": a.value,
         "threshold": a.threshold,
-        "unit": a.unit,
+        "unit": a.unit(),
         "holds": a.holds,
         "detail": a.detail,
     })

@@ -115,7 +115,7 @@ pub fn assumptions_table(list: &[&Assumption]) -> String {
             if a.holds { "yes" } else { "**no**" },
             num(a.value),
             num(a.threshold),
-            a.unit,
+            a.unit(),
             a.detail.replace('|', "/")
         );
     }

@@ -60,7 +60,7 @@ pub fn assumption_line(a: &Assumption) -> String {
         if a.holds { "holds" } else { "VIOLATED" },
         num(a.value),
         num(a.threshold),
-        a.unit,
+        a.unit(),
         a.detail
     )
 }
