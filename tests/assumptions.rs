@@ -15,7 +15,7 @@ use ridecheck_assumptions::{
 };
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{Variant, response};
-use ridecheck_twin::{TwinConfig, simulate};
+use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, simulate};
 
 use AssumptionKind::*;
 
@@ -90,7 +90,16 @@ fn check(case: &Case) -> Vec<Assumption> {
     check_all(case).assumptions
 }
 
+/// The verdict of `kind`; every verdict of the list must read consistently: `holds` follows from
+/// `value`, `threshold` and the kind's side of the threshold alone.
 fn find(list: &[Assumption], kind: AssumptionKind) -> &Assumption {
+    for a in list {
+        assert_eq!(
+            a.holds,
+            a.assumption.holds_if().admits(a.value, a.threshold),
+            "holds does not follow from value and threshold: {a:#?}"
+        );
+    }
     list.iter()
         .find(|a| a.assumption == kind)
         .unwrap_or_else(|| panic!("no `{kind}` in {list:#?}"))
@@ -207,7 +216,13 @@ fn engine_damping_and_step_margin() {
         TwinConfig::default(),
     );
     let a = check(&compensated);
-    assert!(find(&a, EngineDamping).holds);
+    // Compensated (motor damping c - k h): no damping beyond c remains, whatever k h = 62.5 N s/m.
+    let e = find(&a, EngineDamping);
+    assert!(e.holds && e.value.abs() < 1e-9, "{e:#?}");
+    assert!(
+        (e.threshold - (0.05 * 800.0 + MIN_IMPLICIT_DAMPING_N_S_M)).abs() < 1e-12,
+        "{e:#?}"
+    );
     assert!(find(&a, StabilityMargin).holds, "{:#?}", find(&a, StabilityMargin));
 
     let coarse = TwinConfig {

@@ -71,6 +71,15 @@ impl AssumptionKind {
         }
     }
 
+    /// Which side of its threshold the value must lie on for the assumption to hold: at least the
+    /// lowest allowed tire force, at most the limit for every other kind.
+    pub fn holds_if(self) -> Bound {
+        match self {
+            AssumptionKind::TiresPushOnly => Bound::AtLeast,
+            _ => Bound::AtMost,
+        }
+    }
+
     /// Position in [`AssumptionKind::ALL`].
     pub fn index(self) -> usize {
         self as usize
@@ -84,6 +93,34 @@ impl fmt::Display for AssumptionKind {
     }
 }
 
+/// The side of the threshold on which an assumption holds: a reader derives `holds` from `value`,
+/// `threshold` and this alone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bound {
+    /// value <= threshold.
+    AtMost,
+    /// value >= threshold.
+    AtLeast,
+}
+
+impl Bound {
+    /// `<=` or `>=`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Bound::AtMost => "<=",
+            Bound::AtLeast => ">=",
+        }
+    }
+
+    /// Whether `value` lies on the holding side of `threshold`.
+    pub fn admits(self, value: f64, threshold: f64) -> bool {
+        match self {
+            Bound::AtMost => value <= threshold,
+            Bound::AtLeast => value >= threshold,
+        }
+    }
+}
+
 /// One assumption's verdict.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Assumption {
@@ -93,9 +130,9 @@ pub struct Assumption {
     pub assumption: AssumptionKind,
     /// The measured value.
     pub value: f64,
-    /// The threshold it is held against (`holds` says in which direction).
+    /// The threshold it is held against, on the side [`AssumptionKind::holds_if`] names.
     pub threshold: f64,
-    /// Whether the assumption holds.
+    /// Whether the assumption holds: `holds_if().admits(value, threshold)`, always.
     pub holds: bool,
     /// The numbers behind the verdict, in words.
     pub detail: String,

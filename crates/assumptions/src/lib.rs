@@ -36,7 +36,7 @@ mod small_angles;
 mod thresholds;
 mod unilateral;
 
-pub use assumption::{Assumption, AssumptionKind};
+pub use assumption::{Assumption, AssumptionKind, Bound};
 pub use lift_off::{LiftOff, lift_off};
 pub use linearity::LINEARITY_SCALE;
 pub use machine::check_machine;

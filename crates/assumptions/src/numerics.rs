@@ -1,20 +1,28 @@
 //! Numerics of the twin: the engine's own damping and the stability margin of its step.
 //!
 //! rapier's implicit motor adds a damper k h per tire (h = dt / substeps; see the twin crate), i.e. a
-//! damping ratio p h / 2 in each mode. The twin compensates it by default (then it holds whatever its
-//! size); uncompensated, it must stay a small fraction of the tire's c.
+//! damping ratio p h / 2 in each mode. The twin compensates it by default (motor damping c - k h), so
+//! the damping that remains beyond c is what the check holds against a fraction of c: zero when
+//! compensated, k h when not, and the twin's floor [`MIN_IMPLICIT_DAMPING_N_S_M`] where c - k h
+//! would go below it (c = 0). `value <= threshold` is the verdict.
 
 use ridecheck_machine::Machine;
 use ridecheck_model::{Matrices, Variant, modes};
-use ridecheck_twin::TwinConfig;
+use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};
 
 /// `engine_damping` and `stability_margin` of the twin's settings on this machine.
 pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Thresholds) -> [Assumption; 2] {
-    let h_s = config.dt_s / config.substeps.max(1) as f64;
+    let h_s = config.substep_s();
     let engine_n_s_m = m.k_n_m * h_s;
-    let allowed_n_s_m = th.limit(AssumptionKind::EngineDamping) * m.c_n_s_m;
+    // The damper the body feels is the motor's c_m plus the engine's k h; what exceeds c is the
+    // residual (twin crate, `motor_damping_n_s_m`).
+    let motor_n_s_m = motor_damping_n_s_m(m, config);
+    let residual_n_s_m = (motor_n_s_m + engine_n_s_m - m.c_n_s_m).max(0.0);
+    // The file's fraction of c, plus the floor the twin keeps by construction (a damping ratio of
+    // ~2e-8 for the paper's machine), so that c = 0 compensated is not judged on a zero threshold.
+    let allowed_n_s_m = th.limit(AssumptionKind::EngineDamping) * m.c_n_s_m + MIN_IMPLICIT_DAMPING_N_S_M;
     let max_p_h = th.limit(AssumptionKind::StabilityMargin);
     let fraction = if m.c_n_s_m > 0.0 {
         format!("{:.1}% of c = {} N s/m", 100.0 * engine_n_s_m / m.c_n_s_m, m.c_n_s_m)
@@ -31,16 +39,16 @@ pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Th
         Assumption {
             scenario: scenario.to_string(),
             assumption: AssumptionKind::EngineDamping,
-            value: engine_n_s_m,
+            value: residual_n_s_m,
             threshold: allowed_n_s_m,
-            holds: config.compensate_damping || engine_n_s_m <= allowed_n_s_m,
+            holds: residual_n_s_m <= allowed_n_s_m,
             detail: format!(
-                "implicit motor adds k h = {engine_n_s_m:.3} N s/m per tire ({fraction}; damping ratio p h / 2 = {:.2e} in the stiffest mode), {}",
+                "damping beyond c per tire {residual_n_s_m:.3} N s/m (allowed {allowed_n_s_m:.3}); the implicit motor adds k h = {engine_n_s_m:.3} N s/m ({fraction}; damping ratio p h / 2 = {:.2e} in the stiffest mode), {}",
                 p_h / 2.0,
                 if config.compensate_damping {
-                    "compensated (motor damping c - k h)"
+                    format!("compensated: motor damping c - k h = {motor_n_s_m:.3} N s/m")
                 } else {
-                    "NOT compensated"
+                    "NOT compensated".to_string()
                 }
             ),
         },

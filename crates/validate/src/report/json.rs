@@ -18,6 +18,7 @@ pub fn assumption_json(a: &Assumption) -> Value {
         "assumption": a.assumption.name(),
         "value": a.value,
         "threshold": a.threshold,
+        "holds_if": format!("value {} threshold", a.assumption.holds_if().symbol()),
         "unit": a.unit(),
         "holds": a.holds,
         "detail": a.detail,

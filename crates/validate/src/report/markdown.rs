@@ -106,14 +106,15 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
 
 /// A markdown table of assumption verdicts.
 pub fn assumptions_table(list: &[&Assumption]) -> String {
-    let mut s = String::from("| assumption | holds | value | threshold | unit | detail |\n|---|---|---|---|---|---|\n");
+    let mut s = String::from("| assumption | holds | value | holds if | unit | detail |\n|---|---|---|---|---|---|\n");
     for a in list {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} {} | {} | {} |",
             a.assumption,
             if a.holds { "yes" } else { "**no**" },
             num(a.value),
+            a.assumption.holds_if().symbol(),
             num(a.threshold),
             a.unit(),
             a.detail.replace('|', "/")

@@ -55,12 +55,13 @@ pub fn terminal(r: &ScenarioReport) -> String {
 /// One assumption verdict as a terminal line.
 pub fn assumption_line(a: &Assumption) -> String {
     format!(
-        "   assumption {:<20} {:<8} {} vs threshold {} {} ({})",
+        "   assumption {:<20} {:<8} {} {} (holds if {} {}) ({})",
         a.assumption,
         if a.holds { "holds" } else { "VIOLATED" },
         num(a.value),
-        num(a.threshold),
         a.unit(),
+        a.assumption.holds_if().symbol(),
+        num(a.threshold),
         a.detail
     )
 }
