@@ -10,6 +10,8 @@
 //!   plain data for 3-D views.
 //! - [`Quantity`], [`Focus`], [`SweepParameter`], [`Model`] and [`Series`]: the typed vocabulary the
 //!   crates exchange (names and units once, here); [`NUMERIC_KEYS`]: the one table of machine keys.
+//! - [`Crest`], [`CrestTracker`], [`TraceCrests`]: extremes of sampled signals, refined between
+//!   samples by a parabola (the twin tracks them on every step, where its trace keeps every n-th).
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
 //!
 //! # Frame and signs
@@ -23,6 +25,7 @@
 
 #![deny(missing_docs)]
 
+mod crest;
 mod machine;
 mod quantity;
 mod scene;
@@ -31,6 +34,7 @@ mod terrain;
 pub mod toml_table;
 mod trace;
 
+pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, SiForm, Wheel, is_machine_key};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};

@@ -70,17 +70,27 @@
 
 #![deny(missing_docs)]
 
+mod crest;
+mod frequency;
 mod matrices;
 mod modes;
 mod pairing;
 mod response;
+mod section4;
 
+pub use crest::{CrestFinder, DENSE_SUBDIVISIONS, Signal};
+pub use frequency::{SteadyState, frequency_response, steady_state};
 pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
 pub use modes::{DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, undamped_modes};
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs, road_inputs};
+pub use section4::{
+    Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,
+    RoadReading, SECTION4_AMPLITUDE_M, SECTION4_OMEGA_RAD_S, START_RUN_DT_S, START_RUN_S, START_RUN_SAMPLE_S,
+    Section4Response, damping_readings, section4_readings, section4_response,
+};
 
 #[doc(no_inline)]
-pub use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace};
+pub use ridecheck_machine::{Coord, Crest, InitialState, Machine, Side, Terrain, Trace};

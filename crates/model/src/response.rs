@@ -139,6 +139,26 @@ impl ExactStepper {
         trace
     }
 
+    /// As [`ExactStepper::run`], keeping every `every`-th sample (from the first; the last one is
+    /// kept when `n_steps` is a multiple of `every`): the road is still interpolated every step h,
+    /// while the trace holds n_steps / every + 1 samples.
+    ///
+    /// # Panics
+    /// If `every` is 0.
+    pub fn run_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> Trace {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
+        self.run_into_every(&mut trace, inputs, initial, n_steps, every);
+        trace
+    }
+
     /// As [`ExactStepper::run`], but into `trace`, whose buffers are cleared and reused (so repeated
     /// runs of the same length allocate nothing and touch no fresh memory).
     pub fn run_into(
@@ -148,7 +168,18 @@ impl ExactStepper {
         initial: InitialState,
         n_steps: usize,
     ) {
-        let samples = n_steps + 1;
+        self.run_into_every(trace, inputs, initial, n_steps, 1);
+    }
+
+    fn run_into_every(
+        &self,
+        trace: &mut Trace,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) {
+        let samples = n_steps / every + 1;
         trace.t_s.clear();
         trace.q.clear();
         trace.qd.clear();
@@ -171,8 +202,10 @@ impl ExactStepper {
         let w0 = Vector3::from(initial.qd) - self.g * z;
         let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
         for n in 0..=n_steps {
-            let t = n as f64 * self.dt_s;
-            self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
+            if n % every == 0 {
+                let t = n as f64 * self.dt_s;
+                self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
+            }
             if n == n_steps {
                 break;
             }

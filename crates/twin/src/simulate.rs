@@ -1,8 +1,10 @@
 //! A whole run: [`simulate`] builds the [`Twin`], steps it for the duration and collects the
 //! samples into the same [`Trace`] the analytic model produces (q'' by central differences of q'
-//! over the two steps around each sample), with the [`Scene`] and the heightfield for 3-D views.
+//! over the two steps around each sample), with the [`Scene`] and the heightfield for 3-D views,
+//! and the crests of q, q'' and the tire forces over every step ([`TraceCrests`]), which the trace
+//! (every `sample_every`-th step) would miss.
 
-use ridecheck_machine::{HeightGrid, InitialState, Machine, Scene, Terrain, Trace};
+use ridecheck_machine::{HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests};
 
 use crate::config::TwinConfig;
 use crate::error::TwinError;
@@ -20,6 +22,11 @@ pub struct TwinRun {
     pub heightfield: HeightGrid,
     /// Field error along the wheel paths.
     pub field_error: FieldError,
+    /// Extremes of q, q'' (the same central differences as the trace) and the tire forces over every
+    /// step of the run, each refined by the parabola through its step and the two around it: off
+    /// the crest of the stepped motion by about (p dt)^4 / 24 (4e-9 for p = 200 rad/s at 1e-4 s),
+    /// where the output samples 1 ms apart would miss it by up to (p h)^2 / 8 = 0.5 %.
+    pub crests: TraceCrests,
 }
 
 /// Runs the twin for `duration_s` from `initial` (about static equilibrium).
@@ -45,11 +52,28 @@ pub fn simulate(
     let mut qd_prev: Option<[f64; 3]> = None;
     let mut pending: Option<(usize, Option<[f64; 3]>, [f64; 3])> = None;
     let diff = |a: [f64; 3], b: [f64; 3], span_s: f64| [0, 1, 2].map(|j| (a[j] - b[j]) / span_s);
+    let mut crests = TraceCrestTracker::default();
+    // q' two steps back, for q'' by central differences at every step (as the trace's samples).
+    let mut qd_prev2: Option<[f64; 3]> = None;
     for n in 0..=n_steps {
         if n > 0 {
             twin.step();
         }
         let s = twin.sample();
+        crests.push_state(s.t_s, s.q, s.tire_force_n);
+        if let Some(b) = qd_prev {
+            // q'' of the step before: central, or forward at the first step.
+            let qdd = match qd_prev2 {
+                Some(bb) => diff(s.qd, bb, 2.0 * dt),
+                None => diff(s.qd, b, dt),
+            };
+            crests.push_qdd(s.t_s - dt, qdd);
+        }
+        if n == n_steps {
+            // The last step: backward, as the trace's last sample.
+            let qdd = qd_prev.map_or([0.0; 3], |b| diff(s.qd, b, dt));
+            crests.push_qdd(s.t_s, qdd);
+        }
         if let Some((idx, before, at)) = pending.take() {
             trace.qdd[idx] = match before {
                 Some(b) => diff(s.qd, b, 2.0 * dt),
@@ -75,6 +99,7 @@ pub fn simulate(
                 pending = Some((idx, qd_prev, s.qd));
             }
         }
+        qd_prev2 = qd_prev;
         qd_prev = Some(s.qd);
     }
     Ok(TwinRun {
@@ -82,5 +107,6 @@ pub fn simulate(
         scene,
         heightfield: twin.field().grid().clone(),
         field_error: twin.field_error(),
+        crests: crests.finish(),
     })
 }

@@ -84,15 +84,7 @@ pub fn history_error(t_s: &[f64], reference: &[f64], other: &[f64]) -> HistoryEr
     let worst = peak(&t_s[..n], &diff);
     let reference_peak = reference[..n].iter().fold(0.0_f64, |a, v| a.max(v.abs()));
     let other_peak = other[..n].iter().fold(0.0_f64, |a, v| a.max(v.abs()));
-    let ratio = |num: f64, den: f64| {
-        if den > 0.0 {
-            num / den
-        } else if num == 0.0 {
-            0.0
-        } else {
-            f64::INFINITY
-        }
-    };
+    let ratio = over_peak;
     HistoryError {
         reference_peak,
         other_peak,
@@ -100,6 +92,17 @@ pub fn history_error(t_s: &[f64], reference: &[f64], other: &[f64]) -> HistoryEr
         t_max_error_s: worst.t_s,
         max_error_over_peak: ratio(worst.value.abs(), reference_peak),
         nrms_error: ratio(rms(&diff), rms(&reference[..n])),
+    }
+}
+
+/// An error over a peak: `error / peak`, 0 when both are zero, infinite for an error over a zero peak.
+pub fn over_peak(error: f64, peak: f64) -> f64 {
+    if peak > 0.0 {
+        error / peak
+    } else if error == 0.0 {
+        0.0
+    } else {
+        f64::INFINITY
     }
 }
 

@@ -1,9 +1,13 @@
 //! From the runs of a scenario to its rows: each quantity of its `outputs`, analytic beside twin, with
 //! the scenario's checks applied.
 
-use ridecheck_machine::{Coord, Quantity, SweepParameter, Trace, Wheel};
+mod crests;
 
-use crate::compare::{dlc, history_error, peak, peak_like, relative_error, rms};
+use ridecheck_machine::{Coord, Quantity, Side, SweepParameter, Trace, Wheel};
+use ridecheck_model::Signal;
+
+use self::crests::{AnalyticCrests, signed_peak, twin_extremes};
+use crate::compare::{dlc, history_error, over_peak, relative_error, rms};
 use crate::identify::nearest_pulsation;
 use crate::run::CaseResult;
 use crate::scenario::{CheckSpec, ErrorKind, Scenario};
@@ -126,6 +130,10 @@ pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
         }
     }
     sweep_rows(scenario, results, &mut rows);
+    // The section-4 readings the scenario asks for (computed once, kept by the scenario).
+    if !scenario.readings.is_empty() {
+        scenario.readings.tables(&scenario.machine);
+    }
     for row in &mut rows {
         if let Some((_, v)) = scenario.reference.iter().find(|(q, _)| *q == row.quantity) {
             row.paper = Some(*v);
@@ -203,21 +211,31 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     }
     let a = &r.analytic;
     let t = &a.t_s;
+    let crests = AnalyticCrests::new(r);
+    let twin_crests = r.twin.as_ref().map(|tw| &tw.crests);
     // Time histories, per coordinate.
     let wants_max = scenario.wants(Quantity::MaxErrorOverPeak);
     let wants_nrms = scenario.wants(Quantity::NrmsError);
     for c in Coord::ALL {
         let i = c.index();
+        let wants_peak = scenario.wants(peak_of(c));
+        if !(wants_max || wants_nrms || wants_peak) {
+            continue;
+        }
+        let signal = Signal::Coordinate(c);
         let xa = a.q_series(i);
         let xb = twin_trace.map(|tr| tr.q_series(i));
+        let ea = crests.extremes(signal);
+        let eb = twin_crests.map(|tc| twin_extremes(tc, signal));
         if (wants_max || wants_nrms)
-            && let Some(xb) = &xb
+            && let (Some(xb), Some(eb)) = (&xb, &eb)
         {
             let e = history_error(t, &xa, xb);
             if wants_max {
-                let mut row = Row::new(Quantity::MaxErrorOverPeak, e.reference_peak, Some(e.other_peak));
+                // The largest sampled error over the continuous peak |q| of the analytic model.
+                let mut row = Row::new(Quantity::MaxErrorOverPeak, ea.abs_peak(), Some(eb.abs_peak()));
                 row.coordinate = Some(c);
-                row.metric_error = Some(e.max_error_over_peak);
+                row.metric_error = Some(over_peak(e.max_abs_error, ea.abs_peak()));
                 row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
                 rows.push(row);
             }
@@ -228,9 +246,9 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
                 rows.push(row);
             }
         }
-        if scenario.wants(peak_of(c)) {
-            let pa = peak(t, &xa);
-            let pb = xb.as_ref().map(|xb| peak_like(pa, &twin_trace.expect("twin").t_s, xb));
+        if wants_peak {
+            let (side, pa) = signed_peak(&ea);
+            let pb = eb.map(|e| e.on(side));
             let mut row = Row::new(peak_of(c), pa.value, pb.map(|p| p.value));
             row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
             rows.push(row);
@@ -239,8 +257,9 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     // Vertical acceleration of the centre of mass (Fig. 5).
     let acc = |tr: &Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
     if scenario.wants(Quantity::PeakAccel) {
-        let pa = peak(t, &acc(a));
-        let pb = twin_trace.map(|tr| peak_like(pa, &tr.t_s, &acc(tr)));
+        let signal = Signal::Acceleration(Coord::Heave);
+        let (side, pa) = signed_peak(&crests.extremes(signal));
+        let pb = twin_crests.map(|tc| twin_extremes(tc, signal).on(side));
         let mut row = Row::new(Quantity::PeakAccel, pa.value, pb.map(|p| p.value));
         row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
         rows.push(row);
@@ -252,19 +271,25 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
             twin_trace.map(|tr| rms(&acc(tr))),
         ));
     }
-    // Dynamic load coefficient per tire (eq. 9).
+    // Dynamic load coefficient per tire (eq. 9): the peak total force (continuous) over the static
+    // load, and the RMS dynamic force over it (on the samples).
     for w in Wheel::ALL {
         let i = w.index();
-        let f = |tr: &Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
-        let da = dlc(t, &f(a), a.static_load_n[i]);
-        let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
+        let signal = Signal::TireForce(w);
         if scenario.wants(Quantity::PeakDlc) {
-            let mut row = Row::new(Quantity::PeakDlc, da.peak, db.map(|d| d.peak));
+            let da = crests.on(signal, Side::Max);
+            let db = twin_crests.map(|tc| twin_extremes(tc, signal).max);
+            let g_a = a.static_load_n[i];
+            let g_b = twin_trace.map_or(g_a, |tr| tr.static_load_n[i]);
+            let mut row = Row::new(Quantity::PeakDlc, da.value / g_a, db.map(|d| d.value / g_b));
             row.tire = Some(w);
-            row.at_s = Some((da.t_peak_s, db.map(|d| d.t_peak_s)));
+            row.at_s = Some((da.t_s, db.map(|d| d.t_s)));
             rows.push(row);
         }
         if scenario.wants(Quantity::RmsDlc) {
+            let f = |tr: &Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
+            let da = dlc(t, &f(a), a.static_load_n[i]);
+            let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
             let mut row = Row::new(Quantity::RmsDlc, da.rms_dynamic, db.map(|d| d.rms_dynamic));
             row.tire = Some(w);
             rows.push(row);
@@ -315,13 +340,48 @@ mod tests {
     use super::*;
     use crate::ScenarioReport;
     use crate::run::{CaseResult, RunOptions, identify_twin, twin_config};
-    use ridecheck_machine::{HeightGrid, Scene, Trace};
-    use ridecheck_model::{Matrices, Variant, modes, response};
+    use ridecheck_machine::{Crest, Extremes, HeightGrid, Scene, Trace, TraceCrests};
+    use ridecheck_model::{CrestFinder, Matrices, Variant, modes, response, road_inputs};
     use ridecheck_twin::{FieldError, TwinRun};
     use std::path::Path;
 
-    /// A stand-in twin: the exact response with every signal scaled by `1 + eps`, so that each
-    /// relative error is eps by construction.
+    /// The exact crests of `analytic` (the case's exact response), every value scaled by `scale`.
+    fn scaled_crests(c: &crate::scenario::Case, analytic: &Trace, dt: f64, scale: f64) -> TraceCrests {
+        let finder = CrestFinder::new(&c.machine, Variant::Derived, dt);
+        let inputs = road_inputs(&c.machine, &c.terrain);
+        let ext = |signal: Signal| {
+            let on = |side: Side| {
+                let cr = finder.extreme(analytic, &inputs, signal, side);
+                Crest {
+                    value: cr.value * scale,
+                    t_s: cr.t_s,
+                }
+            };
+            Extremes {
+                max: on(Side::Max),
+                min: on(Side::Min),
+            }
+        };
+        TraceCrests {
+            q: Coord::ALL.map(|c| ext(Signal::Coordinate(c))),
+            qdd: Coord::ALL.map(|c| ext(Signal::Acceleration(c))),
+            // The stand-in scales q and its derivatives only; its tire forces are the exact ones.
+            tire_force_n: Wheel::ALL.map(|w| {
+                let e = ext(Signal::TireForce(w));
+                let unscale = |c: Crest| Crest {
+                    value: c.value / scale,
+                    t_s: c.t_s,
+                };
+                Extremes {
+                    max: unscale(e.max),
+                    min: unscale(e.min),
+                }
+            }),
+        }
+    }
+
+    /// A stand-in twin: the exact response with every signal scaled by `1 + eps` (its crests the
+    /// exact crests scaled), so that each relative error is eps by construction.
     fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
         s.cases
             .iter()
@@ -335,6 +395,7 @@ mod tests {
                     qdd: scale(&analytic.qdd),
                     ..analytic.clone()
                 };
+                let crests = scaled_crests(c, &analytic, dt, 1.0 + eps);
                 let m = modes(&Matrices::new(&c.machine, Variant::Derived));
                 let identified = s.wants_modes().then(|| identify_twin(&trace, dt, &m));
                 CaseResult {
@@ -355,6 +416,7 @@ mod tests {
                             heights_m: Vec::new(),
                         },
                         field_error: FieldError::default(),
+                        crests,
                     }),
                     identified,
                     assumptions: Vec::new(),
@@ -384,7 +446,23 @@ mod tests {
             .iter()
             .find(|r| r.quantity == Quantity::MaxErrorOverPeak && r.coordinate == Some(Coord::Heave))
             .unwrap();
-        assert!((row.metric_error.unwrap() - 1e-3).abs() < 1e-12, "{row:?}");
+        // The largest error is taken on the samples, the peak it is divided by is the continuous one.
+        let sampled_over_continuous = |c: Coord| {
+            let a = &results[0].analytic;
+            let sampled = a.q.iter().fold(0.0_f64, |m, q| m.max(q[c.index()].abs()));
+            let row = rows
+                .iter()
+                .find(|r| r.quantity == Quantity::MaxErrorOverPeak && r.coordinate == Some(c))
+                .unwrap();
+            sampled / row.analytic
+        };
+        let heave_ratio = sampled_over_continuous(Coord::Heave);
+        // The 1 ms samples miss the heave crest by at most (p h)^2 / 8 = 3e-4 (p = 50 rad/s).
+        assert!(heave_ratio <= 1.0 && heave_ratio > 1.0 - 3.2e-4, "{heave_ratio}");
+        assert!(
+            (row.metric_error.unwrap() - 1e-3 * heave_ratio).abs() < 1e-12,
+            "{row:?}"
+        );
         let verdicts: Vec<(String, bool)> = rows
             .iter()
             .filter_map(|r| r.verdict.as_ref().map(|v| (r.label(), v.pass)))
@@ -404,7 +482,11 @@ mod tests {
         assert_eq!(verdicts, expected);
         for r in rows.iter().filter(|r| r.verdict.is_some()) {
             let v = r.verdict.as_ref().unwrap();
-            let want = if r.quantity == Quantity::PeakRoll { 0.0 } else { 1e-3 };
+            let want = match (r.quantity, r.coordinate) {
+                (Quantity::PeakRoll, _) => 0.0,
+                (Quantity::MaxErrorOverPeak, Some(c)) => 1e-3 * sampled_over_continuous(c),
+                _ => 1e-3,
+            };
             assert!((v.error - want).abs() < 1e-12, "{}: {v:?}", r.label());
         }
         let report = ScenarioReport {

@@ -7,6 +7,7 @@ use ridecheck_machine::{Machine, NUMERIC_KEYS, SweepParameter};
 use serde_json::{Map, Value, json};
 
 use super::paper::paper_findings;
+use super::readings::readings_json;
 use crate::ScenarioReport;
 use crate::evaluate::Row;
 
@@ -121,7 +122,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
                 .filter(|row| row.verdict.is_some())
                 .map(|row| row_json(&sc.name, row)),
         );
-        scenarios.push(json!({
+        let mut scenario = json!({
             "name": sc.name,
             "file": sc.file.display().to_string(),
             "description": sc.description,
@@ -155,7 +156,14 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "checks": r.check_count(),
             "failed": r.failed_count(),
             "pass": r.failed_count() == 0,
-        }));
+        });
+        if let Some(readings) = readings_json(r) {
+            scenario
+                .as_object_mut()
+                .expect("object")
+                .insert("paper_readings".into(), readings);
+        }
+        scenarios.push(scenario);
     }
     let failed = checks.iter().filter(|c| c["pass"] == json!(false)).count();
     json!({

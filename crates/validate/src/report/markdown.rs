@@ -8,6 +8,7 @@ use ridecheck_machine::Machine;
 
 use super::format::num;
 use super::paper::paper_markdown;
+use super::readings::readings_text;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
 
@@ -43,7 +44,7 @@ pub fn markdown(reports: &[ScenarioReport], machine: &Machine, header: &str) -> 
     s.push_str(&paper_markdown(machine));
     let _ = writeln!(
         s,
-        "\nDLC (eq. 9) is reported per tire in two forms: `peak_dlc` = max_t F(t) / G (peak total tire force over the static tire load) and `rms_dlc` = rms(F - G) / G (RMS dynamic force over the static load); the paper's DLC = 1.6 is shown beside them."
+        "\nDLC (eq. 9) is reported per tire in two forms: `peak_dlc` = max_t F(t) / G (peak total tire force over the static tire load) and `rms_dlc` = rms(F - G) / G (RMS dynamic force over the static load); the paper's DLC = 1.6 is shown beside them. The `dlc` scenario computes DLC under every reading of section 4 and names the one that reproduces 1.6."
     );
     for r in reports {
         s.push_str(&scenario_markdown(r));
@@ -74,6 +75,10 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
     for row in &r.rows {
         let cells = row_cells(row);
         let _ = writeln!(s, "| {} |", cells.join(" | "));
+    }
+    if let Some(t) = readings_text(r, true) {
+        s.push('\n');
+        s.push_str(&t);
     }
     let assumptions: Vec<&Assumption> = r.results.iter().flat_map(|c| &c.assumptions).collect();
     if !assumptions.is_empty() {

@@ -8,11 +8,14 @@
 //! - `markdown`: `report.md` ([`markdown`], [`scenario_markdown`]).
 //! - `json`: the `--json` document ([`json`], [`machine_json`]).
 //! - `paper`: printed eq. (6)-(7) against the derivation ([`paper_findings`], [`paper_markdown`]).
+//! - `readings`: the section-4 sentences (DLC = 1.6, "decreases by only 128 %") under every reading
+//!   of the text, for scenarios that ask (`readings` in the file).
 
 mod format;
 mod json;
 mod markdown;
 mod paper;
+mod readings;
 mod table;
 mod terminal;
 

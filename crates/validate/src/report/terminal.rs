@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use ridecheck_assumptions::Assumption;
 
 use super::format::{num, pad_table};
+use super::readings::readings_text;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
 
@@ -35,6 +36,11 @@ pub fn terminal(r: &ScenarioReport) -> String {
     }
     let rows: Vec<Vec<String>> = r.rows.iter().map(|row| row_cells(row).to_vec()).collect();
     out.push_str(&pad_table(&HEADERS, &rows));
+    if let Some(t) = readings_text(r, false) {
+        for l in t.lines() {
+            let _ = writeln!(out, "   {l}");
+        }
+    }
     for a in r.results.iter().flat_map(|c| &c.assumptions) {
         let _ = writeln!(out, "{}", assumption_line(a));
     }

@@ -26,6 +26,8 @@
 //! parameter = "k_n_m"                                 # k_n_m or c_n_s_m
 //! values = [3.5e5, 4.0e5]                             # or from / to / step
 //! twin_at = [3.5e5]                                   # optional: values where the twin runs too (default all)
+//! readings = ["dlc"]                                  # optional: section-4 sentences computed under every
+//!                                                     # reading of the text (dlc, damping_amplitude)
 //! [reference]                                         # optional: the paper's printed values, per quantity
 //! peak_dlc = 1.6
 //! [[check]]                                           # any number
@@ -43,18 +45,22 @@
 //! Loading runs in stages, one module each: `pipeline` reads the top-level keys, the timing, the
 //! machine and its overrides, the initial state and the road, and calls the others in the order of
 //! the format; `outputs` reads the quantities, the focus and the `[reference]` values and checks that
-//! the runs can produce them; `sweep` reads the `[sweep]` table; `checks` the `[[check]]` tables;
-//! `cases` turns all of it into the runs ([`Case`]).
+//! the runs can produce them; `sweep` reads the `[sweep]` table; `readings` the `readings` list (and
+//! keeps its tables, computed on first use); `checks` the `[[check]]` tables; `cases` turns all of
+//! it into the runs ([`Case`]).
 
 mod cases;
 mod checks;
 mod outputs;
 mod pipeline;
+mod readings;
 mod sweep;
 #[cfg(test)]
 mod tests;
 
 use std::path::{Path, PathBuf};
+
+pub use self::readings::{PaperReading, ReadingTables, Readings};
 
 use ridecheck_machine::{
     Coord, Focus, InitialState, LoadError, Machine, Quantity, QuantityGroup, SweepParameter, Terrain, TerrainSpec,
@@ -163,6 +169,8 @@ pub struct Scenario {
     pub cases: Vec<Case>,
     /// The paper's printed values, (quantity, value).
     pub reference: Vec<(Quantity, f64)>,
+    /// The section-4 sentences reported under every reading of the text.
+    pub readings: Readings,
     /// Checks.
     pub checks: Vec<CheckSpec>,
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use ridecheck_machine::toml_table::{self, TomlTable};
 use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
 
-use super::{DEFAULT_OUTPUT_DT_S, Scenario, cases, checks, outputs, sweep};
+use super::{DEFAULT_OUTPUT_DT_S, Scenario, cases, checks, outputs, readings, sweep};
 
 /// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
 pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Result<Scenario, LoadError> {
@@ -27,6 +27,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     let initial = read_initial(&mut t)?;
     let road = read_road(&mut t)?;
     let sweep = sweep::read_sweep(&mut t)?;
+    let readings = readings::read_readings(&mut t, sweep.as_ref())?;
     let reference = outputs::read_reference(&mut t, &outputs)?;
     let checks = checks::read_checks(&mut t, &outputs)?;
     let cases = match road {
@@ -59,6 +60,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
         sweep,
         cases,
         reference,
+        readings,
         checks,
     })
 }

@@ -1,0 +1,211 @@
+//! The readings of section 4 against closed forms. For l1 = l2 heave and pitch decouple: heave is
+//! m z'' + 4c z' + 4k z = k (sum of the road inputs) + c (sum of their rates) and pitch
+//! J1 th1'' + 2c(l1^2 + l2^2) th1' + 2k(l1^2 + l2^2) th1 = k l1 (Z_fd + Z_fs) - k l2 (Z_sd + Z_ss) + c (...)',
+//! so every steady amplitude is a one-degree-of-freedom transmissibility, and the in-phase run from
+//! rest is the classical response of a base-excited oscillator started at rest.
+
+use nalgebra::Complex;
+use ridecheck_machine::{Machine, Wheel};
+use ridecheck_model::{
+    PAPER_DLC, PAPER_DLC_ROUNDING, Regime, RoadReading, SECTION4_AMPLITUDE_M as A, SECTION4_OMEGA_RAD_S as W,
+    Section4Response, Variant, damping_readings, section4_readings, section4_response,
+};
+
+/// A 3x3 complex solve against a closed-form ratio of two complex numbers: rounding only.
+const STEADY_REL_TOL: f64 = 1e-12;
+/// The run from rest: its crests are refined by the exact model to ~1e-8; what is left is the
+/// first-order hold on the sine road at 1e-4 s, which lowers the sine by (w h)^2 / 12 = 2.5e-8, and
+/// the z'' crest of the 50 rad/s start transient by (p / w)^2 more (measured 2e-7); 5x margin.
+const FROM_REST_REL_TOL: f64 = 1e-6;
+
+fn paper() -> Machine {
+    Machine::paper_mmt45()
+}
+
+/// One-degree-of-freedom transmissibility (kk + i w cc) / (kk - mm w^2 + i w cc).
+fn transmissibility(kk: f64, cc: f64, mm: f64) -> Complex<f64> {
+    Complex::new(kk, W * cc) / Complex::new(kk - mm * W * W, W * cc)
+}
+
+/// The per-tire dynamic force amplitude |(k + i w c)(Z_w - z - x_w th1)| of the derived model for
+/// l1 = l2, with heave and pitch from their transmissibilities.
+fn tire_force_amplitudes(m: &Machine, road: RoadReading) -> [f64; 4] {
+    let z_w = road.phasors(m, A, W);
+    let (k, c) = (m.k_n_m, m.c_n_s_m);
+    let arm2 = m.l1_m * m.l1_m + m.l2_m * m.l2_m;
+    // Heave: 4k, 4c, mass m, forced by (k + i w c) sum Z_w.
+    let sum: Complex<f64> = z_w.iter().sum();
+    let z = transmissibility(4.0 * k, 4.0 * c, m.mass_kg) * sum / 4.0;
+    // Pitch: 2k arm2, 2c arm2, inertia J1, forced by (k + i w c)(l1 (Z_fd + Z_fs) - l2 (Z_sd + Z_ss)).
+    let moment = (z_w[0] + z_w[1]) * m.l1_m - (z_w[2] + z_w[3]) * m.l2_m;
+    let th = transmissibility(2.0 * k * arm2, 2.0 * c * arm2, m.j1_pitch_kg_m2) * moment / (2.0 * arm2);
+    Wheel::ALL.map(|w| {
+        let x = m.wheel_x_m(w);
+        (Complex::new(k, W * c) * (z_w[w.index()] - z - th * x)).norm()
+    })
+}
+
+#[test]
+fn steady_states_are_one_degree_of_freedom_transmissibilities() {
+    let m = paper();
+    let g = m.static_loads_n();
+    for road in RoadReading::ALL {
+        let r = section4_response(&m, road, Regime::SteadyState, Variant::Derived, A, W);
+        let want = tire_force_amplitudes(&m, road);
+        for i in 0..4 {
+            let f = want[i] / g[i];
+            assert!(
+                (r.dynamic_over_static[i] / f - 1.0).abs() < STEADY_REL_TOL,
+                "{road:?} tire {i}: {} vs {f}",
+                r.dynamic_over_static[i]
+            );
+            assert!((r.peak_force_over_static[i] - (1.0 + f)).abs() < STEADY_REL_TOL * (1.0 + f));
+        }
+    }
+    // All four in phase: heave alone, |F_d| / G = w^2 A |T| / g per tire and per machine (m z'' is
+    // the sum of the four dynamic forces).
+    let t = transmissibility(4.0 * m.k_n_m, 4.0 * m.c_n_s_m, m.mass_kg).norm();
+    let r = section4_response(&m, RoadReading::AllInPhase, Regime::SteadyState, Variant::Derived, A, W);
+    let want = W * W * A * t / m.g_m_s2;
+    assert!((r.machine_dynamic_over_weight / want - 1.0).abs() < STEADY_REL_TOL);
+    assert!((r.heave_m / (A * t) - 1.0).abs() < STEADY_REL_TOL);
+    // Eq. (9) as printed: k |z - delta_w| / (m g) = k A / (m g) when only heave moves (z - delta_w = Z_w).
+    let eq9 = m.k_n_m * A / (m.mass_kg * m.g_m_s2);
+    assert!(
+        r.eq9_as_printed.iter().all(|&e| (e / eq9 - 1.0).abs() < STEADY_REL_TOL),
+        "{r:?}"
+    );
+}
+
+/// The printed eq. (7): heave 16k, 16c forced by 4k and 4c times the sum of the road inputs.
+#[test]
+fn printed_in_phase_heave_is_its_own_transmissibility() {
+    let m = paper();
+    let t = transmissibility(16.0 * m.k_n_m, 16.0 * m.c_n_s_m, m.mass_kg).norm();
+    let r = section4_response(
+        &m,
+        RoadReading::AllInPhase,
+        Regime::SteadyState,
+        Variant::PrintedEq7,
+        A,
+        W,
+    );
+    assert!(
+        (r.heave_m / (A * t) - 1.0).abs() < STEADY_REL_TOL,
+        "{} vs {}",
+        r.heave_m,
+        A * t
+    );
+}
+
+/// The base-excited oscillator from rest: z(0) = z'(0) = 0 with Z = A sin(w t) from t = 0:
+/// z = A |T| sin(w t + phi) + e^(-s t) (a cos w_d t + b sin w_d t), a and b from the initial state;
+/// z'' from the equation of motion. Per tire (in phase) F_d = m z'' / 4: every measure is max |z''|.
+#[test]
+fn in_phase_run_from_rest_matches_the_closed_form() {
+    let m = paper();
+    let (kk, cc) = (4.0 * m.k_n_m, 4.0 * m.c_n_s_m);
+    let p2 = kk / m.mass_kg;
+    let s = cc / (2.0 * m.mass_kg);
+    let wd = (p2 - s * s).sqrt();
+    let tr = transmissibility(kk, cc, m.mass_kg);
+    let (amp, phi) = (A * tr.norm(), tr.arg());
+    let a = -amp * phi.sin();
+    let b = (s * a - amp * W * phi.cos()) / wd;
+    let z = |t: f64| amp * (W * t + phi).sin() + (-s * t).exp() * (a * (wd * t).cos() + b * (wd * t).sin());
+    let zd = |t: f64| {
+        amp * W * (W * t + phi).cos()
+            + (-s * t).exp() * ((b * wd - s * a) * (wd * t).cos() - (a * wd + s * b) * (wd * t).sin())
+    };
+    let zdd = |t: f64| -2.0 * s * zd(t) - p2 * z(t) + 2.0 * s * A * W * (W * t).cos() + p2 * A * (W * t).sin();
+    // Dense evaluation over the run: 1e-6 s, off the crest by (p h)^2 / 8 = 3e-10.
+    let (mut z_max, mut a_max, mut a_min) = (0.0_f64, f64::NEG_INFINITY, f64::INFINITY);
+    for i in 0..=10_000_000 {
+        let t = i as f64 * 1e-6;
+        z_max = z_max.max(z(t).abs());
+        let acc = zdd(t);
+        a_max = a_max.max(acc);
+        a_min = a_min.min(acc);
+    }
+    let r = section4_response(&m, RoadReading::AllInPhase, Regime::FromRest, Variant::Derived, A, W);
+    let g = m.g_m_s2;
+    let close = |x: f64, y: f64| (x / y - 1.0).abs() < FROM_REST_REL_TOL;
+    assert!(close(r.heave_m, z_max), "heave {} vs {z_max}", r.heave_m);
+    let acc = a_max.max(-a_min);
+    assert!(close(r.accel_m_s2, acc), "accel {} vs {acc}", r.accel_m_s2);
+    assert!(close(r.machine_dynamic_over_weight, acc / g));
+    for i in 0..4 {
+        assert!(close(r.peak_force_over_static[i], 1.0 + a_max / g), "{r:?}");
+        assert!(close(r.dynamic_over_static[i], acc / g), "{r:?}");
+    }
+    println!(
+        "in phase from rest: heave {:.6} m, accel {:.5} m/s^2, peak F/G {:.5}",
+        r.heave_m, r.accel_m_s2, r.peak_force_over_static[0]
+    );
+}
+
+/// The paper's DLC = 1.6 (section 4, eq. 9) is reproduced by exactly one reading: the steady state
+/// with all four wheels in phase, peak total tire force over the static load (derived model),
+/// 1 + w^2 A |T| / g = 1.62427; the next nearest (front axle only, steady) is 0.27 away.
+#[test]
+fn only_the_steady_in_phase_peak_tire_force_rounds_to_the_papers_dlc() {
+    let m = paper();
+    let mut hits = Vec::new();
+    let mut nearest_miss = f64::INFINITY;
+    for r in section4_readings(&m) {
+        let measures = [
+            ("peak F / G", Section4Response::worst_tire(&r.peak_force_over_static).1),
+            ("|F_d| / G", Section4Response::worst_tire(&r.dynamic_over_static).1),
+            ("F_d / m g", r.machine_dynamic_over_weight),
+            ("eq. 9 as printed", Section4Response::worst_tire(&r.eq9_as_printed).1),
+        ];
+        for (name, v) in measures {
+            if (v - PAPER_DLC).abs() < PAPER_DLC_ROUNDING {
+                hits.push((r.road, r.regime, r.variant, name, v));
+            } else {
+                nearest_miss = nearest_miss.min((v - PAPER_DLC).abs());
+            }
+        }
+    }
+    assert_eq!(hits.len(), 1, "{hits:#?}");
+    assert!(nearest_miss > 0.25, "another reading is {nearest_miss} from 1.6");
+    let (road, regime, variant, name, v) = hits[0];
+    assert_eq!(
+        (road, regime, variant, name),
+        (
+            RoadReading::AllInPhase,
+            Regime::SteadyState,
+            Variant::Derived,
+            "peak F / G"
+        )
+    );
+    let t = transmissibility(4.0 * m.k_n_m, 4.0 * m.c_n_s_m, m.mass_kg).norm();
+    let want = 1.0 + W * W * A * t / m.g_m_s2;
+    assert!((v - want).abs() < STEADY_REL_TOL, "{v} vs {want}");
+    assert!((want - 1.62427).abs() < 5e-6, "{want}");
+}
+
+/// Steady amplitudes barely depend on c at w = 5.5 rad/s (w / p_z = 0.11): from c = 800 to 7000 N s/m
+/// the in-phase heave changes by |T(800)| / |T(7000)| - 1, a few 1e-6.
+#[test]
+fn steady_heave_ratio_over_the_damping_range_is_the_transmissibility_ratio() {
+    let m = paper();
+    let readings = damping_readings(&m, 800.0, 7000.0);
+    let r = readings
+        .iter()
+        .find(|r| {
+            r.road == RoadReading::AllInPhase
+                && r.regime == Regime::SteadyState
+                && r.variant == Variant::Derived
+                && r.amplitude == ridecheck_model::Amplitude::Heave
+        })
+        .unwrap();
+    let t = |c: f64| transmissibility(4.0 * m.k_n_m, 4.0 * c, m.mass_kg).norm();
+    let want = t(800.0) / t(7000.0);
+    assert!(
+        (r.ratio() / want - 1.0).abs() < STEADY_REL_TOL,
+        "{} vs {want}",
+        r.ratio()
+    );
+    assert!((want - 1.0).abs() < 1e-5, "{want}");
+}
