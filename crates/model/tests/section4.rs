@@ -22,6 +22,79 @@ fn paper() -> Machine {
     Machine::paper_mmt45()
 }
 
+/// The heave oscillator m z'' + cc z' + kk z = kk Z + cc Z' driven by Z = A sin(w t) from t = 0,
+/// started at rest: z = A |T| sin(w t + phi) + e^(-s t) (a cos w_d t + b sin w_d t), with a and b
+/// from z(0) = z'(0) = 0, and z'' from the equation of motion.
+struct FromRest {
+    p2: f64,
+    s: f64,
+    wd: f64,
+    amp: f64,
+    phi: f64,
+    a: f64,
+    b: f64,
+}
+
+impl FromRest {
+    fn new(kk: f64, cc: f64, mm: f64) -> FromRest {
+        let p2 = kk / mm;
+        let s = cc / (2.0 * mm);
+        let wd = (p2 - s * s).sqrt();
+        let tr = transmissibility(kk, cc, mm);
+        let (amp, phi) = (A * tr.norm(), tr.arg());
+        let a = -amp * phi.sin();
+        let b = (s * a - amp * W * phi.cos()) / wd;
+        FromRest {
+            p2,
+            s,
+            wd,
+            amp,
+            phi,
+            a,
+            b,
+        }
+    }
+
+    fn z(&self, t: f64) -> f64 {
+        self.amp * (W * t + self.phi).sin()
+            + (-self.s * t).exp() * (self.a * (self.wd * t).cos() + self.b * (self.wd * t).sin())
+    }
+
+    fn zd(&self, t: f64) -> f64 {
+        let (a, b, s, wd) = (self.a, self.b, self.s, self.wd);
+        self.amp * W * (W * t + self.phi).cos()
+            + (-s * t).exp() * ((b * wd - s * a) * (wd * t).cos() - (a * wd + s * b) * (wd * t).sin())
+    }
+
+    fn zdd(&self, t: f64) -> f64 {
+        if t < 0.0 {
+            return 0.0;
+        }
+        -2.0 * self.s * self.zd(t) - self.p2 * self.z(t)
+            + 2.0 * self.s * A * W * (W * t).cos()
+            + self.p2 * A * (W * t).sin()
+    }
+}
+
+/// max |f| over the 10 s run from rest: on a 1e-5 s grid, refined by the parabola at the largest
+/// sample (off by ~(p h)^4 / 43 < 1e-14 for p <= 100 rad/s).
+fn peak_abs(f: &dyn Fn(f64) -> f64) -> f64 {
+    let h = 1e-5;
+    let n = (ridecheck_model::START_RUN_S / h).round() as usize;
+    let (mut best, mut at) = (0.0_f64, 0);
+    for i in 0..=n {
+        let v = f(i as f64 * h).abs();
+        if v > best {
+            (best, at) = (v, i);
+        }
+    }
+    if at == 0 || at == n {
+        return best;
+    }
+    let y = |i: usize| f(i as f64 * h).abs();
+    ridecheck_machine::parabola_vertex(y(at - 1), y(at), y(at + 1)).1
+}
+
 /// One-degree-of-freedom transmissibility (kk + i w cc) / (kk - mm w^2 + i w cc).
 fn transmissibility(kk: f64, cc: f64, mm: f64) -> Complex<f64> {
     Complex::new(kk, W * cc) / Complex::new(kk - mm * W * W, W * cc)
@@ -104,34 +177,14 @@ fn printed_in_phase_heave_is_its_own_transmissibility() {
 #[test]
 fn in_phase_run_from_rest_matches_the_closed_form() {
     let m = paper();
-    let (kk, cc) = (4.0 * m.k_n_m, 4.0 * m.c_n_s_m);
-    let p2 = kk / m.mass_kg;
-    let s = cc / (2.0 * m.mass_kg);
-    let wd = (p2 - s * s).sqrt();
-    let tr = transmissibility(kk, cc, m.mass_kg);
-    let (amp, phi) = (A * tr.norm(), tr.arg());
-    let a = -amp * phi.sin();
-    let b = (s * a - amp * W * phi.cos()) / wd;
-    let z = |t: f64| amp * (W * t + phi).sin() + (-s * t).exp() * (a * (wd * t).cos() + b * (wd * t).sin());
-    let zd = |t: f64| {
-        amp * W * (W * t + phi).cos()
-            + (-s * t).exp() * ((b * wd - s * a) * (wd * t).cos() - (a * wd + s * b) * (wd * t).sin())
-    };
-    let zdd = |t: f64| -2.0 * s * zd(t) - p2 * z(t) + 2.0 * s * A * W * (W * t).cos() + p2 * A * (W * t).sin();
-    // Dense evaluation over the run: 1e-6 s, off the crest by (p h)^2 / 8 = 3e-10.
-    let (mut z_max, mut a_max, mut a_min) = (0.0_f64, f64::NEG_INFINITY, f64::INFINITY);
-    for i in 0..=10_000_000 {
-        let t = i as f64 * 1e-6;
-        z_max = z_max.max(z(t).abs());
-        let acc = zdd(t);
-        a_max = a_max.max(acc);
-        a_min = a_min.min(acc);
-    }
+    let osc = FromRest::new(4.0 * m.k_n_m, 4.0 * m.c_n_s_m, m.mass_kg);
+    let z_max = peak_abs(&|t| osc.z(t));
+    let acc = peak_abs(&|t| osc.zdd(t));
+    let a_max = peak_abs(&|t| osc.zdd(t).max(0.0));
     let r = section4_response(&m, RoadReading::AllInPhase, Regime::FromRest, Variant::Derived, A, W);
     let g = m.g_m_s2;
     let close = |x: f64, y: f64| (x / y - 1.0).abs() < FROM_REST_REL_TOL;
     assert!(close(r.heave_m, z_max), "heave {} vs {z_max}", r.heave_m);
-    let acc = a_max.max(-a_min);
     assert!(close(r.accel_m_s2, acc), "accel {} vs {acc}", r.accel_m_s2);
     assert!(close(r.machine_dynamic_over_weight, acc / g));
     for i in 0..4 {
@@ -142,6 +195,71 @@ fn in_phase_run_from_rest_matches_the_closed_form() {
         "in phase from rest: heave {:.6} m, accel {:.5} m/s^2, peak F/G {:.5}",
         r.heave_m, r.accel_m_s2, r.peak_force_over_static[0]
     );
+}
+
+/// The damping sentence's nearest readings, from closed forms: heave decouples from pitch
+/// (l1 = l2), so with the road on both axles z'' is half the in-phase z'' plus half of it delayed by
+/// (l1 + l2) / v; on the front axle alone it is half the in-phase z''. The printed eq. (7) heave is
+/// the same oscillator with 16 k and 16 c.
+#[test]
+fn damping_readings_of_the_acceleration_match_closed_forms() {
+    use ridecheck_model::{Amplitude, FIG3_CENTRE_K_N_M};
+    let find = |list: &[ridecheck_model::DampingReading], road: RoadReading, variant: Variant| {
+        *list
+            .iter()
+            .find(|r| {
+                r.road == road
+                    && r.regime == Regime::FromRest
+                    && r.variant == variant
+                    && r.amplitude == Amplitude::Accel
+            })
+            .unwrap()
+    };
+    // Derived, the paper's machine, both axles: A(800) / A(7000) = 126.3 %.
+    let m = paper();
+    let tau = (m.l1_m + m.l2_m) / m.speed_m_s;
+    let both = |c: f64| {
+        let osc = FromRest::new(4.0 * m.k_n_m, 4.0 * c, m.mass_kg);
+        peak_abs(&|t| 0.5 * osc.zdd(t) + 0.5 * osc.zdd(t - tau))
+    };
+    let want = both(800.0) / both(7000.0);
+    let r = find(
+        &damping_readings(&m, 800.0, 7000.0),
+        RoadReading::BothAxles,
+        Variant::Derived,
+    );
+    assert!(
+        (r.ratio() / want - 1.0).abs() < FROM_REST_REL_TOL,
+        "{} vs {want}",
+        r.ratio()
+    );
+    // Printed eq. (7) at the centre of Fig. 3's range, front axle: (A(800) - A(7000)) / A(7000) = 12.8 %.
+    let soft = Machine {
+        k_n_m: FIG3_CENTRE_K_N_M,
+        ..paper()
+    };
+    let front = |c: f64| {
+        let osc = FromRest::new(16.0 * soft.k_n_m, 16.0 * c, soft.mass_kg);
+        peak_abs(&|t| 0.5 * osc.zdd(t))
+    };
+    let want_soft = front(800.0) / front(7000.0) - 1.0;
+    let r = find(
+        &damping_readings(&soft, 800.0, 7000.0),
+        RoadReading::FrontAxle,
+        Variant::PrintedEq7,
+    );
+    // A difference of two close numbers: the tolerance scales by A / (A_low - A_high) ~ 9.
+    assert!(
+        (r.decrease_over_high() - want_soft).abs() < 10.0 * FROM_REST_REL_TOL,
+        "{} vs {want_soft}",
+        r.decrease_over_high()
+    );
+    println!(
+        "both axles, derived: A800 / A7000 = {:.4} %; front axle, printed, k = 4e5: (A800 - A7000) / A7000 = {:.4} %",
+        100.0 * want,
+        100.0 * want_soft
+    );
+    assert!((100.0 * want - 126.318).abs() < 1e-3 && (100.0 * want_soft - 12.781).abs() < 1e-3);
 }
 
 /// The paper's DLC = 1.6 (section 4, eq. 9) is reproduced by exactly one reading: the steady state

@@ -4,10 +4,11 @@
 //!
 //! On the 1 ms output grid a sampled crest misses the continuous one by up to 1 - cos(p h / 2):
 //! 0.5 % for the 200 rad/s pitch mode (the free-damped pitch peak sampled at 4.7510e-4 rad is
-//! 4.7595e-4 rad). The analytic crest is refined to rounding; the twin's, by the parabola through
-//! its step of largest value and the two around it, to about (p dt)^4 / 24 = 4e-9 at dt = 1e-4 s
-//! (the parabola on the 1 ms output samples would leave 3.7e-5, above the 1e-5 asked of every
-//! reported peak: measured by `cargo run --release -p ridecheck-validate --example crests`).
+//! 4.7595e-4 rad). The analytic crest is refined to <= 2e-8 (measured against the same search on a
+//! 1e-5 s grid); the twin's, by the parabola through its step of largest value and the two around
+//! it, to about (p dt)^4 / 43 = 4e-9 at dt = 1e-4 s. The parabola on the 1 ms output samples would
+//! leave up to 4.0e-5 (free-damped pitch), above the 1e-5 asked of every reported peak (measured
+//! by `cargo run --release -p ridecheck-validate --example crests`).
 
 use ridecheck_machine::{Crest, Extremes, Side, Trace, TraceCrests};
 use ridecheck_model::{CrestFinder, RoadInputs, Signal, Variant, road_inputs};

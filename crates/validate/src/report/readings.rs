@@ -284,3 +284,53 @@ pub(super) fn readings_json(r: &ScenarioReport) -> Option<Value> {
     }
     Some(Value::Object(out))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn scenario(name: &str) -> crate::scenario::Scenario {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/scenarios");
+        crate::scenario::load(&dir.join(format!("{name}.toml")), None).unwrap()
+    }
+
+    /// The `dlc` scenario's table names the one reading that gives the paper's 1.6 (pinned to its
+    /// closed form in the model's tests) and the nearest miss.
+    #[test]
+    fn the_dlc_scenario_names_the_reading_of_1_6() {
+        let s = scenario("dlc");
+        let t = s.readings.tables(&s.machine);
+        assert_eq!(t.dlc.len(), 12);
+        let text = dlc_text(&s.machine, &t.dlc);
+        println!("{text}");
+        assert!(
+            text.contains("Reproduces DLC = 1.6 (rounds to it, within 0.05): all_in_phase steady_state derived peak F / G (tire) = 1.62427; the nearest other: front_axle steady_state derived peak F / G (tire) = 1.33142."),
+            "{text}"
+        );
+    }
+
+    /// The damping table of `sensitivity-damping`: 24 readings on the machine and 24 at k = 4e5 N/m,
+    /// and the two nearest to 128 % and 12.8 % (pinned to closed forms in the model's tests).
+    #[test]
+    fn the_damping_scenario_names_the_nearest_readings() {
+        let s = scenario("sensitivity-damping");
+        let t = s.readings.tables(&s.machine);
+        assert_eq!(t.damping.len(), 48);
+        let text = damping_text(&t.damping, true);
+        println!("{text}");
+        assert!(
+            text.contains("Nearest to 128.000 %: k = 2.5000e6 N/m both_axles from_rest derived accel_m_s2 A_low / A_high = 126.318 %."),
+            "{text}"
+        );
+        assert!(
+            text.contains(
+                "k = 400000 N/m front_axle from_rest printed_eq7 accel_m_s2 (A_low - A_high) / A_high = 12.7812 %."
+            ),
+            "{text}"
+        );
+        let short = damping_text(&t.damping, false);
+        assert_eq!(short.matches("| 400000 |").count(), 0, "{short}");
+        assert_eq!(text.matches("| 400000 |").count(), 24, "{text}");
+    }
+}

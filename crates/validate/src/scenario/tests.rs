@@ -218,3 +218,49 @@ peak_dlc = 1.6
     assert_eq!(d.cases[0].machine.c_n_s_m, 800.0);
     assert_eq!(d.reference, vec![(Quantity::PeakDlc, 1.6)]);
 }
+
+/// Fig. 3 around the machine's own k: 0.5 k .. 1.5 k with the twin at both ends and the middle.
+#[test]
+fn the_machine_stiffness_sweep_spans_half_to_one_and_a_half_k() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/scenarios");
+    let s = load(&dir.join("sensitivity-stiffness-machine.toml"), None).unwrap();
+    let sweep = s.sweep.as_ref().unwrap();
+    let k = s.machine.k_n_m;
+    assert_eq!(sweep.parameter, SweepParameter::TireStiffness);
+    assert_eq!(sweep.values.first().copied(), Some(0.5 * k));
+    assert_eq!(sweep.values.last().copied(), Some(1.5 * k));
+    let twin: Vec<f64> = sweep
+        .values
+        .iter()
+        .zip(&sweep.twin)
+        .filter(|(_, t)| **t)
+        .map(|(v, _)| *v)
+        .collect();
+    assert_eq!(twin, vec![0.5 * k, k, 1.5 * k]);
+    // The paper's own range is far below it (section 4 against section 3).
+    let paper = load(&dir.join("sensitivity-stiffness.toml"), None).unwrap();
+    let top = paper.sweep.as_ref().unwrap().values.last().copied().unwrap();
+    assert!(top < 0.2 * k, "{top}");
+}
+
+#[test]
+fn readings_are_named_and_need_their_runs() {
+    let bad_name = GOOD.replace("[machine_overrides]", "readings = [\"dlc16\"]\n[machine_overrides]");
+    let dir = dir_with(&[("s.toml", &bad_name)]);
+    let e = load(&dir.join("s.toml"), None).unwrap_err().to_string();
+    assert!(
+        e.contains("readings") && e.contains("`dlc16` is not one of dlc, damping_amplitude"),
+        "{e}"
+    );
+    let no_sweep = GOOD.replace(
+        "[machine_overrides]",
+        "readings = [\"damping_amplitude\"]\n[machine_overrides]",
+    );
+    let dir = dir_with(&[("s.toml", &no_sweep)]);
+    let e = load(&dir.join("s.toml"), None).unwrap_err().to_string();
+    assert!(e.contains("readings") && e.contains("[sweep] over c_n_s_m"), "{e}");
+    let ok = GOOD.replace("[machine_overrides]", "readings = [\"dlc\"]\n[machine_overrides]");
+    let dir = dir_with(&[("s.toml", &ok)]);
+    let s = load(&dir.join("s.toml"), None).unwrap();
+    assert_eq!(s.readings.kinds, vec![super::PaperReading::Dlc]);
+}
