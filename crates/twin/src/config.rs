@@ -31,7 +31,23 @@ pub struct TwinConfig {
     pub tires: TireModel,
     /// Keep every n-th step in the output trace (1: every step).
     pub sample_every: usize,
+    /// Roll added to the initial state, rad: th2(0) = initial th2 + this (default 0). On a
+    /// left/right-symmetric road the symmetric motion of the unilateral twin is unstable once
+    /// wheels leave the road (roll grows by e^(lambda t) from whatever breaks the symmetry); a seed
+    /// far above the solver's own asymmetry (~3e-10 rad in the first 0.1 s) makes that start a
+    /// known value rather than round-off: [`SYMMETRIC_ROLL_SEED_RAD`]. See `docs/paper-fidelity.md`,
+    /// *Roll of the unilateral twin*.
+    pub roll_seed_rad: f64,
 }
+
+/// The roll seed for unilateral runs on left/right-symmetric inputs, rad: 1 urad, a corner height
+/// difference l th2 = 1 um, 10^4 times the solver's own asymmetry after 0.1 s (th2 = -1.2e-10 rad,
+/// deterministic) and far below any real machine's. With it the peak roll of `forced-sine`'s
+/// unilateral twin is 1.0603e-2 rad; round-off-size perturbations of the start move it by < 1e-7,
+/// a 3e-10 rad change of the seed by 4.3e-3 (`tests/roll_instability.rs`). The growth rate is the
+/// physical finding; the saturated peak depends on the integrator (an independent RK4 of the same
+/// body gives 1.8e-2 rad) and is good to a digit or two.
+pub const SYMMETRIC_ROLL_SEED_RAD: f64 = 1e-6;
 
 impl TwinConfig {
     /// rapier's substep h = dt / substeps, s, computed as rapier does (`base_dt / num_substeps`):
@@ -61,6 +77,7 @@ impl Default for TwinConfig {
             heightfield_cell_m: DEFAULT_HEIGHTFIELD_CELL_M,
             tires: TireModel::Linear,
             sample_every: 1,
+            roll_seed_rad: 0.0,
         }
     }
 }

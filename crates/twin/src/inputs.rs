@@ -35,6 +35,15 @@ pub(crate) fn check_inputs(
     if config.sample_every == 0 {
         return Err(invalid("sample_every", "must be >= 1, found 0"));
     }
+    if !config.roll_seed_rad.is_finite() || config.roll_seed_rad.abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(invalid(
+            "roll_seed_rad",
+            format!(
+                "must be finite and below pi/2 in magnitude, found {}",
+                config.roll_seed_rad
+            ),
+        ));
+    }
     if initial.q.iter().chain(initial.qd.iter()).any(|x| !x.is_finite()) {
         return Err(invalid(
             "initial",

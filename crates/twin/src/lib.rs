@@ -64,7 +64,7 @@ mod stability;
 mod world;
 
 pub use angles::pitch_roll_rates;
-pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, TireModel, TwinConfig};
+pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig};
 pub use error::TwinError;
 pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField};
 pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};

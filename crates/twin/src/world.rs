@@ -140,7 +140,8 @@ impl Twin {
 
         // The chassis at q(0), q'(0).
         let v = machine.speed_m_s;
-        let pose0 = BodyPose::from_q(0.0, initial.q);
+        let [z0, th1_0, th2_0] = initial.q;
+        let pose0 = BodyPose::from_q(0.0, [z0, th1_0, th2_0 + config.roll_seed_rad]);
         let [qx, qy, qz, qw] = pose0.quaternion_xyzw;
         let omega0 = omega_for_rates(&pose0, initial.qd[1], initial.qd[2]);
         let chassis = bodies.insert(
