@@ -30,6 +30,12 @@
 //!   deflections and tire forces. The initial state is q(0), q'(0) with the road already at its
 //!   t = 0 height; tire force = static load (lever rule) - k delta - c delta', for both variants
 //!   (the paper defines no other per-tire force).
+//! - [`CrestFinder`]: the crest of a signal of an exact response between its samples, by the exact
+//!   model re-run around each candidate (the reports' peaks are the continuous response's).
+//! - [`steady_state`] and [`frequency_response`]: the exact steady state under sinusoidal road
+//!   inputs, H(i w) = (K - w^2 M + i w C)^-1 (Kr + i w Cr).
+//! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
+//!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!
 //! Nothing assumes l1 = l2: for l1 != l2 heave and pitch couple through K[z, th1] = 2 k (l1 - l2).
 //!
