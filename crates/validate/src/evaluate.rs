@@ -1,9 +1,13 @@
 //! From the runs of a scenario to its rows: each quantity of its `outputs`, analytic beside twin, with
 //! the scenario's checks applied.
 
-use ridecheck_machine::{Coord, Quantity, SweepParameter, Trace, Wheel};
+mod crests;
 
-use crate::compare::{dlc, history_error, peak, peak_like, relative_error, rms};
+use ridecheck_machine::{Coord, Quantity, Side, SweepParameter, Trace, Wheel};
+use ridecheck_model::Signal;
+
+use self::crests::{AnalyticCrests, signed_peak, twin_extremes};
+use crate::compare::{dlc, history_error, over_peak, relative_error, rms};
 use crate::identify::nearest_pulsation;
 use crate::run::CaseResult;
 use crate::scenario::{CheckSpec, ErrorKind, Scenario};
@@ -126,6 +130,10 @@ pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
         }
     }
     sweep_rows(scenario, results, &mut rows);
+    // The section-4 readings the scenario asks for (computed once, kept by the scenario).
+    if !scenario.readings.is_empty() {
+        scenario.readings.tables(&scenario.machine);
+    }
     for row in &mut rows {
         if let Some((_, v)) = scenario.reference.iter().find(|(q, _)| *q == row.quantity) {
             row.paper = Some(*v);
@@ -203,21 +211,31 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     }
     let a = &r.analytic;
     let t = &a.t_s;
+    let crests = AnalyticCrests::new(r);
+    let twin_crests = r.twin.as_ref().map(|tw| &tw.crests);
     // Time histories, per coordinate.
     let wants_max = scenario.wants(Quantity::MaxErrorOverPeak);
     let wants_nrms = scenario.wants(Quantity::NrmsError);
     for c in Coord::ALL {
         let i = c.index();
+        let wants_peak = scenario.wants(peak_of(c));
+        if !(wants_max || wants_nrms || wants_peak) {
+            continue;
+        }
+        let signal = Signal::Coordinate(c);
         let xa = a.q_series(i);
         let xb = twin_trace.map(|tr| tr.q_series(i));
+        let ea = crests.extremes(signal);
+        let eb = twin_crests.map(|tc| twin_extremes(tc, signal));
         if (wants_max || wants_nrms)
-            && let Some(xb) = &xb
+            && let (Some(xb), Some(eb)) = (&xb, &eb)
         {
             let e = history_error(t, &xa, xb);
             if wants_max {
-                let mut row = Row::new(Quantity::MaxErrorOverPeak, e.reference_peak, Some(e.other_peak));
+                // The largest sampled error over the continuous peak |q| of the analytic model.
+                let mut row = Row::new(Quantity::MaxErrorOverPeak, ea.abs_peak(), Some(eb.abs_peak()));
                 row.coordinate = Some(c);
-                row.metric_error = Some(e.max_error_over_peak);
+                row.metric_error = Some(over_peak(e.max_abs_error, ea.abs_peak()));
                 row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
                 rows.push(row);
             }
@@ -228,9 +246,9 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
                 rows.push(row);
             }
         }
-        if scenario.wants(peak_of(c)) {
-            let pa = peak(t, &xa);
-            let pb = xb.as_ref().map(|xb| peak_like(pa, &twin_trace.expect("twin").t_s, xb));
+        if wants_peak {
+            let (side, pa) = signed_peak(&ea);
+            let pb = eb.map(|e| e.on(side));
             let mut row = Row::new(peak_of(c), pa.value, pb.map(|p| p.value));
             row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
             rows.push(row);
@@ -239,8 +257,9 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     // Vertical acceleration of the centre of mass (Fig. 5).
     let acc = |tr: &Trace| tr.qdd.iter().map(|q| q[0]).collect::<Vec<f64>>();
     if scenario.wants(Quantity::PeakAccel) {
-        let pa = peak(t, &acc(a));
-        let pb = twin_trace.map(|tr| peak_like(pa, &tr.t_s, &acc(tr)));
+        let signal = Signal::Acceleration(Coord::Heave);
+        let (side, pa) = signed_peak(&crests.extremes(signal));
+        let pb = twin_crests.map(|tc| twin_extremes(tc, signal).on(side));
         let mut row = Row::new(Quantity::PeakAccel, pa.value, pb.map(|p| p.value));
         row.at_s = Some((pa.t_s, pb.map(|p| p.t_s)));
         rows.push(row);
@@ -252,19 +271,25 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
             twin_trace.map(|tr| rms(&acc(tr))),
         ));
     }
-    // Dynamic load coefficient per tire (eq. 9).
+    // Dynamic load coefficient per tire (eq. 9): the peak total force (continuous) over the static
+    // load, and the RMS dynamic force over it (on the samples).
     for w in Wheel::ALL {
         let i = w.index();
-        let f = |tr: &Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
-        let da = dlc(t, &f(a), a.static_load_n[i]);
-        let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
+        let signal = Signal::TireForce(w);
         if scenario.wants(Quantity::PeakDlc) {
-            let mut row = Row::new(Quantity::PeakDlc, da.peak, db.map(|d| d.peak));
+            let da = crests.on(signal, Side::Max);
+            let db = twin_crests.map(|tc| twin_extremes(tc, signal).max);
+            let g_a = a.static_load_n[i];
+            let g_b = twin_trace.map_or(g_a, |tr| tr.static_load_n[i]);
+            let mut row = Row::new(Quantity::PeakDlc, da.value / g_a, db.map(|d| d.value / g_b));
             row.tire = Some(w);
-            row.at_s = Some((da.t_peak_s, db.map(|d| d.t_peak_s)));
+            row.at_s = Some((da.t_s, db.map(|d| d.t_s)));
             rows.push(row);
         }
         if scenario.wants(Quantity::RmsDlc) {
+            let f = |tr: &Trace| tr.tire_force_n.iter().map(|f| f[i]).collect::<Vec<f64>>();
+            let da = dlc(t, &f(a), a.static_load_n[i]);
+            let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
             let mut row = Row::new(Quantity::RmsDlc, da.rms_dynamic, db.map(|d| d.rms_dynamic));
             row.tire = Some(w);
             rows.push(row);
@@ -311,141 +336,4 @@ fn sweep_rows(scenario: &Scenario, results: &[CaseResult], rows: &mut Vec<Row>) 
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::ScenarioReport;
-    use crate::run::{CaseResult, RunOptions, identify_twin, twin_config};
-    use ridecheck_machine::{HeightGrid, Scene, Trace};
-    use ridecheck_model::{Matrices, Variant, modes, response};
-    use ridecheck_twin::{FieldError, TwinRun};
-    use std::path::Path;
-
-    /// A stand-in twin: the exact response with every signal scaled by `1 + eps`, so that each
-    /// relative error is eps by construction.
-    fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
-        s.cases
-            .iter()
-            .map(|c| {
-                let dt = 1e-3;
-                let analytic = response(&c.machine, Variant::Derived, &c.terrain, c.initial, c.duration_s, dt);
-                let scale = |v: &Vec<[f64; 3]>| v.iter().map(|x| x.map(|y| y * (1.0 + eps))).collect();
-                let trace = Trace {
-                    q: scale(&analytic.q),
-                    qd: scale(&analytic.qd),
-                    qdd: scale(&analytic.qdd),
-                    ..analytic.clone()
-                };
-                let m = modes(&Matrices::new(&c.machine, Variant::Derived));
-                let identified = s.wants_modes().then(|| identify_twin(&trace, dt, &m));
-                CaseResult {
-                    case: c.clone(),
-                    modes: m,
-                    printed_modes: modes(&Matrices::new(&c.machine, Variant::PrintedEq7)),
-                    analytic,
-                    twin: Some(TwinRun {
-                        trace,
-                        scene: Scene::default(),
-                        heightfield: HeightGrid {
-                            x0_m: 0.0,
-                            dx_m: 1.0,
-                            nx: 0,
-                            y0_m: 0.0,
-                            dy_m: 1.0,
-                            ny: 0,
-                            heights_m: Vec::new(),
-                        },
-                        field_error: FieldError::default(),
-                    }),
-                    identified,
-                    assumptions: Vec::new(),
-                    unilateral: None,
-                    twin_config: twin_config(s, &RunOptions::default()),
-                    output_dt_s: dt,
-                    wall_s: 0.0,
-                }
-            })
-            .collect()
-    }
-
-    fn scenario(name: &str) -> Scenario {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/scenarios");
-        crate::scenario::load(&dir.join(format!("{name}.toml")), None).unwrap()
-    }
-
-    /// A 1e-3 error passes the 5e-3 checks of pitch and fails the 2e-5 / 5e-5 checks of heave and
-    /// acceleration of `bump-front-axle.toml`; roll stays zero in both models, within its absolute
-    /// 1e-6.
-    #[test]
-    fn scaled_twin_gives_the_scale_as_error() {
-        let s = scenario("bump-front-axle");
-        let results = fake_results(&s, 1e-3);
-        let rows = evaluate(&s, &results);
-        let row = rows
-            .iter()
-            .find(|r| r.quantity == Quantity::MaxErrorOverPeak && r.coordinate == Some(Coord::Heave))
-            .unwrap();
-        assert!((row.metric_error.unwrap() - 1e-3).abs() < 1e-12, "{row:?}");
-        let verdicts: Vec<(String, bool)> = rows
-            .iter()
-            .filter_map(|r| r.verdict.as_ref().map(|v| (r.label(), v.pass)))
-            .collect();
-        let expected = [
-            ("max_error_over_peak (heave)", false),
-            ("nrms_error (heave)", false),
-            ("peak_z_m", false),
-            ("max_error_over_peak (pitch)", true),
-            ("nrms_error (pitch)", true),
-            ("peak_pitch_rad", true),
-            ("peak_roll_rad", true),
-            ("peak_accel_m_s2", false),
-            ("rms_accel_m_s2", false),
-        ]
-        .map(|(l, p)| (l.to_string(), p));
-        assert_eq!(verdicts, expected);
-        for r in rows.iter().filter(|r| r.verdict.is_some()) {
-            let v = r.verdict.as_ref().unwrap();
-            let want = if r.quantity == Quantity::PeakRoll { 0.0 } else { 1e-3 };
-            assert!((v.error - want).abs() < 1e-12, "{}: {v:?}", r.label());
-        }
-        let report = ScenarioReport {
-            scenario: s,
-            results,
-            rows,
-        };
-        let text = crate::report::terminal(&report);
-        println!("{text}");
-        assert!(
-            text.starts_with("== bump-front-axle [Fig. 5 c)]  FAIL  (9 checks, 5 failed)\n"),
-            "{text}"
-        );
-        assert!(text.contains("\n   FAILED peak_accel_m_s2: error "), "{text}");
-        assert!(!text.contains("FAILED peak_pitch_rad"), "{text}");
-    }
-
-    #[test]
-    fn a_large_error_fails_the_check() {
-        let s = scenario("free-damped");
-        let results = fake_results(&s, 0.1);
-        let rows = evaluate(&s, &results);
-        let failed: Vec<&Row> = rows.iter().filter(|r| r.failed()).collect();
-        assert!(failed.iter().any(|r| r.quantity == Quantity::MaxErrorOverPeak));
-        // The modes of a scaled response are the same modes: those checks pass.
-        let pulsations: Vec<&Row> = rows
-            .iter()
-            .filter(|r| matches!(r.quantity, Quantity::Pulsation(_)))
-            .collect();
-        assert_eq!(pulsations.len(), 3);
-        assert!(
-            pulsations.iter().all(|r| r.verdict.as_ref().is_some_and(|v| v.pass)),
-            "{pulsations:#?}"
-        );
-        let report = ScenarioReport {
-            scenario: s,
-            results,
-            rows,
-        };
-        println!("{}", crate::report::terminal(&report));
-        let doc = crate::report::json(&[report], &ridecheck_machine::Machine::paper_mmt45(), Vec::new());
-        assert!(doc["checks"].as_array().unwrap().iter().any(|c| c["pass"] == false));
-    }
-}
+mod tests;
