@@ -3,7 +3,7 @@
 //! and runs.
 
 use ridecheck_machine::{InitialState, Machine, Terrain, Trace};
-use ridecheck_twin::{TireModel, TwinConfig};
+use ridecheck_twin::{SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig};
 
 use crate::decoupling::{is_symmetric, roll_decoupled};
 use crate::lift_off::tires_push_only;
@@ -62,7 +62,10 @@ impl CheckRun {
         out
     }
 
-    /// The input of this run, from the scenario's own (linear) run.
+    /// The input of this run, from the scenario's own (linear) run. On a left/right-symmetric input
+    /// the unilateral run starts from the roll seed [`SYMMETRIC_ROLL_SEED_RAD`]: once wheels leave
+    /// the road its symmetric motion is unstable in roll (a physical instability, see
+    /// `docs/paper-fidelity.md`), so without a seed the roll it reaches would grow from round-off.
     pub fn input(self, terrain: &Terrain, initial: InitialState, config: &TwinConfig) -> TwinInput {
         match self {
             CheckRun::Unilateral => TwinInput {
@@ -70,6 +73,11 @@ impl CheckRun {
                 initial,
                 config: TwinConfig {
                     tires: TireModel::Unilateral,
+                    roll_seed_rad: if is_symmetric(terrain, &initial) {
+                        SYMMETRIC_ROLL_SEED_RAD
+                    } else {
+                        0.0
+                    },
                     ..*config
                 },
             },
@@ -220,6 +228,23 @@ mod tests {
         let uni = CheckRun::Unilateral.input(&bump(), rolling, &config);
         assert_eq!((uni.terrain, uni.initial), (bump(), rolling));
         assert_eq!(uni.config.tires, TireModel::Unilateral);
+        // A right-track bump is not symmetric: no seed; a sine road on both tracks is, and is seeded.
+        assert_eq!(uni.config.roll_seed_rad, 0.0);
+        let sine = Terrain::Sinusoid {
+            amplitude_m: 0.2,
+            wavelength_m: 6.0,
+            start_x_m: 0.0,
+            crest_angle_rad: 0.0,
+        };
+        let seeded = CheckRun::Unilateral.input(&sine, InitialState::REST, &config);
+        assert_eq!(seeded.config.roll_seed_rad, SYMMETRIC_ROLL_SEED_RAD);
+        assert_eq!(
+            CheckRun::Small
+                .input(&sine, InitialState::REST, &config)
+                .config
+                .roll_seed_rad,
+            0.0
+        );
         let small = CheckRun::Small.input(&bump(), rolling, &config);
         assert_eq!(small.config, config);
         assert_eq!(small.initial.qd[2], LINEARITY_SCALE);
