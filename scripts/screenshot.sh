@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Takes a screenshot of a recording in the Rerun viewer, as a person would see it on opening the file.
 #
-# Usage: scripts/screenshot.sh [RECORDING.rrd] [OUT.png]
+# Usage: [VIEWER=0.46.1] [WINDOW_SIZE=1600x900] scripts/screenshot.sh [RECORDING.rrd] [OUT.png]
 #   default: recordings/bump-front-right.rrd -> docs/screenshot-bump-front-right.png
 #
-# Runs the native viewer of rerun-sdk==0.36.3 (the venv of .ci/verify-recordings, installed if
-# missing) under a virtual X display with software Vulkan: needs the Debian packages xvfb, xauth and
+# Runs the native viewer of rerun-sdk==$VIEWER (default 0.36.3, the version that writes the files;
+# 0.46.1 is the newest tested; the venvs of .ci/verify-recordings, installed if missing) under a virtual X display with software Vulkan: needs the Debian packages xvfb, xauth and
 # mesa-vulkan-drivers (installed with apt-get when missing). The viewer writes the PNG after about
 # ten seconds and then panics on shutdown ("Failed to take store hub", exit code 102), so success is
 # judged by the PNG, not by the exit code. While it runs the viewer listens on port 9876.
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 rrd=${1:-recordings/bump-front-right.rrd}
 png=${2:-docs/screenshot-bump-front-right.png}
-venv=${RIDECHECK_VENV:-$HOME/.cache/ridecheck/venv}
+viewer=${VIEWER:-0.36.3}
 export CI=true
 
 if [ ! -f "$rrd" ]; then
@@ -32,19 +32,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-# The venv of .ci/verify-recordings (created there if missing).
-RIDECHECK_VENV=$venv .ci/verify-recordings --install-only
+# The venv of .ci/verify-recordings for that version (created there if missing).
+venv=$(.ci/verify-recordings --venv-of "$viewer")
 mkdir -p "$(dirname "$png")"
+log=${TMPDIR:-/tmp}/ridecheck-screenshot-$$.log
 rm -f "$png"
 set +e
 xvfb-run -a -s "-screen 0 3840x2160x24" \
-  "$venv/bin/rerun" --screenshot-to "$png" --window-size "${WINDOW_SIZE:-1600x900}" "$rrd" >/tmp/ridecheck-screenshot.log 2>&1
+  "$venv/bin/rerun" --screenshot-to "$png" --window-size "${WINDOW_SIZE:-1600x900}" "$rrd" >"$log" 2>&1
 status=$?
 set -e
 if [ -s "$png" ]; then
-  echo "screenshot: $png ($(stat -c %s "$png") bytes; viewer exit code $status, 102 is its known shutdown panic)"
+  echo "screenshot: $png ($(stat -c %s "$png") bytes; viewer $viewer exit code $status, 102 is the known shutdown panic of 0.36)"
+  rm -f "$log"
 else
   echo "screenshot: no PNG written (viewer exit code $status); log:" >&2
-  tail -20 /tmp/ridecheck-screenshot.log >&2
+  tail -20 "$log" >&2
   exit 1
 fi
