@@ -165,22 +165,26 @@ pub enum Focus {
     Coord(Coord),
     /// The vertical acceleration z'' of the centre of mass.
     Accel,
+    /// The load of each tire: total force over static load F/G, the quantity of eq. (9).
+    TireLoad,
 }
 
 impl Focus {
     /// Every focus, in the order of the file format's documentation.
-    pub const ALL: [Focus; 4] = [
+    pub const ALL: [Focus; 5] = [
         Focus::Coord(Coord::Heave),
         Focus::Coord(Coord::Pitch),
         Focus::Coord(Coord::Roll),
         Focus::Accel,
+        Focus::TireLoad,
     ];
 
-    /// The name in scenario files: `heave`, `pitch`, `roll`, `accel`.
+    /// The name in scenario files: `heave`, `pitch`, `roll`, `accel`, `tire_load`.
     pub fn name(self) -> &'static str {
         match self {
             Focus::Coord(c) => c.name(),
             Focus::Accel => "accel",
+            Focus::TireLoad => "tire_load",
         }
     }
 

@@ -11,12 +11,12 @@ use rerun::RecordingStream;
 use rerun::blueprint::components::{ContainerKind, PanelState};
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, RecordingId};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimeAxis, TimePanelBlueprint, ViewBlueprint, ViewContents,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, PlotLegend, TimePanelBlueprint, ViewBlueprint, ViewContents,
     ViewportBlueprint,
 };
 use rerun::external::re_sdk_types::blueprint::components as bpc;
 
-use crate::layout::{Node, layout};
+use crate::layout::{Contents, Legend, Node, layout};
 use crate::{RecordError, RecordingContent};
 
 /// Ids of containers and views: UUID-shaped (the viewer reads `/view/<uuid>`), derived from the
@@ -61,6 +61,14 @@ fn rerun_err(e: impl std::fmt::Display) -> RecordError {
     RecordError::rerun("blueprint", e)
 }
 
+/// The query expressions of a view's contents: `$origin/**`, or `+ <path>` per entity.
+pub fn query_expressions(contents: &Contents) -> Vec<String> {
+    match contents {
+        Contents::Subtree => vec!["$origin/**".to_string()],
+        Contents::Entities(paths) => paths.iter().map(|p| format!("+ {p}")).collect(),
+    }
+}
+
 /// Logs `node` into the blueprint stream; returns its blueprint path.
 fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, RecordError> {
     match node {
@@ -68,13 +76,14 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
             class,
             name,
             origin,
+            contents,
             eye,
-            whole_range,
+            legend,
         } => {
             let path = format!("view/{}", ids.next());
             bp.log(
                 format!("{path}/ViewContents"),
-                &ViewContents::new([bpc::QueryExpression("$origin/**".into())]),
+                &ViewContents::new(query_expressions(contents).into_iter().map(|q| bpc::QueryExpression(q.into()))),
             )
             .map_err(rerun_err)?;
             bp.log(
@@ -84,16 +93,13 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
                     .with_space_origin(origin.as_str()),
             )
             .map_err(rerun_err)?;
-            if *whole_range {
-                let whole = rerun::datatypes::TimeRange {
-                    start: rerun::datatypes::TimeRangeBoundary::Infinite,
-                    end: rerun::datatypes::TimeRangeBoundary::Infinite,
-                };
-                bp.log(
-                    format!("{path}/TimeAxis"),
-                    &TimeAxis::new().with_view_range(bpc::TimeRange(whole)),
-                )
-                .map_err(rerun_err)?;
+            let plot_legend = match legend {
+                Legend::Default => None,
+                Legend::Corner(corner) => Some(PlotLegend::new().with_corner(*corner)),
+                Legend::Hidden => Some(PlotLegend::new().with_visible(false)),
+            };
+            if let Some(plot_legend) = plot_legend {
+                bp.log(format!("{path}/PlotLegend"), &plot_legend).map_err(rerun_err)?;
             }
             if let Some(eye) = eye {
                 bp.log(

@@ -1,8 +1,9 @@
-//! Charts beside the time series: bars of one quantity per model (`bars/<name>/<label>`, the
-//! eigen scenario's pulsations) and sweep curves (`sweeps/<name>/<label>`, Fig. 3 and 4) on a
-//! timeline of their parameter, each with its table (`tables/<name>`).
+//! Charts beside the time series, all static (they show on any timeline): bars of one quantity per
+//! model (`bars/<name>/<label>`, the eigen scenario's pulsations by mode) and sweeps
+//! (`sweeps/<name>/<label>`, Fig. 3 and 4) as bars at each parameter value, each with its table
+//! (`tables/<name>`).
 
-use rerun::{BarChart, RecordingStream, Scalars, SeriesLines, SeriesPoints, TextDocument, TimeColumn};
+use rerun::{BarChart, RecordingStream, TextDocument};
 
 use crate::style::Palette;
 use crate::{Bars, RecordError, Sweep};
@@ -16,13 +17,21 @@ pub fn bars_path(name: &str, label: &str) -> String {
     format!("bars/{name}/{label}")
 }
 
+/// Share of the unit between categories that the grouped bars of one category fill together.
+const BARS_FILL: f64 = 0.8;
+
+/// Offsets from its category's x (category k at x = k) of the bars of each of `n` series, and
+/// their width: the series side by side within [`BARS_FILL`] of a unit, the first on the left.
+pub fn bars_geometry(n: usize) -> (Vec<f64>, f64) {
+    let width = BARS_FILL / n.max(1) as f64;
+    let offsets = (0..n).map(|s| width * (s as f64 + 0.5) - 0.5 * BARS_FILL).collect();
+    (offsets, width)
+}
+
 /// Logs `bars` as grouped bars, one colour per series, and their table.
 pub fn log_bars(rec: &RecordingStream, bars: &Bars, palette: &Palette) -> Result<(), RecordError> {
-    let n = bars.series.len().max(1) as f64;
-    // Grouped bars: category k at x = k, the models side by side within 0.8 of a unit.
-    let width = 0.8 / n;
-    for (s, (series, values)) in bars.series.iter().enumerate() {
-        let offset = -0.4 + width * (s as f64 + 0.5);
+    let (offsets, width) = bars_geometry(bars.series.len());
+    for ((series, values), offset) in bars.series.iter().zip(offsets) {
         let abscissa: Vec<f64> = (0..values.len()).map(|k| k as f64 + offset).collect();
         rec.log_static(
             bars_path(&bars.name, &series.label()),
@@ -56,40 +65,37 @@ pub fn log_bars(rec: &RecordingStream, bars: &Bars, palette: &Palette) -> Result
         .map_err(rerun_err)
 }
 
-/// Largest power of ten used to put a sweep's parameter on an integer timeline.
-const MAX_SWEEP_SCALE_EXPONENT: i32 = 6;
-/// Relative closeness to an integer at which a scaled parameter value counts as an integer.
-const SWEEP_INTEGER_TOLERANCE: f64 = 1e-9;
+/// Share of the smallest step between parameter values that the bars of one value fill together
+/// (the rest is the gap between neighbouring values).
+const SWEEP_BAR_FILL: f64 = 0.8;
 
-/// The timeline of a sweep: a sequence timeline named after the parameter whose ticks are the
-/// parameter values times 10^e, e the smallest exponent (0..=6) that makes all of them integers
-/// (the timeline is then named `<parameter>_x1e<e>`). Returns (timeline name, scale factor).
-pub fn sweep_timeline(sweep: &Sweep) -> (String, f64) {
-    let values: Vec<f64> = sweep
+/// Positions and width of the bars of a sweep: the bars of series `s` (of `n`) at each parameter
+/// value x sit side by side within [`SWEEP_BAR_FILL`] of the smallest step between values, the
+/// first series on the left. Returns (offset of each series, bar width), in the parameter's unit.
+pub fn sweep_bar_geometry(sweep: &Sweep) -> (Vec<f64>, f64) {
+    let mut xs: Vec<f64> = sweep
         .series
         .iter()
         .flat_map(|(_, pts)| pts.iter().map(|p| p.0))
         .collect();
-    for e in 0..=MAX_SWEEP_SCALE_EXPONENT {
-        let scale = 10f64.powi(e);
-        let integral = values.iter().all(|&x| {
-            let y = x * scale;
-            (y - y.round()).abs() <= SWEEP_INTEGER_TOLERANCE * y.abs().max(1.0)
-        });
-        if integral {
-            let name = if e == 0 {
-                sweep.parameter.key().to_string()
-            } else {
-                format!("{}_x1e{e}", sweep.parameter.key())
-            };
-            return (name, scale);
-        }
-    }
-    let scale = 10f64.powi(MAX_SWEEP_SCALE_EXPONENT);
-    (
-        format!("{}_x1e{MAX_SWEEP_SCALE_EXPONENT}", sweep.parameter.key()),
-        scale,
-    )
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let step = xs
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    // A single value: bars as wide as a tenth of it (or 1 at zero), so they still show.
+    let step = if step.is_finite() {
+        step
+    } else {
+        xs.first().map_or(1.0, |x| (0.1 * x.abs()).max(f64::MIN_POSITIVE))
+    };
+    let n = sweep.series.len().max(1);
+    let width = SWEEP_BAR_FILL * step / n as f64;
+    let offsets = (0..n)
+        .map(|s| width * (s as f64 + 0.5) - 0.5 * SWEEP_BAR_FILL * step)
+        .collect();
+    (offsets, width)
 }
 
 /// Entity path of one model's sweep series: `sweeps/p_heave_rad_s_vs_k_n_m/twin`.
@@ -97,38 +103,31 @@ pub fn sweep_path(name: &str, label: &str) -> String {
     format!("sweeps/{name}/{label}")
 }
 
-/// Logs the curves of `sweep` of `scenario`, one series per model on the parameter's timeline,
-/// and its table.
-pub fn log_sweep(rec: &RecordingStream, scenario: &str, sweep: &Sweep, palette: &Palette) -> Result<(), RecordError> {
+/// Logs the curves of `sweep` as static bars, one series per model, at the parameter values (in
+/// the parameter's unit) on the bar chart's x axis, and its table.
+///
+/// Static rather than on a timeline of the parameter: the viewer has one active timeline per
+/// recording (0.36 and 0.46 alike; a view cannot pick its own), so a sweep on a timeline of its own
+/// left the time histories on `sim_time` empty and in error, or the other way round.
+pub fn log_sweep(rec: &RecordingStream, sweep: &Sweep, palette: &Palette) -> Result<(), RecordError> {
     let name = sweep.name();
-    let (timeline, scale) = sweep_timeline(sweep);
-    let timeline_name = rerun::TimelineName::try_new(&timeline).map_err(|e| RecordError::Invalid {
-        scenario: scenario.to_string(),
-        reason: format!("sweep `{name}`: timeline `{timeline}`: {e}"),
-    })?;
+    let (offsets, width) = sweep_bar_geometry(sweep);
     let mut md = format!(
-        "## {}: {} against {}\n\nTimeline `{timeline}` (parameter x {scale}).\n\n| model | {} | {} |\n|---|---|---|\n",
-        name, sweep.quantity, sweep.parameter, sweep.parameter, sweep.quantity
+        "| model | {} | {} |\n|---|---|---|\n",
+        sweep.parameter, sweep.quantity
     );
-    for (series, points) in &sweep.series {
+    for ((series, points), offset) in sweep.series.iter().zip(offsets) {
         let label = series.label();
         let mut points = points.clone();
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let path = sweep_path(&name, &label);
-        let color = palette.color(series);
         rec.log_static(
-            path.as_str(),
-            &[
-                &SeriesLines::new().with_names([label.as_str()]).with_colors([color]) as &dyn rerun::AsComponents,
-                &SeriesPoints::new().with_colors([color]).with_marker_sizes([3.0]),
-            ],
+            sweep_path(&name, &label),
+            &BarChart::new(points.iter().map(|p| p.1).collect::<Vec<_>>())
+                .with_abscissa(points.iter().map(|p| p.0 + offset).collect::<Vec<_>>())
+                .with_widths(std::iter::repeat_n(width as f32, points.len()))
+                .with_color(palette.color(series)),
         )
         .map_err(rerun_err)?;
-        let ticks = points.iter().map(|p| (p.0 * scale).round() as i64);
-        let values = points.iter().map(|p| p.1).collect::<Vec<_>>();
-        let columns = Scalars::new(values).columns_of_unit_batches().map_err(rerun_err)?;
-        rec.send_columns(path.as_str(), [TimeColumn::new_sequence(timeline_name, ticks)], columns)
-            .map_err(rerun_err)?;
         for (x, y) in &points {
             md.push_str(&format!("| {label} | {x} | {y:.6} |\n"));
         }

@@ -162,4 +162,28 @@ impl RecordingContent<'_> {
     pub fn has_errors(&self) -> bool {
         self.runs.iter().any(|r| r.reference.is_some())
     }
+
+    /// The cases of the runs, in the order they first appear (`[None]` for a single-case scenario,
+    /// empty without runs).
+    pub fn cases(&self) -> Vec<Option<&str>> {
+        let mut cases: Vec<Option<&str>> = Vec::new();
+        for run in &self.runs {
+            let case = run.series.case.as_deref();
+            if !cases.contains(&case) {
+                cases.push(case);
+            }
+        }
+        cases
+    }
+
+}
+
+impl<'a> RecordingContent<'a> {
+    /// The runs of `case`, in order.
+    pub fn runs_of(&self, case: Option<&str>) -> Vec<&ModelRun<'a>> {
+        self.runs
+            .iter()
+            .filter(|r| r.series.case.as_deref() == case)
+            .collect()
+    }
 }

@@ -40,7 +40,8 @@ pub fn log_errors(
 ) -> Result<(), RecordError> {
     let color = palette.color(&other.series);
     let label = other.series.label();
-    let name = format!("{label} - {}", reference.series.label());
+    // The legend names the models: a view shows the runs of one case.
+    let name = format!("{} - {}", other.series.model.name(), reference.series.model.name());
     for q in &BODY_QUANTITIES {
         let path = error_path(q.path, &label);
         log_series_style(rec, &path, &name, color, LINE_WIDTH)?;

@@ -63,9 +63,12 @@ pub fn legend_markdown(content: &RecordingContent) -> String {
     if !labels.is_empty() {
         md.push_str(&format!(
             "Models: {}. Each model has one colour everywhere: analytic blue, twin orange, unilateral \
-             green, printed eq. (7) red (cases of a multi-case scenario in shades of their model's colour). \
-             The analytic line is drawn wider: where the models agree it shows as a blue border around the \
-             twin's line.\n\n",
+             green, printed eq. (7) red; in a multi-case scenario each case has its own hue, the analytic \
+             run its dark shade and the twin its light one, and the plots of each case are in a tab of its \
+             own. The analytic line is drawn wider: where the models agree it shows as a darker border \
+             around the twin's line. Each plot's legend sits in a corner its data leave free; a plot whose \
+             data fill every corner has none (its title ends with \"(colours: how to read)\"): the colours \
+             are the ones named here.\n\n",
             labels.iter().map(|l| format!("`{l}`")).collect::<Vec<_>>().join(", ")
         ));
         let pairs: Vec<String> = content
@@ -85,8 +88,10 @@ pub fn legend_markdown(content: &RecordingContent) -> String {
         md.push_str(
             "- Time series on the timeline `sim_time` (s): `heave/<model>` z (m), `pitch/<model>` th1 (rad, nose up +), \
              `roll/<model>` th2 (rad, right side up +), `accel/<model>` z'' of the centre of mass (m/s²); \
-             `error/<q>/<model>` = model - reference; `tires/<wheel>/{road,deflection,force}/<model>` per tire \
-             (wheels front_right, front_left, rear_right, rear_left; force = total vertical force, N).\n",
+             `error/<q>/<model>` = model - reference; `tires/<wheel>/{road,deflection,force,load,lift_off}/<model>` \
+             per tire (wheels front_right, front_left, rear_right, rear_left; force = total vertical force F, N; \
+             load = F/G, the load coefficient of eq. (9), G the static load); the grey line \
+             `tires/<wheel>/{force,load}/static_load` is the static load G (1 in F/G).\n",
         );
         md.push_str(&format!(
             "- 3-D scene `world/` (z up, x = direction of travel, y to the left): the chassis boxes move with each \
@@ -113,13 +118,20 @@ pub fn legend_markdown(content: &RecordingContent) -> String {
         _ => md.push_str("- No heightfield in this scenario.\n"),
     }
     if !content.bars.is_empty() {
-        md.push_str("- Bars `bars/<name>/<model>`: categories at x = 0, 1, 2, ... (see the tables `tables/<name>`).\n");
+        for bars in &content.bars {
+            md.push_str(&format!(
+                "- Bars `bars/{}/<model>`: {} (values in `tables/{}`).\n",
+                bars.name,
+                crate::layout::bars_title(&bars.name, &bars.categories),
+                bars.name
+            ));
+        }
     }
     if !content.sweeps.is_empty() {
         md.push_str(
-            "- Sweeps `sweeps/<name>/<model>`: plotted on their own timeline named after the parameter, on which \
-             the file opens; pick `sim_time` in the time panel for the time histories (their plots are empty \
-             on the parameter timeline). Values in `tables/<name>`.\n",
+            "- Sweeps `sweeps/<name>/<model>`: the swept quantity as bars at each value of the parameter (x axis \
+             in the parameter's unit), the models side by side (analytic left, twin right); static, so they \
+             show beside the time histories of `sim_time`. Values in `tables/<name>`.\n",
         );
     }
     md

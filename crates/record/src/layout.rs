@@ -1,13 +1,23 @@
 //! The layout each file opens on, as a tree of containers and views: the 3-D scene above the
 //! documents on the left; on the right bars and sweeps, the scenario's quantity of interest (its
-//! `focus`) and its error, then every other series in tabs. [`crate::blueprint`] sends the tree.
+//! `focus`) and its error, then every other series in tabs; a multi-case scenario has one tab per
+//! case holding that block for the runs of the case alone. [`crate::blueprint`] sends the tree.
+//!
+//! Every view shows data on the timeline the file opens on: the time series are on `sim_time`,
+//! bars and sweeps are static (the viewer has one active timeline per recording; a view of a
+//! timeline that is not the active one is empty and flagged as an error).
 
-use rerun::blueprint::components::ContainerKind;
+use rerun::blueprint::components::{ContainerKind, Corner2D};
 use ridecheck_machine::Wheel;
 
-use crate::RecordingContent;
-use crate::charts::sweep_timeline;
-use crate::timeseries::{BODY_QUANTITIES, BodyQuantity, TIMELINE, TIRE_QUANTITIES};
+use crate::{ModelRun, RecordingContent};
+use crate::charts::{bars_geometry, bars_path, sweep_bar_geometry, sweep_path};
+use crate::difference::error_series;
+use crate::legend::{BarSeries, PlotData, Plots, place_legends};
+use crate::timeseries::{
+    BODY_QUANTITIES, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, TIMELINE, TIRE_QUANTITIES, TireQuantity,
+    static_load_label,
+};
 
 /// A node of the layout: a container of nodes or a view.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,12 +41,53 @@ pub enum Node {
         name: String,
         /// Space origin (entity path).
         origin: String,
+        /// The entities it shows.
+        contents: Contents,
         /// For a 3-D view: the camera (eye position, look target, tracked entity).
         eye: Option<Eye>,
-        /// For a time series view: show the whole range of the timeline, not the viewer's default
-        /// (on a sequence timeline, a window around the time cursor; on `sim_time`, the whole run).
-        whole_range: bool,
+        /// For a plot: where its legend goes.
+        legend: Legend,
     },
+}
+
+/// The entities a view shows.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Contents {
+    /// Its origin and everything below it (`$origin/**`).
+    Subtree,
+    /// Exactly these entities (paths from the root, `/heave/twin`).
+    Entities(Vec<String>),
+}
+
+impl Contents {
+    /// Whether a view of origin `origin` with these contents shows the entity at `path`.
+    pub fn includes(&self, origin: &str, path: &str) -> bool {
+        match self {
+            Contents::Subtree => {
+                let origin = origin.trim_end_matches('/');
+                path == origin || path.strip_prefix(origin).is_some_and(|rest| rest.starts_with('/'))
+            }
+            Contents::Entities(paths) => paths.iter().any(|p| p == path),
+        }
+    }
+}
+
+/// Where a plot's legend goes ([`crate::legend`] finds the corner).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Legend {
+    /// The viewer's default (views that are not plots).
+    Default,
+    /// In this corner of the plot, which its data leave free.
+    Corner(Corner2D),
+    /// None: the data fill every corner (the title says how to read the plot).
+    Hidden,
+}
+
+impl Legend {
+    /// The legend of a plot whose data leave `corner` free (`None`: no corner is free).
+    pub fn at(corner: Option<Corner2D>) -> Legend {
+        corner.map_or(Legend::Hidden, Legend::Corner)
+    }
 }
 
 /// The camera of a 3-D view: a fixed eye and the point it looks at (world, m).
@@ -85,8 +136,9 @@ fn view(class: &'static str, name: impl Into<String>, origin: impl Into<String>)
         class,
         name: name.into(),
         origin: origin.into(),
+        contents: Contents::Subtree,
         eye: None,
-        whole_range: false,
+        legend: Legend::Default,
     }
 }
 
@@ -99,111 +151,159 @@ fn container(kind: ContainerKind, name: Option<String>, children: Vec<Node>, sha
     }
 }
 
-fn series_view(title: &str, origin: &str) -> Node {
-    view("TimeSeries", title, origin)
+/// A time series view of exactly `entities` (legend entries `names`), whose data are `series`
+/// (one per entity, (time s, value)), kept in `plots` to place its legend.
+fn series_view(
+    plots: &mut Plots,
+    title: &str,
+    origin: &str,
+    entities: Vec<String>,
+    names: Vec<String>,
+    series: Vec<Vec<(f64, f64)>>,
+) -> Node {
+    let contents = Contents::Entities(entities);
+    plots.insert(origin, &contents, PlotData::Lines(series), names);
+    Node::View {
+        class: "TimeSeries",
+        name: title.to_string(),
+        origin: origin.to_string(),
+        contents,
+        eye: None,
+        legend: Legend::Default,
+    }
 }
 
-/// The layout of `content`, and the timeline the time panel starts on.
-pub fn layout(content: &RecordingContent) -> (Node, String) {
-    let has_runs = !content.runs.is_empty();
-    let has_errors = content.has_errors();
-    let focus = BodyQuantity::of(content.focus);
-    let (focus_path, focus_title) = (focus.path, focus.title);
+/// The runs of one case as the layout sees them, with the label of the case's static-load lines.
+struct CaseRuns<'c, 'a> {
+    content: &'c RecordingContent<'a>,
+    runs: Vec<&'c ModelRun<'a>>,
+    static_load: String,
+}
 
-    // Left: the 3-D scene above the documents.
-    let docs = container(
-        ContainerKind::Tabs,
-        None,
-        vec![
-            view("TextDocument", "report", "/report"),
-            view("TextDocument", "how to read", "/legend"),
-            view("TextDocument", "machine", "/machine"),
-        ],
-        Vec::new(),
-    );
-    let mut left = Vec::new();
-    if has_runs || content.heightfield.is_some() {
-        let eye = eye_for(content);
-        left.push(Node::View {
-            class: "3D",
-            name: "3-D scene (z up): twins solid, analytic see-through".to_string(),
-            origin: "/world".to_string(),
-            eye,
-            whole_range: false,
-        });
+impl<'c, 'a> CaseRuns<'c, 'a> {
+    fn of(content: &'c RecordingContent<'a>, case: Option<&str>) -> CaseRuns<'c, 'a> {
+        CaseRuns {
+            content,
+            runs: content.runs_of(case),
+            static_load: static_load_label(case),
+        }
     }
-    left.push(docs);
-    let left_shares = if left.len() == 2 { vec![3.0, 2.0] } else { vec![1.0] };
 
-    // Right: bars and sweeps, then the focus and its error, then the rest in tabs.
-    let mut right = Vec::new();
-    let mut right_shares = Vec::new();
-    for bars in &content.bars {
-        right.push(view(
-            "BarChart",
-            format!("{} ({} at x = 0, 1, ...)", bars.name, bars.categories.join(", ")),
-            format!("/bars/{}", bars.name),
-        ));
-        right_shares.push(2.0);
-        right.push(view(
-            "TextDocument",
-            format!("{} (table)", bars.name),
-            format!("/tables/{}", bars.name),
-        ));
-        right_shares.push(1.0);
+    fn compared(&self) -> impl Iterator<Item = &ModelRun<'a>> {
+        self.runs.iter().copied().filter(|r| r.reference.is_some())
     }
-    for sweep in &content.sweeps {
-        let (timeline, _) = sweep_timeline(sweep);
-        right.push(Node::View {
-            class: "TimeSeries",
-            name: format!("{} against {} (timeline {timeline})", sweep.quantity, sweep.parameter),
-            origin: format!("/sweeps/{}", sweep.name()),
-            eye: None,
-            // The parameter's whole range: all points of the curve.
-            whole_range: true,
-        });
-        right_shares.push(2.0);
+
+    fn names(&self) -> Vec<String> {
+        self.runs.iter().map(|r| r.series.model.name().to_string()).collect()
     }
-    if has_runs {
+
+    fn body(&self, plots: &mut Plots, q: &BodyQuantity, title: &str) -> Node {
+        let entities = self.runs.iter().map(|r| format!("/{}/{}", q.path, r.series.label())).collect();
+        let series = self
+            .runs
+            .iter()
+            .map(|r| (0..r.trace.len()).map(|i| (r.trace.t_s[i], (q.value)(r.trace, i))).collect())
+            .collect();
+        series_view(plots, title, &format!("/{}", q.path), entities, self.names(), series)
+    }
+
+    fn error(&self, plots: &mut Plots, q: &BodyQuantity, title: &str) -> Node {
+        let mut entities = Vec::new();
+        let mut names = Vec::new();
+        let mut series = Vec::new();
+        for r in self.compared() {
+            let Some(reference) = r.reference.and_then(|i| self.content.runs.get(i)) else {
+                continue;
+            };
+            entities.push(format!("/error/{}/{}", q.path, r.series.label()));
+            names.push(format!("{} - {}", r.series.model.name(), reference.series.model.name()));
+            let all: Vec<usize> = (0..reference.trace.len()).collect();
+            let (t, e) = error_series(reference.trace, r.trace, &all, q);
+            series.push(t.into_iter().zip(e).collect());
+        }
+        series_view(plots, title, &format!("/error/{}", q.path), entities, names, series)
+    }
+
+    fn tire(&self, plots: &mut Plots, w: Wheel, q: &TireQuantity) -> Node {
+        let base = format!("/tires/{}/{}", w.name(), q.leaf);
+        let mut entities: Vec<String> = self.runs.iter().map(|r| format!("{base}/{}", r.series.label())).collect();
+        let mut names = self.names();
+        let mut series: Vec<Vec<(f64, f64)>> = self
+            .runs
+            .iter()
+            .map(|r| {
+                (0..r.trace.len())
+                    .map(|i| (r.trace.t_s[i], (q.value)(r.trace, i, w.index())))
+                    .collect()
+            })
+            .collect();
+        // The static load frames the force and the load coefficient (drawn first, beneath the runs).
+        if let Some(first) = self.runs.first()
+            && (q.leaf == FORCE_LEAF || q.leaf == LOAD_LEAF)
+        {
+            entities.insert(0, format!("{base}/{}", self.static_load));
+            names.insert(0, STATIC_LOAD_NAME.to_string());
+            let g = if q.leaf == FORCE_LEAF {
+                first.trace.static_load_n[w.index()]
+            } else {
+                1.0
+            };
+            let t = self.runs.iter().flat_map(|r| [r.trace.t_s.first(), r.trace.t_s.last()]).flatten();
+            series.insert(0, t.map(|&t| (t, g)).collect());
+        }
+        let title = format!("{}: {}", w.name(), q.title);
+        series_view(plots, &title, &base, entities, names, series)
+    }
+
+    /// The focus, its error and the other series of this case's runs, with their row shares.
+    fn block(&self, plots: &mut Plots, compact: bool) -> Vec<(Node, f32)> {
+        let focus = BodyQuantity::of(self.content.focus);
+        let mut rows = Vec::new();
         let mut tabs = Vec::new();
-        // A sweep scenario opens on its parameter timeline, where time series are empty: its time
-        // histories then go to the tabs (titled with their timeline) instead of a row of their own.
-        let sweeping = !content.sweeps.is_empty();
-        let focus = series_view(
-            &format!(
-                "{focus_title}: all models{}",
-                if sweeping { " (timeline sim_time)" } else { "" }
-            ),
-            &format!("/{focus_path}"),
-        );
-        if sweeping {
-            tabs.push(focus);
-        } else {
-            right.push(focus);
-            right_shares.push(2.0);
-        }
-        let compact = !content.bars.is_empty() || sweeping;
-        if has_errors && !compact {
-            right.push(series_view(
-                &format!("error of {focus_title}: model - analytic"),
-                &format!("/error/{focus_path}"),
-            ));
-            right_shares.push(1.2);
-        }
-        for q in &BODY_QUANTITIES {
-            if q.path != focus_path {
-                tabs.push(series_view(q.title, &format!("/{}", q.path)));
+        match focus {
+            Some(q) => {
+                let v = self.body(plots, q, &format!("{}: all models", q.title));
+                // A compact layout (bars or sweeps above) keeps the focus as the first tab.
+                if compact {
+                    tabs.push(v);
+                } else {
+                    rows.push((v, 2.0));
+                    if self.compared().next().is_some() {
+                        rows.push((self.error(plots, q, &format!("error of {}: model - analytic", q.title)), 1.2));
+                    }
+                }
             }
+            None => {
+                // The load of each tire (eq. 9) as the tires sit seen from above, front on top.
+                let load = TIRE_QUANTITIES.iter().find(|q| q.leaf == LOAD_LEAF).expect("the load is a tire quantity");
+                let mut row = |a: Wheel, b: Wheel| {
+                    container(
+                        ContainerKind::Horizontal,
+                        None,
+                        vec![self.tire(plots, a, load), self.tire(plots, b, load)],
+                        vec![1.0, 1.0],
+                    )
+                };
+                rows.push((
+                    container(
+                        ContainerKind::Vertical,
+                        None,
+                        vec![row(Wheel::FrontLeft, Wheel::FrontRight), row(Wheel::RearLeft, Wheel::RearRight)],
+                        vec![1.0, 1.0],
+                    ),
+                    3.0,
+                ));
+            }
+        }
+        let focus_path = focus.map(|q| q.path);
+        for q in BODY_QUANTITIES.iter().filter(|q| Some(q.path) != focus_path) {
+            tabs.push(self.body(plots, q, q.title));
         }
         for w in Wheel::ALL {
             let views = TIRE_QUANTITIES
                 .iter()
-                .map(|q| {
-                    series_view(
-                        &format!("{}: {}", w.name(), q.title),
-                        &format!("/tires/{}/{}", w.name(), q.leaf),
-                    )
-                })
+                .filter(|q| focus.is_some() || q.leaf != LOAD_LEAF)
+                .map(|q| self.tire(plots, w, q))
                 .collect();
             tabs.push(container(
                 ContainerKind::Vertical,
@@ -212,10 +312,10 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
                 Vec::new(),
             ));
         }
-        if has_errors {
+        if self.compared().next().is_some() {
             let views = BODY_QUANTITIES
                 .iter()
-                .map(|q| series_view(&format!("error of {}", q.title), &format!("/error/{}", q.path)))
+                .map(|q| self.error(plots, q, &format!("error of {}", q.title)))
                 .collect();
             tabs.push(container(
                 ContainerKind::Vertical,
@@ -224,14 +324,135 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
                 Vec::new(),
             ));
         }
-        right.push(container(ContainerKind::Tabs, None, tabs, Vec::new()));
-        right_shares.push(1.5);
+        rows.push((container(ContainerKind::Tabs, None, tabs, Vec::new()), 1.5));
+        rows
+    }
+}
+
+/// Title of a bar chart: its name and which category sits at which x (the chart's x axis only
+/// shows numbers), e.g. `pulsations_rad_s by mode: heave at x = 0, pitch at x = 1, roll at x = 2`.
+pub fn bars_title(name: &str, categories: &[String]) -> String {
+    let at: Vec<String> = categories
+        .iter()
+        .enumerate()
+        .map(|(k, c)| format!("{c} at x = {k}"))
+        .collect();
+    format!("{name} by mode: {}", at.join(", "))
+}
+
+/// The layout of `content`, and the timeline the time panel starts on (always `sim_time`).
+pub fn layout(content: &RecordingContent) -> (Node, String) {
+    // Left: the 3-D scene above the documents (and the sweeps' tables).
+    let mut doc_views = vec![
+        view("TextDocument", "report", "/report"),
+        view("TextDocument", "how to read", "/legend"),
+        view("TextDocument", "machine", "/machine"),
+    ];
+    for sweep in &content.sweeps {
+        doc_views.push(view(
+            "TextDocument",
+            format!("table {}", sweep.quantity),
+            format!("/tables/{}", sweep.name()),
+        ));
+    }
+    let docs = container(ContainerKind::Tabs, None, doc_views, Vec::new());
+    let mut left = Vec::new();
+    if !content.runs.is_empty() || content.heightfield.is_some() {
+        left.push(Node::View {
+            class: "3D",
+            name: "3-D scene (z up): twins solid, analytic see-through".to_string(),
+            origin: "/world".to_string(),
+            contents: Contents::Subtree,
+            eye: eye_for(content),
+            legend: Legend::Default,
+        });
+    }
+    left.push(docs);
+    let left_shares = if left.len() == 2 { vec![3.0, 2.0] } else { vec![1.0] };
+
+    // Right: bars and sweeps, then the focus and its error, then the rest in tabs.
+    let mut plots = Plots::default();
+    let mut right = Vec::new();
+    let mut right_shares = Vec::new();
+    for bars in &content.bars {
+        let chart = view(
+            "BarChart",
+            bars_title(&bars.name, &bars.categories),
+            format!("/bars/{}", bars.name),
+        );
+        let (offsets, width) = bars_geometry(bars.series.len());
+        let series: Vec<BarSeries> = bars
+            .series
+            .iter()
+            .zip(offsets)
+            .map(|((_, v), o)| ((0..v.len()).map(|k| k as f64 + o).collect(), v.clone(), width))
+            .collect();
+        // The bar chart's legend names each entity by its path.
+        let names = bars.series.iter().map(|(s, _)| format!("/{}", bars_path(&bars.name, &s.label()))).collect();
+        plots.insert(&format!("/bars/{}", bars.name), &Contents::Subtree, PlotData::Bars(series), names);
+        right.push(chart);
+        right_shares.push(2.0);
+        right.push(view(
+            "TextDocument",
+            format!("{} (table)", bars.name),
+            format!("/tables/{}", bars.name),
+        ));
+        // Tall enough for the header and three rows.
+        right_shares.push(1.2);
+    }
+    for sweep in &content.sweeps {
+        let chart = view(
+            "BarChart",
+            format!(
+                "{} against {} (bars at each value: analytic left, twin right)",
+                sweep.quantity, sweep.parameter
+            ),
+            format!("/sweeps/{}", sweep.name()),
+        );
+        let (offsets, width) = sweep_bar_geometry(sweep);
+        let series: Vec<BarSeries> = sweep
+            .series
+            .iter()
+            .zip(offsets)
+            .map(|((_, pts), o)| (pts.iter().map(|p| p.0 + o).collect(), pts.iter().map(|p| p.1).collect(), width))
+            .collect();
+        let names = sweep.series.iter().map(|(s, _)| format!("/{}", sweep_path(&sweep.name(), &s.label()))).collect();
+        plots.insert(&format!("/sweeps/{}", sweep.name()), &Contents::Subtree, PlotData::Bars(series), names);
+        right.push(chart);
+        right_shares.push(2.0);
+    }
+    let cases = content.cases();
+    let compact = !content.bars.is_empty() || !content.sweeps.is_empty();
+    match cases.as_slice() {
+        [] => {}
+        [case] => {
+            for (node, share) in CaseRuns::of(content, *case).block(&mut plots, compact) {
+                right.push(node);
+                right_shares.push(share);
+            }
+        }
+        _ => {
+            let tabs = cases
+                .iter()
+                .map(|&case| {
+                    let (children, shares) = CaseRuns::of(content, case).block(&mut plots, compact).into_iter().unzip();
+                    container(
+                        ContainerKind::Vertical,
+                        Some(case.unwrap_or("single case").to_string()),
+                        children,
+                        shares,
+                    )
+                })
+                .collect();
+            right.push(container(ContainerKind::Tabs, None, tabs, Vec::new()));
+            right_shares.push(1.0);
+        }
     }
     if right.is_empty() {
         right.push(view("TextDocument", "report", "/report"));
         right_shares.push(1.0);
     }
-    let root = container(
+    let mut root = container(
         ContainerKind::Horizontal,
         None,
         vec![
@@ -240,10 +461,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
         ],
         vec![1.0, 1.0],
     );
-    // Sweeps are the point of a sweep scenario: it opens on the parameter's timeline.
-    let timeline = match content.sweeps.first() {
-        Some(sweep) => sweep_timeline(sweep).0,
-        None => TIMELINE.to_string(),
-    };
-    (root, timeline)
+    place_legends(&mut root, &plots);
+    (root, TIMELINE.to_string())
 }
+

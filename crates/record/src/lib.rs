@@ -34,6 +34,7 @@ pub mod documents;
 mod error;
 pub mod file;
 pub mod layout;
+pub mod legend;
 pub mod readback;
 pub mod resample;
 pub mod scene;

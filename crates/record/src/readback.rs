@@ -40,6 +40,8 @@ pub struct DecodedEntity {
     pub text: Option<String>,
     /// Bar chart values.
     pub bar_values: Option<Vec<f64>>,
+    /// Bar chart abscissa (x of each bar), when given.
+    pub bar_abscissa: Option<Vec<f64>>,
     /// Vertices of a mesh.
     pub mesh_vertices: Vec<[f32; 3]>,
     /// Triangles of a mesh.
@@ -59,10 +61,43 @@ pub struct Decoded {
     pub blueprint_entities: BTreeSet<String>,
     /// View classes found in the blueprint (`3D`, `TimeSeries`, ...).
     pub blueprint_view_classes: Vec<String>,
+    /// The views of the blueprint by blueprint path (`/view/<id>`).
+    pub blueprint_views: BTreeMap<String, DecodedView>,
+    /// The timeline the blueprint's time panel opens on.
+    pub blueprint_timeline: Option<String>,
     /// Whether a blueprint activation command was found.
     pub blueprint_activated: bool,
     /// Number of messages decoded.
     pub messages: usize,
+}
+
+/// One view of the blueprint.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct DecodedView {
+    /// View class (`TimeSeries`, ...).
+    pub class: String,
+    /// Title.
+    pub name: String,
+    /// Space origin (`/heave`).
+    pub origin: String,
+    /// Query expressions of its contents (`$origin/**`, `+ /heave/twin`).
+    pub queries: Vec<String>,
+    /// Whether its legend is placed in a corner by the blueprint.
+    pub legend_corner: bool,
+}
+
+impl DecodedView {
+    /// Whether the view shows the entity `path` (`/heave/twin`), for the two kinds of query the
+    /// recorder writes: `$origin/**` (the origin's subtree) and `+ <path>` (that entity).
+    pub fn includes(&self, path: &str) -> bool {
+        self.queries.iter().any(|q| match q.trim() {
+            "$origin/**" => {
+                let origin = self.origin.trim_end_matches('/');
+                path == origin || path.strip_prefix(origin).is_some_and(|r| r.starts_with('/'))
+            }
+            q => q.strip_prefix('+').is_some_and(|p| p.trim() == path),
+        })
+    }
 }
 
 impl Decoded {
@@ -114,11 +149,7 @@ pub fn read_recording(path: &Path) -> Result<Decoded, String> {
             LogMsg::ArrowMsg(store_id, arrow) => {
                 let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: bad chunk: {e}", path.display()))?;
                 if store_id.kind() == StoreKind::Blueprint {
-                    out.blueprint_entities.insert(chunk.entity_path().to_string());
-                    let class = ident(rerun::external::re_sdk_types::blueprint::archetypes::ViewBlueprint::descriptor_class_identifier());
-                    for row in chunk.iter_slices::<String>(class) {
-                        out.blueprint_view_classes.extend(row.iter().map(|s| s.to_string()));
-                    }
+                    add_blueprint_chunk(&mut out, &chunk);
                     continue;
                 }
                 let entity = out.entities.entry(chunk.entity_path().to_string()).or_default();
@@ -134,6 +165,63 @@ pub fn read_recording(path: &Path) -> Result<Decoded, String> {
         e.points.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
     Ok(out)
+}
+
+/// The first string of each row of `component` in `chunk`.
+fn strings(chunk: &Chunk, component: ComponentDescriptor) -> Vec<String> {
+    chunk
+        .iter_slices::<String>(ident(component))
+        .flat_map(|row| row.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+        .collect()
+}
+
+fn add_blueprint_chunk(out: &mut Decoded, chunk: &Chunk) {
+    use rerun::external::re_sdk_types::blueprint::archetypes::{
+        PlotLegend, TimePanelBlueprint, ViewBlueprint, ViewContents,
+    };
+    let path = chunk.entity_path().to_string();
+    out.blueprint_entities.insert(path.clone());
+    let classes = strings(chunk, ViewBlueprint::descriptor_class_identifier());
+    out.blueprint_view_classes.extend(classes.iter().cloned());
+    // `/view/<id>` holds the view, `/view/<id>/ViewContents` its query, `/view/<id>/PlotLegend` its legend.
+    let (view_path, part) = match path.rsplit_once('/') {
+        Some((head, part)) if head.starts_with("/view/") => (head.to_string(), Some(part)),
+        _ => (path.clone(), None),
+    };
+    if !view_path.starts_with("/view/") {
+        if path == "/time_panel" {
+            let timelines = strings(chunk, TimePanelBlueprint::descriptor_timeline());
+            if let Some(t) = timelines.into_iter().last() {
+                out.blueprint_timeline = Some(t);
+            }
+        }
+        return;
+    }
+    let view = out.blueprint_views.entry(view_path).or_default();
+    match part {
+        None => {
+            if let Some(c) = classes.into_iter().last() {
+                view.class = c;
+            }
+            if let Some(n) = strings(chunk, ViewBlueprint::descriptor_display_name()).into_iter().last() {
+                view.name = n;
+            }
+            if let Some(o) = strings(chunk, ViewBlueprint::descriptor_space_origin()).into_iter().last() {
+                view.origin = o;
+            }
+        }
+        Some("ViewContents") => {
+            for row in chunk.iter_slices::<String>(ident(ViewContents::descriptor_query())) {
+                view.queries = row.iter().map(|s| s.to_string()).collect();
+            }
+        }
+        Some("PlotLegend") => {
+            view.legend_corner |= chunk
+                .components_identifiers()
+                .any(|c| c == ident(PlotLegend::descriptor_corner()));
+        }
+        Some(_) => {}
+    }
 }
 
 fn add_chunk(entity: &mut DecodedEntity, chunk: &Chunk) {
@@ -191,6 +279,11 @@ fn add_chunk(entity: &mut DecodedEntity, chunk: &Chunk) {
     for row in chunk.iter_component::<rerun::components::TensorData>(ident(BarChart::descriptor_values())) {
         if let Some(t) = row.first() {
             entity.bar_values = Some(tensor_f64(&t.0));
+        }
+    }
+    for row in chunk.iter_component::<rerun::components::TensorData>(ident(BarChart::descriptor_abscissa())) {
+        if let Some(t) = row.first() {
+            entity.bar_abscissa = Some(tensor_f64(&t.0));
         }
     }
     for row in chunk.iter_slices::<[f32; 3]>(ident(Mesh3D::descriptor_vertex_positions())) {

@@ -57,6 +57,9 @@ pub fn log_content(
     for (run, kept) in content.runs.iter().zip(&kept) {
         timeseries::log_run_series(rec, run, kept, &palette)?;
     }
+    for case in content.cases() {
+        timeseries::log_static_load_lines(rec, &content.runs_of(case), case)?;
+    }
     for other in &content.runs {
         if let Some(r) = other.reference {
             difference::log_errors(rec, &content.runs[r], other, &kept[r], &palette)?;
@@ -75,7 +78,7 @@ pub fn log_content(
         charts::log_bars(rec, bars, &palette)?;
     }
     for sweep in &content.sweeps {
-        charts::log_sweep(rec, content.scenario, sweep, &palette)?;
+        charts::log_sweep(rec, sweep, &palette)?;
     }
     Ok(())
 }

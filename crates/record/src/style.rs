@@ -16,19 +16,51 @@ pub fn model_rgb(model: Model) -> [u8; 3] {
     }
 }
 
-/// Shades of a case, as multiples of the base colour's distance from mid grey: case 0 at 55 %,
-/// case 1 at 145 %, ..., repeating after five cases.
-const CASE_SHADES: [f64; 5] = [0.55, 1.45, 0.775, 1.225, 1.0];
+/// Hues of the cases of a multi-case scenario, in the order the cases first appear: the "tab10"
+/// colours without their grey (kept for reference lines), repeating after nine cases.
+const CASE_HUES: [[u8; 3]; 9] = [
+    [31, 119, 180],
+    [255, 127, 14],
+    [44, 160, 44],
+    [214, 39, 40],
+    [148, 103, 189],
+    [140, 86, 75],
+    [227, 119, 194],
+    [188, 189, 34],
+    [23, 190, 207],
+];
 
-/// The shade of `rgb` for the case of index `case` (see [`CASE_SHADES`]).
-pub fn shade(rgb: [u8; 3], case: usize) -> [u8; 3] {
-    let s = CASE_SHADES[case % CASE_SHADES.len()];
-    rgb.map(|c| (128.0 + s * (c as f64 - 128.0)).clamp(0.0, 255.0).round() as u8)
+/// How far a model's shade of its case's hue goes towards black (< 0) or white (> 0): the analytic
+/// (reference) run darker, the twin lighter, the unilateral twin lighter still, as "tab20" pairs a
+/// dark and a light shade of each hue.
+fn model_shade(model: Model) -> f64 {
+    match model {
+        Model::Analytic => -0.25,
+        Model::Twin => 0.35,
+        Model::Unilateral => 0.65,
+        Model::PrintedEq7 => 0.0,
+    }
 }
 
-/// The colours of one recording: each model its base colour ([`model_rgb`]), and in a multi-case
-/// scenario each case a shade of it ([`shade`]) by the case's index, the order in which the cases
-/// first appear in the runs, bars and sweeps.
+/// `rgb` moved towards black (`s` < 0) or white (`s` > 0) by the fraction |s|.
+pub fn shade(rgb: [u8; 3], s: f64) -> [u8; 3] {
+    let target = if s < 0.0 { 0.0 } else { 255.0 };
+    let s = s.abs().min(1.0);
+    rgb.map(|c| (c as f64 + s * (target - c as f64)).round() as u8)
+}
+
+/// The hue of the case of index `case` ([`CASE_HUES`]).
+pub fn case_rgb(case: usize) -> [u8; 3] {
+    CASE_HUES[case % CASE_HUES.len()]
+}
+
+/// Colour of reference lines (the static load): the grey of "tab10".
+pub const REFERENCE_LINE_RGB: [u8; 3] = [170, 170, 170];
+
+/// The colours of one recording: in a single-case scenario each model its base colour
+/// ([`model_rgb`]); in a multi-case scenario each case its own hue ([`case_rgb`], by the order in
+/// which the cases first appear in the runs, bars and sweeps) and each model a shade of it
+/// ([`model_shade`]: analytic dark, twin light).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Palette {
     cases: Vec<String>,
@@ -52,15 +84,14 @@ impl Palette {
         Palette { cases }
     }
 
-    /// The colour of `series`: its model's, shaded by its case if it has one.
+    /// The colour of `series`: its model's, or for a case its case's hue in its model's shade.
     pub fn rgb(&self, series: &Series) -> [u8; 3] {
-        let base = model_rgb(series.model);
         match &series.case {
-            None => base,
+            None => model_rgb(series.model),
             Some(case) => {
                 // A case not met by `of` (a palette built for other content) comes after the known ones.
                 let index = self.cases.iter().position(|c| c == case).unwrap_or(self.cases.len());
-                shade(base, index)
+                shade(case_rgb(index), model_shade(series.model))
             }
         }
     }
@@ -75,6 +106,11 @@ impl Palette {
     pub fn color_alpha(&self, series: &Series, alpha: u8) -> Color {
         let [r, g, b] = self.rgb(series);
         Color::from_unmultiplied_rgba(r, g, b, alpha)
+    }
+
+    /// Whether the recording has more than one case (so that views are split by case).
+    pub fn is_multi_case(&self) -> bool {
+        self.cases.len() > 1
     }
 }
 
@@ -124,8 +160,25 @@ fn lerp(a: [u8; 3], b: [u8; 3], s: f64) -> [u8; 3] {
 mod tests {
     use super::*;
 
+    /// Hue of an RGB colour, degrees.
+    fn hue_deg(rgb: [u8; 3]) -> f64 {
+        let [r, g, b] = rgb.map(|c| c as f64 / 255.0);
+        let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+        let d = max - min;
+        let h = if d == 0.0 {
+            0.0
+        } else if max == r {
+            ((g - b) / d).rem_euclid(6.0)
+        } else if max == g {
+            (b - r) / d + 2.0
+        } else {
+            (r - g) / d + 4.0
+        };
+        60.0 * h
+    }
+
     #[test]
-    fn models_have_distinct_colours_and_cases_distinct_shades() {
+    fn models_have_distinct_colours_and_cases_distinct_hues() {
         for (i, a) in Model::ALL.iter().enumerate() {
             for b in &Model::ALL[i + 1..] {
                 assert_ne!(model_rgb(*a), model_rgb(*b), "{a} {b}");
@@ -134,11 +187,30 @@ mod tests {
         let palette = Palette {
             cases: vec!["forced-sine".into(), "bump-front-right".into()],
         };
-        let twin = |case: Option<&str>| palette.rgb(&Series::with_case(Model::Twin, case));
-        assert_eq!(twin(None), [255, 127, 14], "a single case keeps the base colour");
-        assert_eq!(twin(Some("forced-sine")), shade([255, 127, 14], 0));
-        assert_ne!(twin(Some("forced-sine")), twin(Some("bump-front-right")));
-        assert_ne!(twin(Some("forced-sine")), twin(None));
+        let rgb = |model, case: Option<&str>| palette.rgb(&Series::with_case(model, case));
+        assert_eq!(rgb(Model::Twin, None), [255, 127, 14], "a single case keeps the base colour");
+        // Each case its own hue; analytic and twin of a case two shades of it (the shades keep
+        // the hue up to the rounding of 8-bit channels: a few degrees at most).
+        const SAME_HUE_DEG: f64 = 4.0;
+        for case in ["forced-sine", "bump-front-right"] {
+            let (a, t) = (rgb(Model::Analytic, Some(case)), rgb(Model::Twin, Some(case)));
+            assert_ne!(a, t, "{case}: analytic and twin differ");
+            assert!((hue_deg(a) - hue_deg(t)).abs() < SAME_HUE_DEG, "{case}: {a:?} {t:?}");
+            let lightness = |c: [u8; 3]| c.iter().map(|&x| x as u32).sum::<u32>();
+            assert!(lightness(a) < lightness(t), "{case}: the analytic shade is the darker");
+        }
+        let hue = |case| hue_deg(rgb(Model::Twin, Some(case)));
+        assert!(
+            (hue("forced-sine") - hue("bump-front-right")).abs() > 10.0 * SAME_HUE_DEG,
+            "two cases, two hues"
+        );
+        // Nine cases, nine hues, all apart from each other and from the reference-line grey.
+        for i in 0..CASE_HUES.len() {
+            assert_ne!(case_rgb(i), REFERENCE_LINE_RGB);
+            for j in i + 1..CASE_HUES.len() {
+                assert_ne!(case_rgb(i), case_rgb(j));
+            }
+        }
     }
 
     #[test]

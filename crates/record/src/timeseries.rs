@@ -1,11 +1,12 @@
 //! The time series of each run on the timeline `sim_time`: body quantities (`heave/<label>`, ...)
 //! and per-tire quantities (`tires/<wheel>/<leaf>/<label>`), sent as whole columns, with their
-//! legend entry (name, colour, width).
+//! legend entry (name, colour, width); and the static load of each tire as a reference line
+//! (`tires/<wheel>/{force,load}/static_load[_<case>]`) over each case's run.
 
 use rerun::{Color, RecordingStream, Scalars, SeriesLines, TimeColumn};
 use ridecheck_machine::{Focus, Trace, Wheel};
 
-use crate::style::Palette;
+use crate::style::{self, Palette};
 use crate::{ModelRun, RecordError};
 
 /// The one timeline of time-domain data: simulated time, s.
@@ -47,11 +48,12 @@ pub const BODY_QUANTITIES: [BodyQuantity; 4] = [
 ];
 
 impl BodyQuantity {
-    /// The body quantity a recording focused on `focus` opens on.
-    pub fn of(focus: Focus) -> &'static BodyQuantity {
+    /// The body quantity a recording focused on `focus` opens on; `None` for a per-tire focus.
+    pub fn of(focus: Focus) -> Option<&'static BodyQuantity> {
         match focus {
-            Focus::Coord(c) => &BODY_QUANTITIES[c.index()],
-            Focus::Accel => &BODY_QUANTITIES[3],
+            Focus::Coord(c) => Some(&BODY_QUANTITIES[c.index()]),
+            Focus::Accel => Some(&BODY_QUANTITIES[3]),
+            Focus::TireLoad => None,
         }
     }
 }
@@ -68,7 +70,7 @@ pub struct TireQuantity {
 }
 
 /// The tire quantities, in the order of the views.
-pub const TIRE_QUANTITIES: [TireQuantity; 4] = [
+pub const TIRE_QUANTITIES: [TireQuantity; 5] = [
     TireQuantity {
         leaf: "road",
         title: "road input z_r (m)",
@@ -80,9 +82,15 @@ pub const TIRE_QUANTITIES: [TireQuantity; 4] = [
         value: |t, i, w| t.deflection_m[i][w],
     },
     TireQuantity {
-        leaf: "force",
-        title: "total tire force (N, < 0 = pulls the ground)",
+        leaf: FORCE_LEAF,
+        title: "total tire force F (N, < 0 = pulls the ground; grey: static load G)",
         value: |t, i, w| t.tire_force_n[i][w],
+    },
+    // The load coefficient of eq. (9): peak_dlc is its largest value.
+    TireQuantity {
+        leaf: LOAD_LEAF,
+        title: "load F/G (grey line: static load G)",
+        value: |t, i, w| t.tire_force_n[i][w] / t.static_load_n[w],
     },
     // Lift-off intervals as a series: a linear tire whose force is below zero pulls the ground; a
     // unilateral tire that carries exactly nothing has left the road.
@@ -92,6 +100,25 @@ pub const TIRE_QUANTITIES: [TireQuantity; 4] = [
         value: |t, i, w| if t.tire_force_n[i][w] <= 0.0 { 1.0 } else { 0.0 },
     },
 ];
+
+/// Entity leaf of the load coefficient F/G of a tire, the per-tire focus [`Focus::TireLoad`].
+pub const LOAD_LEAF: &str = "load";
+/// Entity leaf of the total tire force.
+pub const FORCE_LEAF: &str = "force";
+
+/// Label of the static-load reference line of a case: `static_load`, `static_load_<case>`.
+pub fn static_load_label(case: Option<&str>) -> String {
+    match case {
+        Some(c) => format!("static_load_{c}"),
+        None => "static_load".to_string(),
+    }
+}
+
+/// Legend name of the static-load line.
+pub const STATIC_LOAD_NAME: &str = "static load";
+
+/// Line width of the static-load line, points: thin, behind the runs it frames.
+pub const STATIC_LOAD_LINE_WIDTH: f32 = 1.0;
 
 /// Entity path of a body quantity of a run: `heave/twin`.
 pub fn series_path(quantity: &str, label: &str) -> String {
@@ -151,6 +178,8 @@ pub fn log_run_series(
 ) -> Result<(), RecordError> {
     let trace = run.trace;
     let label = run.series.label();
+    // The legend names the model: a view shows the runs of one case (its tab names the case).
+    let name = run.series.model.name();
     let color = palette.color(&run.series);
     let width = if run.series.model.is_reference() {
         REFERENCE_LINE_WIDTH
@@ -160,16 +189,41 @@ pub fn log_run_series(
     let times: Vec<f64> = kept.iter().map(|&i| trace.t_s[i]).collect();
     for q in &BODY_QUANTITIES {
         let path = series_path(q.path, &label);
-        log_series_style(rec, &path, &label, color, width)?;
+        log_series_style(rec, &path, name, color, width)?;
         let values = kept.iter().map(|&i| (q.value)(trace, i)).collect();
         send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
     }
     for w in Wheel::ALL {
         for q in &TIRE_QUANTITIES {
             let path = tire_path(w, q.leaf, &label);
-            log_series_style(rec, &path, &label, color, width)?;
+            log_series_style(rec, &path, name, color, width)?;
             let values = kept.iter().map(|&i| (q.value)(trace, i, w.index())).collect();
             send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+        }
+    }
+    Ok(())
+}
+
+/// Logs the static load of each tire as a reference line over the time range of the runs of
+/// `case` (their first to their last sample): the load G (N) beside the forces and 1 beside F/G.
+pub fn log_static_load_lines(rec: &RecordingStream, runs: &[&ModelRun], case: Option<&str>) -> Result<(), RecordError> {
+    let Some(first) = runs.first() else {
+        return Ok(());
+    };
+    let t0 = runs.iter().filter_map(|r| r.trace.t_s.first()).fold(f64::INFINITY, |a, &b| a.min(b));
+    let t1 = runs.iter().filter_map(|r| r.trace.t_s.last()).fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+    if !(t0 < t1) {
+        return Ok(());
+    }
+    let label = static_load_label(case);
+    let [r, g, b] = style::REFERENCE_LINE_RGB;
+    let color = Color::from_rgb(r, g, b);
+    for w in Wheel::ALL {
+        let load_n = first.trace.static_load_n[w.index()];
+        for (leaf, value) in [(FORCE_LEAF, load_n), (LOAD_LEAF, 1.0)] {
+            let path = tire_path(w, leaf, &label);
+            log_series_style(rec, &path, STATIC_LOAD_NAME, color, STATIC_LOAD_LINE_WIDTH)?;
+            send_scalars(rec, &path, time_column([t0, t1]), vec![value, value])?;
         }
     }
     Ok(())
@@ -180,10 +234,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_focus_opens_on_its_own_body_quantity() {
-        // The entity roots are the focus names of the scenario files, one apiece.
-        let paths: Vec<&str> = Focus::ALL.iter().map(|&f| BodyQuantity::of(f).path).collect();
-        assert_eq!(paths, ["heave", "pitch", "roll", "accel"]);
-        assert_eq!(paths, Focus::ALL.map(Focus::name));
+    fn every_focus_opens_on_its_own_quantity() {
+        // The entity roots of the body foci are their names in the scenario files, one apiece; the
+        // per-tire focus is the load coefficient F/G of eq. (9).
+        let paths: Vec<&str> = Focus::ALL
+            .iter()
+            .map(|&f| BodyQuantity::of(f).map_or(LOAD_LEAF, |q| q.path))
+            .collect();
+        assert_eq!(paths, ["heave", "pitch", "roll", "accel", "load"]);
+        assert_eq!(paths[..4], Focus::ALL.map(Focus::name)[..4]);
+        assert!(BodyQuantity::of(Focus::TireLoad).is_none());
+        assert!(TIRE_QUANTITIES.iter().any(|q| q.leaf == LOAD_LEAF));
     }
 }

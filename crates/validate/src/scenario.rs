@@ -12,7 +12,7 @@
 //! substeps = 4                                        # optional: twin substeps (default the twin's)
 //! output_dt_s = 1e-3                                  # optional: sample step of both traces (default 1e-3)
 //! outputs = ["max_error_over_peak", "peak_z_m"]       # quantities computed and reported
-//! focus = "heave"                                     # optional: heave, pitch, roll or accel (recording)
+//! focus = "heave"                                     # optional: heave, pitch, roll, accel or tire_load (recording)
 //! over = ["forced-sine"]                              # optional: run these sibling scenarios' cases
 //!                                                     # instead of an own terrain (e.g. the DLC)
 //! [machine_overrides]                                 # optional: machine keys replaced here
@@ -40,7 +40,7 @@
 use std::path::{Path, PathBuf};
 
 use ridecheck_machine::toml_table::{self, TomlTable};
-use ridecheck_machine::{Coord, InitialState, LoadError, Machine, Terrain, TerrainSpec};
+use ridecheck_machine::{Coord, Focus, InitialState, LoadError, Machine, Terrain, TerrainSpec};
 
 /// Default sample step of the traces that are compared, s: fine enough for the 200 rad/s pitch mode
 /// (31 samples per period), coarse enough to keep 10 s runs small.
@@ -309,9 +309,12 @@ fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Res
         return Err(t.error("outputs", "must name at least one quantity"));
     }
     let focus = match t.opt_string("focus")? {
-        None => "heave".to_string(),
-        Some(f) if ["heave", "pitch", "roll", "accel"].contains(&f.as_str()) => f,
-        Some(f) => return Err(t.error("focus", format!("`{f}` is not one of heave, pitch, roll, accel"))),
+        None => Focus::default().name().to_string(),
+        Some(f) if Focus::from_name(&f).is_some() => f,
+        Some(f) => {
+            let names: Vec<&str> = Focus::ALL.iter().map(|f| f.name()).collect();
+            return Err(t.error("focus", format!("`{f}` is not one of {}", names.join(", "))));
+        }
     };
 
     // Machine overrides.

@@ -1,0 +1,171 @@
+//! The synthetic fixture of the record crate's tests: sines with a known formula, the "analytic"
+//! trace at 1 ms and the "twin" one at 0.1 ms with a scene, a heightfield, bars and a sweep.
+
+// Each test binary uses a part of it.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::{BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace};
+use ridecheck_record::readback::{Decoded, read_recording};
+use ridecheck_record::{Bars, ModelRun, RecordOptions, RecordingContent, Sweep, resample, write_recording};
+
+/// Sim time duration of the synthetic runs, s.
+pub const DURATION_S: f64 = 1.0;
+/// Recording rate of the tests, Hz (below both trace rates, so both are decimated).
+pub const RATE_HZ: f64 = 200.0;
+/// rerun stores durations in whole nanoseconds: a time read back is within half a nanosecond.
+pub const TIME_RESOLUTION_S: f64 = 0.5e-9;
+/// 3-D data is stored as f32: relative rounding of one f32.
+pub const F32_RELATIVE: f64 = 1.2e-7;
+
+/// A synthetic trace sampled every `dt_s`; `phase` shifts the twin off the analytic one, and the
+/// front-right force dips below zero around t = 0.5 s.
+pub fn trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
+    let n = (DURATION_S / dt_s).round() as usize + 1;
+    let mut tr = Trace::with_capacity(machine, n);
+    for i in 0..n {
+        let t = i as f64 * dt_s;
+        let s = (20.0 * t + phase).sin();
+        tr.t_s.push(t);
+        tr.q.push([0.01 * s, 0.002 * s, -0.001 * s]);
+        tr.qd.push([0.2 * s, 0.04 * s, -0.02 * s]);
+        tr.qdd.push([4.0 * s, 0.8 * s, -0.4 * s]);
+        tr.road_m.push([0.05 * s.max(0.0), 0.0, 0.01 * t, 0.0]);
+        tr.deflection_m.push([0.001 * s, -0.001 * s, 0.0005 * s, 0.0]);
+        let dip = if (t - 0.5).abs() < 0.02 { -2.0 } else { 0.5 * s };
+        tr.tire_force_n
+            .push([0, 1, 2, 3].map(|w| tr.static_load_n[w] * (1.0 + if w == 0 { dip } else { 0.1 * s })));
+    }
+    tr
+}
+
+pub fn scene_of(machine: &Machine, tr: &Trace) -> Scene {
+    let mut scene = Scene::default();
+    for (i, &t) in tr.t_s.iter().enumerate() {
+        let pose = BodyPose::from_q(machine.speed_m_s * t, tr.q[i]);
+        let corners = pose.corners_m(machine);
+        scene.chassis.push(pose);
+        scene.corners_m.push(corners);
+        scene
+            .tire_points_m
+            .push([0, 1, 2, 3].map(|w| [corners[w][0], corners[w][1], tr.road_m[i][w]]));
+    }
+    scene
+}
+
+pub fn grid() -> HeightGrid {
+    let (nx, ny) = (801, 301);
+    let heights_m = (0..nx * ny).map(|k| 0.001 * ((k % nx) as f64 * 0.05).sin()).collect();
+    HeightGrid {
+        x0_m: -3.0,
+        dx_m: 0.01,
+        nx,
+        y0_m: -1.5,
+        dy_m: 0.01,
+        ny,
+        heights_m,
+    }
+}
+
+pub struct Fixture {
+    pub machine: Machine,
+    pub analytic: Trace,
+    pub twin: Trace,
+    pub scene: Scene,
+    pub grid: HeightGrid,
+}
+
+pub fn fixture() -> Fixture {
+    let machine = Machine::paper_mmt45();
+    let analytic = trace(&machine, 1e-3, 0.0);
+    let twin = trace(&machine, 1e-4, 0.05);
+    let scene = scene_of(&machine, &twin);
+    Fixture {
+        machine,
+        analytic,
+        twin,
+        scene,
+        grid: grid(),
+    }
+}
+
+pub fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
+    RecordingContent {
+        scenario,
+        machine: &f.machine,
+        report_markdown: format!("# {scenario}\n\n| check | verdict |\n|---|---|\n| peak | pass |\n"),
+        runs: vec![
+            ModelRun {
+                series: Series::of(Model::Analytic),
+                trace: &f.analytic,
+                scene: None,
+                reference: None,
+            },
+            ModelRun {
+                series: Series::of(Model::Twin),
+                trace: &f.twin,
+                scene: Some(&f.scene),
+                reference: Some(0),
+            },
+        ],
+        heightfield: Some(&f.grid),
+        bars: vec![Bars {
+            name: "pulsations_rad_s".to_string(),
+            series: vec![
+                (Series::of(Model::Analytic), vec![50.0, 100.0, 200.0]),
+                (Series::of(Model::Twin), vec![50.1, 99.8, 200.5]),
+                (Series::of(Model::PrintedEq7), vec![50.0, 141.4, 100.0]),
+            ],
+            categories: vec!["heave".into(), "pitch".into(), "roll".into()],
+        }],
+        sweeps: vec![Sweep {
+            parameter: SweepParameter::TireStiffness,
+            quantity: Quantity::Pulsation(ridecheck_machine::Coord::Heave),
+            series: vec![
+                (
+                    Series::of(Model::Analytic),
+                    vec![(1.0e6, 31.6), (2.5e6, 50.0), (4.0e6, 63.2)],
+                ),
+                (
+                    Series::of(Model::Twin),
+                    vec![(2.5e6, 50.1), (1.0e6, 31.7), (4.0e6, 63.0)],
+                ),
+            ],
+        }],
+        focus: Focus::Accel,
+    }
+}
+
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ridecheck-record-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+pub fn write_and_read(f: &Fixture, dir: &Path, scenario: &str) -> Decoded {
+    let path = dir.join(format!("{scenario}.rrd"));
+    let stats = write_recording(&path, &content(f, scenario), &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    assert_eq!(stats.bytes, std::fs::metadata(&path).unwrap().len());
+    read_recording(&path).unwrap()
+}
+
+/// The (time, value) pairs of `trace` that a recording at `rate_hz` must hold.
+pub fn expected(trace: &Trace, rate_hz: f64, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    resample::decimate(&trace.t_s, rate_hz)
+        .into_iter()
+        .map(|i| (trace.t_s[i], value(i)))
+        .collect()
+}
+
+pub fn assert_series(d: &Decoded, path: &str, want: &[(f64, f64)]) {
+    let e = d.entity(path).unwrap_or_else(|| panic!("no entity {path}"));
+    assert_eq!(e.scalars.len(), want.len(), "{path}: number of samples");
+    for (k, ((t, v), (tw, vw))) in e.scalars.iter().zip(want).enumerate() {
+        assert!((t - tw).abs() <= TIME_RESOLUTION_S, "{path}[{k}]: time {t} vs {tw}");
+        assert_eq!(v, vw, "{path}[{k}] at t = {t}");
+    }
+    assert!(e.timelines.contains("sim_time"), "{path}: {:?}", e.timelines);
+}
+
