@@ -172,8 +172,49 @@ pub fn box_share(plot_px: [f64; 2], names: &[String]) -> BoxShare {
     (w / plot_w, h / plot_h)
 }
 
+/// The size (width, height, px) each view of `root` gets in a [`WINDOW_PX`] window, in the order
+/// of a depth-first walk: from the containers' shares, less tab bars.
+pub fn view_sizes(root: &Node) -> Vec<(&Node, [f64; 2])> {
+    let mut out = Vec::new();
+    sizes(root, [WINDOW_PX[0], WINDOW_PX[1] - CHROME_HEIGHT_PX], &mut out);
+    out
+}
+
+fn child_sizes(kind: ContainerKind, shares: &[f32], n: usize, px: [f64; 2]) -> Vec<[f64; 2]> {
+    let weights: Vec<f64> = if shares.len() == n {
+        shares.iter().map(|&s| f64::from(s)).collect()
+    } else {
+        vec![1.0; n]
+    };
+    let total: f64 = weights.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    weights
+        .iter()
+        .map(|w| match kind {
+            ContainerKind::Horizontal => [px[0] * w / total, px[1]],
+            ContainerKind::Vertical => [px[0], px[1] * w / total],
+            ContainerKind::Tabs => [px[0], px[1] - TAB_BAR_PX],
+            // Not used by the layouts: as if each child had the whole area.
+            _ => px,
+        })
+        .collect()
+}
+
+fn sizes<'n>(node: &'n Node, px: [f64; 2], out: &mut Vec<(&'n Node, [f64; 2])>) {
+    match node {
+        Node::Container {
+            kind, children, shares, ..
+        } => {
+            for (child, child_px) in children.iter().zip(child_sizes(*kind, shares, children.len(), px)) {
+                sizes(child, child_px, out);
+            }
+        }
+        Node::View { .. } => out.push((node, px)),
+    }
+}
+
 /// Sets the legend of every plot of `root` found in `plots`: the first free corner for the size
-/// the plot gets in a [`WINDOW_PX`] window, or none (and a word in its title) when none is free.
+/// the plot gets in a [`WINDOW_PX`] window ([`view_sizes`]), or none (and a word in a time series'
+/// title) when none is free.
 pub fn place_legends(root: &mut Node, plots: &Plots) {
     place(root, [WINDOW_PX[0], WINDOW_PX[1] - CHROME_HEIGHT_PX], plots);
 }
@@ -184,20 +225,7 @@ fn place(node: &mut Node, px: [f64; 2], plots: &Plots) {
             kind, children, shares, ..
         } => {
             let n = children.len();
-            let weights: Vec<f64> = if shares.len() == n {
-                shares.iter().map(|&s| f64::from(s)).collect()
-            } else {
-                vec![1.0; n]
-            };
-            let total: f64 = weights.iter().sum::<f64>().max(f64::MIN_POSITIVE);
-            for (child, w) in children.iter_mut().zip(weights) {
-                let child_px = match kind {
-                    ContainerKind::Horizontal => [px[0] * w / total, px[1]],
-                    ContainerKind::Vertical => [px[0], px[1] * w / total],
-                    ContainerKind::Tabs => [px[0], px[1] - TAB_BAR_PX],
-                    // Not used by the layouts: as if each child had the whole area.
-                    _ => px,
-                };
+            for (child, child_px) in children.iter_mut().zip(child_sizes(*kind, shares, n, px)) {
                 place(child, child_px, plots);
             }
         }

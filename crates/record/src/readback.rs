@@ -82,8 +82,11 @@ pub struct DecodedView {
     pub origin: String,
     /// Query expressions of its contents (`$origin/**`, `+ /heave/twin`).
     pub queries: Vec<String>,
-    /// Whether its legend is placed in a corner by the blueprint.
-    pub legend_corner: bool,
+    /// The corner the blueprint puts its legend in (rerun's `Corner2D`: 1 left top, 2 right top,
+    /// 3 left bottom, 4 right bottom).
+    pub legend_corner: Option<u8>,
+    /// Whether the blueprint shows its legend (`None`: the viewer's default, shown).
+    pub legend_visible: Option<bool>,
 }
 
 impl DecodedView {
@@ -216,9 +219,12 @@ fn add_blueprint_chunk(out: &mut Decoded, chunk: &Chunk) {
             }
         }
         Some("PlotLegend") => {
-            view.legend_corner |= chunk
-                .components_identifiers()
-                .any(|c| c == ident(PlotLegend::descriptor_corner()));
+            for row in chunk.iter_slices::<u8>(ident(PlotLegend::descriptor_corner())) {
+                view.legend_corner = row.first().copied().or(view.legend_corner);
+            }
+            for row in chunk.iter_component::<rerun::components::Visible>(ident(PlotLegend::descriptor_visible())) {
+                view.legend_visible = row.first().map(|v| v.0.0).or(view.legend_visible);
+            }
         }
         Some(_) => {}
     }
