@@ -38,7 +38,9 @@ mkdir -p "$(dirname "$png")"
 log=${TMPDIR:-/tmp}/ridecheck-screenshot-$$.log
 rm -f "$png"
 set +e
-xvfb-run -a -s "-screen 0 3840x2160x24" \
+# The screen is twice as tall as the window (at the viewer's 2x scale): X puts the pointer in the
+# middle of the screen, below the window, so no plot shows a hover tooltip.
+RUST_LOG=${RUST_LOG:-error} xvfb-run -a -s "-screen 0 3840x4320x24" \
   "$venv/bin/rerun" --screenshot-to "$png" --window-size "${WINDOW_SIZE:-1600x900}" "$rrd" >"$log" 2>&1
 status=$?
 set -e

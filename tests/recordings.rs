@@ -371,7 +371,11 @@ fn dlc_opens_on_the_load_of_each_tire_per_case_with_the_static_load() {
                 .unwrap_or_else(|| panic!("{case}: no load view of {}", w.name()));
             // The view holds this case's runs and its static-load line, nothing of another case.
             for other in cases.iter().filter(|c| *c != case) {
-                assert!(!view.includes(&format!("{origin}/twin_{other}")), "{case}: {}", view.name);
+                assert!(
+                    !view.includes(&format!("{origin}/twin_{other}")),
+                    "{case}: {}",
+                    view.name
+                );
             }
             let line = format!("{origin}/static_load_{case}");
             assert!(view.includes(&line), "{case}: {}", view.name);
@@ -379,17 +383,29 @@ fn dlc_opens_on_the_load_of_each_tire_per_case_with_the_static_load() {
             assert!(!e.scalars.is_empty() && e.scalars.iter().all(|s| s.1 == 1.0), "{line}");
             // F/G of the twin is the force over the static load, sample by sample.
             let load = &d.entity(&format!("{origin}/twin_{case}")).unwrap().scalars;
-            let force = &d.entity(&format!("/tires/{}/force/twin_{case}", w.name())).unwrap().scalars;
+            let force = &d
+                .entity(&format!("/tires/{}/force/twin_{case}", w.name()))
+                .unwrap()
+                .scalars;
             let g = r.results[0].case.machine.static_load_n(w);
             assert_eq!(load.len(), force.len());
-            assert!(load.iter().zip(force).all(|(l, f)| l.1 == f.1 / g), "{case} {}", w.name());
+            assert!(
+                load.iter().zip(force).all(|(l, f)| l.1 == f.1 / g),
+                "{case} {}",
+                w.name()
+            );
         }
     }
     // Each case its own hue, its two models two shades of it.
     let palette = ridecheck_record::style::Palette::of(&content);
     let twin_rgb: Vec<[u8; 3]> = cases
         .iter()
-        .map(|c| palette.rgb(&ridecheck_machine::Series::with_case(ridecheck_machine::Model::Twin, Some(c))))
+        .map(|c| {
+            palette.rgb(&ridecheck_machine::Series::with_case(
+                ridecheck_machine::Model::Twin,
+                Some(c),
+            ))
+        })
         .collect();
     for (i, a) in twin_rgb.iter().enumerate() {
         for b in &twin_rgb[i + 1..] {
@@ -464,7 +480,20 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
                 );
             }
         }
+        // One sweep per quantity (and coordinate): two would draw their bars over each other.
+        let mut sweep_names: Vec<String> = content.sweeps.iter().map(|s| s.name()).collect();
+        sweep_names.sort();
+        sweep_names.dedup();
+        assert_eq!(sweep_names.len(), content.sweeps.len(), "{name}: {sweep_names:?}");
         for sweep in &content.sweeps {
+            assert!(
+                sweep
+                    .series
+                    .iter()
+                    .all(|(_, p)| p.iter().all(|(x, y)| x.is_finite() && y.is_finite())),
+                "{name}: {}",
+                sweep.name()
+            );
             let sweep_name = sweep.name();
             for (series, points) in &sweep.series {
                 let label = series.label();

@@ -83,7 +83,11 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
             let path = format!("view/{}", ids.next());
             bp.log(
                 format!("{path}/ViewContents"),
-                &ViewContents::new(query_expressions(contents).into_iter().map(|q| bpc::QueryExpression(q.into()))),
+                &ViewContents::new(
+                    query_expressions(contents)
+                        .into_iter()
+                        .map(|q| bpc::QueryExpression(q.into())),
+                ),
             )
             .map_err(rerun_err)?;
             bp.log(

@@ -80,10 +80,7 @@ pub fn sweep_bar_geometry(sweep: &Sweep) -> (Vec<f64>, f64) {
         .collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup();
-    let step = xs
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::INFINITY, f64::min);
+    let step = xs.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
     // A single value: bars as wide as a tenth of it (or 1 at zero), so they still show.
     let step = if step.is_finite() {
         step
@@ -98,13 +95,34 @@ pub fn sweep_bar_geometry(sweep: &Sweep) -> (Vec<f64>, f64) {
     (offsets, width)
 }
 
+/// Largest magnitude below which a sweep's values are drawn scaled by a power of ten: the bar
+/// chart's axis labels show five decimals, so smaller values would read as 0.
+const SWEEP_SCALE_BELOW: f64 = 1e-2;
+
+/// The power of ten a sweep's values are multiplied by on its chart (0: none): for values all
+/// below [`SWEEP_SCALE_BELOW`] (errors of 1e-6), the one that brings the largest to 1..10.
+pub fn sweep_scale_exponent(sweep: &Sweep) -> i32 {
+    let largest = sweep
+        .series
+        .iter()
+        .flat_map(|(_, pts)| pts.iter().map(|p| p.1.abs()))
+        .filter(|y| y.is_finite())
+        .fold(0.0_f64, f64::max);
+    if largest > 0.0 && largest < SWEEP_SCALE_BELOW {
+        -largest.log10().floor() as i32
+    } else {
+        0
+    }
+}
+
 /// Entity path of one model's sweep series: `sweeps/p_heave_rad_s_vs_k_n_m/twin`.
 pub fn sweep_path(name: &str, label: &str) -> String {
     format!("sweeps/{name}/{label}")
 }
 
 /// Logs the curves of `sweep` as static bars, one series per model, at the parameter values (in
-/// the parameter's unit) on the bar chart's x axis, and its table.
+/// the parameter's unit) on the bar chart's x axis (values times 10^[`sweep_scale_exponent`]),
+/// and its table (values unscaled).
 ///
 /// Static rather than on a timeline of the parameter: the viewer has one active timeline per
 /// recording (0.36 and 0.46 alike; a view cannot pick its own), so a sweep on a timeline of its own
@@ -112,17 +130,15 @@ pub fn sweep_path(name: &str, label: &str) -> String {
 pub fn log_sweep(rec: &RecordingStream, sweep: &Sweep, palette: &Palette) -> Result<(), RecordError> {
     let name = sweep.name();
     let (offsets, width) = sweep_bar_geometry(sweep);
-    let mut md = format!(
-        "| model | {} | {} |\n|---|---|---|\n",
-        sweep.parameter, sweep.quantity
-    );
+    let scale = 10f64.powi(sweep_scale_exponent(sweep));
+    let mut md = format!("| model | {} | {} |\n|---|---|---|\n", sweep.parameter, sweep.what());
     for ((series, points), offset) in sweep.series.iter().zip(offsets) {
         let label = series.label();
         let mut points = points.clone();
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
         rec.log_static(
             sweep_path(&name, &label),
-            &BarChart::new(points.iter().map(|p| p.1).collect::<Vec<_>>())
+            &BarChart::new(points.iter().map(|p| p.1 * scale).collect::<Vec<_>>())
                 .with_abscissa(points.iter().map(|p| p.0 + offset).collect::<Vec<_>>())
                 .with_widths(std::iter::repeat_n(width as f32, points.len()))
                 .with_color(palette.color(series)),
@@ -134,4 +150,45 @@ pub fn log_sweep(rec: &RecordingStream, sweep: &Sweep, palette: &Palette) -> Res
     }
     rec.log_static(format!("tables/{name}"), &TextDocument::from_markdown(md))
         .map_err(rerun_err)
+}
+
+#[cfg(test)]
+mod tests {
+    use ridecheck_machine::{Model, Quantity, Series, SweepParameter};
+
+    use super::*;
+
+    fn sweep(values: &[f64]) -> Sweep {
+        Sweep {
+            parameter: SweepParameter::TireDamping,
+            quantity: Quantity::MaxErrorOverPeak,
+            coordinate: None,
+            series: vec![(
+                Series::of(Model::Twin),
+                values
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &y)| (1000.0 * i as f64, y))
+                    .collect(),
+            )],
+        }
+    }
+
+    #[test]
+    fn small_values_are_scaled_to_read_and_bars_sit_side_by_side() {
+        assert_eq!(sweep_scale_exponent(&sweep(&[7.8e-7, 6.4e-7])), 7);
+        assert_eq!(sweep_scale_exponent(&sweep(&[1.9e-3, 1.2e-3])), 3);
+        assert_eq!(sweep_scale_exponent(&sweep(&[18.7, 21.1])), 0);
+        assert_eq!(sweep_scale_exponent(&sweep(&[0.0, 0.0])), 0);
+        // Two series: within 0.8 of the 1000 step, the first left of the value, the second right.
+        let mut s = sweep(&[1.0, 2.0]);
+        s.series
+            .push((Series::of(Model::Analytic), vec![(0.0, 1.0), (1000.0, 2.0)]));
+        let (offsets, width) = sweep_bar_geometry(&s);
+        assert_eq!(width, 400.0);
+        assert_eq!(offsets, [-200.0, 200.0]);
+        let (offsets, width) = bars_geometry(3);
+        assert!((width - 0.8 / 3.0).abs() < 1e-12);
+        assert!((offsets[0] + offsets[2]).abs() < 1e-12 && offsets[1].abs() < 1e-12);
+    }
 }

@@ -2,7 +2,7 @@
 //! a compared run, the index of its reference), bars, sweeps and documents; and the checks that
 //! refuse content which cannot be written before any file is created.
 
-use ridecheck_machine::{Focus, HeightGrid, Machine, Quantity, Scene, Series, SweepParameter, Trace};
+use ridecheck_machine::{Coord, Focus, HeightGrid, Machine, Quantity, Scene, Series, SweepParameter, Trace};
 
 use crate::RecordError;
 
@@ -27,14 +27,28 @@ pub struct Sweep {
     pub parameter: SweepParameter,
     /// The quantity plotted against it.
     pub quantity: Quantity,
+    /// The coordinate of a per-coordinate quantity (`max_error_over_peak` of heave), if any.
+    pub coordinate: Option<Coord>,
     /// (series, points (parameter in its unit, value)).
     pub series: Vec<(Series, Vec<(f64, f64)>)>,
 }
 
 impl Sweep {
-    /// Entity name of the sweep, `<quantity>_vs_<parameter>`: `p_heave_rad_s_vs_k_n_m`.
+    /// Entity name of the sweep, `<quantity>[_<coordinate>]_vs_<parameter>`:
+    /// `p_heave_rad_s_vs_k_n_m`, `max_error_over_peak_pitch_vs_c_n_s_m`.
     pub fn name(&self) -> String {
-        format!("{}_vs_{}", self.quantity.name(), self.parameter.key())
+        match self.coordinate {
+            Some(c) => format!("{}_{}_vs_{}", self.quantity.name(), c.name(), self.parameter.key()),
+            None => format!("{}_vs_{}", self.quantity.name(), self.parameter.key()),
+        }
+    }
+
+    /// What is plotted, for titles: `p_heave_rad_s`, `max_error_over_peak of pitch`.
+    pub fn what(&self) -> String {
+        match self.coordinate {
+            Some(c) => format!("{} of {}", self.quantity.name(), c.name()),
+            None => self.quantity.name().to_string(),
+        }
     }
 }
 
@@ -175,15 +189,11 @@ impl RecordingContent<'_> {
         }
         cases
     }
-
 }
 
 impl<'a> RecordingContent<'a> {
     /// The runs of `case`, in order.
     pub fn runs_of(&self, case: Option<&str>) -> Vec<&ModelRun<'a>> {
-        self.runs
-            .iter()
-            .filter(|r| r.series.case.as_deref() == case)
-            .collect()
+        self.runs.iter().filter(|r| r.series.case.as_deref() == case).collect()
     }
 }

@@ -10,14 +10,14 @@
 use rerun::blueprint::components::{ContainerKind, Corner2D};
 use ridecheck_machine::Wheel;
 
-use crate::{ModelRun, RecordingContent};
-use crate::charts::{bars_geometry, bars_path, sweep_bar_geometry, sweep_path};
+use crate::charts::{bars_geometry, bars_path, sweep_bar_geometry, sweep_path, sweep_scale_exponent};
 use crate::difference::error_series;
 use crate::legend::{BarSeries, PlotData, Plots, place_legends};
 use crate::timeseries::{
     BODY_QUANTITIES, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, TIMELINE, TIRE_QUANTITIES, TireQuantity,
     static_load_label,
 };
+use crate::{ModelRun, RecordingContent};
 
 /// A node of the layout: a container of nodes or a view.
 #[derive(Debug, Clone, PartialEq)]
@@ -198,11 +198,19 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
     }
 
     fn body(&self, plots: &mut Plots, q: &BodyQuantity, title: &str) -> Node {
-        let entities = self.runs.iter().map(|r| format!("/{}/{}", q.path, r.series.label())).collect();
+        let entities = self
+            .runs
+            .iter()
+            .map(|r| format!("/{}/{}", q.path, r.series.label()))
+            .collect();
         let series = self
             .runs
             .iter()
-            .map(|r| (0..r.trace.len()).map(|i| (r.trace.t_s[i], (q.value)(r.trace, i))).collect())
+            .map(|r| {
+                (0..r.trace.len())
+                    .map(|i| (r.trace.t_s[i], (q.value)(r.trace, i)))
+                    .collect()
+            })
             .collect();
         series_view(plots, title, &format!("/{}", q.path), entities, self.names(), series)
     }
@@ -226,7 +234,11 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
 
     fn tire(&self, plots: &mut Plots, w: Wheel, q: &TireQuantity) -> Node {
         let base = format!("/tires/{}/{}", w.name(), q.leaf);
-        let mut entities: Vec<String> = self.runs.iter().map(|r| format!("{base}/{}", r.series.label())).collect();
+        let mut entities: Vec<String> = self
+            .runs
+            .iter()
+            .map(|r| format!("{base}/{}", r.series.label()))
+            .collect();
         let mut names = self.names();
         let mut series: Vec<Vec<(f64, f64)>> = self
             .runs
@@ -248,7 +260,11 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             } else {
                 1.0
             };
-            let t = self.runs.iter().flat_map(|r| [r.trace.t_s.first(), r.trace.t_s.last()]).flatten();
+            let t = self
+                .runs
+                .iter()
+                .flat_map(|r| [r.trace.t_s.first(), r.trace.t_s.last()])
+                .flatten();
             series.insert(0, t.map(|&t| (t, g)).collect());
         }
         let title = format!("{}: {}", w.name(), q.title);
@@ -269,13 +285,19 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
                 } else {
                     rows.push((v, 2.0));
                     if self.compared().next().is_some() {
-                        rows.push((self.error(plots, q, &format!("error of {}: model - analytic", q.title)), 1.2));
+                        rows.push((
+                            self.error(plots, q, &format!("error of {}: model - analytic", q.title)),
+                            1.2,
+                        ));
                     }
                 }
             }
             None => {
                 // The load of each tire (eq. 9) as the tires sit seen from above, front on top.
-                let load = TIRE_QUANTITIES.iter().find(|q| q.leaf == LOAD_LEAF).expect("the load is a tire quantity");
+                let load = TIRE_QUANTITIES
+                    .iter()
+                    .find(|q| q.leaf == LOAD_LEAF)
+                    .expect("the load is a tire quantity");
                 let mut row = |a: Wheel, b: Wheel| {
                     container(
                         ContainerKind::Horizontal,
@@ -288,7 +310,10 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
                     container(
                         ContainerKind::Vertical,
                         None,
-                        vec![row(Wheel::FrontLeft, Wheel::FrontRight), row(Wheel::RearLeft, Wheel::RearRight)],
+                        vec![
+                            row(Wheel::FrontLeft, Wheel::FrontRight),
+                            row(Wheel::RearLeft, Wheel::RearRight),
+                        ],
                         vec![1.0, 1.0],
                     ),
                     3.0,
@@ -340,6 +365,23 @@ pub fn bars_title(name: &str, categories: &[String]) -> String {
     format!("{name} by mode: {}", at.join(", "))
 }
 
+/// Title of a sweep's bar chart, which says which bar is which: `p_heave_rad_s against k_n_m
+/// (bars at each value, left to right: analytic, twin)`.
+pub fn sweep_title(sweep: &crate::Sweep) -> String {
+    let models: Vec<String> = sweep.series.iter().map(|(s, _)| s.label()).collect();
+    let order = if models.len() > 1 { ", left to right" } else { "" };
+    let scaled = match sweep_scale_exponent(sweep) {
+        0 => String::new(),
+        e => format!(" x 1e{e}"),
+    };
+    format!(
+        "{}{scaled} against {} (bars at each value{order}: {})",
+        sweep.what(),
+        sweep.parameter,
+        models.join(", ")
+    )
+}
+
 /// The layout of `content`, and the timeline the time panel starts on (always `sim_time`).
 pub fn layout(content: &RecordingContent) -> (Node, String) {
     // Left: the 3-D scene above the documents (and the sweeps' tables).
@@ -351,7 +393,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     for sweep in &content.sweeps {
         doc_views.push(view(
             "TextDocument",
-            format!("table {}", sweep.quantity),
+            format!("table {}", sweep.what()),
             format!("/tables/{}", sweep.name()),
         ));
     }
@@ -388,8 +430,17 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
             .map(|((_, v), o)| ((0..v.len()).map(|k| k as f64 + o).collect(), v.clone(), width))
             .collect();
         // The bar chart's legend names each entity by its path.
-        let names = bars.series.iter().map(|(s, _)| format!("/{}", bars_path(&bars.name, &s.label()))).collect();
-        plots.insert(&format!("/bars/{}", bars.name), &Contents::Subtree, PlotData::Bars(series), names);
+        let names = bars
+            .series
+            .iter()
+            .map(|(s, _)| format!("/{}", bars_path(&bars.name, &s.label())))
+            .collect();
+        plots.insert(
+            &format!("/bars/{}", bars.name),
+            &Contents::Subtree,
+            PlotData::Bars(series),
+            names,
+        );
         right.push(chart);
         right_shares.push(2.0);
         right.push(view(
@@ -401,23 +452,32 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
         right_shares.push(1.2);
     }
     for sweep in &content.sweeps {
-        let chart = view(
-            "BarChart",
-            format!(
-                "{} against {} (bars at each value: analytic left, twin right)",
-                sweep.quantity, sweep.parameter
-            ),
-            format!("/sweeps/{}", sweep.name()),
-        );
+        let chart = view("BarChart", sweep_title(sweep), format!("/sweeps/{}", sweep.name()));
         let (offsets, width) = sweep_bar_geometry(sweep);
+        let scale = 10f64.powi(sweep_scale_exponent(sweep));
         let series: Vec<BarSeries> = sweep
             .series
             .iter()
             .zip(offsets)
-            .map(|((_, pts), o)| (pts.iter().map(|p| p.0 + o).collect(), pts.iter().map(|p| p.1).collect(), width))
+            .map(|((_, pts), o)| {
+                (
+                    pts.iter().map(|p| p.0 + o).collect(),
+                    pts.iter().map(|p| p.1 * scale).collect(),
+                    width,
+                )
+            })
             .collect();
-        let names = sweep.series.iter().map(|(s, _)| format!("/{}", sweep_path(&sweep.name(), &s.label()))).collect();
-        plots.insert(&format!("/sweeps/{}", sweep.name()), &Contents::Subtree, PlotData::Bars(series), names);
+        let names = sweep
+            .series
+            .iter()
+            .map(|(s, _)| format!("/{}", sweep_path(&sweep.name(), &s.label())))
+            .collect();
+        plots.insert(
+            &format!("/sweeps/{}", sweep.name()),
+            &Contents::Subtree,
+            PlotData::Bars(series),
+            names,
+        );
         right.push(chart);
         right_shares.push(2.0);
     }
@@ -435,7 +495,10 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
             let tabs = cases
                 .iter()
                 .map(|&case| {
-                    let (children, shares) = CaseRuns::of(content, case).block(&mut plots, compact).into_iter().unzip();
+                    let (children, shares) = CaseRuns::of(content, case)
+                        .block(&mut plots, compact)
+                        .into_iter()
+                        .unzip();
                     container(
                         ContainerKind::Vertical,
                         Some(case.unwrap_or("single case").to_string()),
@@ -464,4 +527,3 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     place_legends(&mut root, &plots);
     (root, TIMELINE.to_string())
 }
-

@@ -270,7 +270,9 @@ mod tests {
         const SHARE: BoxShare = (0.32, 0.3);
         assert_eq!(free_corner_lines(&[bump], SHARE), Some(Corner2D::LeftBottom));
         // A sine that fills the plot from start to end: no corner is free.
-        let sine: Vec<(f64, f64)> = (0..=1000).map(|i| (i as f64 / 1000.0, (60.0 * i as f64 / 1000.0).sin())).collect();
+        let sine: Vec<(f64, f64)> = (0..=1000)
+            .map(|i| (i as f64 / 1000.0, (60.0 * i as f64 / 1000.0).sin()))
+            .collect();
         assert_eq!(free_corner_lines(&[sine], SHARE), None);
         // A decaying response leaves the right corners free; a line across the top-right corner
         // with no sample inside it still counts.

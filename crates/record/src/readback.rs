@@ -206,10 +206,16 @@ fn add_blueprint_chunk(out: &mut Decoded, chunk: &Chunk) {
             if let Some(c) = classes.into_iter().last() {
                 view.class = c;
             }
-            if let Some(n) = strings(chunk, ViewBlueprint::descriptor_display_name()).into_iter().last() {
+            if let Some(n) = strings(chunk, ViewBlueprint::descriptor_display_name())
+                .into_iter()
+                .last()
+            {
                 view.name = n;
             }
-            if let Some(o) = strings(chunk, ViewBlueprint::descriptor_space_origin()).into_iter().last() {
+            if let Some(o) = strings(chunk, ViewBlueprint::descriptor_space_origin())
+                .into_iter()
+                .last()
+            {
                 view.origin = o;
             }
         }

@@ -188,7 +188,11 @@ mod tests {
             cases: vec!["forced-sine".into(), "bump-front-right".into()],
         };
         let rgb = |model, case: Option<&str>| palette.rgb(&Series::with_case(model, case));
-        assert_eq!(rgb(Model::Twin, None), [255, 127, 14], "a single case keeps the base colour");
+        assert_eq!(
+            rgb(Model::Twin, None),
+            [255, 127, 14],
+            "a single case keeps the base colour"
+        );
         // Each case its own hue; analytic and twin of a case two shades of it (the shades keep
         // the hue up to the rounding of 8-bit channels: a few degrees at most).
         const SAME_HUE_DEG: f64 = 4.0;

@@ -210,9 +210,15 @@ pub fn log_static_load_lines(rec: &RecordingStream, runs: &[&ModelRun], case: Op
     let Some(first) = runs.first() else {
         return Ok(());
     };
-    let t0 = runs.iter().filter_map(|r| r.trace.t_s.first()).fold(f64::INFINITY, |a, &b| a.min(b));
-    let t1 = runs.iter().filter_map(|r| r.trace.t_s.last()).fold(f64::NEG_INFINITY, |a, &b| a.max(b));
-    if !(t0 < t1) {
+    let t0 = runs
+        .iter()
+        .filter_map(|r| r.trace.t_s.first())
+        .fold(f64::INFINITY, |a, &b| a.min(b));
+    let t1 = runs
+        .iter()
+        .filter_map(|r| r.trace.t_s.last())
+        .fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+    if t0.partial_cmp(&t1) != Some(std::cmp::Ordering::Less) {
         return Ok(());
     }
     let label = static_load_label(case);

@@ -18,7 +18,10 @@ use common::*;
 /// shows has data on the timeline the time panel opens on (a view of another timeline is empty
 /// and flagged as an error by the viewer).
 fn assert_every_view_has_data_on_the_opening_timeline(d: &Decoded, what: &str) {
-    let timeline = d.blueprint_timeline.as_deref().expect("the time panel names its timeline");
+    let timeline = d
+        .blueprint_timeline
+        .as_deref()
+        .expect("the time panel names its timeline");
     assert_eq!(timeline, "sim_time", "{what}");
     let mut series_views = 0;
     for (path, view) in &d.blueprint_views {
@@ -136,7 +139,7 @@ fn each_case_has_its_tab_its_hue_and_views_of_its_own_runs() {
     containers(&root, &mut all);
     let case_tabs = all
         .iter()
-        .find_map(|n| match n {
+        .find(|n| match n {
             Node::Container { children, .. } => {
                 let names: Vec<Option<&str>> = children
                     .iter()
@@ -145,9 +148,9 @@ fn each_case_has_its_tab_its_hue_and_views_of_its_own_runs() {
                         _ => None,
                     })
                     .collect();
-                (names == [Some("sine-a"), Some("sine-b")]).then_some(n)
+                names == [Some("sine-a"), Some("sine-b")]
             }
-            _ => None,
+            _ => false,
         })
         .expect("a tab per case");
     let Node::Container { kind, children, .. } = case_tabs else {
@@ -219,7 +222,9 @@ fn the_tire_load_focus_shows_each_tire_with_its_static_load() {
     // the whole run.
     for w in Wheel::ALL {
         let base = format!("tires/{}", w.name());
-        let line = d.entity(&format!("{base}/load/static_load_sine-a")).expect("static load line");
+        let line = d
+            .entity(&format!("{base}/load/static_load_sine-a"))
+            .expect("static load line");
         assert_eq!(line.series_names, ["static load"]);
         let t: Vec<f64> = line.scalars.iter().map(|s| s.0).collect();
         assert_eq!(t, [0.0, *f.twin.t_s.last().unwrap()], "{base}");

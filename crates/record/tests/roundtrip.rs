@@ -274,7 +274,10 @@ fn documents_bars_sweeps_and_blueprint_are_stored() {
     // right of the analytic's: no timeline of their own.
     assert_eq!(c.sweeps[0].name(), "p_heave_rad_s_vs_k_n_m");
     let (offsets, width) = ridecheck_record::charts::sweep_bar_geometry(&c.sweeps[0]);
-    assert!(offsets[0] < 0.0 && offsets[1] > 0.0 && width > 0.0, "{offsets:?} {width}");
+    assert!(
+        offsets[0] < 0.0 && offsets[1] > 0.0 && width > 0.0,
+        "{offsets:?} {width}"
+    );
     let e = d.entity("sweeps/p_heave_rad_s_vs_k_n_m/twin").unwrap();
     assert!(e.timelines.is_empty(), "{:?}", e.timelines);
     assert_eq!(e.bar_values.as_deref(), Some(&[31.7, 50.1, 63.0][..]));

@@ -97,39 +97,53 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
     }
     let mut sweeps = Vec::new();
     if let Some(parameter) = sweep_parameter_of(sc) {
-        // The swept quantities in report order; the sensitivities are derived from the sweep
-        // (one value per mode, not a curve).
-        let mut quantities: Vec<Quantity> = Vec::new();
+        // The swept quantities in report order, one sweep per coordinate of a per-coordinate
+        // quantity (max_error_over_peak of heave, of pitch, ...); the sensitivities are derived from
+        // the sweep (one value per mode, not a curve).
+        // A per-mode quantity names its coordinate already (p_heave_rad_s).
+        let key = |row: &Row| quantity_of(row).map(|q| (q, if q.mode().is_some() { None } else { row.coordinate }));
+        let mut keys: Vec<(Quantity, Option<Coord>)> = Vec::new();
         for row in r.rows.iter().filter(|row| row.parameter.is_some()) {
-            if let Some(q) = quantity_of(row)
-                && q.group() != QuantityGroup::Sensitivity
-                && !quantities.contains(&q)
+            if let Some(k) = key(row)
+                && k.0.group() != QuantityGroup::Sensitivity
+                && !keys.contains(&k)
             {
-                quantities.push(q);
+                keys.push(k);
             }
         }
-        for quantity in quantities {
-            let points = |model: Model| -> Vec<(f64, f64)> {
-                r.rows
-                    .iter()
-                    .filter(|row| quantity_of(row) == Some(quantity))
-                    .filter_map(|row| {
-                        let x = row.parameter.as_ref()?.1;
-                        let y = match model {
-                            Model::Twin => row.twin?,
-                            _ => row.analytic,
-                        };
-                        Some((x, y))
-                    })
+        for (quantity, coordinate) in keys {
+            let rows: Vec<&Row> = r
+                .rows
+                .iter()
+                .filter(|row| row.parameter.is_some() && key(row) == Some((quantity, coordinate)))
+                .collect();
+            // An error metric is plotted as the twin's error against the analytic model; another
+            // quantity as both models' values. Values that are not finite (the error of a mode the
+            // road does not excite) are left out.
+            let is_error = rows.iter().any(|row| row.metric_error.is_some());
+            let points = |value: &dyn Fn(&Row) -> Option<f64>| -> Vec<(f64, f64)> {
+                rows.iter()
+                    .filter_map(|row| Some((row.parameter.as_ref()?.1, value(row)?)))
+                    .filter(|(_, y)| y.is_finite())
                     .collect()
             };
-            sweeps.push(Sweep {
-                parameter,
-                quantity,
-                series: [Model::Analytic, Model::Twin]
-                    .map(|m| (Series::of(m), points(m)))
-                    .to_vec(),
-            });
+            let series: Vec<(Series, Vec<(f64, f64)>)> = if is_error {
+                vec![(Series::of(Model::Twin), points(&|row| row.metric_error))]
+            } else {
+                vec![
+                    (Series::of(Model::Analytic), points(&|row| Some(row.analytic))),
+                    (Series::of(Model::Twin), points(&|row| row.twin)),
+                ]
+            };
+            let series: Vec<_> = series.into_iter().filter(|(_, pts)| !pts.is_empty()).collect();
+            if !series.is_empty() {
+                sweeps.push(Sweep {
+                    parameter,
+                    quantity,
+                    coordinate,
+                    series,
+                });
+            }
         }
     }
     RecordingContent {

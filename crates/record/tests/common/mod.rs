@@ -122,6 +122,7 @@ pub fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
         sweeps: vec![Sweep {
             parameter: SweepParameter::TireStiffness,
             quantity: Quantity::Pulsation(ridecheck_machine::Coord::Heave),
+            coordinate: None,
             series: vec![
                 (
                     Series::of(Model::Analytic),
@@ -168,4 +169,3 @@ pub fn assert_series(d: &Decoded, path: &str, want: &[(f64, f64)]) {
     }
     assert!(e.timelines.contains("sim_time"), "{path}: {:?}", e.timelines);
 }
-
