@@ -5,5 +5,6 @@ mod cli;
 mod machine_files;
 mod model_vs_closed_forms;
 mod recordings;
+mod recordings_layout;
 mod scenarios;
 mod twin_vs_model;

@@ -8,17 +8,18 @@
 //! are named by each series' label (`twin`, `twin_<case>`):
 //!
 //! - timeline `sim_time` (s): `heave/<label>`, `pitch/<label>`, `roll/<label>`, `accel/<label>`,
-//!   `tires/<wheel>/{road,deflection,force,lift_off}/<label>` ([`timeseries`]) and
+//!   `tires/<wheel>/{road,deflection,force,load,lift_off}/<label>` and the static load
+//!   `tires/<wheel>/{force,load}/static_load[_<case>]` ([`timeseries`]) and
 //!   `error/<q>/<label>` (the run minus its reference, [`difference`]), all sent as columns at
 //!   [`RecordOptions::rate_hz`] ([`resample`]);
 //! - `world/` in the paper's frame (z up, [`scene`]): `world/terrain` (the twin's heightfield as a
 //!   mesh, [`terrain`]), `world/<label>/chassis` (a box moving with the pose), `world/<label>/tires`,
 //!   `contacts` and `pulls_ground` (tires whose total force is below zero);
 //! - static: `report`, `machine`, `legend` ([`documents`]), `bars/<name>/<label>`,
-//!   `sweeps/<name>/<label>` (on a timeline named after the parameter) and `tables/<name>`
-//!   ([`charts`]);
-//! - the blueprint: [`layout`] builds the tree of views, [`blueprint`] sends it; colours come from
-//!   [`style`], one per model, shaded per case.
+//!   `sweeps/<name>/<label>` (bars at the parameter values) and `tables/<name>` ([`charts`]);
+//! - the blueprint: [`layout`] builds the tree of views (a tab per case of a multi-case scenario),
+//!   [`legend`] puts each plot's legend in a corner its data leave free, [`blueprint`] sends it;
+//!   colours come from [`style`], one per model, in a multi-case scenario a hue per case.
 //!
 //! A file is written under a temporary name and renamed once finished ([`file`]), so an
 //! interrupted run never leaves a truncated file under the final name. [`readback`] decodes a file
@@ -27,6 +28,7 @@
 #![deny(missing_docs)]
 
 pub mod blueprint;
+mod camera;
 pub mod charts;
 mod content;
 pub mod difference;
