@@ -210,7 +210,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
                     .collect()
             })
             .collect();
-        // The static load frames the force and the load coefficient (drawn first, beneath the runs).
+        // The static load frames the force and the load coefficient.
         if let Some(first) = self.runs.first()
             && (q.leaf == FORCE_LEAF || q.leaf == LOAD_LEAF)
         {
