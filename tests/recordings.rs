@@ -16,10 +16,11 @@ use ridecheck_record::{DEFAULT_RATE_HZ, RecordOptions, write_recording};
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::{ScenarioReport, recording};
 
+use crate::recordings_layout::assert_views_have_data_and_free_legends;
 use crate::util::{root, temp_dir};
 
 /// Runs one scenario of `validation/scenarios` through the library.
-fn run_scenario(name: &str) -> ScenarioReport {
+pub(crate) fn run_scenario(name: &str) -> ScenarioReport {
     let file = root().join("validation/scenarios").join(format!("{name}.toml"));
     let mut reports = ridecheck_validate::validate(&[file], None, &RunOptions::default(), &|_, _, _| {})
         .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -182,6 +183,7 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
             .iter()
             .all(|(_, n, _)| *n == 4)
     );
+    assert_views_have_data_and_free_legends(&d, &recording::content(&r));
     // Documents and layout.
     let report = d.entity("report").unwrap().text.clone().unwrap();
     assert!(
@@ -196,7 +198,7 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-fn write_and_read(r: &ScenarioReport, dir: &Path) -> (Decoded, f64) {
+pub(crate) fn write_and_read(r: &ScenarioReport, dir: &Path) -> (Decoded, f64) {
     let content = recording::content(r);
     let path = dir.join(format!("{}.rrd", r.scenario.name));
     let stats = write_recording(&path, &content, &RecordOptions::default()).unwrap();
@@ -227,31 +229,16 @@ fn eigen_recording_holds_the_pulsations_of_analytic_twin_and_printed_eq7() {
     }
     let labels: Vec<String> = bars.series.iter().map(|(s, _)| s.label()).collect();
     assert_eq!(labels, ["analytic", "twin", "printed_eq7"]);
-    assert!(d.blueprint_view_classes.iter().any(|c| c == "BarChart"));
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn sweep_recording_holds_each_curve_on_the_parameter_timeline() {
-    let dir = temp_dir("sweep");
-    let r = run_scenario("sensitivity-stiffness");
-    let content = recording::content(&r);
-    assert!(!content.sweeps.is_empty(), "the stiffness sweep has curves");
-    let (d, _) = write_and_read(&r, &dir);
-    for sweep in &content.sweeps {
-        let (timeline, scale) = ridecheck_record::charts::sweep_timeline(sweep);
-        let name = sweep.name();
-        for (series, points) in &sweep.series {
-            let label = series.label();
-            let e = d
-                .entity(&format!("sweeps/{name}/{label}"))
-                .unwrap_or_else(|| panic!("{name} {label}"));
-            assert!(e.timelines.contains(&timeline), "{:?} vs {timeline}", e.timelines);
-            let mut want: Vec<(f64, f64)> = points.iter().map(|&(x, y)| ((x * scale).round(), y)).collect();
-            want.sort_by(|a, b| a.0.total_cmp(&b.0));
-            assert_eq!(e.scalars, want, "{name} {label}");
-        }
+    // The chart names the mode at each x (its axis shows 0, 1, 2).
+    let view = d
+        .blueprint_views
+        .values()
+        .find(|v| v.class == "BarChart" && v.origin == format!("/bars/{}", bars.name))
+        .expect("a bar chart of the pulsations");
+    for (k, mode) in ["heave", "pitch", "roll"].iter().enumerate() {
+        assert!(view.name.contains(&format!("{mode} at x = {k}")), "{}", view.name);
     }
+    assert_views_have_data_and_free_legends(&d, &content);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -319,14 +306,29 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
                 );
             }
         }
+        // One sweep per quantity (and coordinate): two would draw their bars over each other.
+        let mut sweep_names: Vec<String> = content.sweeps.iter().map(|s| s.name()).collect();
+        sweep_names.sort();
+        sweep_names.dedup();
+        assert_eq!(sweep_names.len(), content.sweeps.len(), "{name}: {sweep_names:?}");
         for sweep in &content.sweeps {
+            assert!(
+                sweep
+                    .series
+                    .iter()
+                    .all(|(_, p)| p.iter().all(|(x, y)| x.is_finite() && y.is_finite())),
+                "{name}: {}",
+                sweep.name()
+            );
             let sweep_name = sweep.name();
             for (series, points) in &sweep.series {
                 let label = series.label();
                 let e = d.entity(&format!("sweeps/{sweep_name}/{label}")).unwrap();
-                assert_eq!(e.scalars.len(), points.len(), "{name}: sweep {sweep_name} {label}");
+                let bars = e.bar_values.as_ref().map_or(0, Vec::len);
+                assert_eq!(bars, points.len(), "{name}: sweep {sweep_name} {label}");
             }
         }
+        assert_views_have_data_and_free_legends(&d, &content);
         let _ = std::fs::remove_file(dir.join(format!("{name}.rrd")));
     }
     let _ = std::fs::remove_dir_all(&dir);
