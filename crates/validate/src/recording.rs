@@ -9,9 +9,6 @@ use crate::ScenarioReport;
 use crate::evaluate::Row;
 use crate::report::scenario_markdown;
 
-
-
-
 /// The recording of one scenario: the time histories of both models (single runs and every case of
 /// a multi-case scenario; a sweep records only its first twin run, beside the curves), the
 /// heightfield, bars of the pulsations (analytic, twin, printed eq. 7) and the sweep curves.
