@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use ridecheck_validate::run::Limits;
 
 /// Validate the paper's analytic 3-DOF wheel-loader model against its rapier twin.
 ///
@@ -107,4 +108,35 @@ pub struct Options {
     /// Worker threads for the runs (default: the available parallelism).
     #[arg(long, value_name = "N", global = true)]
     pub jobs: Option<usize>,
+
+    /// Largest number of steps the planned runs may take in all (twin solver substeps plus analytic
+    /// steps; default 5e7, about 5 minutes of one core). Checked before any run; raise it for a
+    /// long run on purpose.
+    #[arg(long, value_name = "STEPS", global = true)]
+    pub max_steps: Option<f64>,
+
+    /// Largest memory the runs may keep until the report, MB (default 2000). Checked before any
+    /// run; raising it also raises the twin's heightfield limit in proportion.
+    #[arg(long, value_name = "MB", global = true)]
+    pub max_memory_mb: Option<f64>,
+}
+
+impl Options {
+    /// The budget limits of `--max-steps` and `--max-memory-mb` (the defaults where not given).
+    pub fn limits(&self) -> anyhow::Result<Limits> {
+        let mut limits = Limits::default();
+        if let Some(n) = self.max_steps {
+            if !(n.is_finite() && n >= 1.0) {
+                anyhow::bail!("--max-steps: must be a finite number >= 1, found {n}");
+            }
+            limits.max_steps = n.min(u64::MAX as f64) as u64;
+        }
+        if let Some(mb) = self.max_memory_mb {
+            if !(mb.is_finite() && mb > 0.0) {
+                anyhow::bail!("--max-memory-mb: must be a finite number > 0, found {mb}");
+            }
+            limits.max_memory_bytes = (mb * 1e6).min(u64::MAX as f64) as u64;
+        }
+        Ok(limits)
+    }
 }

@@ -131,6 +131,7 @@ fn run(args: &Args) -> anyhow::Result<u8> {
         compensate_damping: !o.uncompensated,
         workers: o.jobs.unwrap_or(RunOptions::default().workers),
         assumptions: thresholds(o)?.map(Arc::new),
+        limits: o.limits()?,
     };
     let bar = progress::Bar::new();
     let outcome = Outcome::run(scenarios, machine, &options, &|d, t, s| bar.update(d, t, s))?;
@@ -177,7 +178,7 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     writeln!(
         out,
         "\n{}: {} checks, {} failed, {} scenarios; assumptions {} checked, {} violated{}; report {}; wall time {:.1} s (runs {:.1} s)",
-        if outcome.failed(strict) { "FAIL" } else { "PASS" },
+        outcome.verdict(strict),
         outcome.check_count(),
         outcome.failed_count(),
         outcome.reports.len(),

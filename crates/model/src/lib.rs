@@ -22,6 +22,9 @@
 //! - [`modes`]: the undamped modes of eq. (8) (K phi = p^2 M phi, mass-normalized shapes labelled by
 //!   their dominant kinetic-energy share) and the damped modes of the 6x6 state matrix
 //!   (omega_n, omega_d, zeta).
+//! - [`check_matrices`], [`check_exponential`], [`check_step`], [`try_modes`], [`ExactStepper::try_new`],
+//!   [`try_response_every`]: the bounds within which the eigen solvers and the matrix exponential
+//!   hold, checked before they run ([`ModelError`] instead of a hang or a panic).
 //! - [`energy_shares`], [`assign_labels`]: how a mode is labelled by its dominant coordinate;
 //!   [`nearest_pulsation`]: how a mode of another model is paired with one of this model.
 //! - [`response`] (on a [`Terrain`]) and [`response_with_inputs`] (on any road inputs): the exact
@@ -70,17 +73,23 @@
 
 #![deny(missing_docs)]
 
+mod bounds;
 mod matrices;
 mod modes;
 mod pairing;
 mod response;
 
+pub use bounds::{MAX_EXPONENTIAL_NORM_1, MAX_RATE_MATRIX_ENTRY, ModelError, check_exponential, check_matrices};
 pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
-pub use modes::{DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, undamped_modes};
+pub use modes::{
+    DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_modes, undamped_modes,
+};
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
-pub use response::{ExactStepper, RoadInputs, output_steps, response, response_with_inputs, road_inputs};
+pub use response::{
+    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs, try_response_every,
+};
 
 #[doc(no_inline)]
 pub use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace};

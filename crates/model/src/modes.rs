@@ -3,6 +3,7 @@
 use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
 use ridecheck_machine::Coord;
 
+use crate::bounds::{ModelError, check_matrices};
 use crate::matrices::Matrices;
 use crate::pairing::{assign_labels, energy_shares};
 
@@ -145,14 +146,23 @@ type Candidate = (f64, f64, f64, [f64; 3]);
 /// - C = 0 (all entries exactly zero): the damped modes are the undamped ones exactly, zeta = 0,
 ///   omega_d = omega_n = p (the eigenvalues are +-i p in exact arithmetic; this avoids reporting
 ///   rounding as damping).
+///
+/// # Panics
+/// Where [`try_modes`] returns an error (matrices beyond [`check_matrices`], eigenvalues that do not
+/// form three modes).
 pub fn damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> [DampedMode; 3] {
+    try_damped_modes(matrices, undamped).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`damped_modes`], with an error when the eigenvalues do not form three modes.
+fn try_damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> Result<[DampedMode; 3], ModelError> {
     if matrices.damping.iter().all(|&x| x == 0.0) {
-        return undamped.map(|m| DampedMode {
+        return Ok(undamped.map(|m| DampedMode {
             label: m.label,
             omega_n_rad_s: m.p_rad_s,
             omega_d_rad_s: m.p_rad_s,
             zeta: 0.0,
-        });
+        }));
     }
     let md = matrices.mass_diagonal();
     let a = state_matrix(matrices);
@@ -172,10 +182,13 @@ pub fn damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> [DampedMode; 3
             reals.push((lambda.re, shares_of(lambda)));
         }
     }
-    assert!(
-        reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == 3,
-        "state matrix eigenvalues do not form three modes: {eigenvalues:?}"
-    );
+    if eigenvalues.iter().any(|l| !(l.re.is_finite() && l.im.is_finite()))
+        || !(reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == 3)
+    {
+        return Err(ModelError::Modes {
+            reason: format!("the state matrix's eigenvalues do not form three modes: {eigenvalues:?}"),
+        });
+    }
     for (la, lb) in pair_reals(&reals) {
         let (la, sa) = reals[la];
         let (lb, sb) = reals[lb];
@@ -199,7 +212,7 @@ pub fn damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> [DampedMode; 3
             zeta,
         };
     }
-    out
+    Ok(out)
 }
 
 /// Pairs an even number (at most 6) of real eigenvalues by maximizing the summed dot products of
@@ -231,10 +244,36 @@ fn pair_reals(reals: &[(f64, [f64; 3])]) -> Vec<(usize, usize)> {
 }
 
 /// Modal analysis (eq. 8 and the damped state matrix): [`undamped_modes`] and [`damped_modes`].
+///
+/// # Panics
+/// Where [`try_modes`] returns an error.
 pub fn modes(matrices: &Matrices) -> Modes {
+    try_modes(matrices).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`modes`], after checking the matrices ([`check_matrices`]) and with an error when the eigen
+/// decompositions do not give three finite modes: never a panic in the solvers.
+pub fn try_modes(matrices: &Matrices) -> Result<Modes, ModelError> {
+    check_matrices(matrices)?;
     let undamped = undamped_modes(matrices);
-    let damped = damped_modes(matrices, &undamped);
-    Modes { undamped, damped }
+    if let Some(m) = undamped
+        .iter()
+        .find(|m| !m.p_rad_s.is_finite() || m.shape.iter().any(|x| !x.is_finite()))
+    {
+        return Err(ModelError::Modes {
+            reason: format!("the undamped {} mode (eq. 8) is not finite: {m:?}", m.label.name()),
+        });
+    }
+    let damped = try_damped_modes(matrices, &undamped)?;
+    if let Some(d) = damped
+        .iter()
+        .find(|d| !(d.omega_n_rad_s.is_finite() && d.zeta.is_finite()))
+    {
+        return Err(ModelError::Modes {
+            reason: format!("the damped {} mode is not finite: {d:?}", d.label.name()),
+        });
+    }
+    Ok(Modes { undamped, damped })
 }
 
 /// One row of the modal table of a machine: the derived mode and the printed eq. (7) one with the

@@ -4,6 +4,7 @@
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
 use ridecheck_machine::{InitialState, Machine, Terrain, Trace, Wheel};
 
+use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::matrices::{Matrices, Variant};
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
@@ -72,36 +73,26 @@ impl ExactStepper {
     /// Discretizes `matrices` (built for `machine`) at the output step `dt_s`.
     ///
     /// # Panics
-    /// If `dt_s` is not finite and > 0.
+    /// Where [`ExactStepper::try_new`] returns an error: `dt_s` not finite and > 0, matrices beyond
+    /// [`check_matrices`], or an exponential beyond [`check_exponential`].
     pub fn new(machine: &Machine, matrices: &Matrices, dt_s: f64) -> ExactStepper {
-        assert!(
-            dt_s.is_finite() && dt_s > 0.0,
-            "output step must be finite and > 0, found {dt_s} s"
-        );
-        let minv = matrices
-            .mass
-            .try_inverse()
-            .expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
-        let minv_k = minv * matrices.stiffness;
-        let minv_c = minv * matrices.damping;
-        let minv_kr = minv * matrices.road_stiffness;
-        let minv_cr = minv * matrices.road_damping;
-        let g = minv_cr;
-        let mut aug = SMatrix::<f64, 14, 14>::zeros();
-        // A h
-        aug.fixed_view_mut::<3, 3>(0, 3)
-            .copy_from(&(Matrix3::identity() * dt_s));
-        aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv_k * dt_s));
-        aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv_c * dt_s));
-        // Bz h
-        aug.fixed_view_mut::<3, 4>(0, 6).copy_from(&(g * dt_s));
-        aug.fixed_view_mut::<3, 4>(3, 6)
-            .copy_from(&((minv_kr - minv_c * g) * dt_s));
-        // d(z)/d(tau) = z_n+1 - z_n
-        aug.fixed_view_mut::<4, 4>(6, 10)
-            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        Self::try_new(machine, matrices, dt_s).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// Discretizes `matrices` (built for `machine`) at the output step `dt_s`, after checking the
+    /// step, the matrices ([`check_matrices`]) and the exponential's argument
+    /// ([`check_exponential`]): an error instead of a hang or a panic in the solver.
+    pub fn try_new(machine: &Machine, matrices: &Matrices, dt_s: f64) -> Result<ExactStepper, ModelError> {
+        let (aug, parts) = augmented(matrices, dt_s)?;
+        let Parts {
+            g,
+            minv_k,
+            minv_c,
+            minv_kr,
+            minv_cr,
+        } = parts;
         let e = aug.exp();
-        ExactStepper {
+        Ok(ExactStepper {
             variant: matrices.variant,
             dt_s,
             phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
@@ -116,7 +107,7 @@ impl ExactStepper {
             k_n_m: machine.k_n_m,
             c_n_s_m: machine.c_n_s_m,
             static_load_n: machine.static_loads_n(),
-        }
+        })
     }
 
     /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), returning
@@ -148,7 +139,38 @@ impl ExactStepper {
         initial: InitialState,
         n_steps: usize,
     ) {
-        let samples = n_steps + 1;
+        self.run_every_into(trace, inputs, initial, n_steps, 1);
+    }
+
+    /// As [`ExactStepper::run`], keeping only every `every`-th sample (t = 0, every h, 2 every h,
+    /// ...) while stepping: the state still advances every h, so the kept samples are exactly those
+    /// of the full run, and memory holds n_steps / every + 1 samples, not n_steps + 1.
+    ///
+    /// # Panics
+    /// If `every` is 0.
+    pub fn run_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> Trace {
+        assert!(every >= 1, "keep every n-th sample with n >= 1");
+        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
+        self.run_every_into(&mut trace, inputs, initial, n_steps, every);
+        trace
+    }
+
+    fn run_every_into(
+        &self,
+        trace: &mut Trace,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) {
+        let samples = n_steps / every + 1;
         trace.t_s.clear();
         trace.q.clear();
         trace.qd.clear();
@@ -171,8 +193,10 @@ impl ExactStepper {
         let w0 = Vector3::from(initial.qd) - self.g * z;
         let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
         for n in 0..=n_steps {
-            let t = n as f64 * self.dt_s;
-            self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
+            if n % every == 0 {
+                let t = n as f64 * self.dt_s;
+                self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
+            }
             if n == n_steps {
                 break;
             }
@@ -203,6 +227,63 @@ impl ExactStepper {
             .tire_force_n
             .push([0, 1, 2, 3].map(|i| self.static_load_n[i] - self.k_n_m * delta[i] - self.c_n_s_m * delta_d[i]));
     }
+}
+
+/// The products of M^-1 that the stepper keeps.
+struct Parts {
+    g: Matrix3x4,
+    minv_k: Matrix3<f64>,
+    minv_c: Matrix3<f64>,
+    minv_kr: Matrix3x4,
+    minv_cr: Matrix3x4,
+}
+
+/// The 14x14 argument of the step's exponential (see [`ExactStepper`]) and the products it is built
+/// from, after [`check_matrices`] and [`check_exponential`].
+fn augmented(matrices: &Matrices, dt_s: f64) -> Result<(SMatrix<f64, 14, 14>, Parts), ModelError> {
+    if !(dt_s.is_finite() && dt_s > 0.0) {
+        return Err(ModelError::Step { dt_s });
+    }
+    check_matrices(matrices)?;
+    let minv = matrices
+        .mass
+        .try_inverse()
+        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
+    let minv_k = minv * matrices.stiffness;
+    let minv_c = minv * matrices.damping;
+    let minv_kr = minv * matrices.road_stiffness;
+    let minv_cr = minv * matrices.road_damping;
+    let g = minv_cr;
+    let mut aug = SMatrix::<f64, 14, 14>::zeros();
+    // A h
+    aug.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(Matrix3::identity() * dt_s));
+    aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv_k * dt_s));
+    aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv_c * dt_s));
+    // Bz h
+    aug.fixed_view_mut::<3, 4>(0, 6).copy_from(&(g * dt_s));
+    aug.fixed_view_mut::<3, 4>(3, 6)
+        .copy_from(&((minv_kr - minv_c * g) * dt_s));
+    // d(z)/d(tau) = z_n+1 - z_n
+    aug.fixed_view_mut::<4, 4>(6, 10)
+        .copy_from(&SMatrix::<f64, 4, 4>::identity());
+    check_exponential(&aug, dt_s)?;
+    Ok((
+        aug,
+        Parts {
+            g,
+            minv_k,
+            minv_c,
+            minv_kr,
+            minv_cr,
+        },
+    ))
+}
+
+/// Checks what [`ExactStepper::try_new`] checks, without computing the exponential: whether the
+/// model of `matrices` can be stepped exactly at `dt_s` (a few small products).
+pub fn check_step(matrices: &Matrices, dt_s: f64) -> Result<(), ModelError> {
+    augmented(matrices, dt_s).map(|_| ())
 }
 
 /// Number of output steps for `duration_s` at `dt_s`: round(duration / dt), so the samples are
@@ -259,6 +340,25 @@ pub fn response(
 ) -> Trace {
     let inputs = road_inputs(machine, terrain);
     response_with_inputs(machine, variant, &inputs, initial, duration_s, output_dt_s)
+}
+
+/// The exact response of [`response`] computed at the step `dt_s` and kept every `every`-th
+/// sample (t = n every dt), thinned while stepping ([`ExactStepper::run_every`]): the samples are
+/// those of the full response at those times, and memory holds only the kept ones. Checks the
+/// inputs first ([`ExactStepper::try_new`]): an error, never a hang or a panic in the solvers.
+pub fn try_response_every(
+    machine: &Machine,
+    variant: Variant,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    dt_s: f64,
+    every: usize,
+) -> Result<Trace, ModelError> {
+    let stepper = ExactStepper::try_new(machine, &Matrices::new(machine, variant), dt_s)?;
+    let steps = output_steps(duration_s, dt_s);
+    let inputs = road_inputs(machine, terrain);
+    Ok(stepper.run_every(machine, &inputs, initial, steps, every.max(1)))
 }
 
 /// The road inputs of `machine` on `terrain` as a function of time: the same values as

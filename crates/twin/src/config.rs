@@ -31,6 +31,10 @@ pub struct TwinConfig {
     pub tires: TireModel,
     /// Keep every n-th step in the output trace (1: every step).
     pub sample_every: usize,
+    /// Largest number of height samples the road's field may hold (default
+    /// [`MAX_FIELD_SAMPLES`](crate::MAX_FIELD_SAMPLES)); a caller whose memory budget allows a longer
+    /// road raises it.
+    pub max_field_samples: usize,
 }
 
 impl TwinConfig {
@@ -61,6 +65,7 @@ impl Default for TwinConfig {
             heightfield_cell_m: DEFAULT_HEIGHTFIELD_CELL_M,
             tires: TireModel::Linear,
             sample_every: 1,
+            max_field_samples: crate::field::MAX_FIELD_SAMPLES,
         }
     }
 }

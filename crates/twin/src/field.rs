@@ -32,8 +32,9 @@ pub const FIELD_MARGIN_M: f64 = 1.0;
 /// Rows on each side beyond a wheel track (y spacing = half track), so the tracks are inner rows.
 const ROWS_BEYOND_TRACK: usize = 1;
 
-/// Largest number of height samples a field may hold (40 MB of f64): refuses runs that would need
-/// gigabytes (a very long duration at a very fine cell) instead of exhausting memory.
+/// Default largest number of height samples a field may hold (40 MB of f64): refuses runs that
+/// would need gigabytes (a very long duration at a very fine cell) instead of exhausting memory.
+/// A run may raise it (`TwinConfig::max_field_samples`) when its memory budget allows.
 pub const MAX_FIELD_SAMPLES: usize = 5_000_000;
 
 /// How far above the field's highest point a height query's ray starts, m (any positive value works;
@@ -120,34 +121,78 @@ fn column_layout(kinks: &[f64], cell_m: f64, x_min_m: f64) -> (f64, f64) {
     (dx, anchor - cells_before * dx)
 }
 
+/// The columns and rows of a field: spacing and first sample along x and y, and their counts.
+struct Layout {
+    /// From the first column to the end of the last wheel path and its margin, m.
+    length_m: f64,
+    dx: f64,
+    x0: f64,
+    nx: usize,
+    dy: f64,
+    y0: f64,
+    ny: usize,
+}
+
+/// The layout of the field of `machine` running `duration_s` over `terrain`, columns at most
+/// `cell_m` apart (see the module's *Layout*); the counts saturate instead of overflowing.
+fn layout(machine: &Machine, terrain: &Terrain, duration_s: f64, cell_m: f64) -> Layout {
+    let xs: Vec<f64> = Wheel::ALL.iter().map(|&w| machine.wheel_x_m(w)).collect();
+    let x_min = xs.iter().copied().fold(f64::INFINITY, f64::min) - FIELD_MARGIN_M;
+    let x_max = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max) + machine.speed_m_s * duration_s + FIELD_MARGIN_M;
+    let track_ys = [-machine.half_track_m, machine.half_track_m];
+    let kinks: Vec<f64> = track_ys
+        .iter()
+        .flat_map(|&y| kinks_on_track(terrain, y))
+        .filter(|&x| (x_min..=x_max).contains(&x))
+        .collect();
+    let (dx, x0) = column_layout(&kinks, cell_m, x_min);
+    // `as usize` saturates (a NaN gives 0, then 1 column): the count is checked before any use.
+    let nx = (((x_max - x0) / dx).ceil() as usize).saturating_add(1);
+    let dy = machine.half_track_m;
+    let ny = 2 * (ROWS_BEYOND_TRACK + 1) + 1;
+    let y0 = -((ROWS_BEYOND_TRACK + 1) as f64) * dy;
+    Layout {
+        length_m: x_max - x0,
+        dx,
+        x0,
+        nx,
+        dy,
+        y0,
+        ny,
+    }
+}
+
+/// Number of height samples of the field [`RoadField::build`] makes for `machine` running
+/// `duration_s` over `terrain` with columns at most `cell_m` apart (saturating at `usize::MAX`):
+/// what a run's budget counts before any field is built.
+pub fn field_samples(machine: &Machine, terrain: &Terrain, duration_s: f64, cell_m: f64) -> usize {
+    let l = layout(machine, terrain, duration_s, cell_m);
+    l.nx.saturating_mul(l.ny)
+}
+
 impl RoadField {
     /// Builds the field for `machine` running `duration_s` over `terrain`, with columns at most
-    /// `cell_m` apart. Returns an error message when it would hold more than [`MAX_FIELD_SAMPLES`].
+    /// `cell_m` apart. Returns an error message when it would hold more than `max_samples` (by
+    /// default [`MAX_FIELD_SAMPLES`], `TwinConfig::max_field_samples`).
     pub(crate) fn build(
         machine: &Machine,
         terrain: &Terrain,
         duration_s: f64,
         cell_m: f64,
+        max_samples: usize,
     ) -> Result<RoadField, String> {
-        let xs: Vec<f64> = Wheel::ALL.iter().map(|&w| machine.wheel_x_m(w)).collect();
-        let x_min = xs.iter().copied().fold(f64::INFINITY, f64::min) - FIELD_MARGIN_M;
-        let x_max =
-            xs.iter().copied().fold(f64::NEG_INFINITY, f64::max) + machine.speed_m_s * duration_s + FIELD_MARGIN_M;
-        let track_ys = [-machine.half_track_m, machine.half_track_m];
-        let kinks: Vec<f64> = track_ys
-            .iter()
-            .flat_map(|&y| kinks_on_track(terrain, y))
-            .filter(|&x| (x_min..=x_max).contains(&x))
-            .collect();
-        let (dx, x0) = column_layout(&kinks, cell_m, x_min);
-        let nx = ((x_max - x0) / dx).ceil() as usize + 1;
-        let dy = machine.half_track_m;
-        let ny = 2 * (ROWS_BEYOND_TRACK + 1) + 1;
-        let y0 = -((ROWS_BEYOND_TRACK + 1) as f64) * dy;
-        if nx.saturating_mul(ny) > MAX_FIELD_SAMPLES {
+        let Layout {
+            length_m,
+            dx,
+            x0,
+            nx,
+            dy,
+            y0,
+            ny,
+        } = layout(machine, terrain, duration_s, cell_m);
+        if nx.saturating_mul(ny) > max_samples {
             return Err(format!(
-                "the heightfield would need {nx} x {ny} samples (cell {dx} m over {:.1} m), more than {MAX_FIELD_SAMPLES}",
-                x_max - x0
+                "the heightfield would need {nx} x {ny} samples (cell {dx} m over {length_m:.1} m), more than {max_samples}"
             ));
         }
         let mut heights_m = Vec::with_capacity(nx * ny);
@@ -271,7 +316,7 @@ mod tests {
                 start_x_m: 2.5,
                 crest_angle_rad: crest_deg.to_radians(),
             };
-            let field = RoadField::build(&m, &terrain, 1.0, 0.002).unwrap();
+            let field = RoadField::build(&m, &terrain, 1.0, 0.002, MAX_FIELD_SAMPLES).unwrap();
             let g = field.grid();
             assert!(g.dx_m <= 0.002 && g.dx_m > 0.001, "dx {}", g.dx_m);
             // Along each track: h'' dx^2 / 8 with h'' = A (2 pi / lambda)^2 = 0.49 m^-1.
@@ -300,7 +345,7 @@ mod tests {
     #[test]
     fn kinks_fall_on_samples_and_field_matches_samples() {
         let m = Machine::paper_mmt45();
-        let field = RoadField::build(&m, &bump(), 2.0, 0.01).unwrap();
+        let field = RoadField::build(&m, &bump(), 2.0, 0.01, MAX_FIELD_SAMPLES).unwrap();
         let g = field.grid();
         let k0 = (2.3 - g.x0_m) / g.dx_m;
         let k1 = (2.3 + 1.587 - g.x0_m) / g.dx_m;

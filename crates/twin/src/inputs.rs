@@ -1,15 +1,25 @@
 //! Refuses a run before any world is built: impossible machine values, settings, initial state or
-//! terrain ([`TwinError::InvalidConfig`], naming the key), and a step too large for the stiffest
-//! mode ([`TwinError::StepTooLarge`], see [`MAX_P_H`]).
+//! terrain ([`TwinError::InvalidConfig`], naming the key), a stiffness about rest beyond what the
+//! eigen solver can take ([`MAX_STIFFNESS_RATE`]), a step too large for the stiffest mode
+//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`]) and a heightfield beyond its limit; cheap checks
+//! only, in that order, so that none of them hangs or panics on any finite input ([`check_run`]).
 
 use ridecheck_machine::{InitialState, Machine, Terrain};
 
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
-use crate::stability::{MAX_P_H, p_max_rad_s};
+use crate::field::field_samples;
+use crate::stability::{MAX_P_H, p_max_rad_s, stiffness_matrix};
 
-/// Checks every input of a run: `Ok` when a world can be built and stepped stably.
-pub(crate) fn check_inputs(
+/// Largest magnitude of an entry of M^-1/2 K M^-1/2 (s^-2) that [`p_max_rad_s`] gives to the
+/// symmetric eigen solver: its sums of squares stay below 1e201, far from f64::MAX = 1.8e308. The
+/// paper's machine has 4e4 s^-2; any machine near the bound is refused by the step limit anyway,
+/// but the eigen solve comes first and must not see an overflow.
+pub const MAX_STIFFNESS_RATE: f64 = 1e100;
+
+/// Checks every input of a run: `Ok` when a world can be built and stepped stably. The checks of
+/// [`simulate`](crate::simulate) before it builds anything, for a caller that plans runs.
+pub fn check_run(
     machine: &Machine,
     terrain: &Terrain,
     initial: &InitialState,
@@ -67,9 +77,26 @@ pub(crate) fn check_inputs(
             format!("values must be finite and lengths > 0, found {terrain:?}"),
         ));
     }
+    let md = [machine.mass_kg, machine.j1_pitch_kg_m2, machine.j2_roll_kg_m2];
+    let k = stiffness_matrix(machine);
+    let largest = (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .map(|(i, j)| k[(i, j)] / (md[i].sqrt() * md[j].sqrt()))
+        .fold(
+            0.0f64,
+            |a, x| if x.is_finite() { a.max(x.abs()) } else { f64::INFINITY },
+        );
+    if largest > MAX_STIFFNESS_RATE {
+        return Err(invalid(
+            "machine",
+            format!(
+                "the twin's stiffness about rest overflows: M^-1/2 K M^-1/2 has an entry {largest:e} s^-2, beyond {MAX_STIFFNESS_RATE:e}"
+            ),
+        ));
+    }
     let p_max = p_max_rad_s(machine);
     let p_h = p_max * config.substep_s();
-    if p_h > MAX_P_H {
+    if !p_h.is_finite() || p_h > MAX_P_H {
         return Err(TwinError::StepTooLarge {
             dt_s: config.dt_s,
             substeps: config.substeps,
@@ -77,6 +104,16 @@ pub(crate) fn check_inputs(
             p_h,
             limit: MAX_P_H,
         });
+    }
+    let samples = field_samples(machine, terrain, duration_s, config.heightfield_cell_m);
+    if samples > config.max_field_samples {
+        return Err(invalid(
+            "heightfield_cell_m",
+            format!(
+                "the heightfield would need {samples} samples, more than {} (a longer road than the limit allows: shorten duration_s or lower the speed)",
+                config.max_field_samples
+            ),
+        ));
     }
     Ok(())
 }

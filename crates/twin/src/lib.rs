@@ -39,7 +39,8 @@
 //!
 //! # Modules, one per stage
 //! - `config`: the settings of a run ([`TwinConfig`], [`TireModel`]) and the substep h;
-//! - `inputs`: refuses impossible inputs and too large a step before any world is built;
+//! - `inputs`: refuses impossible inputs, overflowing stiffness, too large a step and too large a
+//!   field before any world is built ([`check_run`]);
 //! - `stability`: the twin's linear stiffness about rest and the step limit ([`p_max_rad_s`]);
 //! - `field`: the road as a parry3d heightfield, queried by ray casts ([`RoadField`]);
 //! - `motor`: the tire motor's compensated damping;
@@ -66,7 +67,8 @@ mod world;
 pub use angles::pitch_roll_rates;
 pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, TireModel, TwinConfig};
 pub use error::TwinError;
-pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField};
+pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField, field_samples};
+pub use inputs::{MAX_STIFFNESS_RATE, check_run};
 pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};
 pub use simulate::{TwinRun, simulate};
 pub use stability::{MAX_P_H, STABLE_P_H, p_max_rad_s, stiffness_matrix};

@@ -40,7 +40,7 @@ use crate::angles::omega_for_rates;
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
 use crate::field::{FieldError, RoadField};
-use crate::inputs::check_inputs;
+use crate::inputs::check_run;
 use crate::motor::motor_damping_n_s_m;
 
 pub use sample::TwinSample;
@@ -108,9 +108,15 @@ impl Twin {
         duration_s: f64,
         config: &TwinConfig,
     ) -> Result<Twin, TwinError> {
-        check_inputs(machine, terrain, &initial, duration_s, config)?;
-        let field = RoadField::build(machine, terrain, duration_s, config.heightfield_cell_m)
-            .map_err(|reason| invalid("heightfield_cell_m", reason))?;
+        check_run(machine, terrain, &initial, duration_s, config)?;
+        let field = RoadField::build(
+            machine,
+            terrain,
+            duration_s,
+            config.heightfield_cell_m,
+            config.max_field_samples,
+        )
+        .map_err(|reason| invalid("heightfield_cell_m", reason))?;
         let n_steps = ((duration_s / config.dt_s).round() as usize).max(1);
 
         // Solver settings that only skip work this world never needs: the same numbers to the last

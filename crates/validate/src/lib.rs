@@ -35,5 +35,5 @@ pub mod run;
 pub mod scenario;
 
 pub use outcome::{EXIT_BAD_INPUT, EXIT_FAIL, EXIT_PASS, FailedCheck, Outcome};
-pub use pipeline::{ScenarioReport, ValidateError, load_all, run_scenarios, validate};
+pub use pipeline::{NOT_VALIDATED, ScenarioReport, ValidateError, load_all, run_scenarios, validate};
 pub use ridecheck_assumptions;

@@ -53,6 +53,9 @@ impl Outcome {
         options: &RunOptions,
         progress: Progress,
     ) -> Result<Outcome, RunError> {
+        // The machine of the paper section and the machine-level checks is analysed without a run:
+        // its matrices are checked before any of its modes are computed.
+        crate::run::preflight::check_machine(&machine)?;
         let reports = run_scenarios(scenarios, options, progress)?;
         let machine_assumptions = options
             .assumptions
@@ -104,9 +107,31 @@ impl Outcome {
         self.failed_count() > 0 || (strict && self.violated().next().is_some())
     }
 
-    /// The exit code: [`EXIT_FAIL`] if the run [`failed`](Self::failed), else [`EXIT_PASS`].
+    /// The scenarios that have no check (they validate nothing).
+    pub fn not_validated(&self) -> impl Iterator<Item = &ScenarioReport> {
+        self.reports.iter().filter(|r| !r.validated())
+    }
+
+    /// The exit code: [`EXIT_FAIL`] if the run [`failed`](Self::failed); else [`EXIT_BAD_INPUT`]
+    /// if a scenario has no check (nothing validated is not a pass); else [`EXIT_PASS`].
     pub fn exit_code(&self, strict: bool) -> u8 {
-        if self.failed(strict) { EXIT_FAIL } else { EXIT_PASS }
+        if self.failed(strict) {
+            EXIT_FAIL
+        } else if self.not_validated().next().is_some() {
+            EXIT_BAD_INPUT
+        } else {
+            EXIT_PASS
+        }
+    }
+
+    /// The run's verdict for the summary: `FAIL`, [`NOT_VALIDATED`](crate::NOT_VALIDATED) or `PASS`
+    /// (the words of [`exit_code`](Self::exit_code)).
+    pub fn verdict(&self, strict: bool) -> &'static str {
+        match self.exit_code(strict) {
+            EXIT_FAIL => "FAIL",
+            EXIT_BAD_INPUT => crate::NOT_VALIDATED,
+            _ => "PASS",
+        }
     }
 
     /// The terminal text of the scenarios: every table (or, when `assumptions_only`, only the
@@ -176,6 +201,12 @@ impl Outcome {
                     report::num(v.error),
                     v.tolerance
                 );
+            }
+        }
+        if self.not_validated().next().is_some() {
+            out.push_str("nothing validated (no [[check]] table):\n");
+            for r in self.not_validated() {
+                let _ = writeln!(out, "  {}: {}: 0 checks", r.scenario.name, r.scenario.file.display());
             }
         }
         if strict && self.violated().next().is_some() {

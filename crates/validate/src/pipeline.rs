@@ -32,11 +32,36 @@ impl ScenarioReport {
         self.rows.iter().filter(|r| r.failed()).count()
     }
 
+    /// Whether the scenario checked anything: a scenario without checks validates nothing and is
+    /// never counted as passing.
+    pub fn validated(&self) -> bool {
+        self.check_count() > 0
+    }
+
+    /// Whether it passed: at least one check, none failed.
+    pub fn passed(&self) -> bool {
+        self.validated() && self.failed_count() == 0
+    }
+
+    /// Its verdict for reports: `PASS`, `FAIL` or [`NOT_VALIDATED`].
+    pub fn verdict(&self) -> &'static str {
+        if self.failed_count() > 0 {
+            "FAIL"
+        } else if self.validated() {
+            "PASS"
+        } else {
+            NOT_VALIDATED
+        }
+    }
+
     /// Wall time of the scenario's runs, s (summed over cases).
     pub fn wall_s(&self) -> f64 {
         self.results.iter().map(|c| c.wall_s).sum()
     }
 }
+
+/// The verdict of a scenario (and of a run) that has no check: `0 checks: nothing validated`.
+pub const NOT_VALIDATED: &str = "NOT VALIDATED (0 checks: nothing validated)";
 
 /// Why a validation could not be carried out (exit code 2), as opposed to a failed check.
 #[derive(Debug, thiserror::Error)]

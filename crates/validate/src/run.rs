@@ -1,6 +1,10 @@
 //! Running both models on every case of the scenarios, on a small work queue of threads.
 //!
 //! Stage by stage:
+//! - [`preflight`]: every case checked before any job starts (the model's matrices, the twin's
+//!   stable step, a run long enough to identify its modes) and the [`budget`] of the plan (steps,
+//!   samples, memory, heightfields against [`Limits`]): nothing runs that would hang, panic or
+//!   exhaust memory;
 //! - [`plan`]: the jobs of each scenario (analytic model, linear twin, and the extra twin runs of the
 //!   assumption checks), ordered longest first;
 //! - `queue`: the work queue ([`run_all`]) that runs them on `--jobs` threads, with progress;
@@ -8,9 +12,11 @@
 //!   traces, the twin's identified modes, the assumption checks on the traces);
 //! - `grid`: the analytic trace thinned and aligned to the twin's output grid.
 
+pub mod budget;
 mod case;
 mod grid;
 pub mod plan;
+pub mod preflight;
 mod queue;
 
 use std::path::PathBuf;
@@ -18,12 +24,13 @@ use std::sync::Arc;
 
 use ridecheck_assumptions::{Assumption, ScenarioError, Thresholds};
 use ridecheck_machine::Trace;
-use ridecheck_model::Modes;
+use ridecheck_model::{ModelError, Modes};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun};
 
 use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil};
 use crate::scenario::{Case, Scenario};
 
+pub use budget::Limits;
 pub use queue::run_all;
 
 /// Sample step of the signals the matrix pencil sees, s. Decimating the 1 ms traces to 2 ms keeps
@@ -41,6 +48,8 @@ pub struct RunOptions {
     pub workers: usize,
     /// Thresholds of the assumption checks; `None` skips them.
     pub assumptions: Option<Arc<Thresholds>>,
+    /// Limits of the plan's budget (`--max-steps`, `--max-memory-mb`).
+    pub limits: Limits,
 }
 
 impl Default for RunOptions {
@@ -50,6 +59,7 @@ impl Default for RunOptions {
             compensate_damping: true,
             workers: std::thread::available_parallelism().map_or(2, |n| n.get()),
             assumptions: None,
+            limits: Limits::default(),
         }
     }
 }
@@ -67,6 +77,17 @@ pub enum RunError {
         /// The twin's reason.
         error: TwinError,
     },
+    /// The analytic model refused the case (what [`preflight`] checks first; kept for callers
+    /// that run jobs without it).
+    #[error("{} (scenario {scenario}): {error}", file.display())]
+    Model {
+        /// The scenario.
+        scenario: String,
+        /// The scenario file.
+        file: PathBuf,
+        /// The model's reason.
+        error: ModelError,
+    },
     /// The two traces are not on the same time grid.
     #[error("scenario {scenario}: {reason}")]
     Grid {
@@ -78,6 +99,30 @@ pub enum RunError {
     /// The traces handed to the assumption checks do not match the runs they need.
     #[error(transparent)]
     Assumptions(#[from] ScenarioError),
+    /// A case refused before any run: beyond the model's numerics, too short for what it measures,
+    /// or beyond the budget ([`budget`], [`preflight`]).
+    #[error("{}key `{key}`: {reason} (scenario {scenario}{})", file_prefix(file), case.as_ref().map(|c| format!(", case {c}")).unwrap_or_default())]
+    Input {
+        /// The scenario.
+        scenario: String,
+        /// The file that holds the key (empty for a command-line option).
+        file: PathBuf,
+        /// The case (sibling scenario or sweep value), for multi-case scenarios.
+        case: Option<String>,
+        /// The key to change, with its table (`sweep.step`) or the option (`--dt`).
+        key: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// `file: ` for messages, nothing for an empty path (a command-line option).
+fn file_prefix(file: &std::path::Path) -> String {
+    if file.as_os_str().is_empty() {
+        String::new()
+    } else {
+        format!("{}: ", file.display())
+    }
 }
 
 /// The twin's reason, with the key to change when the step is too large.
@@ -128,6 +173,7 @@ pub fn twin_config(scenario: &Scenario, options: &RunOptions) -> TwinConfig {
         substeps: scenario.substeps.unwrap_or(default.substeps),
         compensate_damping: options.compensate_damping,
         sample_every,
+        max_field_samples: options.limits.max_field_samples(),
         ..default
     }
 }

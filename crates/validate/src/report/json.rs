@@ -154,7 +154,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "values": values,
             "checks": r.check_count(),
             "failed": r.failed_count(),
-            "pass": r.failed_count() == 0,
+            "pass": r.passed(),
         }));
     }
     let failed = checks.iter().filter(|c| c["pass"] == json!(false)).count();
@@ -166,7 +166,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "departures": findings.departures.iter().map(|d| json!({"entry": d.entry, "derived": d.derived, "printed": d.printed})).collect::<Vec<_>>(),
         },
         "scenarios": scenarios,
-        "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0},
+        "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0 && reports.iter().all(ScenarioReport::validated)},
         "checks": checks,
         "assumptions": assumptions,
     })

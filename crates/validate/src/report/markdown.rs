@@ -21,7 +21,13 @@ pub fn markdown(reports: &[ScenarioReport], machine: &Machine, header: &str) -> 
     let _ = writeln!(
         s,
         "**{}**: {total} checks, {failed} failed, over {} scenarios.\n",
-        if failed == 0 { "PASS" } else { "FAIL" },
+        if failed > 0 {
+            "FAIL"
+        } else if reports.iter().all(ScenarioReport::validated) {
+            "PASS"
+        } else {
+            crate::NOT_VALIDATED
+        },
         reports.len()
     );
     let _ = writeln!(
@@ -36,7 +42,11 @@ pub fn markdown(reports: &[ScenarioReport], machine: &Machine, header: &str) -> 
             r.scenario.cites,
             r.check_count(),
             r.failed_count(),
-            if r.failed_count() == 0 { "pass" } else { "**FAIL**" }
+            match r.verdict() {
+                "PASS" => "pass",
+                "FAIL" => "**FAIL**",
+                other => other,
+            }
         );
     }
     let _ = writeln!(s, "\n## The paper\n");

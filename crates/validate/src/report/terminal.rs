@@ -14,15 +14,19 @@ pub fn terminal(r: &ScenarioReport) -> String {
     let s = &r.scenario;
     let mut out = String::new();
     let failed = r.failed_count();
-    let _ = writeln!(
-        out,
-        "== {} [{}]  {}  ({} checks, {} failed)",
-        s.name,
-        s.cites,
-        if failed == 0 { "PASS" } else { "FAIL" },
-        r.check_count(),
-        failed
-    );
+    if r.validated() {
+        let _ = writeln!(
+            out,
+            "== {} [{}]  {}  ({} checks, {} failed)",
+            s.name,
+            s.cites,
+            r.verdict(),
+            r.check_count(),
+            failed
+        );
+    } else {
+        let _ = writeln!(out, "== {} [{}]  {}", s.name, s.cites, r.verdict());
+    }
     let _ = writeln!(out, "   {}", s.description);
     let _ = writeln!(out, "   {}", setup(r));
     for l in case_lines(s) {

@@ -3,10 +3,10 @@
 
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
 use ridecheck_machine::Trace;
-use ridecheck_model::{Matrices, Modes, Variant, modes, response};
+use ridecheck_model::{Matrices, ModelError, Modes, Variant, try_modes, try_response_every};
 use ridecheck_twin::{TwinRun, simulate};
 
-use crate::run::grid::{align, pick, thin};
+use crate::run::grid::{align, pick};
 use crate::run::plan::{JobKind, checks_assumptions};
 use crate::run::{CaseResult, RunError, RunOptions, identify_twin, twin_config};
 use crate::scenario::{Case, Scenario};
@@ -48,21 +48,28 @@ pub(crate) fn run_job(
     match kind {
         JobKind::Analytic => {
             // The exact response is computed at the twin's own step and thinned to the output
-            // grid: its first-order hold then interpolates the road every dt (as the twin feels
-            // it), not every output step, whose interpolation of the 0.2 m bump would alone differ
-            // by 2.5e-4 of the pitch peak.
-            let fine = response(
+            // grid while it steps: its first-order hold then interpolates the road every dt (as the
+            // twin feels it), not every output step, whose interpolation of the 0.2 m bump would
+            // alone differ by 2.5e-4 of the pitch peak; memory holds the output samples only.
+            let model_error = |e: ModelError| RunError::Model {
+                scenario: scenario.name.clone(),
+                file: scenario.file.clone(),
+                error: e,
+            };
+            let trace = try_response_every(
                 m,
                 Variant::Derived,
                 &case.terrain,
                 case.initial,
                 case.duration_s,
                 config.dt_s,
-            );
+                config.sample_every,
+            )
+            .map_err(model_error)?;
             Ok(JobOutput::Analytic(Box::new(AnalyticRun {
-                modes: modes(&Matrices::new(m, Variant::Derived)),
-                printed_modes: modes(&Matrices::new(m, Variant::PrintedEq7)),
-                trace: thin(&fine, config.sample_every),
+                modes: try_modes(&Matrices::new(m, Variant::Derived)).map_err(model_error)?,
+                printed_modes: try_modes(&Matrices::new(m, Variant::PrintedEq7)).map_err(model_error)?,
+                trace,
             })))
         }
         JobKind::Twin => simulate(m, &case.terrain, case.initial, case.duration_s, &config)

@@ -56,7 +56,9 @@ pub(crate) fn align(
     Ok((a, b, kept))
 }
 
-/// Every `every`-th sample of `trace`, from the first.
+/// Every `every`-th sample of `trace`, from the first (what the analytic job keeps while stepping,
+/// [`ridecheck_model::ExactStepper::run_every`]; the tests compare the two).
+#[cfg(test)]
 pub(crate) fn thin(trace: &Trace, every: usize) -> Trace {
     let mut out = Trace {
         static_load_n: trace.static_load_n,
@@ -103,6 +105,18 @@ mod tests {
         );
         let coarse = thin(&fine, 10);
         assert_eq!(coarse.len(), 101);
+        // Thinned while stepping: the very same samples, without holding the fine trace.
+        let streamed = ridecheck_model::try_response_every(
+            &m,
+            Variant::Derived,
+            &Terrain::Flat,
+            InitialState::PAPER_FIG2,
+            0.1,
+            1e-4,
+            10,
+        )
+        .unwrap();
+        assert_eq!(streamed, coarse);
         assert_eq!(coarse.q[3], fine.q[30]);
         // A twin trace one sample longer than the analytic one: the extra sample is dropped.
         let mut twin = coarse.clone();

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use crate::run::case::{CaseOutputs, assemble, run_job};
 use crate::run::plan::{Job, JobKind, schedule};
+use crate::run::preflight::check_plan;
 use crate::run::{CaseResult, Progress, RunError, RunOptions};
 use crate::scenario::Scenario;
 
@@ -25,7 +26,8 @@ struct Slot {
 /// scheduling (`None`: putting the case together, which follows all its jobs).
 type ErrorAt = (usize, usize, Option<JobKind>);
 
-/// Runs every job of every scenario ([`schedule`]: longest first) on `options.workers` threads.
+/// Checks the plan first ([`check_plan`]: every case, then the budget), then runs every job of every
+/// scenario ([`schedule`]: longest first) on `options.workers` threads.
 /// Results come back in scenario and case order whatever the scheduling, so reports are
 /// deterministic. The first error (in scenario, case and job order) stops the handing out of jobs
 /// and is returned.
@@ -34,6 +36,7 @@ pub fn run_all(
     options: &RunOptions,
     progress: Progress,
 ) -> Result<Vec<Vec<CaseResult>>, RunError> {
+    check_plan(scenarios, options)?;
     let jobs = schedule(scenarios, options);
     let slots: Vec<Vec<Slot>> = scenarios
         .iter()

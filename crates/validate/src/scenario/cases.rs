@@ -31,6 +31,7 @@ pub(super) fn own_cases(
     let Some(s) = sweep else {
         return Ok(vec![Case {
             case: None,
+            source: t.file().to_path_buf(),
             parameter: None,
             machine: machine.clone(),
             terrain_spec: spec,
@@ -49,6 +50,7 @@ pub(super) fn own_cases(
                 .expect("sweep values are checked by the key's rule when read");
             Ok(Case {
                 case: None,
+                source: t.file().to_path_buf(),
                 parameter: Some((s.parameter, v)),
                 terrain: resolve(t, &m, &spec)?,
                 machine: m,
@@ -100,6 +102,7 @@ pub(super) fn over_cases(
         let terrain = resolve(t, &m, &base.terrain_spec)?;
         cases.push(Case {
             case: Some(n.clone()),
+            source: file.clone(),
             parameter: None,
             machine: m,
             terrain_spec: base.terrain_spec,

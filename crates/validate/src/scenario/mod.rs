@@ -44,10 +44,15 @@
 //! machine and its overrides, the initial state and the road, and calls the others in the order of
 //! the format; `outputs` reads the quantities, the focus and the `[reference]` values and checks that
 //! the runs can produce them; `sweep` reads the `[sweep]` table; `checks` the `[[check]]` tables;
-//! `cases` turns all of it into the runs ([`Case`]).
+//! `cases` turns all of it into the runs ([`Case`]); [`coverage`] refuses runs that would measure
+//! nothing (no sample after the road input begins, a free run from rest).
+//!
+//! Every output step obeys `output_dt_s <= duration_s / 10`, the default one
+//! ([`DEFAULT_OUTPUT_DT_S`]) as well as one written in the file: ten samples at least.
 
 mod cases;
 mod checks;
+pub mod coverage;
 mod outputs;
 mod pipeline;
 mod sweep;
@@ -61,8 +66,14 @@ use ridecheck_machine::{
 };
 
 /// Default sample step of the traces that are compared, s: fine enough for the 200 rad/s pitch mode
-/// (31 samples per period), coarse enough to keep 10 s runs small.
+/// (31 samples per period), coarse enough to keep 10 s runs small. Held to the same rule as one
+/// written in the file: at most `duration_s / 10`.
 pub const DEFAULT_OUTPUT_DT_S: f64 = 1e-3;
+
+/// Fewest samples a run's traces hold: `output_dt_s <= duration_s / MIN_SAMPLES_PER_RUN`, for the
+/// default output step as for a given one. Peaks, rms values and errors over fewer samples would
+/// measure the sampling, not the response.
+pub const MIN_SAMPLES_PER_RUN: f64 = 10.0;
 
 /// How a check measures the error of a quantity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,6 +116,8 @@ pub struct Sweep {
     pub parameter: SweepParameter,
     /// Values, in order.
     pub values: Vec<f64>,
+    /// The key that gave the values: `values`, or `step` for from / to / step (for messages).
+    pub values_key: &'static str,
     /// Whether the twin runs at each value.
     pub twin: Vec<bool>,
 }
@@ -114,6 +127,9 @@ pub struct Sweep {
 pub struct Case {
     /// The case name for multi-case scenarios (the sibling scenario it came from), else `None`.
     pub case: Option<String>,
+    /// The scenario file that gives this case's duration, road and initial state (the sibling's
+    /// for the cases of `over`).
+    pub source: PathBuf,
     /// The swept parameter and its value, for sweep points.
     pub parameter: Option<(SweepParameter, f64)>,
     /// The machine with the scenario's overrides (and the sweep value) applied.
@@ -153,6 +169,8 @@ pub struct Scenario {
     pub substeps: Option<usize>,
     /// Sample step of the compared traces, s.
     pub output_dt_s: f64,
+    /// Whether the file gives `output_dt_s` (else it is [`DEFAULT_OUTPUT_DT_S`]).
+    pub output_dt_given: bool,
     /// Quantities computed.
     pub outputs: Vec<Quantity>,
     /// Quantity to show beside the 3-D view.

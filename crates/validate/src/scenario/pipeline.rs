@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use ridecheck_machine::toml_table::{self, TomlTable};
 use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
 
-use super::{DEFAULT_OUTPUT_DT_S, Scenario, cases, checks, outputs, sweep};
+use super::{DEFAULT_OUTPUT_DT_S, MIN_SAMPLES_PER_RUN, Scenario, cases, checks, coverage, outputs, sweep};
 
 /// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
 pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Result<Scenario, LoadError> {
@@ -42,6 +42,8 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
         Road::Own(spec) => cases::own_cases(&t, &machine, spec, sweep.as_ref(), initial, timing.duration_s)?,
     };
     outputs::check_runs_give_outputs(&t, &outputs, sweep.as_ref(), &cases)?;
+    check_output_step_of_cases(&t, &timing, &cases)?;
+    coverage::check_cases_measure_something(&t, &cases, timing.output_dt_s)?;
     t.finish()?;
     Ok(Scenario {
         name,
@@ -54,6 +56,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
         dt_s: timing.dt_s,
         substeps: timing.substeps,
         output_dt_s: timing.output_dt_s,
+        output_dt_given: timing.output_dt_given,
         outputs,
         focus,
         sweep,
@@ -101,6 +104,8 @@ struct Timing {
     substeps: Option<usize>,
     /// `output_dt_s`, the sample step of both traces.
     output_dt_s: f64,
+    /// Whether the file gives `output_dt_s`.
+    output_dt_given: bool,
 }
 
 /// `duration_s`, `dt_s`, `substeps` and `output_dt_s`.
@@ -122,17 +127,32 @@ fn read_timing(t: &mut TomlTable) -> Result<Timing, LoadError> {
         Some(0) => return Err(t.error("substeps", "must be >= 1, found 0")),
         x => x,
     };
-    let output_dt_s = match t.opt_f64("output_dt_s")? {
-        Some(x) if x <= 0.0 || x > duration_s / 10.0 => {
+    let given = t.opt_f64("output_dt_s")?;
+    let output_dt_s = match given {
+        Some(x) if x <= 0.0 || x > duration_s / MIN_SAMPLES_PER_RUN => {
             return Err(t.error(
                 "output_dt_s",
                 format!(
-                    "must be > 0 and at most duration_s / 10 = {}, found {x}",
-                    duration_s / 10.0
+                    "must be > 0 and at most duration_s / {MIN_SAMPLES_PER_RUN} = {}, found {x}",
+                    duration_s / MIN_SAMPLES_PER_RUN
                 ),
             ));
         }
         Some(x) => x,
+        // The default obeys the same rule: a run shorter than ten default steps holds too few
+        // samples to measure anything.
+        None if DEFAULT_OUTPUT_DT_S > duration_s / MIN_SAMPLES_PER_RUN => {
+            return Err(t.error(
+                "duration_s",
+                format!(
+                    "{duration_s} s is shorter than {MIN_SAMPLES_PER_RUN} samples of the default output step \
+                     {DEFAULT_OUTPUT_DT_S} s (output_dt_s <= duration_s / {MIN_SAMPLES_PER_RUN}): give \
+                     duration_s >= {} or output_dt_s <= {}",
+                    DEFAULT_OUTPUT_DT_S * MIN_SAMPLES_PER_RUN,
+                    duration_s / MIN_SAMPLES_PER_RUN
+                ),
+            ));
+        }
         None => DEFAULT_OUTPUT_DT_S,
     };
     Ok(Timing {
@@ -140,7 +160,29 @@ fn read_timing(t: &mut TomlTable) -> Result<Timing, LoadError> {
         dt_s,
         substeps,
         output_dt_s,
+        output_dt_given: given.is_some(),
     })
+}
+
+/// With `over`, each case keeps its own file's duration: the output step (given or default) must
+/// leave ten samples in the shortest of them too.
+fn check_output_step_of_cases(t: &TomlTable, timing: &Timing, cases: &[super::Case]) -> Result<(), LoadError> {
+    let Some(shortest) = cases.iter().map(|c| c.duration_s).min_by(f64::total_cmp) else {
+        return Ok(());
+    };
+    if timing.output_dt_s > shortest / MIN_SAMPLES_PER_RUN {
+        return Err(t.error(
+            "output_dt_s",
+            format!(
+                "{} s{} leaves fewer than {MIN_SAMPLES_PER_RUN} samples in the shortest case ({shortest} s): \
+                 at most {} s",
+                timing.output_dt_s,
+                if timing.output_dt_given { "" } else { " (the default)" },
+                shortest / MIN_SAMPLES_PER_RUN
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// `[machine_overrides]`: numeric machine keys ([`ridecheck_machine::NUMERIC_KEYS`]) set by

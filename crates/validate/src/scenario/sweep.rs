@@ -14,13 +14,18 @@ const SWEEP_VALUE_RELATIVE_SLACK: f64 = 1e-9;
 /// among the values.
 const STEP_COUNT_SLACK: f64 = 1e-9;
 
+/// Most values a sweep may have: each is a run of the analytic model (and of the twin, at the
+/// values of `twin_at`), held until the report. Fig. 3 and Fig. 4 have 11 and 5; the bound refuses a
+/// mistyped step (1e-6 for 1e4 would ask for 1e11 runs) before any value is made.
+pub const MAX_SWEEP_POINTS: usize = 10_000;
+
 /// `[sweep]`, if any.
 pub(super) fn read_sweep(t: &mut TomlTable) -> Result<Option<Sweep>, LoadError> {
     let Some(mut s) = t.opt_table("sweep")? else {
         return Ok(None);
     };
     let parameter = read_parameter(&mut s)?;
-    let values = read_values(&mut s)?;
+    let (values, values_key) = read_values(&mut s)?;
     // The rule of the machine key (k > 0, c >= 0) bounds its sweep values.
     let rule = MachineKey::find(parameter.key()).expect("every sweep parameter is a numeric machine key");
     for &v in &values {
@@ -33,6 +38,7 @@ pub(super) fn read_sweep(t: &mut TomlTable) -> Result<Option<Sweep>, LoadError> 
     Ok(Some(Sweep {
         parameter,
         values,
+        values_key,
         twin,
     }))
 }
@@ -46,14 +52,21 @@ fn read_parameter(s: &mut TomlTable) -> Result<SweepParameter, LoadError> {
     })
 }
 
-/// `values`, or `from` / `to` / `step` (both ends included): at least one value.
-fn read_values(s: &mut TomlTable) -> Result<Vec<f64>, LoadError> {
-    let values = match s.opt_f64_list("values")? {
+/// `values`, or `from` / `to` / `step` (both ends included): at least one value, at most
+/// [`MAX_SWEEP_POINTS`]. Returns the values and the key that gave them.
+fn read_values(s: &mut TomlTable) -> Result<(Vec<f64>, &'static str), LoadError> {
+    let (values, key) = match s.opt_f64_list("values")? {
         Some(v) => {
             if s.has("from") || s.has("to") || s.has("step") {
                 return Err(s.error("values", "give either `values` or from / to / step, not both"));
             }
-            v
+            if v.len() > MAX_SWEEP_POINTS {
+                return Err(s.error(
+                    "values",
+                    format!("{} values, more than {MAX_SWEEP_POINTS} (each is a run)", v.len()),
+                ));
+            }
+            (v, "values")
         }
         None => {
             let from = s.positive("from")?;
@@ -62,14 +75,26 @@ fn read_values(s: &mut TomlTable) -> Result<Vec<f64>, LoadError> {
             if to < from {
                 return Err(s.error("to", format!("must be >= from = {from}, found {to}")));
             }
-            let n = ((to - from) / step + STEP_COUNT_SLACK).floor() as usize;
-            (0..=n).map(|i| from + i as f64 * step).collect()
+            // Counted in f64 before any value is made: a tiny step must not allocate first.
+            let count = ((to - from) / step + STEP_COUNT_SLACK).floor() + 1.0;
+            if !(count <= MAX_SWEEP_POINTS as f64) {
+                return Err(s.error(
+                    "step",
+                    format!(
+                        "{step} from {from} to {to} gives {count:e} values, more than {MAX_SWEEP_POINTS} (each is a run): \
+                         use a step of at least {:e}",
+                        (to - from) / (MAX_SWEEP_POINTS - 1) as f64
+                    ),
+                ));
+            }
+            let n = count as usize - 1;
+            ((0..=n).map(|i| from + i as f64 * step).collect(), "step")
         }
     };
     if values.is_empty() {
         return Err(s.error("values", "must hold at least one value"));
     }
-    Ok(values)
+    Ok((values, key))
 }
 
 /// `twin_at` (default every value): whether the twin runs at each value.

@@ -1,0 +1,383 @@
+//! The budget of a plan, checked before any run: steps, samples and memory of every job, and the
+//! road's heightfield, against stated limits ([`Limits`]). What exceeds them is refused with the key
+//! to change ([`RunError::Input`]); `--max-steps` and `--max-memory-mb` raise the limits.
+//!
+//! # What is counted
+//! - steps: a twin run takes round(duration / dt) steps of `substeps` solver substeps each (the
+//!   unit of its work); an analytic run round(duration / dt) steps of the exact stepper (at the
+//!   twin's step, see `case::run_job`). The plan's total is held to [`Limits::max_steps`].
+//! - memory: what the runs keep until the report, all cases at once: each run's samples at the
+//!   output step (both models thin while stepping: the analytic response keeps every
+//!   `sample_every`-th step as it goes, the twin likewise), [`TRACE_SAMPLE_BYTES`] per sample of a
+//!   trace and [`SCENE_SAMPLE_BYTES`] per sample of the twin's 3-D poses, and the twin's
+//!   heightfield ([`FIELD_SAMPLE_BYTES`] per height). Held to [`Limits::max_memory_bytes`].
+//! - the heightfield of each twin run, held to [`Limits::max_field_samples`] (the twin's
+//!   [`MAX_FIELD_SAMPLES`], raised in proportion with the memory limit).
+//!
+//! # Which key is named
+//! A run with too many steps names `duration_s` when the run would exceed the limit at the twin's
+//! default step and substeps; otherwise the step (`dt_s`, or `--dt`) or `substeps`, whichever is
+//! further from its default. Too much memory names the sweep's `values` / `step` when one sweep
+//! point alone fits, `output_dt_s` when the file's step is finer than the default and the default
+//! would fit, else `duration_s`. Several scenarios that fit alone but not together name the limit.
+
+use std::mem::size_of;
+use std::path::PathBuf;
+
+use ridecheck_machine::BodyPose;
+use ridecheck_twin::{MAX_FIELD_SAMPLES, TwinConfig, field_samples};
+
+use crate::run::plan::{JobKind, case_jobs};
+use crate::run::{RunError, RunOptions, twin_config};
+use crate::scenario::{Case, DEFAULT_OUTPUT_DT_S, Scenario};
+
+/// Default ceiling of the plan's steps (twin solver substeps plus analytic steps): about 5 minutes
+/// of one core at the measured ~5.5 us per twin substep (forced-sine: three twin runs of 4e5
+/// substeps in 6.6 s). `validate --all` plans 6.4e6; a one-hour run at the default step plans
+/// 1.4e8 per twin run and needs `--max-steps`.
+pub const DEFAULT_MAX_STEPS: u64 = 50_000_000;
+
+/// Default ceiling of the memory the runs keep, MB (1e6 bytes): 2 GB leaves room on a machine of
+/// 8 GB for the build, a second run and the recording of a scenario, which the writer makes from
+/// these traces one scenario at a time. `validate --all` keeps about 60 MB.
+pub const DEFAULT_MAX_MEMORY_MB: u64 = 2_000;
+
+/// Bytes of one sample of a [`Trace`](ridecheck_machine::Trace): t, q, q', q'' and the four-wheel
+/// road heights, deflections and tire forces.
+pub const TRACE_SAMPLE_BYTES: u64 = (size_of::<f64>() + 3 * size_of::<[f64; 3]>() + 3 * size_of::<[f64; 4]>()) as u64;
+
+/// Bytes of one sample of the twin's [`Scene`](ridecheck_machine::Scene): the chassis pose, the four
+/// corners and the four tire points.
+pub const SCENE_SAMPLE_BYTES: u64 = (size_of::<BodyPose>() + 2 * size_of::<[[f64; 3]; 4]>()) as u64;
+
+/// Bytes per height of a twin run's heightfield: the grid the run returns and parry's copy in the
+/// world while it steps, 8 bytes each.
+pub const FIELD_SAMPLE_BYTES: u64 = 2 * size_of::<f64>() as u64;
+
+/// The limits a plan is held to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Limits {
+    /// Largest total of steps ([`DEFAULT_MAX_STEPS`], `--max-steps`).
+    pub max_steps: u64,
+    /// Largest memory kept by the runs, bytes ([`DEFAULT_MAX_MEMORY_MB`], `--max-memory-mb`).
+    pub max_memory_bytes: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_steps: DEFAULT_MAX_STEPS,
+            max_memory_bytes: DEFAULT_MAX_MEMORY_MB * 1_000_000,
+        }
+    }
+}
+
+impl Limits {
+    /// Largest heightfield of one twin run: the twin's [`MAX_FIELD_SAMPLES`], scaled by how far the
+    /// memory limit is raised above its default (never below the twin's own).
+    pub fn max_field_samples(&self) -> usize {
+        let default = DEFAULT_MAX_MEMORY_MB * 1_000_000;
+        if self.max_memory_bytes <= default {
+            MAX_FIELD_SAMPLES
+        } else {
+            let scaled = MAX_FIELD_SAMPLES as f64 * (self.max_memory_bytes as f64 / default as f64);
+            scaled.min(usize::MAX as f64) as usize
+        }
+    }
+}
+
+/// The estimate of one job.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JobCost {
+    /// Steps (solver substeps for the twin), saturating.
+    pub steps: u64,
+    /// Samples kept.
+    pub samples: u64,
+    /// Heights of the twin's field (0 for the analytic model).
+    pub field_samples: u64,
+    /// Bytes kept until the report, saturating.
+    pub bytes: u64,
+}
+
+/// The estimate of a whole plan.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Budget {
+    /// Steps of every job, saturating.
+    pub steps: u64,
+    /// Bytes kept by every job, saturating.
+    pub bytes: u64,
+    /// Jobs counted.
+    pub jobs: usize,
+}
+
+/// Steps of a run of `duration_s` at `dt_s`, as the models count them (round(duration / dt));
+/// saturating for absurd inputs.
+fn run_steps(duration_s: f64, dt_s: f64) -> u64 {
+    let n = (duration_s / dt_s).round();
+    if n.is_finite() && n < u64::MAX as f64 {
+        n as u64
+    } else {
+        u64::MAX
+    }
+}
+
+/// The cost of one job of `case` with the twin settings `config`.
+pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
+    let every = config.sample_every.max(1) as u64;
+    match kind {
+        JobKind::Analytic => {
+            let steps = run_steps(case.duration_s, config.dt_s);
+            let samples = steps / every + 1;
+            JobCost {
+                steps,
+                samples,
+                field_samples: 0,
+                bytes: samples.saturating_mul(TRACE_SAMPLE_BYTES),
+            }
+        }
+        JobKind::Twin | JobKind::Check(_) => {
+            let n = run_steps(case.duration_s, config.dt_s).max(1);
+            let samples = n / every + 1;
+            let field = field_samples(&case.machine, &case.terrain, case.duration_s, config.heightfield_cell_m) as u64;
+            JobCost {
+                steps: n.saturating_mul(config.substeps as u64),
+                samples,
+                field_samples: field,
+                bytes: samples
+                    .saturating_mul(TRACE_SAMPLE_BYTES + SCENE_SAMPLE_BYTES)
+                    .saturating_add(field.saturating_mul(FIELD_SAMPLE_BYTES)),
+            }
+        }
+    }
+}
+
+/// A refusal of the budget, naming `key` of `file`.
+fn refuse(scenario: &Scenario, case: Option<&Case>, key: &str, reason: String) -> RunError {
+    let file = match (key, case) {
+        ("duration_s", Some(c)) => c.source.clone(),
+        ("--dt" | "--max-steps" | "--max-memory-mb", _) => PathBuf::new(),
+        _ => scenario.file.clone(),
+    };
+    RunError::Input {
+        scenario: scenario.name.clone(),
+        file,
+        case: case.and_then(case_label),
+        key: key.to_string(),
+        reason,
+    }
+}
+
+/// The label of a case in messages: its sibling scenario or its sweep value.
+pub(crate) fn case_label(case: &Case) -> Option<String> {
+    match (&case.case, case.parameter) {
+        (Some(name), _) => Some(name.clone()),
+        (None, Some((p, v))) => Some(format!("{p} = {v}")),
+        (None, None) => None,
+    }
+}
+
+/// The key to name when one run of `case` takes too many steps (see the module's *Which key is
+/// named*).
+fn steps_key(scenario: &Scenario, case: &Case, kind: JobKind, options: &RunOptions, limits: &Limits) -> &'static str {
+    let default = TwinConfig::default();
+    let substeps = if kind == JobKind::Analytic { 1 } else { default.substeps };
+    let at_defaults = run_steps(case.duration_s, default.dt_s).saturating_mul(substeps as u64);
+    if at_defaults > limits.max_steps {
+        return "duration_s";
+    }
+    let config = twin_config(scenario, options);
+    let dt_factor = default.dt_s / config.dt_s;
+    let substeps_factor = if kind == JobKind::Analytic {
+        0.0
+    } else {
+        config.substeps as f64 / default.substeps as f64
+    };
+    if substeps_factor > dt_factor && scenario.substeps.is_some() {
+        "substeps"
+    } else if options.dt_s.is_some() {
+        "--dt"
+    } else if scenario.dt_s.is_some() {
+        "dt_s"
+    } else {
+        "duration_s"
+    }
+}
+
+/// Megabytes, for messages.
+fn mb(bytes: u64) -> String {
+    format!("{:.1} MB", bytes as f64 / 1e6)
+}
+
+/// Estimates every job of every scenario and refuses what exceeds `options.limits`: a run's
+/// heightfield, the plan's steps, the memory the runs keep. Returns the estimate.
+pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budget, RunError> {
+    let limits = &options.limits;
+    let mut budget = Budget::default();
+    // (bytes, scenario index) per scenario, and the largest single case per scenario.
+    let mut per_scenario: Vec<(u64, u64)> = Vec::with_capacity(scenarios.len());
+    for scenario in scenarios {
+        let config = twin_config(scenario, options);
+        let (mut scenario_bytes, mut largest_case) = (0u64, 0u64);
+        for case in &scenario.cases {
+            let mut case_bytes = 0u64;
+            for kind in case_jobs(scenario, case, options) {
+                let cost = job_cost(case, kind, &config);
+                if cost.field_samples > limits.max_field_samples() as u64 {
+                    return Err(refuse(
+                        scenario,
+                        Some(case),
+                        "duration_s",
+                        format!(
+                            "{} s at {:.3} m/s needs a road of {:.0} m: its heightfield would hold {:e} heights, \
+                             more than {:e} (raise --max-memory-mb, or shorten the run)",
+                            case.duration_s,
+                            case.machine.speed_m_s,
+                            case.machine.speed_m_s * case.duration_s,
+                            cost.field_samples as f64,
+                            limits.max_field_samples() as f64
+                        ),
+                    ));
+                }
+                if cost.steps > limits.max_steps {
+                    let key = steps_key(scenario, case, kind, options, limits);
+                    let what = match kind {
+                        JobKind::Analytic => format!(
+                            "the analytic run takes {:e} steps (duration_s {} s / step {} s)",
+                            cost.steps as f64, case.duration_s, config.dt_s
+                        ),
+                        _ => format!(
+                            "the twin run ({}) takes {:e} solver steps (duration_s {} s / dt {} s x {} substeps)",
+                            kind.name(),
+                            cost.steps as f64,
+                            case.duration_s,
+                            config.dt_s,
+                            config.substeps
+                        ),
+                    };
+                    return Err(refuse(
+                        scenario,
+                        Some(case),
+                        key,
+                        format!(
+                            "{what}, more than the limit {:e} (--max-steps)",
+                            limits.max_steps as f64
+                        ),
+                    ));
+                }
+                budget.steps = budget.steps.saturating_add(cost.steps);
+                budget.jobs += 1;
+                case_bytes = case_bytes.saturating_add(cost.bytes);
+            }
+            if case_bytes > limits.max_memory_bytes {
+                let finer_than_default = scenario.output_dt_given && scenario.output_dt_s < DEFAULT_OUTPUT_DT_S;
+                let at_default = (case_bytes as f64 * scenario.output_dt_s / DEFAULT_OUTPUT_DT_S) as u64;
+                let key = if finer_than_default && at_default <= limits.max_memory_bytes {
+                    "output_dt_s"
+                } else {
+                    "duration_s"
+                };
+                return Err(refuse(
+                    scenario,
+                    Some(case),
+                    key,
+                    format!(
+                        "the runs of {} s sampled every {} s would keep {} in memory, more than the limit {} (--max-memory-mb)",
+                        case.duration_s,
+                        config.dt_s * config.sample_every as f64,
+                        mb(case_bytes),
+                        mb(limits.max_memory_bytes)
+                    ),
+                ));
+            }
+            scenario_bytes = scenario_bytes.saturating_add(case_bytes);
+            largest_case = largest_case.max(case_bytes);
+        }
+        if scenario_bytes > limits.max_memory_bytes {
+            let key = scenario
+                .sweep
+                .as_ref()
+                .map_or("duration_s", |s| sweep_key(s.values_key));
+            return Err(refuse(
+                scenario,
+                None,
+                key,
+                format!(
+                    "its {} runs would keep {} in memory ({} the largest), more than the limit {} (--max-memory-mb)",
+                    scenario.cases.len(),
+                    mb(scenario_bytes),
+                    mb(largest_case),
+                    mb(limits.max_memory_bytes)
+                ),
+            ));
+        }
+        budget.bytes = budget.bytes.saturating_add(scenario_bytes);
+        per_scenario.push((scenario_bytes, largest_case));
+        if budget.steps > limits.max_steps {
+            let key = scenario
+                .sweep
+                .as_ref()
+                .map_or("--max-steps", |s| sweep_key(s.values_key));
+            return Err(refuse(
+                scenario,
+                None,
+                key,
+                format!(
+                    "the runs planned up to this scenario take {:e} steps, more than the limit {:e} (--max-steps)",
+                    budget.steps as f64, limits.max_steps as f64
+                ),
+            ));
+        }
+    }
+    if budget.bytes > limits.max_memory_bytes {
+        let (i, _) = per_scenario
+            .iter()
+            .enumerate()
+            .max_by_key(|(_, (b, _))| *b)
+            .expect("some scenario when memory is used");
+        return Err(refuse(
+            &scenarios[i],
+            None,
+            "--max-memory-mb",
+            format!(
+                "the {} scenarios together would keep {} in memory (this one {}), more than the limit {}",
+                scenarios.len(),
+                mb(budget.bytes),
+                mb(per_scenario[i].0),
+                mb(limits.max_memory_bytes)
+            ),
+        ));
+    }
+    Ok(budget)
+}
+
+/// The full name of the key that gave a sweep's values: `sweep.values` or `sweep.step`.
+fn sweep_key(key: &str) -> &'static str {
+    if key == "step" { "sweep.step" } else { "sweep.values" }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_count_every_channel() {
+        // t (1) + q, q', q'' (3 x 3) + road, deflection, force (3 x 4) = 22 f64.
+        assert_eq!(TRACE_SAMPLE_BYTES, 22 * 8);
+        assert!(SCENE_SAMPLE_BYTES >= 24 * 8);
+    }
+
+    #[test]
+    fn the_field_limit_grows_with_the_memory_limit_only() {
+        assert_eq!(Limits::default().max_field_samples(), MAX_FIELD_SAMPLES);
+        let raised = Limits {
+            max_memory_bytes: 4 * DEFAULT_MAX_MEMORY_MB * 1_000_000,
+            ..Limits::default()
+        };
+        assert_eq!(raised.max_field_samples(), 4 * MAX_FIELD_SAMPLES);
+        let lowered = Limits {
+            max_memory_bytes: 1_000_000,
+            ..Limits::default()
+        };
+        assert_eq!(lowered.max_field_samples(), MAX_FIELD_SAMPLES);
+    }
+}

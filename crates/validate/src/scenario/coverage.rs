@@ -1,0 +1,143 @@
+//! Whether the runs of a scenario contain what its outputs measure: no verdict on traces that hold
+//! nothing. A run whose machine never meets its road input, or meets it too late for any sample to
+//! show the response, or a free run from rest on a flat road, would compare two traces of zeros
+//! (and pass every check); such scenarios are refused when loaded, naming the key to change.
+
+use ridecheck_machine::toml_table::TomlTable;
+use ridecheck_machine::{InitialState, LoadError, Machine, Terrain, Wheel};
+
+use super::{Case, MIN_SAMPLES_PER_RUN};
+
+/// Fewest output samples a run must hold after its road input begins: the same ten samples
+/// ([`MIN_SAMPLES_PER_RUN`]) that `output_dt_s <= duration_s / 10` asks of a whole run. Fewer cannot
+/// show the peak of even the shortest response (a half-sine bump passage) nor an error over it.
+pub const MIN_SAMPLES_AFTER_INPUT: f64 = MIN_SAMPLES_PER_RUN;
+
+/// When the road input of `terrain` begins for `machine`: the first time t >= 0 at which a wheel
+/// point (x_w + v t, y_w) is on the bump or past the start line of the sinusoid; `None` when no
+/// wheel ever meets it (a machine at rest before it, or past a bump), `Some(0)` on a flat road is
+/// never returned (a flat road has no input: `None`).
+pub fn input_start_s(machine: &Machine, terrain: &Terrain) -> Option<f64> {
+    let v = machine.speed_m_s;
+    // The stretch [from, to) of the wheel's path x where the road differs from zero.
+    let stretch = |w: Wheel| -> Option<(f64, f64)> {
+        let (_, y) = Terrain::wheel_point_m(machine, w, 0.0);
+        match *terrain {
+            Terrain::Flat => None,
+            Terrain::Sinusoid {
+                start_x_m,
+                crest_angle_rad,
+                ..
+            } => Some((start_x_m + y * crest_angle_rad.tan(), f64::INFINITY)),
+            Terrain::Bump {
+                length_m,
+                start_x_m,
+                track,
+                ..
+            } => track.covers(y).then_some((start_x_m, start_x_m + length_m)),
+        }
+    };
+    Wheel::ALL
+        .into_iter()
+        .filter_map(|w| {
+            let (from, to) = stretch(w)?;
+            let (x0, _) = Terrain::wheel_point_m(machine, w, 0.0);
+            if x0 >= to {
+                None
+            } else if x0 >= from {
+                Some(0.0)
+            } else if v > 0.0 {
+                Some((from - x0) / v)
+            } else {
+                None
+            }
+        })
+        .min_by(f64::total_cmp)
+}
+
+/// Refuses cases that measure nothing: a road input that begins less than
+/// [`MIN_SAMPLES_AFTER_INPUT`] output steps before the end (or never), and a free run from rest on a
+/// flat road. `t` is the scenario's table (errors name its file, or the case's own file for the
+/// cases of `over`).
+pub(super) fn check_cases_measure_something(t: &TomlTable, cases: &[Case], output_dt_s: f64) -> Result<(), LoadError> {
+    for c in cases {
+        let error = |key: &str, reason: String| match &c.case {
+            None => t.error(key, reason),
+            Some(name) => t.error(
+                "over",
+                format!("case `{name}` ({}): `{key}` {reason}", c.source.display()),
+            ),
+        };
+        if matches!(c.terrain, Terrain::Flat) {
+            if c.initial == InitialState::REST {
+                return Err(error(
+                    "initial",
+                    "nothing excites the machine: a flat road and a start at rest give traces of zeros \
+                     (give a nonzero [initial] q or qd, or a road)"
+                        .to_string(),
+                ));
+            }
+            continue;
+        }
+        let latest_s = c.duration_s - MIN_SAMPLES_AFTER_INPUT * output_dt_s;
+        match input_start_s(&c.machine, &c.terrain) {
+            Some(start_s) if start_s <= latest_s => {}
+            Some(start_s) => {
+                return Err(error(
+                    "duration_s",
+                    format!(
+                        "{} s ends before the road input shows: the first wheel meets it at t = {start_s} s, and \
+                         at least {MIN_SAMPLES_AFTER_INPUT} samples of {output_dt_s} s must follow (duration_s >= {})",
+                        c.duration_s,
+                        start_s + MIN_SAMPLES_AFTER_INPUT * output_dt_s
+                    ),
+                ));
+            }
+            None => {
+                return Err(error(
+                    "terrain",
+                    format!(
+                        "no wheel ever meets the road input ({}) at {} m/s: the traces would hold nothing",
+                        c.terrain.describe(),
+                        c.machine.speed_m_s
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ridecheck_machine::Track;
+
+    #[test]
+    fn the_input_begins_when_the_first_wheel_meets_it() {
+        let m = Machine::paper_mmt45();
+        // The front wheels are at x = l1 = 2 m: a bump at 2.5 m on the right track, met 0.5 m later.
+        let bump = Terrain::Bump {
+            height_m: 0.2,
+            length_m: 1.0,
+            start_x_m: 2.5,
+            track: Track::Right,
+        };
+        let t = input_start_s(&m, &bump).unwrap();
+        assert!((t - 0.5 / m.speed_m_s).abs() < 1e-12, "{t}");
+        // At rest before it: never; past it: never; on it: at once.
+        let still = Machine {
+            speed_m_s: 0.0,
+            ..m.clone()
+        };
+        assert_eq!(input_start_s(&still, &bump), None);
+        let behind = Terrain::Bump {
+            start_x_m: -5.0,
+            ..bump
+        };
+        assert_eq!(input_start_s(&m, &behind), None);
+        let under = Terrain::Bump { start_x_m: 1.5, ..bump };
+        assert_eq!(input_start_s(&still, &under), Some(0.0));
+        assert_eq!(input_start_s(&m, &Terrain::Flat), None);
+    }
+}
