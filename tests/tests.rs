@@ -2,7 +2,9 @@
 
 mod assumptions;
 mod cli;
+mod limits;
 mod machine_files;
+mod machine_values;
 mod model_vs_closed_forms;
 mod recordings;
 mod scenarios;

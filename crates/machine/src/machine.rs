@@ -179,6 +179,9 @@ impl Machine {
     }
 
     fn from_table(t: &mut TomlTable) -> Result<Machine, LoadError> {
+        let mut keys: Vec<&str> = NUMERIC_KEYS.iter().map(|k| k.name).collect();
+        keys.extend(["name", "assumed"]);
+        t.declare(&keys);
         let name = t.opt_string("name")?.unwrap_or_else(|| {
             t.file()
                 .file_stem()
@@ -203,7 +206,14 @@ impl Machine {
             for key in a.keys() {
                 let reason = a.string(&key)?;
                 if !is_machine_key(&key) {
-                    return Err(a.error(&key, "not a machine key, so it cannot be marked as assumed"));
+                    let known = std::iter::once("name").chain(NUMERIC_KEYS.iter().map(|k| k.name));
+                    return Err(a.error(
+                        &key,
+                        format!(
+                            "not a machine key, so it cannot be marked as assumed{}",
+                            toml_table::suggestion(toml_table::did_you_mean(&key, known))
+                        ),
+                    ));
                 }
                 assumed.push((key, reason));
             }
@@ -226,7 +236,8 @@ impl Machine {
     pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), String> {
         let key = MachineKey::find(name).ok_or_else(|| {
             format!(
-                "not a numeric machine key (known: {})",
+                "not a numeric machine key{} (known: {})",
+                toml_table::suggestion(toml_table::did_you_mean(name, NUMERIC_KEYS.iter().map(|k| k.name))),
                 NUMERIC_KEYS.map(|k| k.name).join(", ")
             )
         })?;
@@ -343,8 +354,8 @@ impl MachineKey {
             return Err(format!("must be finite, found {value}"));
         }
         match self.rule {
-            KeyRule::Positive if value <= 0.0 => Err(format!("must be > 0, found {value}")),
-            KeyRule::NonNegative if value < 0.0 => Err(format!("must be >= 0, found {value}")),
+            KeyRule::Positive if value <= 0.0 => Err(format!("must be > 0, found {}", toml_table::show(value))),
+            KeyRule::NonNegative if value < 0.0 => Err(format!("must be >= 0, found {}", toml_table::show(value))),
             _ => Ok(()),
         }
     }
@@ -552,6 +563,24 @@ half_track_m = "guess"
         assert!(err.to_string().contains("missing"));
         let err = load(&GOOD.replace("half_track_m = \"guess\"", "track = \"guess\"")).unwrap_err();
         assert_eq!(err.key(), Some("assumed.track"));
+    }
+
+    #[test]
+    fn a_misspelled_key_is_named_with_the_key_it_stands_for() {
+        let err = load(&GOOD.replace("mass_kg = 4000", "mass_kgs = 4000")).unwrap_err();
+        assert_eq!(err.key(), Some("mass_kg"));
+        assert!(
+            err.to_string()
+                .contains("missing (a number is required); found unknown key `mass_kgs`: did you mean `mass_kg`?"),
+            "{err}"
+        );
+        // A present key near a missing one is not a typo when it is a key of its own.
+        let err = load(&GOOD.replace("l1_m = 2.0\n", "")).unwrap_err();
+        assert_eq!(err.key(), Some("l1_m"));
+        assert!(!err.to_string().contains("did you mean"), "{err}");
+        let mut m = Machine::paper_mmt45();
+        let reason = m.set_key("k_nm", 1.0).unwrap_err();
+        assert!(reason.contains("(did you mean `k_n_m`?)"), "{reason}");
     }
 
     #[test]

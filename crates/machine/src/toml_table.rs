@@ -1,5 +1,7 @@
 //! A strict reader for TOML tables: every key must be known, present when required and valid,
-//! and every error names the file, the key (with its table path) and the reason.
+//! and every error names the file, the key (with its table path) and the reason. A key that is
+//! unknown but one typo away from a known one is named with it ("did you mean"), also when it
+//! stands in for a missing required key ([`did_you_mean`]).
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -52,6 +54,65 @@ impl LoadError {
     }
 }
 
+/// Edit distance of two names (optimal string alignment: an insertion, a deletion, a substitution
+/// or a swap of two neighbours counts 1), ignoring case.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.to_lowercase().chars().collect();
+    let b: Vec<char> = b.to_lowercase().chars().collect();
+    // d[i][j]: distance of a[..i] and b[..j].
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = best;
+        }
+    }
+    d[a.len()][b.len()]
+}
+
+/// Largest edit distance taken for a typo of a name of `len` characters: one edit for names of up
+/// to 4 characters (`q` and `qd` are both keys), two beyond (`mass_kgs`, `duraton_s`, `k_nm`).
+fn typo_distance(len: usize) -> usize {
+    if len <= 4 { 1 } else { 2 }
+}
+
+/// The name of `known` nearest to `name` ([`edit_distance`]) if it is a typo away (the nearest and,
+/// of equally near ones, the first in order), else `None`. `name` itself is never suggested.
+pub fn did_you_mean<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    known
+        .into_iter()
+        .filter(|k| *k != name)
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, k)| *d <= typo_distance(name.chars().count().min(k.chars().count())))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
+}
+
+/// ` (did you mean `x`?)` for a suggestion, nothing without one.
+pub fn suggestion(nearest: Option<&str>) -> String {
+    nearest.map(|k| format!(" (did you mean `{k}`?)")).unwrap_or_default()
+}
+
+/// A number for messages: as written for ordinary magnitudes (`-1`, `0.002`), in exponent form
+/// beyond (`-6.19e236`, not 237 digits).
+pub fn show(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// Reads a whole file as a TOML table.
 pub fn read_file(path: &Path) -> Result<TomlTable, LoadError> {
     let text = std::fs::read_to_string(path).map_err(|e| LoadError::Io {
@@ -78,6 +139,9 @@ pub struct TomlTable {
     prefix: String,
     table: toml::Table,
     used: BTreeSet<String>,
+    /// Every key the reader of this table knows, when it says so ([`TomlTable::declare`]): such keys
+    /// are never taken for a typo of a missing one.
+    declared: BTreeSet<String>,
 }
 
 impl TomlTable {
@@ -87,6 +151,34 @@ impl TomlTable {
             prefix,
             table,
             used: BTreeSet::new(),
+            declared: BTreeSet::new(),
+        }
+    }
+
+    /// Declares every key the reader of this table knows (read or not): a missing required key is
+    /// then never said to be misspelled as one of them.
+    pub fn declare(&mut self, keys: &[&str]) {
+        self.declared.extend(keys.iter().map(|k| k.to_string()));
+    }
+
+    /// The error of a missing required key, naming an unknown key of the table a typo away from it:
+    /// "missing (a number is required); found unknown key `mass_kgs`: did you mean `mass_kg`?".
+    fn missing(&self, key: &str, what: &str) -> LoadError {
+        let stray = self
+            .table
+            .keys()
+            .filter(|k| !self.used.contains(*k) && !self.declared.contains(*k))
+            .filter(|k| did_you_mean(k, [key]).is_some())
+            .min_by_key(|k| edit_distance(k, key));
+        match stray {
+            Some(k) => self.error(
+                key,
+                format!(
+                    "missing ({what} is required); found unknown key `{}`: did you mean `{key}`?",
+                    self.key_path(k)
+                ),
+            ),
+            None => self.error(key, format!("missing ({what} is required)")),
         }
     }
 
@@ -125,8 +217,7 @@ impl TomlTable {
 
     /// A required finite number (integers are accepted).
     pub fn f64(&mut self, key: &str) -> Result<f64, LoadError> {
-        self.opt_f64(key)?
-            .ok_or_else(|| self.error(key, "missing (a number is required)"))
+        self.opt_f64(key)?.ok_or_else(|| self.missing(key, "a number"))
     }
 
     /// An optional finite number.
@@ -149,7 +240,7 @@ impl TomlTable {
     pub fn positive(&mut self, key: &str) -> Result<f64, LoadError> {
         let x = self.f64(key)?;
         if x <= 0.0 {
-            return Err(self.error(key, format!("must be > 0, found {x}")));
+            return Err(self.error(key, format!("must be > 0, found {}", show(x))));
         }
         Ok(x)
     }
@@ -158,7 +249,7 @@ impl TomlTable {
     pub fn non_negative(&mut self, key: &str) -> Result<f64, LoadError> {
         let x = self.f64(key)?;
         if x < 0.0 {
-            return Err(self.error(key, format!("must be >= 0, found {x}")));
+            return Err(self.error(key, format!("must be >= 0, found {}", show(x))));
         }
         Ok(x)
     }
@@ -184,8 +275,7 @@ impl TomlTable {
 
     /// A required string.
     pub fn string(&mut self, key: &str) -> Result<String, LoadError> {
-        self.opt_string(key)?
-            .ok_or_else(|| self.error(key, "missing (a string is required)"))
+        self.opt_string(key)?.ok_or_else(|| self.missing(key, "a string"))
     }
 
     /// An optional string.
@@ -255,8 +345,7 @@ impl TomlTable {
 
     /// A required sub-table.
     pub fn table(&mut self, key: &str) -> Result<TomlTable, LoadError> {
-        self.opt_table(key)?
-            .ok_or_else(|| self.error(key, "missing (a table is required)"))
+        self.opt_table(key)?.ok_or_else(|| self.missing(key, "a table"))
     }
 
     /// An optional sub-table.
@@ -294,9 +383,18 @@ impl TomlTable {
     /// Rejects every key that no getter asked for.
     pub fn finish(self) -> Result<(), LoadError> {
         if let Some(unknown) = self.table.keys().find(|k| !self.used.contains(*k)) {
-            let mut known: Vec<&str> = self.used.iter().map(String::as_str).collect();
+            let mut known: Vec<&str> = self.used.union(&self.declared).map(String::as_str).collect();
             known.sort_unstable();
-            return Err(self.error(unknown, format!("unknown key (known keys here: {})", known.join(", "))));
+            known.dedup();
+            let nearest = did_you_mean(unknown, known.iter().copied());
+            return Err(self.error(
+                unknown,
+                format!(
+                    "unknown key{} (known keys here: {})",
+                    suggestion(nearest.map(|k| self.key_path(k)).as_deref()),
+                    known.join(", ")
+                ),
+            ));
         }
         Ok(())
     }
@@ -343,6 +441,36 @@ mod tests {
         };
         assert_eq!(key.to_string(), "dir/m.toml: key `terrain.height_m`: must be > 0");
         assert_eq!((key.key(), io.key()), (Some("terrain.height_m"), None));
+    }
+
+    #[test]
+    fn a_key_one_typo_away_is_suggested() {
+        assert_eq!(edit_distance("mass_kgs", "mass_kg"), 1);
+        assert_eq!(edit_distance("duraiton_s", "duration_s"), 1);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(did_you_mean("mass_kgs", ["k_n_m", "mass_kg"]), Some("mass_kg"));
+        assert_eq!(did_you_mean("zzz", ["mass_kg"]), None);
+        // Unknown key: named with the nearest known one.
+        let mut t = parse(Path::new("x.toml"), "mass_kg = 1\nmas_kg2 = 2").unwrap();
+        t.f64("mass_kg").unwrap();
+        let err = t.finish().unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("key `mas_kg2`: unknown key (did you mean `mass_kg`?)"),
+            "{err}"
+        );
+        // A missing required key with a near unknown one: both named.
+        let mut t = parse(Path::new("x.toml"), "mass_kgs = 1\n[sub]\nc = 1").unwrap();
+        let err = t.f64("mass_kg").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "x.toml: key `mass_kg`: missing (a number is required); found unknown key `mass_kgs`: did you mean `mass_kg`?"
+        );
+        // A declared key is never taken for a typo of a missing one.
+        let mut t = parse(Path::new("x.toml"), "l2_m = 1").unwrap();
+        t.declare(&["l1_m", "l2_m"]);
+        let err = t.f64("l1_m").unwrap_err();
+        assert!(!err.to_string().contains("did you mean"), "{err}");
     }
 
     #[test]

@@ -34,7 +34,7 @@ pub const MAX_EXPONENTIAL_NORM_1: f64 = 1e6;
 pub enum ModelError {
     /// An entry of the matrices is not finite or too large for the eigen solvers.
     #[error(
-        "the model's matrices overflow: {matrix} has an entry {value:e}, beyond the {limit:e} that the eigen solvers can square ({} variant)",
+        "the model's matrices overflow: {matrix} has an entry {value:.3e}, beyond the {limit:e} that the eigen solvers can square ({} variant)",
         variant
     )]
     Overflow {
@@ -49,7 +49,7 @@ pub enum ModelError {
     },
     /// The argument of the step's exponential is too large.
     #[error(
-        "the step's matrix exponential is out of range: |A h|_1 = {norm_1:e} at h = {dt_s} s, beyond {limit:e} (the model is too stiff or too damped for this step)"
+        "the step's matrix exponential is out of range: |A h|_1 = {norm_1:.3e} at h = {dt_s} s, beyond {limit:e} (the model is too stiff or too damped for this step)"
     )]
     Exponential {
         /// The step, s.
@@ -124,9 +124,13 @@ pub fn check_matrices(matrices: &Matrices) -> Result<(), ModelError> {
 /// Checks the argument of a matrix exponential: finite, with a 1-norm of at most
 /// [`MAX_EXPONENTIAL_NORM_1`]; `dt_s` is the step it was built for (for the message).
 pub fn check_exponential<const N: usize>(argument: &SMatrix<f64, N, N>, dt_s: f64) -> Result<(), ModelError> {
-    let norm_1 = (0..N)
-        .map(|j| argument.column(j).iter().map(|x| x.abs()).sum::<f64>())
-        .fold(0.0f64, |a, b| if b.is_nan() { b } else { a.max(b) });
+    let norm_1 = if argument.iter().any(|x| x.is_nan()) {
+        f64::NAN
+    } else {
+        (0..N)
+            .map(|j| argument.column(j).iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0f64, f64::max)
+    };
     if !norm_1.is_finite() || norm_1 > MAX_EXPONENTIAL_NORM_1 {
         return Err(ModelError::Exponential {
             dt_s,

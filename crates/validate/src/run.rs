@@ -101,9 +101,9 @@ pub enum RunError {
     Assumptions(#[from] ScenarioError),
     /// A case refused before any run: beyond the model's numerics, too short for what it measures,
     /// or beyond the budget ([`budget`], [`preflight`]).
-    #[error("{}key `{key}`: {reason} (scenario {scenario}{})", file_prefix(file), case.as_ref().map(|c| format!(", case {c}")).unwrap_or_default())]
+    #[error("{}key `{key}`: {reason}{}", file_prefix(file), context(scenario, case.as_deref()))]
     Input {
-        /// The scenario.
+        /// The scenario (empty for the machine's own checks).
         scenario: String,
         /// The file that holds the key (empty for a command-line option).
         file: PathBuf,
@@ -114,6 +114,15 @@ pub enum RunError {
         /// Why.
         reason: String,
     },
+}
+
+/// ` (scenario S, case C)` for messages; nothing for the machine's own checks (no scenario).
+fn context(scenario: &str, case: Option<&str>) -> String {
+    match (scenario.is_empty(), case) {
+        (true, _) => String::new(),
+        (false, None) => format!(" (scenario {scenario})"),
+        (false, Some(c)) => format!(" (scenario {scenario}, case {c})"),
+    }
 }
 
 /// `file: ` for messages, nothing for an empty path (a command-line option).

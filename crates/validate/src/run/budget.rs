@@ -171,7 +171,7 @@ fn refuse(scenario: &Scenario, case: Option<&Case>, key: &str, reason: String) -
 pub(crate) fn case_label(case: &Case) -> Option<String> {
     match (&case.case, case.parameter) {
         (Some(name), _) => Some(name.clone()),
-        (None, Some((p, v))) => Some(format!("{p} = {v}")),
+        (None, Some((p, v))) => Some(format!("{p} = {v:e}")),
         (None, None) => None,
     }
 }
@@ -229,7 +229,7 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
                         "duration_s",
                         format!(
                             "{} s at {:.3} m/s needs a road of {:.0} m: its heightfield would hold {:e} heights, \
-                             more than {:e} (raise --max-memory-mb, or shorten the run)",
+                             more than the limit {:e} (raise it with --max-memory-mb, or shorten the run)",
                             case.duration_s,
                             case.machine.speed_m_s,
                             case.machine.speed_m_s * case.duration_s,
@@ -363,7 +363,6 @@ mod tests {
     fn sizes_count_every_channel() {
         // t (1) + q, q', q'' (3 x 3) + road, deflection, force (3 x 4) = 22 f64.
         assert_eq!(TRACE_SAMPLE_BYTES, 22 * 8);
-        assert!(SCENE_SAMPLE_BYTES >= 24 * 8);
     }
 
     #[test]

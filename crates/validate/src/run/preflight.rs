@@ -10,7 +10,7 @@
 //! 3. for a scenario that identifies modes: the modes ([`try_modes`]) and a run long enough for
 //!    [`MIN_IDENTIFY_PERIODS`] periods of the slowest one;
 //!
-//! then the budget of the whole plan ([`check_budget`]).
+//! with the budget of the whole plan ([`check_budget`]) between 1 and 2.
 
 use std::path::PathBuf;
 
@@ -97,24 +97,37 @@ fn model_refusal(scenario: &Scenario, case: &Case, error: &ModelError) -> RunErr
 }
 
 /// Checks every case of every scenario (see the module) and the budget of the plan; returns the
-/// budget. Nothing here runs a model.
+/// budget. Nothing here runs a model: the model's bounds come first, then the budget (so that a run
+/// too long for memory is named by its duration before the twin looks at its road), then the
+/// twin's checks and the identification's length.
 pub fn check_plan(scenarios: &[Scenario], options: &RunOptions) -> Result<Budget, RunError> {
     for scenario in scenarios {
         for case in &scenario.cases {
-            check_case(scenario, case, options)?;
+            check_model(scenario, case, options)?;
         }
     }
-    check_budget(scenarios, options)
+    let budget = check_budget(scenarios, options)?;
+    for scenario in scenarios {
+        for case in &scenario.cases {
+            check_twin_and_length(scenario, case, options)?;
+        }
+    }
+    Ok(budget)
 }
 
-/// The checks of one case (1-3 of the module).
-fn check_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<(), RunError> {
+/// Check 1 of the module: the matrices of both variants and the analytic step's exponential.
+fn check_model(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<(), RunError> {
     let config = twin_config(scenario, options);
     for variant in Variant::ALL {
         check_matrices(&Matrices::new(&case.machine, variant)).map_err(|e| model_refusal(scenario, case, &e))?;
     }
     check_step(&Matrices::new(&case.machine, Variant::Derived), config.dt_s)
-        .map_err(|e| model_refusal(scenario, case, &e))?;
+        .map_err(|e| model_refusal(scenario, case, &e))
+}
+
+/// Checks 2 and 3 of the module: the twin's own checks, and a run long enough to identify modes.
+fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<(), RunError> {
+    let config = twin_config(scenario, options);
     if case.twin {
         check_run(&case.machine, &case.terrain, &case.initial, case.duration_s, &config).map_err(|error| {
             RunError::Twin {
@@ -134,7 +147,8 @@ fn check_case(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<
             .expect("three modes");
         let period_s = std::f64::consts::TAU / slowest.p_rad_s;
         let needed_s = MIN_IDENTIFY_PERIODS * period_s;
-        if !(case.duration_s >= needed_s) {
+        // A NaN (a period that cannot be computed) is refused too.
+        if case.duration_s.partial_cmp(&needed_s).is_none_or(|o| o.is_lt()) {
             return Err(RunError::Input {
                 scenario: scenario.name.clone(),
                 file: case.source.clone(),
@@ -162,7 +176,7 @@ pub fn check_machine(machine: &Machine) -> Result<(), RunError> {
         {
             let (key, value) = culprit_key(machine);
             return Err(RunError::Input {
-                scenario: "machine".to_string(),
+                scenario: String::new(),
                 file: machine.source.clone().unwrap_or_default(),
                 case: None,
                 key: key.to_string(),

@@ -50,11 +50,12 @@ pub fn run_all(
     let done = AtomicUsize::new(0);
     let errors: Mutex<Vec<(ErrorAt, RunError)>> = Mutex::new(Vec::new());
     let workers = options.workers.clamp(1, total.max(1));
-    let work = |job: &Job| -> Result<(), (ErrorAt, RunError)> {
+    // Boxed: a RunError names file, key and reason, too large to move through every Result.
+    let work = |job: &Job| -> Result<(), Box<(ErrorAt, RunError)>> {
         let (scenario, case) = (&scenarios[job.scenario], &scenarios[job.scenario].cases[job.case]);
         let start = Instant::now();
-        let output =
-            run_job(scenario, case, job.kind, options).map_err(|e| ((job.scenario, job.case, Some(job.kind)), e))?;
+        let output = run_job(scenario, case, job.kind, options)
+            .map_err(|e| Box::new(((job.scenario, job.case, Some(job.kind)), e)))?;
         let slot = &slots[job.scenario][job.case];
         slot.outputs.lock().expect("no worker panics holding the lock").put(
             job.kind,
@@ -63,7 +64,8 @@ pub fn run_all(
         );
         if slot.remaining.fetch_sub(1, Ordering::SeqCst) == 1 {
             let outputs = std::mem::take(&mut *slot.outputs.lock().expect("no worker panics holding the lock"));
-            let result = assemble(scenario, case, outputs, options).map_err(|e| ((job.scenario, job.case, None), e))?;
+            let result = assemble(scenario, case, outputs, options)
+                .map_err(|e| Box::new(((job.scenario, job.case, None), e)))?;
             *slot.result.lock().expect("no worker panics holding the lock") = Some(result);
         }
         Ok(())
@@ -78,7 +80,7 @@ pub fn run_all(
                     }
                     let job = &jobs[k];
                     let failed =
-                        work(job).map_err(|e| errors.lock().expect("no worker panics holding the lock").push(e));
+                        work(job).map_err(|e| errors.lock().expect("no worker panics holding the lock").push(*e));
                     let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                     progress(
                         n,

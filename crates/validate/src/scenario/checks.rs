@@ -15,6 +15,7 @@ pub(super) fn read_checks(t: &mut TomlTable, outputs: &[Quantity]) -> Result<Vec
 }
 
 fn read_check(mut c: TomlTable, outputs: &[Quantity]) -> Result<CheckSpec, LoadError> {
+    c.declare(&["quantity", "coordinates", "error", "tolerance", "why"]);
     let name = c.string("quantity")?;
     let quantity = quantity(&c, "quantity", &name)?;
     if !outputs.contains(&quantity) {

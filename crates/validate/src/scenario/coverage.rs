@@ -86,8 +86,8 @@ pub(super) fn check_cases_measure_something(t: &TomlTable, cases: &[Case], outpu
                 return Err(error(
                     "duration_s",
                     format!(
-                        "{} s ends before the road input shows: the first wheel meets it at t = {start_s} s, and \
-                         at least {MIN_SAMPLES_AFTER_INPUT} samples of {output_dt_s} s must follow (duration_s >= {})",
+                        "{} s ends before the road input shows: the first wheel meets it at t = {start_s:.6} s, and \
+                         at least {MIN_SAMPLES_AFTER_INPUT} samples of {output_dt_s} s must follow (duration_s >= {:.6})",
                         c.duration_s,
                         start_s + MIN_SAMPLES_AFTER_INPUT * output_dt_s
                     ),
@@ -117,12 +117,13 @@ mod tests {
     fn the_input_begins_when_the_first_wheel_meets_it() {
         let m = Machine::paper_mmt45();
         // The front wheels are at x = l1 = 2 m: a bump at 2.5 m on the right track, met 0.5 m later.
-        let bump = Terrain::Bump {
+        let bump_at = |start_x_m: f64| Terrain::Bump {
             height_m: 0.2,
             length_m: 1.0,
-            start_x_m: 2.5,
+            start_x_m,
             track: Track::Right,
         };
+        let bump = bump_at(2.5);
         let t = input_start_s(&m, &bump).unwrap();
         assert!((t - 0.5 / m.speed_m_s).abs() < 1e-12, "{t}");
         // At rest before it: never; past it: never; on it: at once.
@@ -131,13 +132,8 @@ mod tests {
             ..m.clone()
         };
         assert_eq!(input_start_s(&still, &bump), None);
-        let behind = Terrain::Bump {
-            start_x_m: -5.0,
-            ..bump
-        };
-        assert_eq!(input_start_s(&m, &behind), None);
-        let under = Terrain::Bump { start_x_m: 1.5, ..bump };
-        assert_eq!(input_start_s(&still, &under), Some(0.0));
+        assert_eq!(input_start_s(&m, &bump_at(-5.0)), None);
+        assert_eq!(input_start_s(&still, &bump_at(1.5)), Some(0.0));
         assert_eq!(input_start_s(&m, &Terrain::Flat), None);
     }
 }

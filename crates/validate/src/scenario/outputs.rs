@@ -3,7 +3,7 @@
 //! and whether the runs can produce the outputs (modes need a free response, sensitivities a
 //! stiffness sweep).
 
-use ridecheck_machine::toml_table::TomlTable;
+use ridecheck_machine::toml_table::{self, TomlTable};
 use ridecheck_machine::{Focus, LoadError, Quantity, QuantityGroup, SweepParameter, Terrain};
 
 use super::{Case, Sweep, wants_group};
@@ -13,7 +13,11 @@ pub(super) fn quantity(t: &TomlTable, key: &str, name: &str) -> Result<Quantity,
     Quantity::from_name(name).ok_or_else(|| {
         t.error(
             key,
-            format!("unknown quantity `{name}` (known: {})", Quantity::known_names()),
+            format!(
+                "unknown quantity `{name}`{} (known: {})",
+                toml_table::suggestion(toml_table::did_you_mean(name, Quantity::ALL.iter().map(|q| q.name()))),
+                Quantity::known_names()
+            ),
         )
     })
 }

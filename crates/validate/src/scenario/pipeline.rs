@@ -9,9 +9,30 @@ use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
 
 use super::{DEFAULT_OUTPUT_DT_S, MIN_SAMPLES_PER_RUN, Scenario, cases, checks, coverage, outputs, sweep};
 
+/// Every top-level key of a scenario file (the format of the module docs).
+const TOP_LEVEL_KEYS: [&str; 16] = [
+    "description",
+    "cites",
+    "machine",
+    "duration_s",
+    "dt_s",
+    "substeps",
+    "output_dt_s",
+    "outputs",
+    "focus",
+    "over",
+    "machine_overrides",
+    "initial",
+    "terrain",
+    "sweep",
+    "reference",
+    "check",
+];
+
 /// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
 pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Result<Scenario, LoadError> {
     let mut t = toml_table::read_file(path)?;
+    t.declare(&TOP_LEVEL_KEYS);
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

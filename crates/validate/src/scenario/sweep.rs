@@ -24,6 +24,7 @@ pub(super) fn read_sweep(t: &mut TomlTable) -> Result<Option<Sweep>, LoadError> 
     let Some(mut s) = t.opt_table("sweep")? else {
         return Ok(None);
     };
+    s.declare(&["parameter", "values", "from", "to", "step", "twin_at"]);
     let parameter = read_parameter(&mut s)?;
     let (values, values_key) = read_values(&mut s)?;
     // The rule of the machine key (k > 0, c >= 0) bounds its sweep values.
@@ -63,7 +64,10 @@ fn read_values(s: &mut TomlTable) -> Result<(Vec<f64>, &'static str), LoadError>
             if v.len() > MAX_SWEEP_POINTS {
                 return Err(s.error(
                     "values",
-                    format!("{} values, more than {MAX_SWEEP_POINTS} (each is a run)", v.len()),
+                    format!(
+                        "{} values, more than the limit {MAX_SWEEP_POINTS} (each is a run)",
+                        v.len()
+                    ),
                 ));
             }
             (v, "values")
@@ -77,12 +81,12 @@ fn read_values(s: &mut TomlTable) -> Result<(Vec<f64>, &'static str), LoadError>
             }
             // Counted in f64 before any value is made: a tiny step must not allocate first.
             let count = ((to - from) / step + STEP_COUNT_SLACK).floor() + 1.0;
-            if !(count <= MAX_SWEEP_POINTS as f64) {
+            if count.partial_cmp(&(MAX_SWEEP_POINTS as f64)).is_none_or(|o| o.is_gt()) {
                 return Err(s.error(
                     "step",
                     format!(
-                        "{step} from {from} to {to} gives {count:e} values, more than {MAX_SWEEP_POINTS} (each is a run): \
-                         use a step of at least {:e}",
+                        "{step} from {from} to {to} gives {count:e} values, more than the limit {MAX_SWEEP_POINTS} (each is a run): \
+                         use a step of at least {:.4e}",
                         (to - from) / (MAX_SWEEP_POINTS - 1) as f64
                     ),
                 ));
