@@ -60,3 +60,32 @@ fn no_provisional_tolerances_remain() {
         }
     }
 }
+
+/// The budget of `validate --all` (every file, the default settings, with the assumption checks'
+/// runs) stays far inside the default limits, so that they refuse only what is out of the ordinary:
+/// at most a quarter of each.
+#[test]
+fn the_default_limits_leave_room_for_every_scenario() {
+    use ridecheck_validate::run::budget::{DEFAULT_MAX_MEMORY_MB, DEFAULT_MAX_STEPS};
+    use ridecheck_validate::run::preflight::check_plan;
+    const MARGIN: u64 = 4;
+    let files = list_dir(&scenarios_dir()).unwrap();
+    let scenarios = ridecheck_validate::load_all(&files, None).unwrap();
+    let thresholds = ridecheck_validate::ridecheck_assumptions::Thresholds::load(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("validation/assumptions.toml"),
+    )
+    .unwrap();
+    let options = RunOptions {
+        assumptions: Some(std::sync::Arc::new(thresholds)),
+        ..RunOptions::default()
+    };
+    let budget = check_plan(&scenarios, &options).unwrap();
+    println!(
+        "validate --all: {} jobs, {:.3e} steps, {:.1} MB kept",
+        budget.jobs,
+        budget.steps as f64,
+        budget.bytes as f64 / 1e6
+    );
+    assert!(budget.steps * MARGIN <= DEFAULT_MAX_STEPS, "{budget:?}");
+    assert!(budget.bytes * MARGIN <= DEFAULT_MAX_MEMORY_MB * 1_000_000, "{budget:?}");
+}

@@ -33,13 +33,14 @@ use crate::scenario::{Case, DEFAULT_OUTPUT_DT_S, Scenario};
 
 /// Default ceiling of the plan's steps (twin solver substeps plus analytic steps): about 5 minutes
 /// of one core at the measured ~5.5 us per twin substep (forced-sine: three twin runs of 4e5
-/// substeps in 6.6 s). `validate --all` plans 6.4e6; a one-hour run at the default step plans
+/// substeps in 6.6 s). `validate --all` plans 6.1e6; a one-hour run at the default step plans
 /// 1.4e8 per twin run and needs `--max-steps`.
 pub const DEFAULT_MAX_STEPS: u64 = 50_000_000;
 
 /// Default ceiling of the memory the runs keep, MB (1e6 bytes): 2 GB leaves room on a machine of
 /// 8 GB for the build, a second run and the recording of a scenario, which the writer makes from
-/// these traces one scenario at a time. `validate --all` keeps about 60 MB.
+/// these traces one scenario at a time. `validate --all` keeps about 110 MB (estimate; its whole
+/// process peaks at 150 MB).
 pub const DEFAULT_MAX_MEMORY_MB: u64 = 2_000;
 
 /// Bytes of one sample of a [`Trace`](ridecheck_machine::Trace): t, q, q', q'' and the four-wheel

@@ -56,6 +56,7 @@ pub mod coverage;
 mod outputs;
 mod pipeline;
 mod sweep;
+pub use sweep::MAX_SWEEP_POINTS;
 #[cfg(test)]
 mod tests;
 

@@ -218,3 +218,38 @@ peak_dlc = 1.6
     assert_eq!(d.cases[0].machine.c_n_s_m, 800.0);
     assert_eq!(d.reference, vec![(Quantity::PeakDlc, 1.6)]);
 }
+
+#[test]
+fn output_steps_and_sweeps_are_bounded_before_any_value_is_made() {
+    let bump = GOOD
+        .replace("duration_s = 2.0", "duration_s = 0.8")
+        .replace("outputs = [\"p_heave_rad_s\", \"max_error_over_peak\"]", "outputs = [\"peak_z_m\"]")
+        .replace("[initial]\nqd = [0.1, 0.1, 0.1]\n", "")
+        .replace(
+            "kind = \"flat\"",
+            "kind = \"bump\"\nheight_m = 0.2\nomega_rad_s = 11.0\naxle = \"front\"\nreach_time_s = 0.1\ntrack = \"right\"",
+        )
+        .replace("quantity = \"p_heave_rad_s\"", "quantity = \"peak_z_m\"");
+    let over = |output_dt: &str| {
+        format!(
+            "description = \"d\"\ncites = \"c\"\nmachine = \"m.toml\"\noutputs = [\"peak_z_m\"]\n{output_dt}over = [\"b\"]\n"
+        )
+    };
+    // `over`: every case keeps its own 0.8 s, so 0.1 s leaves 8 samples in it: refused; 0.05 s is fine.
+    let dir = dir_with(&[("b.toml", &bump), ("o.toml", &over("output_dt_s = 0.1\n"))]);
+    let err = load(&dir.join("o.toml"), None).unwrap_err();
+    assert_eq!(err.key(), Some("output_dt_s"), "{err}");
+    let dir = dir_with(&[("b.toml", &bump), ("o.toml", &over("output_dt_s = 0.05\n"))]);
+    load(&dir.join("o.toml"), None).unwrap();
+    // A sweep of 1e11 values is refused on its step before one value is made; so is a long list.
+    let sweep = |s: &str| GOOD.replace("[terrain]", &format!("[sweep]\nparameter = \"k_n_m\"\n{s}\n[terrain]"));
+    let dir = dir_with(&[("s.toml", &sweep("from = 3.5e5\nto = 4.5e5\nstep = 1e-6"))]);
+    let err = load(&dir.join("s.toml"), None).unwrap_err();
+    assert_eq!(err.key(), Some("sweep.step"), "{err}");
+    let many: Vec<String> = (0..=super::sweep::MAX_SWEEP_POINTS)
+        .map(|i| format!("{}", 1e5 + i as f64))
+        .collect();
+    let dir = dir_with(&[("s.toml", &sweep(&format!("values = [{}]", many.join(", "))))]);
+    let err = load(&dir.join("s.toml"), None).unwrap_err();
+    assert_eq!(err.key(), Some("sweep.values"), "{err}");
+}
