@@ -38,6 +38,10 @@ pub struct TwinConfig {
     /// known value rather than round-off: [`SYMMETRIC_ROLL_SEED_RAD`]. See `docs/paper-fidelity.md`,
     /// *Roll of the unilateral twin*.
     pub roll_seed_rad: f64,
+    /// Largest number of height samples the road's field may hold (default
+    /// [`MAX_FIELD_SAMPLES`](crate::MAX_FIELD_SAMPLES)); a caller whose memory budget allows a longer
+    /// road raises it.
+    pub max_field_samples: usize,
 }
 
 /// The roll seed for unilateral runs on left/right-symmetric inputs, rad: 1 urad, a corner height
@@ -78,6 +82,7 @@ impl Default for TwinConfig {
             tires: TireModel::Linear,
             sample_every: 1,
             roll_seed_rad: 0.0,
+            max_field_samples: crate::field::MAX_FIELD_SAMPLES,
         }
     }
 }

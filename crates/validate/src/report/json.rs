@@ -156,7 +156,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "values": values,
             "checks": r.check_count(),
             "failed": r.failed_count(),
-            "pass": r.failed_count() == 0,
+            "pass": r.passed(),
         });
         if let Some(readings) = readings_json(r) {
             scenario
@@ -175,7 +175,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
             "departures": findings.departures.iter().map(|d| json!({"entry": d.entry, "derived": d.derived, "printed": d.printed})).collect::<Vec<_>>(),
         },
         "scenarios": scenarios,
-        "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0},
+        "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0 && reports.iter().all(ScenarioReport::validated)},
         "checks": checks,
         "assumptions": assumptions,
     })

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use crate::run::case::{CaseOutputs, assemble, run_job};
 use crate::run::plan::{Job, JobKind, schedule};
+use crate::run::preflight::check_plan;
 use crate::run::{CaseResult, Progress, RunError, RunOptions};
 use crate::scenario::Scenario;
 
@@ -25,7 +26,8 @@ struct Slot {
 /// scheduling (`None`: putting the case together, which follows all its jobs).
 type ErrorAt = (usize, usize, Option<JobKind>);
 
-/// Runs every job of every scenario ([`schedule`]: longest first) on `options.workers` threads.
+/// Checks the plan first ([`check_plan`]: every case, then the budget), then runs every job of every
+/// scenario ([`schedule`]: longest first) on `options.workers` threads.
 /// Results come back in scenario and case order whatever the scheduling, so reports are
 /// deterministic. The first error (in scenario, case and job order) stops the handing out of jobs
 /// and is returned.
@@ -34,6 +36,7 @@ pub fn run_all(
     options: &RunOptions,
     progress: Progress,
 ) -> Result<Vec<Vec<CaseResult>>, RunError> {
+    check_plan(scenarios, options)?;
     let jobs = schedule(scenarios, options);
     let slots: Vec<Vec<Slot>> = scenarios
         .iter()
@@ -47,11 +50,12 @@ pub fn run_all(
     let done = AtomicUsize::new(0);
     let errors: Mutex<Vec<(ErrorAt, RunError)>> = Mutex::new(Vec::new());
     let workers = options.workers.clamp(1, total.max(1));
-    let work = |job: &Job| -> Result<(), (ErrorAt, RunError)> {
+    // Boxed: a RunError names file, key and reason, too large to move through every Result.
+    let work = |job: &Job| -> Result<(), Box<(ErrorAt, RunError)>> {
         let (scenario, case) = (&scenarios[job.scenario], &scenarios[job.scenario].cases[job.case]);
         let start = Instant::now();
-        let output =
-            run_job(scenario, case, job.kind, options).map_err(|e| ((job.scenario, job.case, Some(job.kind)), e))?;
+        let output = run_job(scenario, case, job.kind, options)
+            .map_err(|e| Box::new(((job.scenario, job.case, Some(job.kind)), e)))?;
         let slot = &slots[job.scenario][job.case];
         slot.outputs.lock().expect("no worker panics holding the lock").put(
             job.kind,
@@ -60,7 +64,8 @@ pub fn run_all(
         );
         if slot.remaining.fetch_sub(1, Ordering::SeqCst) == 1 {
             let outputs = std::mem::take(&mut *slot.outputs.lock().expect("no worker panics holding the lock"));
-            let result = assemble(scenario, case, outputs, options).map_err(|e| ((job.scenario, job.case, None), e))?;
+            let result = assemble(scenario, case, outputs, options)
+                .map_err(|e| Box::new(((job.scenario, job.case, None), e)))?;
             *slot.result.lock().expect("no worker panics holding the lock") = Some(result);
         }
         Ok(())
@@ -75,7 +80,7 @@ pub fn run_all(
                     }
                     let job = &jobs[k];
                     let failed =
-                        work(job).map_err(|e| errors.lock().expect("no worker panics holding the lock").push(e));
+                        work(job).map_err(|e| errors.lock().expect("no worker panics holding the lock").push(*e));
                     let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                     progress(
                         n,
