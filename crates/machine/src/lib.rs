@@ -28,6 +28,7 @@
 
 pub mod atomic_file;
 mod crest;
+mod keys;
 mod machine;
 mod quantity;
 mod scene;
@@ -38,7 +39,8 @@ mod trace;
 
 pub use atomic_file::{AtomicFile, WriteError, write_atomic};
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
-pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, SiForm, Wheel, is_machine_key};
+pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
+pub use machine::{Coord, Machine, Wheel};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use series::{Model, Series};
