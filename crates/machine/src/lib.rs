@@ -11,7 +11,8 @@
 //! - [`Quantity`], [`Focus`], [`SweepParameter`], [`Model`] and [`Series`]: the typed vocabulary the
 //!   crates exchange (names and units once, here); [`NUMERIC_KEYS`]: the one table of machine keys.
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
-//! - [`atomic_file`]: files written under a temporary name and renamed whole ([`write_atomic`]).
+//! - [`atomic_file`]: files written under a unique temporary name, synced and renamed whole
+//!   ([`write_atomic`]); stale temporaries of dead processes removed ([`remove_stale_temporaries`]).
 //!
 //! # Frame and signs
 //! World frame: x forward (direction of travel), y to the left, z up; right-handed. The centre of
@@ -33,7 +34,7 @@ mod terrain;
 pub mod toml_table;
 mod trace;
 
-pub use atomic_file::{AtomicFile, WriteError, write_atomic};
+pub use atomic_file::{AtomicFile, WriteError, check_writable, remove_stale_temporaries, write_atomic};
 pub use machine::{Coord, KeyRule, Machine, MachineKey, NUMERIC_KEYS, SiForm, Wheel, is_machine_key};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
