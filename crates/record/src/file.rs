@@ -1,11 +1,13 @@
-//! Files on disk: a recording is written under a temporary name in the target folder and renamed
-//! once finished (atomic within one folder), so an interrupted run never leaves a truncated file
-//! under the final name; and the output folder is checked before any simulation runs.
+//! Files on disk: a recording is encoded in memory, then written through ridecheck's one atomic
+//! writer ([`ridecheck_machine::atomic_file`]: a unique temporary name in the target folder, synced,
+//! renamed; removed on any error), so an interrupted run never leaves a truncated file under the
+//! final name and a full disk is reported as such, naming the file; and the output folder is
+//! checked before any simulation runs.
 
 use std::path::Path;
 use std::time::Instant;
 
-use ridecheck_machine::{AtomicFile, WriteError};
+use ridecheck_machine::{AtomicFile, WriteError, write_atomic};
 
 use crate::{RecordError, RecordOptions, RecordingContent, stream};
 
@@ -14,17 +16,17 @@ use crate::{RecordError, RecordOptions, RecordingContent, stream};
 pub struct RecordStats {
     /// Bytes of the finished file.
     pub bytes: u64,
-    /// Wall time spent writing, s.
+    /// Wall time spent encoding and writing, s.
     pub write_s: f64,
 }
 
-/// Writes `content` to `path` (under a temporary name, renamed when the file is finished).
+/// Writes `content` to `path`: encoded whole in memory, then written under a temporary name and
+/// renamed when the file is finished and synced.
 ///
 /// The stream is created with `.enabled(true)`, so `RERUN=off` in the environment cannot turn it
-/// into a no-op that leaves an empty file. The temporary file `.<pid>-<name>.partial` (e.g.
-/// `.4242-bump.rrd.partial`, which `.gitignore` matches) lives in the same folder (so the rename is
-/// atomic) and is removed if anything fails; it is renamed only after the stream was flushed and
-/// dropped, which is when rerun writes the file's footer.
+/// into a no-op that leaves an empty file. The temporary file (`.<pid>-<n>-<random>-<name>.partial`,
+/// e.g. `.4242-0-9f3c2a1b-bump.rrd.partial`, which `.gitignore` matches) lives in the same folder
+/// (so the rename is atomic) and is removed if anything fails.
 pub fn write_recording(
     path: &Path,
     content: &RecordingContent,
@@ -32,40 +34,37 @@ pub fn write_recording(
 ) -> Result<RecordStats, RecordError> {
     let start = Instant::now();
     content.check(options)?;
-    // One scheme for every output (ridecheck_machine::atomic_file): the temporary file is removed
-    // when `file` is dropped uncommitted (any error below), renamed once the stream is finished.
-    let file = AtomicFile::new(path).map_err(|_| RecordError::Unwritable {
-        path: path.to_path_buf(),
-        reason: "not a file name".to_string(),
-    })?;
-    let tmp = file.temp_path();
-    stream::write_stream(tmp, content, options)?;
-    let bytes = match std::fs::metadata(tmp) {
-        Ok(m) if m.len() > 0 => m.len(),
-        Ok(_) => {
-            return Err(RecordError::rerun(
-                "file",
-                format!("{}: the stream wrote an empty file", tmp.display()),
-            ));
-        }
-        Err(e) => {
-            return Err(RecordError::Unwritable {
-                path: tmp.to_path_buf(),
-                reason: e.to_string(),
-            });
-        }
-    };
-    file.commit().map_err(|e| RecordError::Unwritable {
-        path: path.to_path_buf(),
-        reason: match e {
-            WriteError::Rename { reason, .. } => format!("cannot rename the finished temporary file: {reason}"),
-            other => other.to_string(),
-        },
-    })?;
+    let encoded = stream::encode_stream(content, options)?;
+    if encoded.is_empty() {
+        return Err(RecordError::rerun(
+            "file",
+            format!("{}: the stream encoded nothing", path.display()),
+        ));
+    }
+    let bytes = write_atomic(path, &encoded).map_err(unwritable)?;
     Ok(RecordStats {
         bytes,
         write_s: start.elapsed().as_secs_f64(),
     })
+}
+
+/// A write error as the recorder reports it: the final file and the reason (e.g. `no space left on
+/// device`).
+fn unwritable(e: WriteError) -> RecordError {
+    RecordError::Unwritable {
+        path: e.path().to_path_buf(),
+        reason: reason(&e),
+    }
+}
+
+/// The reason of a write error, without the path.
+fn reason(e: &WriteError) -> String {
+    match e {
+        WriteError::NoSpace { reason, .. } => reason.to_string(),
+        WriteError::Write { reason, .. } => reason.clone(),
+        WriteError::Rename { reason, .. } => format!("cannot rename the finished temporary file: {reason}"),
+        WriteError::NotAFile { .. } => "not a file name".to_string(),
+    }
 }
 
 /// Checks that `dir` exists (or can be created) and accepts a new file, before any simulation runs.
@@ -80,13 +79,11 @@ pub fn check_output_dir(dir: &Path) -> Result<(), RecordError> {
         return Err(unwritable("exists and is not a folder".to_string()));
     }
     std::fs::create_dir_all(dir).map_err(|e| unwritable(format!("cannot create the folder: {e}")))?;
-    let probe = dir.join(format!(".ridecheck-write-probe-{}", std::process::id()));
-    std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&probe)
-        .and_then(|mut f| std::io::Write::write_all(&mut f, b"probe"))
-        .map_err(|e| unwritable(format!("cannot create a file in it: {e}")))?;
-    std::fs::remove_file(&probe).map_err(|e| unwritable(format!("cannot remove the probe file: {e}")))?;
+    // The probe is a temporary file of the atomic writer: removed at once, and by the next run's
+    // clean-up if this process is killed in between.
+    AtomicFile::create(&dir.join("write-probe"))
+        .map(drop)
+        .map_err(|e| unwritable(format!("cannot create a file in it: {}", reason(&e))))?;
     Ok(())
 }
+

@@ -1,7 +1,7 @@
 //! One rerun stream per file: opened enabled (whatever `RERUN` says), the layout sent first, then
-//! every part of the content in turn, flushed and dropped (which writes the footer).
-
-use std::path::Path;
+//! every part of the content in turn, encoded in memory as the bytes of the `.rrd` file (with its
+//! footer). The file itself is written by `file` through ridecheck's one atomic writer, so that a
+//! write error (a full disk) is returned with its cause rather than lost in rerun's writer thread.
 
 use rerun::RecordingStream;
 
@@ -9,35 +9,30 @@ use crate::style::Palette;
 use crate::{RecordError, RecordOptions, RecordingContent};
 use crate::{blueprint, charts, difference, documents, resample, scene, timeseries};
 
-/// Longest a flush of the file writer may take before writing counts as failed, s.
-const FLUSH_TIMEOUT_S: f64 = 60.0;
-
-/// Writes the whole recording of `content` to the file `tmp`.
-pub(crate) fn write_stream(tmp: &Path, content: &RecordingContent, options: &RecordOptions) -> Result<(), RecordError> {
+/// Encodes the whole recording of `content`: the bytes of its `.rrd` file.
+pub(crate) fn encode_stream(content: &RecordingContent, options: &RecordOptions) -> Result<Vec<u8>, RecordError> {
     let app_id = rerun::external::re_log_types::ApplicationId::try_new(content.scenario.to_string()).map_err(|e| {
         RecordError::Invalid {
             scenario: content.scenario.to_string(),
             reason: format!("the scenario name is not an application id: {e}"),
         }
     })?;
-    let rec = rerun::RecordingStreamBuilder::new(app_id)
+    let (rec, storage) = rerun::RecordingStreamBuilder::new(app_id)
         .enabled(true)
         .recording_name(content.scenario.to_string())
-        .save(tmp)
-        .map_err(|e| RecordError::Unwritable {
-            path: tmp.to_path_buf(),
-            reason: e.to_string(),
-        })?;
+        .memory()
+        .map_err(|e| RecordError::rerun("stream", e.to_string()))?;
     if !rec.is_enabled() {
         return Err(RecordError::rerun("stream", "the recording stream is disabled"));
     }
     blueprint::send_blueprint(&rec, content)?;
     log_content(&rec, content, options)?;
-    rec.flush_with_timeout(std::time::Duration::from_secs_f64(FLUSH_TIMEOUT_S))
-        .map_err(|e| RecordError::rerun("flush", format!("{}: {e}", tmp.display())))?;
-    // Dropping the last handle joins the writer thread, which writes the footer.
+    // Flushes the stream's batcher, then encodes every message with the footer.
+    let bytes = storage
+        .drain_as_bytes()
+        .map_err(|e| RecordError::rerun("encode", e.to_string()))?;
     drop(rec);
-    Ok(())
+    Ok(bytes)
 }
 
 /// Logs everything of `content`: documents, time series, errors against the references, the 3-D
