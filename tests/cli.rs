@@ -7,7 +7,8 @@ use std::process::{Command, Output};
 
 use crate::util::{root, temp_dir};
 
-fn validate(args: &[&str], dir: &Path) -> Output {
+/// Runs the binary from the repository root with `--out DIR/out`.
+pub(crate) fn validate(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_validate"))
         .args(args)
         .current_dir(root())
@@ -18,7 +19,8 @@ fn validate(args: &[&str], dir: &Path) -> Output {
         .expect("the validate binary runs")
 }
 
-fn text(o: &Output) -> String {
+/// Exit status, stdout and stderr, for failure messages.
+pub(crate) fn text(o: &Output) -> String {
     format!(
         "status {:?}\n--- stdout\n{}\n--- stderr\n{}",
         o.status.code(),
@@ -29,7 +31,7 @@ fn text(o: &Output) -> String {
 
 /// A copy of a default scenario in a temporary folder, edited by `edit`, pointing at the default
 /// machine file by absolute path.
-fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
+pub(crate) fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
     let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
     let machine = root().join("validation/machines/mmt45.toml");
     let text = text.replace(

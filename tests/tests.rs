@@ -2,8 +2,10 @@
 
 mod assumptions;
 mod cli;
+mod concurrency;
 mod machine_files;
 mod model_vs_closed_forms;
+mod outputs;
 mod recordings;
 mod scenarios;
 mod twin_vs_model;

@@ -4,6 +4,9 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
+/// The scenarios folder when `--scenarios` is not given, relative to the working directory.
+pub const DEFAULT_SCENARIOS_DIR: &str = "validation/scenarios";
+
 /// Validate the paper's analytic 3-DOF wheel-loader model against its rapier twin.
 ///
 /// Each scenario file (validation/scenarios/*.toml) names a machine, a road, an initial state and
@@ -61,7 +64,7 @@ pub struct Options {
     #[arg(
         long = "scenarios",
         value_name = "DIR",
-        default_value = "validation/scenarios",
+        default_value = DEFAULT_SCENARIOS_DIR,
         global = true
     )]
     pub scenarios_dir: PathBuf,

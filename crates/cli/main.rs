@@ -12,15 +12,16 @@ use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
 
-use anyhow::{Context, anyhow, bail};
+use anyhow::{anyhow, bail};
 use clap::Parser;
 use ridecheck_machine::{Machine, write_atomic};
-use ridecheck_record::{RecordOptions, check_output_dir, write_recording};
+use ridecheck_record::{RecordOptions, write_recording};
+use ridecheck_validate::report::count;
 use ridecheck_validate::ridecheck_assumptions::Thresholds;
 use ridecheck_validate::run::RunOptions;
-use ridecheck_validate::{EXIT_BAD_INPUT, EXIT_PASS, Outcome, recording, scenario};
+use ridecheck_validate::{EXIT_BAD_INPUT, EXIT_PASS, Outcome, OutputPlan, output_files, recording, scenario};
 
-use crate::args::{Args, Command, Options};
+use crate::args::{Args, Command, DEFAULT_SCENARIOS_DIR, Options};
 
 fn main() -> ExitCode {
     let args = Args::parse();
@@ -45,6 +46,9 @@ fn main() -> ExitCode {
 fn scenario_files(args: &Args) -> anyhow::Result<Vec<PathBuf>> {
     let dir = &args.options.scenarios_dir;
     if args.all || args.list || args.command.is_some() {
+        if !dir.is_dir() {
+            bail!("{}", missing_folder(dir));
+        }
         let files = scenario::list_dir(dir)?;
         if files.is_empty() {
             bail!("{}: no scenario files (*.toml)", dir.display());
@@ -60,6 +64,11 @@ fn scenario_files(args: &Args) -> anyhow::Result<Vec<PathBuf>> {
                 Ok(by_name)
             } else if as_path.is_file() {
                 Ok(as_path)
+            } else if !dir.is_dir() {
+                Err(anyhow!(
+                    "no scenario `{s}`: no file of that path, and {}",
+                    missing_folder(dir)
+                ))
             } else {
                 Err(anyhow!(
                     "no scenario `{s}`: neither {} nor a file of that path exists (see --list)",
@@ -70,15 +79,33 @@ fn scenario_files(args: &Args) -> anyhow::Result<Vec<PathBuf>> {
         .collect()
 }
 
-/// Thresholds of the assumption checks: the file given, or the default one when it exists.
-fn thresholds(o: &Options) -> anyhow::Result<Option<Thresholds>> {
+/// Why the scenarios folder `dir` is not there: relative paths are read from the working directory,
+/// which is named, with what to do.
+fn missing_folder(dir: &std::path::Path) -> String {
+    let cwd = std::env::current_dir().map_or_else(|_| "?".to_string(), |d| d.display().to_string());
+    let hint = if dir == std::path::Path::new(DEFAULT_SCENARIOS_DIR) {
+        "run from the repository root or give --scenarios DIR"
+    } else {
+        "give --scenarios DIR of an existing folder"
+    };
+    let place = if dir.is_relative() {
+        format!(" in the working directory {cwd}")
+    } else {
+        String::new()
+    };
+    format!("the scenarios folder {} does not exist{place} ({hint})", dir.display())
+}
+
+/// Thresholds of the assumption checks: the file given, or the default one when it exists; with
+/// the file they came from.
+fn thresholds(o: &Options) -> anyhow::Result<Option<(Thresholds, PathBuf)>> {
     if o.no_assumptions {
         return Ok(None);
     }
     let default = o.scenarios_dir.join("../assumptions.toml");
     Ok(match &o.assumptions {
-        Some(p) => Some(Thresholds::load(p)?),
-        None if default.is_file() => Some(Thresholds::load(&default)?),
+        Some(p) => Some((Thresholds::load(p)?, p.clone())),
+        None if default.is_file() => Some((Thresholds::load(&default)?, default)),
         None if o.strict_assumptions => {
             bail!(
                 "--strict-assumptions: no thresholds file {} (give --assumptions FILE)",
@@ -119,18 +146,35 @@ fn run(args: &Args) -> anyhow::Result<u8> {
         None => Machine::load(&scenarios[0].machine_file)?,
     };
 
-    // The output folder is checked before any simulation runs.
+    let thresholds = thresholds(o)?;
+
+    // Every output is planned and checked before any simulation runs: distinct scenario names, no
+    // output that is an input or another output, the folder locked for this run, --json writable.
     let record = !o.no_record;
-    if record {
-        check_output_dir(&o.out).map_err(|e| anyhow!("--out: {e}"))?;
+    let inputs = output_files::inputs(
+        &scenarios,
+        o.machine.as_deref(),
+        thresholds.as_ref().map(|t| t.1.as_path()),
+    );
+    let plan = OutputPlan::new(&o.out, o.json.as_deref(), record, &scenarios, &inputs)?;
+    let (_lock, stale) = plan.prepare()?;
+    if !stale.is_empty() {
+        eprintln!(
+            "validate: removed {} left by ended runs: {}",
+            count(stale.len(), "temporary file"),
+            stale
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
-    std::fs::create_dir_all(&o.out).with_context(|| format!("--out: {}: cannot create", o.out.display()))?;
 
     let options = RunOptions {
         dt_s: o.dt,
         compensate_damping: !o.uncompensated,
         workers: o.jobs.unwrap_or(RunOptions::default().workers),
-        assumptions: thresholds(o)?.map(Arc::new),
+        assumptions: thresholds.map(|t| Arc::new(t.0)),
     };
     let bar = progress::Bar::new();
     let outcome = Outcome::run(scenarios, machine, &options, &|d, t, s| bar.update(d, t, s))?;
@@ -139,36 +183,32 @@ fn run(args: &Args) -> anyhow::Result<u8> {
 
     let mut out = outcome.terminal(assumptions_only);
     let header = format!(
-        "Scenarios from {}; twin {}; {} workers.",
+        "Scenarios from {}; twin {}; {}.",
         o.scenarios_dir.display(),
         if o.uncompensated {
             "joints UNCOMPENSATED"
         } else {
             "joints compensated"
         },
-        options.workers
+        count(options.workers, "worker")
     );
-    let report_path = o.out.join("report.md");
-    write_atomic(&report_path, outcome.markdown(&header))?;
-    if let Some(json_path) = &o.json {
+    write_atomic(&plan.report, outcome.markdown(&header))?;
+    if let Some(json_path) = &plan.json {
         write_atomic(json_path, serde_json::to_string_pretty(&outcome.json())?)?;
     }
     let mut recorded = String::new();
-    if record {
-        for r in &outcome.reports {
-            let content = recording::content(r);
-            let path = o.out.join(format!("{}.rrd", r.scenario.name));
-            let stats = write_recording(&path, &content, &RecordOptions::default())
-                .map_err(|e| anyhow!("recording {}: {e}", path.display()))?;
-            writeln!(
-                recorded,
-                "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)",
-                path.display(),
-                stats.bytes as f64 / 1e6,
-                stats.write_s,
-                r.wall_s()
-            )?;
-        }
+    for (r, path) in outcome.reports.iter().zip(&plan.recordings) {
+        let content = recording::content(r);
+        let stats = write_recording(path, &content, &RecordOptions::default())
+            .map_err(|e| anyhow!("recording {}: {e}", r.scenario.name))?;
+        writeln!(
+            recorded,
+            "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)",
+            path.display(),
+            stats.bytes as f64 / 1e6,
+            stats.write_s,
+            r.wall_s()
+        )?;
     }
 
     if !recorded.is_empty() {
@@ -176,15 +216,15 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     }
     writeln!(
         out,
-        "\n{}: {} checks, {} failed, {} scenarios; assumptions {} checked, {} violated{}; report {}; wall time {:.1} s (runs {:.1} s)",
+        "\n{}: {}, {} failed, {}; assumptions {} checked, {} violated{}; report {}; wall time {:.1} s (runs {:.1} s)",
         if outcome.failed(strict) { "FAIL" } else { "PASS" },
-        outcome.check_count(),
+        count(outcome.check_count(), "check"),
         outcome.failed_count(),
-        outcome.reports.len(),
+        count(outcome.reports.len(), "scenario"),
         outcome.assumptions().count(),
         outcome.violated().count(),
         if strict { " (strict)" } else { " (findings)" },
-        report_path.display(),
+        plan.report.display(),
         start.elapsed().as_secs_f64(),
         run_s
     )?;

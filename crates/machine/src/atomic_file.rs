@@ -305,7 +305,10 @@ mod tests {
         assert!(temp.exists());
         drop(file);
         assert!(!temp.exists() && !dir.join("other.json").exists());
-        assert!(matches!(AtomicFile::create(Path::new("..")), Err(WriteError::NotAFile { .. })));
+        assert!(matches!(
+            AtomicFile::create(Path::new("..")),
+            Err(WriteError::NotAFile { .. })
+        ));
         // A folder under the final name: the rename fails, the temporary is removed.
         std::fs::create_dir(dir.join("a-folder")).unwrap();
         let e = write_atomic(&dir.join("a-folder"), "x").unwrap_err();
@@ -340,7 +343,11 @@ mod tests {
         if Path::new("/dev/full").exists() {
             let mut f = OpenOptions::new().write(true).open("/dev/full").unwrap();
             let io = f.write_all(&[0; 4096]).and_then(|_| f.flush()).unwrap_err();
-            assert!(WriteError::from_io(path, &io).to_string().contains("no space left on device"));
+            assert!(
+                WriteError::from_io(path, &io)
+                    .to_string()
+                    .contains("no space left on device")
+            );
         }
     }
 
@@ -365,10 +372,10 @@ mod tests {
         let keep = [
             format!(".{own}-0-00000000-report.md.partial"), // this process's own
             ".1-0-00000000-init.partial".to_string(),       // pid 1 runs
-            "eigen.rrd".to_string(),                         // a finished file
-            format!(".{dead}-eigen.rrd"),                    // not a temporary (no suffix)
-            format!("{dead}-x.partial"),                     // not hidden: not ours
-            ".x-1-report.md.partial".to_string(),            // no pid
+            "eigen.rrd".to_string(),                        // a finished file
+            format!(".{dead}-eigen.rrd"),                   // not a temporary (no suffix)
+            format!("{dead}-x.partial"),                    // not hidden: not ours
+            ".x-1-report.md.partial".to_string(),           // no pid
         ];
         let stale = [
             format!(".{dead}-3-deadbeef-eigen.rrd.partial"),

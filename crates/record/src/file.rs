@@ -86,4 +86,3 @@ pub fn check_output_dir(dir: &Path) -> Result<(), RecordError> {
         .map_err(|e| unwritable(format!("cannot create a file in it: {}", reason(&e))))?;
     Ok(())
 }
-

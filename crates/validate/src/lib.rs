@@ -11,6 +11,8 @@
 //!   eq. 7 against the derivation).
 //! - [`recording`]: what the recorder ([`ridecheck_record`]) writes for a scenario.
 //! - `pipeline`: scenario files loaded, run and evaluated ([`validate`], [`ScenarioReport`]).
+//! - [`output_files`]: the files a run writes ([`OutputPlan`]), checked before any run: distinct
+//!   scenario names, no output that is an input or another output, one run per output folder.
 //! - [`outcome`]: a whole run ([`Outcome`]): counts, failed checks, violated assumptions, the texts
 //!   and the exit code ([`Outcome::exit_code`]) the command line returns.
 //!
@@ -28,6 +30,7 @@ pub mod compare;
 pub mod evaluate;
 pub mod identify;
 pub mod outcome;
+pub mod output_files;
 mod pipeline;
 pub mod recording;
 pub mod report;
@@ -35,5 +38,6 @@ pub mod run;
 pub mod scenario;
 
 pub use outcome::{EXIT_BAD_INPUT, EXIT_FAIL, EXIT_PASS, FailedCheck, Outcome};
+pub use output_files::{OutputError, OutputPlan};
 pub use pipeline::{ScenarioReport, ValidateError, load_all, run_scenarios, validate};
 pub use ridecheck_assumptions;

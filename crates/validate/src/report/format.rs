@@ -20,6 +20,16 @@ pub fn num(x: f64) -> String {
     }
 }
 
+/// `n` and the noun in its number: `1 check`, `0 checks`, `2 scenarios` (nouns whose plural adds
+/// an `s`).
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
 /// [`num`], or `-` for no value.
 pub(super) fn opt(x: Option<f64>) -> String {
     x.map_or_else(|| "-".to_string(), num)

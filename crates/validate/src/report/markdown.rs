@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use ridecheck_assumptions::Assumption;
 use ridecheck_machine::Machine;
 
-use super::format::num;
+use super::format::{count, num};
 use super::paper::paper_markdown;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
@@ -20,9 +20,10 @@ pub fn markdown(reports: &[ScenarioReport], machine: &Machine, header: &str) -> 
     let _ = writeln!(s, "{header}\n");
     let _ = writeln!(
         s,
-        "**{}**: {total} checks, {failed} failed, over {} scenarios.\n",
+        "**{}**: {}, {failed} failed, over {}.\n",
         if failed == 0 { "PASS" } else { "FAIL" },
-        reports.len()
+        count(total, "check"),
+        count(reports.len(), "scenario")
     );
     let _ = writeln!(
         s,

@@ -2,7 +2,7 @@
 //! Every number comes from the run; the only values typed in are the paper's own (`[reference]`).
 //! Quantities, coordinates and machine keys become text here, by their names.
 //!
-//! - `format`: how numbers and plain-text tables look ([`num`]).
+//! - `format`: how numbers and plain-text tables look ([`num`]), counts in words ([`count`]).
 //! - `table`: what the terminal and markdown share (setup line, row cells, modes table).
 //! - `terminal`: the terminal text ([`terminal`], [`assumptions_terminal`]).
 //! - `markdown`: `report.md` ([`markdown`], [`scenario_markdown`]).
@@ -16,7 +16,7 @@ mod paper;
 mod table;
 mod terminal;
 
-pub use self::format::num;
+pub use self::format::{count, num};
 pub use self::json::{assumption_json, json, machine_json};
 pub use self::markdown::{assumptions_table, markdown, scenario_markdown};
 pub use self::paper::{Departure, PaperFindings, paper_findings, paper_markdown};

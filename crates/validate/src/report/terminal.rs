@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use ridecheck_assumptions::Assumption;
 
-use super::format::{num, pad_table};
+use super::format::{count, num, pad_table};
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
 
@@ -16,11 +16,11 @@ pub fn terminal(r: &ScenarioReport) -> String {
     let failed = r.failed_count();
     let _ = writeln!(
         out,
-        "== {} [{}]  {}  ({} checks, {} failed)",
+        "== {} [{}]  {}  ({}, {} failed)",
         s.name,
         s.cites,
         if failed == 0 { "PASS" } else { "FAIL" },
-        r.check_count(),
+        count(r.check_count(), "check"),
         failed
     );
     let _ = writeln!(out, "   {}", s.description);

@@ -1,0 +1,407 @@
+//! The files a run writes, planned and checked before any run ([`OutputPlan`]): `report.md` and one
+//! recording per scenario in the output folder (`--out`), and the JSON document (`--json`).
+//!
+//! # Checked before any run (exit 2)
+//! - Every scenario has its own name (the file stem): the recordings (`<name>.rrd`), the rows of
+//!   `report.md` and the checks of the JSON name scenarios by it, so two files of one name (or one
+//!   file given twice) would hide one another.
+//! - No output is an input of the run: every output path is resolved canonically (symbolic links,
+//!   `..`) and compared with the machine, scenario (with the siblings their `over` runs) and
+//!   thresholds files; nor is it another output of the run (`--json OUT/report.md`).
+//! - `--json` is a file whose folder exists and accepts a new file; `--out` is a folder that exists
+//!   or can be created and accepts a new file.
+//!
+//! # One run per output folder
+//! [`OutputPlan::prepare`] takes an exclusive lock on `OUT/.validate.lock` for the whole run; a
+//! second run into the same folder is refused at once (exit 2) rather than mixing its files with the
+//! first's. Atomic writes alone keep every file whole, but a folder holding `report.md` of one run
+//! beside recordings of another is wrong in a way nobody can see, and giving each run its own
+//! report names (`report-<pid>.md`) would break the fixed `report.md` users and scripts read. The
+//! lock is the operating system's (`flock`): it is released when the process ends in any way,
+//! killed included, so no stale lock can ever block a later run. The file itself stays (empty
+//! but for the holder's pid): removing it would let two runs lock two different files of one name.
+//!
+//! Then the temporary files of writes that ended processes left in the output folders are removed
+//! ([`ridecheck_machine::remove_stale_temporaries`]).
+
+use std::fs::{File, OpenOptions, TryLockError};
+use std::io::{Read, Seek, Write};
+use std::path::{Path, PathBuf};
+
+use ridecheck_machine::{WriteError, check_writable, remove_stale_temporaries};
+use ridecheck_record::{RecordError, check_output_dir};
+
+use crate::scenario::{self, Scenario};
+
+/// The report's file name in the output folder.
+pub const REPORT_FILE: &str = "report.md";
+
+/// The lock file of an output folder (see the module documentation).
+pub const LOCK_FILE: &str = ".validate.lock";
+
+/// What an input file of a run is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputKind {
+    /// A machine file (a scenario's, or `--machine`).
+    Machine,
+    /// A scenario file (given, or named in another's `over`).
+    Scenario,
+    /// The thresholds of the assumption checks.
+    Thresholds,
+}
+
+impl InputKind {
+    /// `machine file`, `scenario file` or `thresholds file`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InputKind::Machine => "machine file",
+            InputKind::Scenario => "scenario file",
+            InputKind::Thresholds => "thresholds file",
+        }
+    }
+}
+
+/// A file a run reads.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Input {
+    /// What it is.
+    pub kind: InputKind,
+    /// The path as given or resolved by the scenario loader.
+    pub path: PathBuf,
+}
+
+/// Every file the run of `scenarios` reads: their scenario files, the siblings their `over` runs,
+/// their machine files (after `--machine`), and the thresholds file.
+pub fn inputs(scenarios: &[Scenario], machine: Option<&Path>, thresholds: Option<&Path>) -> Vec<Input> {
+    let input = |kind, path: &Path| Input {
+        kind,
+        path: path.to_path_buf(),
+    };
+    let mut out = Vec::new();
+    for s in scenarios {
+        out.push(input(InputKind::Scenario, &s.file));
+        out.push(input(InputKind::Machine, &s.machine_file));
+        let dir = s.file.parent().unwrap_or(Path::new("."));
+        for name in s.cases.iter().filter_map(|c| c.case.as_deref()) {
+            let sibling = dir.join(format!("{name}.toml"));
+            // The sibling loaded fine as part of `s`; its own machine file is an input too.
+            if let Ok(loaded) = scenario::load(&sibling, machine) {
+                out.push(input(InputKind::Machine, &loaded.machine_file));
+            }
+            out.push(input(InputKind::Scenario, &sibling));
+        }
+    }
+    if let Some(m) = machine {
+        out.push(input(InputKind::Machine, m));
+    }
+    if let Some(t) = thresholds {
+        out.push(input(InputKind::Thresholds, t));
+    }
+    out
+}
+
+/// Why the outputs of a run cannot be written (exit 2, before any run).
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// Two scenarios of the run have one name.
+    #[error(
+        "two scenarios are named `{name}`: {} and {}; the recording ({name}.rrd), report.md and the JSON \
+         name scenarios by their file name, so one would replace the other (rename one of the files)",
+        first.display(),
+        second.display()
+    )]
+    DuplicateName {
+        /// The shared name.
+        name: String,
+        /// The first file of that name.
+        first: PathBuf,
+        /// The second.
+        second: PathBuf,
+    },
+    /// One scenario file is given twice.
+    #[error("the scenario file {} is given twice", file.display())]
+    GivenTwice {
+        /// The file.
+        file: PathBuf,
+    },
+    /// An output would replace an input of the run.
+    #[error(
+        "{option} {}: is the {} {} of this run; an output never replaces an input (give another path)",
+        path.display(),
+        kind.name(),
+        input.display()
+    )]
+    OverwritesInput {
+        /// The option that names the output (`--json`, `--out`).
+        option: &'static str,
+        /// The output path as given.
+        path: PathBuf,
+        /// What the input is.
+        kind: InputKind,
+        /// The input's path.
+        input: PathBuf,
+    },
+    /// An output would replace another output of the run.
+    #[error("{option} {}: is also {other} of this run (give another path)", path.display())]
+    OverwritesOutput {
+        /// The option that names the output.
+        option: &'static str,
+        /// The output path as given.
+        path: PathBuf,
+        /// The other output, e.g. `the report (--out)`.
+        other: String,
+    },
+    /// Another run holds the output folder.
+    #[error(
+        "--out {}: another validate run{holder} is writing to this folder (lock {}); wait for it to \
+         finish or give another --out",
+        dir.display(),
+        dir.join(LOCK_FILE).display()
+    )]
+    Busy {
+        /// The output folder.
+        dir: PathBuf,
+        /// ` (pid N)` when the lock file names its holder, else empty.
+        holder: String,
+    },
+    /// The output folder cannot be used.
+    #[error("--out: {0}")]
+    Folder(RecordError),
+    /// The lock file cannot be opened or locked.
+    #[error("--out: {}: cannot lock: {reason}", path.display())]
+    Lock {
+        /// The lock file.
+        path: PathBuf,
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// `--json` cannot be written.
+    #[error("--json: {0}")]
+    Json(WriteError),
+}
+
+/// The files a run will write, checked against its inputs and against each other.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputPlan {
+    /// The output folder (`--out`).
+    pub out_dir: PathBuf,
+    /// `report.md` in it.
+    pub report: PathBuf,
+    /// The JSON document (`--json`).
+    pub json: Option<PathBuf>,
+    /// The recording of each scenario, in scenario order (empty without recordings).
+    pub recordings: Vec<PathBuf>,
+}
+
+impl OutputPlan {
+    /// Plans the outputs of `scenarios` and checks them (see the module documentation): distinct
+    /// scenario names, no output that is an input in `inputs` or another output.
+    pub fn new(
+        out_dir: &Path,
+        json: Option<&Path>,
+        record: bool,
+        scenarios: &[Scenario],
+        inputs: &[Input],
+    ) -> Result<OutputPlan, OutputError> {
+        unique_names(scenarios)?;
+        let plan = OutputPlan {
+            out_dir: out_dir.to_path_buf(),
+            report: out_dir.join(REPORT_FILE),
+            json: json.map(Path::to_path_buf),
+            recordings: if record {
+                scenarios
+                    .iter()
+                    .map(|s| out_dir.join(format!("{}.rrd", s.name)))
+                    .collect()
+            } else {
+                Vec::new()
+            },
+        };
+        let resolved_inputs: Vec<(PathBuf, &Input)> = inputs.iter().map(|i| (resolve(&i.path), i)).collect();
+        let is_input = |option: &'static str, path: &Path| {
+            let r = resolve(path);
+            match resolved_inputs.iter().find(|(p, _)| *p == r) {
+                Some((_, i)) => Err(OutputError::OverwritesInput {
+                    option,
+                    path: path.to_path_buf(),
+                    kind: i.kind,
+                    input: i.path.clone(),
+                }),
+                None => Ok(()),
+            }
+        };
+        is_input("--out", out_dir)?;
+        for p in std::iter::once(&plan.report).chain(&plan.recordings) {
+            is_input("--out", p)?;
+        }
+        if let Some(j) = &plan.json {
+            is_input("--json", j)?;
+            let rj = resolve(j);
+            let mut others: Vec<(PathBuf, String)> = vec![
+                (resolve(&plan.report), "the report (--out)".to_string()),
+                (resolve(&out_dir.join(LOCK_FILE)), "the lock file of --out".to_string()),
+            ];
+            for (s, p) in scenarios.iter().zip(&plan.recordings) {
+                others.push((resolve(p), format!("the recording of `{}` (--out)", s.name)));
+            }
+            if let Some((_, other)) = others.into_iter().find(|(p, _)| *p == rj) {
+                return Err(OutputError::OverwritesOutput {
+                    option: "--json",
+                    path: j.clone(),
+                    other,
+                });
+            }
+        }
+        Ok(plan)
+    }
+
+    /// Makes the outputs ready, still before any run: creates the output folder and checks that it
+    /// takes a new file, locks it for this run, removes the temporaries ended runs left in it and
+    /// in the JSON's folder, and checks that the JSON can be written. Returns the lock (held until
+    /// dropped) and the stale temporaries removed.
+    pub fn prepare(&self) -> Result<(OutputLock, Vec<PathBuf>), OutputError> {
+        check_output_dir(&self.out_dir).map_err(OutputError::Folder)?;
+        let lock = OutputLock::take(&self.out_dir)?;
+        let mut removed = remove_stale_temporaries(&self.out_dir);
+        if let Some(j) = &self.json {
+            if j.is_dir() {
+                return Err(OutputError::Json(WriteError::Write {
+                    path: j.clone(),
+                    reason: "is a folder; give a file name".to_string(),
+                }));
+            }
+            let dir = match j.parent() {
+                Some(p) if !p.as_os_str().is_empty() => p,
+                _ => Path::new("."),
+            };
+            if resolve(dir) != resolve(&self.out_dir) {
+                removed.extend(remove_stale_temporaries(dir));
+            }
+            check_writable(j).map_err(OutputError::Json)?;
+        }
+        Ok((lock, removed))
+    }
+}
+
+/// The exclusive lock of an output folder for one run (see the module documentation); released
+/// when dropped or when the process ends.
+#[derive(Debug)]
+pub struct OutputLock {
+    _file: File,
+}
+
+impl OutputLock {
+    /// Locks `dir` (a folder that exists) or says which run holds it.
+    pub fn take(dir: &Path) -> Result<OutputLock, OutputError> {
+        let path = dir.join(LOCK_FILE);
+        let lock_error = |e: std::io::Error| OutputError::Lock {
+            path: path.clone(),
+            reason: e.to_string(),
+        };
+        let mut file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(&path)
+            .map_err(lock_error)?;
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(TryLockError::WouldBlock) => {
+                let mut text = String::new();
+                let _ = file.read_to_string(&mut text);
+                let holder = match text.trim().parse::<u32>() {
+                    Ok(pid) => format!(" (pid {pid})"),
+                    Err(_) => String::new(),
+                };
+                return Err(OutputError::Busy {
+                    dir: dir.to_path_buf(),
+                    holder,
+                });
+            }
+            Err(TryLockError::Error(e)) => return Err(lock_error(e)),
+        }
+        // The holder's pid, for the message of a refused run (best effort: the lock is what counts).
+        let _ = file
+            .set_len(0)
+            .and_then(|()| file.rewind())
+            .and_then(|()| write!(file, "{}", std::process::id()));
+        Ok(OutputLock { _file: file })
+    }
+}
+
+/// Distinct scenario names (and no file given twice).
+fn unique_names(scenarios: &[Scenario]) -> Result<(), OutputError> {
+    for (i, a) in scenarios.iter().enumerate() {
+        if let Some(b) = scenarios[..i].iter().find(|b| b.name == a.name) {
+            if resolve(&a.file) == resolve(&b.file) {
+                return Err(OutputError::GivenTwice { file: a.file.clone() });
+            }
+            return Err(OutputError::DuplicateName {
+                name: a.name.clone(),
+                first: b.file.clone(),
+                second: a.file.clone(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The canonical form of `path`, whether or not it exists yet: the longest existing ancestor made
+/// canonical (symbolic links and `..` resolved), the rest appended.
+fn resolve(path: &Path) -> PathBuf {
+    if let Ok(c) = path.canonicalize() {
+        return c;
+    }
+    match (path.parent(), path.file_name()) {
+        (Some(parent), Some(name)) => {
+            let parent = if parent.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                parent
+            };
+            resolve(parent).join(name)
+        }
+        _ => std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn temp_dir(tag: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("ridecheck-outputs-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.canonicalize().unwrap()
+    }
+
+    #[test]
+    fn paths_resolve_through_dots_links_and_missing_parts() {
+        let dir = temp_dir("resolve");
+        std::fs::create_dir_all(dir.join("a/b")).unwrap();
+        std::fs::write(dir.join("a/m.toml"), "").unwrap();
+        assert_eq!(resolve(&dir.join("a/b/../m.toml")), dir.join("a/m.toml"));
+        assert_eq!(resolve(&dir.join("a/new/x/r.json")), dir.join("a/new/x/r.json"));
+        #[cfg(unix)]
+        {
+            std::os::unix::fs::symlink(dir.join("a"), dir.join("link")).unwrap();
+            assert_eq!(resolve(&dir.join("link/m.toml")), dir.join("a/m.toml"));
+            assert_eq!(resolve(&dir.join("link/b/report.md")), dir.join("a/b/report.md"));
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_second_lock_on_a_folder_is_refused_and_names_the_holder() {
+        let dir = temp_dir("lock");
+        let first = OutputLock::take(&dir).unwrap();
+        let e = OutputLock::take(&dir).unwrap_err();
+        assert!(matches!(e, OutputError::Busy { .. }), "{e}");
+        assert!(e.to_string().contains(&format!("(pid {})", std::process::id())), "{e}");
+        drop(first);
+        OutputLock::take(&dir).expect("released when dropped");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
