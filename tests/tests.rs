@@ -2,10 +2,12 @@
 
 mod assumptions;
 mod cli;
+mod concurrency;
 mod limits;
 mod machine_files;
 mod machine_values;
 mod model_vs_closed_forms;
+mod outputs;
 mod recordings;
 mod recordings_layout;
 mod scenarios;

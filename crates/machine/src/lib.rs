@@ -13,7 +13,8 @@
 //! - [`Crest`], [`CrestTracker`], [`TraceCrests`]: extremes of sampled signals, refined between
 //!   samples by a parabola (the twin tracks them on every step, where its trace keeps every n-th).
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
-//! - [`atomic_file`]: files written under a temporary name and renamed whole ([`write_atomic`]).
+//! - [`atomic_file`]: files written under a unique temporary name, synced and renamed whole
+//!   ([`write_atomic`]); stale temporaries of dead processes removed ([`remove_stale_temporaries`]).
 //!
 //! # Frame and signs
 //! World frame: x forward (direction of travel), y to the left, z up; right-handed. The centre of
@@ -37,7 +38,7 @@ mod terrain;
 pub mod toml_table;
 mod trace;
 
-pub use atomic_file::{AtomicFile, WriteError, write_atomic};
+pub use atomic_file::{AtomicFile, WriteError, check_writable, remove_stale_temporaries, write_atomic};
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
 pub use machine::{Coord, Machine, Wheel};

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use ridecheck_assumptions::Assumption;
 
-use super::format::{num, pad_table};
+use super::format::{count, num, pad_table};
 use super::readings::readings_text;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
@@ -18,11 +18,11 @@ pub fn terminal(r: &ScenarioReport) -> String {
     if r.validated() {
         let _ = writeln!(
             out,
-            "== {} [{}]  {}  ({} checks, {} failed)",
+            "== {} [{}]  {}  ({}, {} failed)",
             s.name,
             s.cites,
             r.verdict(),
-            r.check_count(),
+            count(r.check_count(), "check"),
             failed
         );
     } else {
