@@ -6,7 +6,8 @@
 //! in a temporary folder, so that a regression cannot damage the repository's files.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 use crate::cli::{text, validate};
 use crate::util::{root, temp_dir};
@@ -25,14 +26,31 @@ fn copy_validation(dir: &Path) -> PathBuf {
     to
 }
 
-/// Runs the binary in `cwd` with `args` (no `--out` added).
+/// Longest a run of these tests may take, s: each is one short scenario or refused at once (well
+/// under 5 s even on a loaded machine); a run that hangs (as rerun's file writer once did on a full
+/// disk) fails the test instead of stalling the suite.
+const RUN_LIMIT_S: f64 = 60.0;
+
+/// Runs the binary in `cwd` with `args` (no `--out` added), killed after [`RUN_LIMIT_S`].
 fn validate_in(cwd: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_validate"))
+    let mut child = Command::new(env!("CARGO_BIN_EXE_validate"))
         .args(args)
         .current_dir(cwd)
         .env("CI", "true")
-        .output()
-        .expect("the validate binary runs")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the validate binary runs");
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed().as_secs_f64() > RUN_LIMIT_S {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("validate {args:?} still running after {RUN_LIMIT_S} s: killed");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
 }
 
 fn stderr(o: &Output) -> String {
@@ -159,9 +177,12 @@ fn an_unwritable_json_is_refused_before_the_run_and_leaves_nothing() {
     let folder = dir.join("a-folder");
     std::fs::create_dir(&folder).unwrap();
     let missing = dir.join("no-such-folder/r.json");
+    let not_json = dir.join("notes.toml");
+    std::fs::write(&not_json, "# not a JSON document\n").unwrap();
     for (what, json, words) in [
         ("a folder", &folder, "is a folder"),
         ("a missing folder", &missing, "does not exist"),
+        ("a file that is not JSON", &not_json, "not a JSON document"),
     ] {
         let o = validate(&["eigen", "--no-record", "--json", json.to_str().unwrap()], &dir);
         assert_eq!(o.status.code(), Some(2), "{what}: {}", text(&o));
@@ -173,6 +194,7 @@ fn an_unwritable_json_is_refused_before_the_run_and_leaves_nothing() {
         );
         assert!(temporaries(&dir).is_empty(), "{what}: left {:?}", temporaries(&dir));
     }
+    assert_eq!(std::fs::read_to_string(&not_json).unwrap(), "# not a JSON document\n");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

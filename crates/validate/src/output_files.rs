@@ -8,8 +8,9 @@
 //! - No output is an input of the run: every output path is resolved canonically (symbolic links,
 //!   `..`) and compared with the machine, scenario (with the siblings their `over` runs) and
 //!   thresholds files; nor is it another output of the run (`--json OUT/report.md`).
-//! - `--json` is a file whose folder exists and accepts a new file; `--out` is a folder that exists
-//!   or can be created and accepts a new file.
+//! - `--json` is a file whose folder exists and accepts a new file, and replaces nothing but an
+//!   earlier JSON document (an existing file that is not a JSON object is kept); `--out` is a folder
+//!   that exists or can be created and accepts a new file.
 //!
 //! # One run per output folder
 //! [`OutputPlan::prepare`] takes an exclusive lock on `OUT/.validate.lock` for the whole run; a
@@ -277,6 +278,13 @@ impl OutputPlan {
             if resolve(dir) != resolve(&self.out_dir) {
                 removed.extend(remove_stale_temporaries(dir));
             }
+            if !replaceable_json(j) {
+                return Err(OutputError::Json(WriteError::Write {
+                    path: j.clone(),
+                    reason: "exists and is not a JSON document (not an earlier --json): remove it or give another path"
+                        .to_string(),
+                }));
+            }
             check_writable(j).map_err(OutputError::Json)?;
         }
         Ok((lock, removed))
@@ -329,6 +337,26 @@ impl OutputLock {
         Ok(OutputLock { _file: file })
     }
 }
+
+/// Whether the file at `path` may be replaced by the JSON document: it does not exist, is empty, or
+/// is a JSON object (an earlier `--json`). Any other file (a source, a scenario of another run) is
+/// kept: only its first bytes are read.
+fn replaceable_json(path: &Path) -> bool {
+    let Ok(file) = File::open(path) else {
+        return true;
+    };
+    let mut head = Vec::with_capacity(JSON_SNIFF_BYTES);
+    if file.take(JSON_SNIFF_BYTES as u64).read_to_end(&mut head).is_err() {
+        return true;
+    }
+    match head.iter().find(|b| !b.is_ascii_whitespace()) {
+        None => true,
+        Some(b) => *b == b'{',
+    }
+}
+
+/// Bytes read of an existing `--json` file to tell a JSON object (enough for leading whitespace).
+const JSON_SNIFF_BYTES: usize = 4096;
 
 /// Distinct scenario names (and no file given twice).
 fn unique_names(scenarios: &[Scenario]) -> Result<(), OutputError> {
