@@ -422,6 +422,22 @@ mod tests {
     }
 
     #[test]
+    fn only_an_earlier_json_document_may_be_replaced() {
+        let dir = temp_dir("sniff");
+        assert!(replaceable_json(&dir.join("missing.json")));
+        for (text, replaceable) in [
+            ("", true),
+            ("  \n{\"a\": 1}", true),
+            ("k_n_m = 1.0\n", false),
+            ("[1]", false),
+        ] {
+            std::fs::write(dir.join("f"), text).unwrap();
+            assert_eq!(replaceable_json(&dir.join("f")), replaceable, "{text:?}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn a_second_lock_on_a_folder_is_refused_and_names_the_holder() {
         let dir = temp_dir("lock");
         let first = OutputLock::take(&dir).unwrap();
