@@ -13,20 +13,20 @@
 //!   that exists or can be created and accepts a new file.
 //!
 //! # One run per output folder
-//! [`OutputPlan::prepare`] takes an exclusive lock on `OUT/.validate.lock` for the whole run; a
-//! second run into the same folder is refused at once (exit 2) rather than mixing its files with the
+//! [`OutputPlan::prepare`] takes an exclusive lock on the output folder for the whole run; a second
+//! run into the same folder is refused at once (exit 2) rather than mixing its files with the
 //! first's. Atomic writes alone keep every file whole, but a folder holding `report.md` of one run
-//! beside recordings of another is wrong in a way nobody can see, and giving each run its own
-//! report names (`report-<pid>.md`) would break the fixed `report.md` users and scripts read. The
-//! lock is the operating system's (`flock`): it is released when the process ends in any way,
-//! killed included, so no stale lock can ever block a later run. The file itself stays (empty
-//! but for the holder's pid): removing it would let two runs lock two different files of one name.
+//! beside recordings of another is wrong in a way nobody can see, and the run whose report was
+//! replaced has already announced it; giving each run its own report names (`report-<pid>.md`)
+//! would break the fixed `report.md` users and scripts read. The lock is the operating system's
+//! (`flock` on the folder itself, so nothing is added to it): it is released when the process ends
+//! in any way, killed included, so no stale lock can ever block a later run.
 //!
 //! Then the temporary files of writes that ended processes left in the output folders are removed
 //! ([`ridecheck_machine::remove_stale_temporaries`]).
 
-use std::fs::{File, OpenOptions, TryLockError};
-use std::io::{Read, Seek, Write};
+use std::fs::{File, TryLockError};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use ridecheck_machine::{WriteError, check_writable, remove_stale_temporaries};
@@ -37,8 +37,9 @@ use crate::scenario::{self, Scenario};
 /// The report's file name in the output folder.
 pub const REPORT_FILE: &str = "report.md";
 
-/// The lock file of an output folder (see the module documentation).
-pub const LOCK_FILE: &str = ".validate.lock";
+/// The lock file of an output folder where folders cannot be locked (not on Unix).
+#[cfg(not(unix))]
+const LOCK_FILE: &str = ".validate.lock";
 
 /// What an input file of a run is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -154,28 +155,25 @@ pub enum OutputError {
     },
     /// Another run holds the output folder.
     #[error(
-        "--out {}: another validate run{holder} is writing to this folder (lock {}); wait for it to \
-         finish or give another --out",
-        dir.display(),
-        dir.join(LOCK_FILE).display()
+        "--out {}: another validate run is writing to this folder; wait for it to finish or give \
+         another --out",
+        dir.display()
     )]
     Busy {
         /// The output folder.
         dir: PathBuf,
-        /// ` (pid N)` when the lock file names its holder, else empty.
-        holder: String,
     },
-    /// The output folder cannot be used.
-    #[error("--out: {0}")]
-    Folder(RecordError),
-    /// The lock file cannot be opened or locked.
+    /// The output folder cannot be locked.
     #[error("--out: {}: cannot lock: {reason}", path.display())]
     Lock {
-        /// The lock file.
+        /// The folder (or its lock file).
         path: PathBuf,
         /// The operating system's reason.
         reason: String,
     },
+    /// The output folder cannot be used.
+    #[error("--out: {0}")]
+    Folder(RecordError),
     /// `--json` cannot be written.
     #[error("--json: {0}")]
     Json(WriteError),
@@ -240,6 +238,7 @@ impl OutputPlan {
             let rj = resolve(j);
             let mut others: Vec<(PathBuf, String)> = vec![
                 (resolve(&plan.report), "the report (--out)".to_string()),
+                #[cfg(not(unix))]
                 (resolve(&out_dir.join(LOCK_FILE)), "the lock file of --out".to_string()),
             ];
             for (s, p) in scenarios.iter().zip(&plan.recordings) {
@@ -299,42 +298,31 @@ pub struct OutputLock {
 }
 
 impl OutputLock {
-    /// Locks `dir` (a folder that exists) or says which run holds it.
+    /// Locks `dir` (a folder that exists), or says that another run holds it.
     pub fn take(dir: &Path) -> Result<OutputLock, OutputError> {
-        let path = dir.join(LOCK_FILE);
+        // A folder opens read-only on Unix, and `flock` locks it like a file.
+        #[cfg(unix)]
+        let (path, opened) = (dir.to_path_buf(), File::open(dir));
+        #[cfg(not(unix))]
+        let (path, opened) = {
+            let path = dir.join(LOCK_FILE);
+            let opened = std::fs::OpenOptions::new()
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .open(&path);
+            (path, opened)
+        };
         let lock_error = |e: std::io::Error| OutputError::Lock {
             path: path.clone(),
             reason: e.to_string(),
         };
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .map_err(lock_error)?;
+        let file = opened.map_err(lock_error)?;
         match file.try_lock() {
-            Ok(()) => {}
-            Err(TryLockError::WouldBlock) => {
-                let mut text = String::new();
-                let _ = file.read_to_string(&mut text);
-                let holder = match text.trim().parse::<u32>() {
-                    Ok(pid) => format!(" (pid {pid})"),
-                    Err(_) => String::new(),
-                };
-                return Err(OutputError::Busy {
-                    dir: dir.to_path_buf(),
-                    holder,
-                });
-            }
-            Err(TryLockError::Error(e)) => return Err(lock_error(e)),
+            Ok(()) => Ok(OutputLock { _file: file }),
+            Err(TryLockError::WouldBlock) => Err(OutputError::Busy { dir: dir.to_path_buf() }),
+            Err(TryLockError::Error(e)) => Err(lock_error(e)),
         }
-        // The holder's pid, for the message of a refused run (best effort: the lock is what counts).
-        let _ = file
-            .set_len(0)
-            .and_then(|()| file.rewind())
-            .and_then(|()| write!(file, "{}", std::process::id()));
-        Ok(OutputLock { _file: file })
     }
 }
 
@@ -438,14 +426,16 @@ mod tests {
     }
 
     #[test]
-    fn a_second_lock_on_a_folder_is_refused_and_names_the_holder() {
+    fn a_second_lock_on_a_folder_is_refused_and_leaves_nothing_in_it() {
         let dir = temp_dir("lock");
         let first = OutputLock::take(&dir).unwrap();
         let e = OutputLock::take(&dir).unwrap_err();
         assert!(matches!(e, OutputError::Busy { .. }), "{e}");
-        assert!(e.to_string().contains(&format!("(pid {})", std::process::id())), "{e}");
+        assert!(e.to_string().contains("another validate run"), "{e}");
         drop(first);
         OutputLock::take(&dir).expect("released when dropped");
+        #[cfg(unix)]
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
