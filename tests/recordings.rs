@@ -73,11 +73,9 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
         String::from_utf8_lossy(&o.stdout),
         String::from_utf8_lossy(&o.stderr)
     );
-    // The folder's lock file stays (removing it would race with a second run taking it).
     let mut names: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n != ridecheck_validate::output_files::LOCK_FILE)
         .collect();
     names.sort();
     assert_eq!(
