@@ -14,7 +14,7 @@
 //! A kink of the road (a jump of its slope: the start of the forced sine, both ends of a bump) must
 //! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`).
 
-use ridecheck_machine::{Axle, Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
+use ridecheck_machine::{Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{Variant, response};
 use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
@@ -309,17 +309,7 @@ fn check_kinks(case: &str, r: &KinkComparison, linear: bool) {
 fn road_kinks_give_no_acceleration_spike() {
     let soft_path = root().join("validation/machines/mmt45-soft-tires.toml");
     let soft = Machine::load(&soft_path).expect("the soft-tire machine file loads");
-    let sine = |m: &Machine| {
-        TerrainSpec::Sinusoid {
-            amplitude_m: 0.2,
-            omega_rad_s: 5.5,
-            axle: Axle::Front,
-            reach_time_s: 0.1,
-            crest_angle_rad: 0.0,
-        }
-        .resolve(m)
-        .expect("the machine moves")
-    };
+    let sine = |m: &Machine| TerrainSpec::paper_sine().resolve(m).expect("the machine moves");
     let sine_start = |t: &Terrain| match *t {
         Terrain::Sinusoid { start_x_m, .. } => start_x_m,
         _ => unreachable!(),

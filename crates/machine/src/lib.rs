@@ -45,6 +45,8 @@ pub use machine::{Coord, Machine, Wheel};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use series::{Model, Series};
-pub use terrain::{Axle, PAPER_BUMP_OMEGA_RAD_S, Terrain, TerrainSpec, Track};
+pub use terrain::{
+    Axle, PAPER_BUMP_OMEGA_RAD_S, PAPER_SINE_AMPLITUDE_M, PAPER_SINE_OMEGA_RAD_S, Terrain, TerrainSpec, Track,
+};
 pub use toml_table::LoadError;
 pub use trace::{InitialState, Trace};

@@ -237,6 +237,11 @@ impl Terrain {
 /// Pulsation of the paper's bumps, rad/s: section 4, z_i = 0.2 sin(11 t) (Fig. 5).
 pub const PAPER_BUMP_OMEGA_RAD_S: f64 = 11.0;
 
+/// Amplitude of the paper's sinusoidal road, m: section 4, z_i = 0.2 sin(5,5 t).
+pub const PAPER_SINE_AMPLITUDE_M: f64 = 0.2;
+/// Pulsation of the paper's sinusoidal road, rad/s: section 4, z_i = 0.2 sin(5,5 t).
+pub const PAPER_SINE_OMEGA_RAD_S: f64 = 5.5;
+
 /// A road as written in a scenario file, before it is placed for a machine (its speed and axle
 /// positions). Table keys:
 /// - `kind = "flat"`;
@@ -287,6 +292,18 @@ impl TerrainSpec {
             axle: Axle::Front,
             reach_time_s: 0.1,
             track,
+        }
+    }
+
+    /// The sinusoidal road of section 4 (z_i = 0.2 sin(5,5 t), left and right in phase), met by the
+    /// front axle at t = 0.1 s as in `forced-sine`.
+    pub fn paper_sine() -> TerrainSpec {
+        TerrainSpec::Sinusoid {
+            amplitude_m: PAPER_SINE_AMPLITUDE_M,
+            omega_rad_s: PAPER_SINE_OMEGA_RAD_S,
+            axle: Axle::Front,
+            reach_time_s: 0.1,
+            crest_angle_rad: 0.0,
         }
     }
 

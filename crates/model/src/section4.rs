@@ -23,9 +23,9 @@ use crate::matrices::{Matrices, Variant};
 use crate::response::{ExactStepper, RoadInputs, output_steps};
 
 /// Section 4: the road amplitude of z_i = 0.2 sin(5,5 t), m.
-pub const SECTION4_AMPLITUDE_M: f64 = 0.2;
+pub const SECTION4_AMPLITUDE_M: f64 = ridecheck_machine::PAPER_SINE_AMPLITUDE_M;
 /// Section 4: the pulsation of z_i = 0.2 sin(5,5 t), rad/s.
-pub const SECTION4_OMEGA_RAD_S: f64 = 5.5;
+pub const SECTION4_OMEGA_RAD_S: f64 = ridecheck_machine::PAPER_SINE_OMEGA_RAD_S;
 /// Section 4: "for c = 800 Ns/m results the dynamic loads coefficient DLC = 1.6".
 pub const PAPER_DLC: f64 = 1.6;
 /// The paper prints the DLC to two digits: a reading reproduces 1.6 when it rounds to it.

@@ -6,8 +6,13 @@
 //! the solver or of round-off. The start of the growth is what round-off set before; a seed
 //! ([`TwinConfig::roll_seed_rad`]) far above the solver's own asymmetry makes it a known value.
 
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Wheel};
+#[path = "support/roll.rs"]
+mod roll;
+
+use ridecheck_machine::{InitialState, Machine};
 use ridecheck_twin::{SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig, simulate};
+
+use roll::{envelope, envelope_at, growth_rate, rk4_unilateral_roll, road};
 
 /// Windows of the envelope max |th2|, s: longer than a roll period on the ground (63 ms).
 const WINDOW_S: f64 = 0.1;
@@ -22,49 +27,10 @@ const RATE_AGREEMENT: f64 = 0.1;
 /// seed: the twin's and the independent integrator's agree within this (measured 1.9 %).
 const GROWTH_AGREEMENT: f64 = 0.05;
 
-fn road(m: &Machine) -> Terrain {
-    TerrainSpec::Sinusoid {
-        amplitude_m: 0.2,
-        omega_rad_s: 5.5,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        crest_angle_rad: 0.0,
-    }
-    .resolve(m)
-    .unwrap()
-}
-
-/// (window centre, max |th2|) of a roll series.
-fn envelope(t_s: &[f64], th2: &[f64]) -> Vec<(f64, f64)> {
-    let n = (t_s[t_s.len() - 1] / WINDOW_S).floor() as usize;
-    (0..n)
-        .map(|w| {
-            let (a, b) = (w as f64 * WINDOW_S, (w + 1) as f64 * WINDOW_S);
-            let e = t_s
-                .iter()
-                .zip(th2)
-                .filter(|(t, _)| **t >= a && **t < b)
-                .fold(0.0_f64, |m, (_, x)| m.max(x.abs()));
-            (0.5 * (a + b), e)
-        })
-        .collect()
-}
-
-/// Least-squares slope of ln(envelope) over [`FIT_S`], 1/s, and the envelope at 0.75 s.
+/// ln(envelope) slope over [`FIT_S`], 1/s, and the envelope at 0.75 s.
 fn growth(t_s: &[f64], th2: &[f64]) -> (f64, f64) {
-    let env = envelope(t_s, th2);
-    let pts: Vec<(f64, f64)> = env
-        .iter()
-        .filter(|(t, e)| *t > FIT_S.0 && *t < FIT_S.1 && *e > 0.0)
-        .map(|(t, e)| (*t, e.ln()))
-        .collect();
-    let n = pts.len() as f64;
-    let mt = pts.iter().map(|p| p.0).sum::<f64>() / n;
-    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
-    let num: f64 = pts.iter().map(|p| (p.0 - mt) * (p.1 - my)).sum();
-    let den: f64 = pts.iter().map(|p| (p.0 - mt).powi(2)).sum();
-    let at = env.iter().find(|(c, _)| (c - 0.75).abs() < 1e-9).map(|e| e.1).unwrap();
-    (num / den, at)
+    let env = envelope(t_s, th2, WINDOW_S);
+    (growth_rate(&env, FIT_S.0, FIT_S.1), envelope_at(&env, 0.75, WINDOW_S))
 }
 
 fn twin(m: &Machine, seed: f64, duration_s: f64) -> (Vec<f64>, Vec<f64>) {
@@ -76,47 +42,6 @@ fn twin(m: &Machine, seed: f64, duration_s: f64) -> (Vec<f64>, Vec<f64>) {
     };
     let run = simulate(m, &road(m), InitialState::REST, duration_s, &config).unwrap();
     (run.trace.t_s, run.trace.q.iter().map(|q| q[2]).collect())
-}
-
-/// The same body without rapier: M q'' = sum_w B_w^T (F_w - G_w), B_w the corner rows of eq. (2),
-/// F_w = max(0, G_w - k delta_w - c delta_w') with delta = B q - z_r; classical RK4 at 1e-5 s.
-fn independent(m: &Machine, seed: f64, duration_s: f64) -> (Vec<f64>, Vec<f64>) {
-    let terrain = road(m);
-    let g = m.static_loads_n();
-    let rows = Wheel::ALL.map(|w| m.corner_row(w));
-    let inertia = [m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2];
-    let f = |t: f64, x: [f64; 6]| -> [f64; 6] {
-        let zr = terrain.wheel_heights_m(m, t);
-        let zrd = terrain.wheel_rates_m_s(m, t);
-        let mut acc = [0.0; 3];
-        for (i, b) in rows.iter().enumerate() {
-            let d = b[0] * x[0] + b[1] * x[1] + b[2] * x[2] - zr[i];
-            let dd = b[0] * x[3] + b[1] * x[4] + b[2] * x[5] - zrd[i];
-            let force = (g[i] - m.k_n_m * d - m.c_n_s_m * dd).max(0.0);
-            for j in 0..3 {
-                acc[j] += b[j] * (force - g[i]) / inertia[j];
-            }
-        }
-        [x[3], x[4], x[5], acc[0], acc[1], acc[2]]
-    };
-    let h = 1e-5;
-    let n = (duration_s / h).round() as usize;
-    let mut x = [0.0, 0.0, seed, 0.0, 0.0, 0.0];
-    let (mut ts, mut th2) = (Vec::new(), Vec::new());
-    let axpy = |a: [f64; 6], b: [f64; 6], s: f64| std::array::from_fn::<f64, 6, _>(|j| a[j] + s * b[j]);
-    for k in 0..=n {
-        let t = k as f64 * h;
-        if k % 100 == 0 {
-            ts.push(t);
-            th2.push(x[2]);
-        }
-        let k1 = f(t, x);
-        let k2 = f(t + h / 2.0, axpy(x, k1, h / 2.0));
-        let k3 = f(t + h / 2.0, axpy(x, k2, h / 2.0));
-        let k4 = f(t + h, axpy(x, k3, h));
-        x = std::array::from_fn(|j| x[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]));
-    }
-    (ts, th2)
 }
 
 #[test]
@@ -133,7 +58,7 @@ fn roll_grows_at_a_rate_independent_of_the_seed_and_of_the_integrator() {
         );
         rates.push(rate);
     }
-    let (t, th2) = independent(&m, 1e-6, duration_s);
+    let (t, th2) = rk4_unilateral_roll(&m, 1e-6, 1e-5, duration_s);
     let (rate_rk4, at_rk4) = growth(&t, &th2);
     println!(
         "independent RK4, th2(0) = 1e-6 rad: lambda = {rate_rk4:.3} /s, th2(0.75 s) / seed = {:.4e}",

@@ -15,7 +15,7 @@
 use std::path::Path;
 
 use ridecheck_machine::{Coord, CrestTracker, Side, Trace, Wheel};
-use ridecheck_model::{CrestFinder, Signal, Variant, response, road_inputs};
+use ridecheck_model::{CrestFinder, Signal, Variant, response, road_inputs, try_response_every};
 use ridecheck_twin::{TwinConfig, simulate};
 use ridecheck_validate::run::{RunOptions, twin_config};
 use ridecheck_validate::scenario::load;
@@ -66,22 +66,17 @@ fn main() {
             case.duration_s,
             config.dt_s,
         );
-        let thinned = {
-            let mut t = Trace {
-                static_load_n: fine.static_load_n,
-                ..Trace::default()
-            };
-            for i in (0..fine.len()).step_by(every) {
-                t.t_s.push(fine.t_s[i]);
-                t.q.push(fine.q[i]);
-                t.qd.push(fine.qd[i]);
-                t.qdd.push(fine.qdd[i]);
-                t.road_m.push(fine.road_m[i]);
-                t.deflection_m.push(fine.deflection_m[i]);
-                t.tire_force_n.push(fine.tire_force_n[i]);
-            }
-            t
-        };
+        // The samples of the output grid, thinned while stepping exactly as the analytic job does.
+        let thinned = try_response_every(
+            m,
+            Variant::Derived,
+            &case.terrain,
+            case.initial,
+            case.duration_s,
+            config.dt_s,
+            every,
+        )
+        .expect("the scenario's model is in range");
         let finder = CrestFinder::new(m, Variant::Derived, config.dt_s * every as f64);
         let reference = CrestFinder::new(m, Variant::Derived, config.dt_s);
         let inputs = road_inputs(m, &case.terrain);

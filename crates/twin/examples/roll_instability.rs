@@ -15,22 +15,29 @@
 //!   lifts);
 //! - the rate against the roll inertia J2 (p_roll = 2 l sqrt(k / J2)), which moves p_roll off 2 p_z.
 //!
-//! `cargo run --release -p ridecheck-validate --example roll_instability` (from the repository root).
+//! `cargo run --release -p ridecheck-twin --example roll_instability` (from the repository root).
 
-use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Wheel};
+#[path = "../tests/support/roll.rs"]
+mod roll;
+
+use ridecheck_machine::{InitialState, Machine, Wheel};
 use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
-/// The road of `forced-sine`: A = 0.2 m, w = 5.5 rad/s, front axle at its start at t = 0.1 s.
-fn road(m: &Machine) -> Terrain {
-    TerrainSpec::Sinusoid {
-        amplitude_m: 0.2,
-        omega_rad_s: 5.5,
-        axle: Axle::Front,
-        reach_time_s: 0.1,
-        crest_angle_rad: 0.0,
-    }
-    .resolve(m)
-    .expect("the paper's machine moves")
+use roll::{envelope_at, rk4_unilateral_roll, road};
+
+/// [`roll::envelope`] in windows of [`WINDOW_S`].
+fn envelope(t_s: &[f64], th2: &[f64]) -> Vec<(f64, f64)> {
+    roll::envelope(t_s, th2, WINDOW_S)
+}
+
+/// [`roll::growth_rate`] over the fit interval.
+fn growth_rate(env: &[(f64, f64)]) -> f64 {
+    roll::growth_rate(env, FIT_FROM_S, FIT_TO_S)
+}
+
+/// The envelope at `t`.
+fn at(env: &[(f64, f64)], t: f64) -> f64 {
+    envelope_at(env, t, WINDOW_S)
 }
 
 /// Length of the runs, s (as forced-sine).
@@ -41,45 +48,6 @@ const WINDOW_S: f64 = 0.1;
 /// largest seed (1e-6 rad) leaves the linear range (its roll stays below 2e-4 rad until 0.8 s).
 const FIT_FROM_S: f64 = 0.1;
 const FIT_TO_S: f64 = 0.8;
-
-/// (window centres, max |th2| per window) of a roll series sampled at `t_s`.
-fn envelope(t_s: &[f64], th2: &[f64]) -> Vec<(f64, f64)> {
-    let n = (t_s.last().copied().unwrap_or(0.0) / WINDOW_S).floor() as usize;
-    (0..n)
-        .map(|w| {
-            let (a, b) = (w as f64 * WINDOW_S, (w + 1) as f64 * WINDOW_S);
-            let e = t_s
-                .iter()
-                .zip(th2)
-                .filter(|(t, _)| **t >= a && **t < b)
-                .fold(0.0_f64, |m, (_, x)| m.max(x.abs()));
-            (0.5 * (a + b), e)
-        })
-        .collect()
-}
-
-/// Least-squares slope of ln(envelope) over the fit interval, 1/s.
-fn growth_rate(env: &[(f64, f64)]) -> f64 {
-    let pts: Vec<(f64, f64)> = env
-        .iter()
-        .filter(|(t, e)| *t > FIT_FROM_S && *t < FIT_TO_S && *e > 0.0)
-        .map(|(t, e)| (*t, e.ln()))
-        .collect();
-    let n = pts.len() as f64;
-    let (st, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
-    let (mt, my) = (st / n, sy / n);
-    let (num, den) = pts.iter().fold((0.0, 0.0), |a, p| {
-        (a.0 + (p.0 - mt) * (p.1 - my), a.1 + (p.0 - mt).powi(2))
-    });
-    num / den
-}
-
-/// The roll envelope at the window containing `t`.
-fn at(env: &[(f64, f64)], t: f64) -> f64 {
-    env.iter()
-        .find(|(c, _)| (c - t).abs() <= 0.5 * WINDOW_S)
-        .map_or(0.0, |e| e.1)
-}
 
 /// The unilateral twin from th2(0) = seed: (t, th2, tire forces).
 fn twin_roll(m: &Machine, seed: f64, dt_s: f64) -> (Vec<f64>, Vec<f64>, Vec<[f64; 4]>) {
@@ -93,53 +61,6 @@ fn twin_roll(m: &Machine, seed: f64, dt_s: f64) -> (Vec<f64>, Vec<f64>, Vec<[f64
     let run = simulate(m, &road(m), InitialState::REST, RUN_S, &config).expect("twin runs");
     let th2 = run.trace.q.iter().map(|q| q[2]).collect();
     (run.trace.t_s, th2, run.trace.tire_force_n)
-}
-
-/// An independent integrator of the same body: q = (z, th1, th2) about equilibrium, M q'' =
-/// sum_w B_w^T (F_w - G_w) with the eq. (2) corner rows B_w and unilateral tires
-/// F_w = max(0, G_w - k delta_w - c delta_w'), delta = B q - z_r; classical RK4 at `h_s`.
-fn rk4_roll(m: &Machine, seed: f64, h_s: f64) -> (Vec<f64>, Vec<f64>) {
-    let terrain = road(m);
-    let g = m.static_loads_n();
-    let rows = Wheel::ALL.map(|w| m.corner_row(w));
-    let inertia = [m.mass_kg, m.j1_pitch_kg_m2, m.j2_roll_kg_m2];
-    let accel = |t: f64, q: [f64; 3], qd: [f64; 3]| -> [f64; 3] {
-        let zr = terrain.wheel_heights_m(m, t);
-        let zrd = terrain.wheel_rates_m_s(m, t);
-        let mut generalized = [0.0; 3];
-        for (i, row) in rows.iter().enumerate() {
-            let d = row[0] * q[0] + row[1] * q[1] + row[2] * q[2] - zr[i];
-            let dd = row[0] * qd[0] + row[1] * qd[1] + row[2] * qd[2] - zrd[i];
-            let f = (g[i] - m.k_n_m * d - m.c_n_s_m * dd).max(0.0);
-            for j in 0..3 {
-                generalized[j] += row[j] * (f - g[i]);
-            }
-        }
-        [0, 1, 2].map(|j| generalized[j] / inertia[j])
-    };
-    let n = (RUN_S / h_s).round() as usize;
-    let every = ((1e-3 / h_s).round() as usize).max(1);
-    let (mut q, mut qd) = ([0.0, 0.0, seed], [0.0; 3]);
-    let (mut ts, mut th2) = (Vec::new(), Vec::new());
-    let add = |a: [f64; 3], b: [f64; 3], s: f64| [0, 1, 2].map(|j| a[j] + s * b[j]);
-    for k in 0..=n {
-        let t = k as f64 * h_s;
-        if k % every == 0 {
-            ts.push(t);
-            th2.push(q[2]);
-        }
-        let k1v = accel(t, q, qd);
-        let k1x = qd;
-        let k2v = accel(t + h_s / 2.0, add(q, k1x, h_s / 2.0), add(qd, k1v, h_s / 2.0));
-        let k2x = add(qd, k1v, h_s / 2.0);
-        let k3v = accel(t + h_s / 2.0, add(q, k2x, h_s / 2.0), add(qd, k2v, h_s / 2.0));
-        let k3x = add(qd, k2v, h_s / 2.0);
-        let k4v = accel(t + h_s, add(q, k3x, h_s), add(qd, k3v, h_s));
-        let k4x = add(qd, k3v, h_s);
-        q = [0, 1, 2].map(|j| q[j] + h_s / 6.0 * (k1x[j] + 2.0 * k2x[j] + 2.0 * k3x[j] + k4x[j]));
-        qd = [0, 1, 2].map(|j| qd[j] + h_s / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]));
-    }
-    (ts, th2)
 }
 
 /// Mean interval between the starts of lift-off of each tire (force becoming 0), s, over the run.
@@ -203,7 +124,7 @@ fn main() {
             growth_rate(&env),
             at(&env, 0.75) / seed
         );
-        let (t, th2) = rk4_roll(&m, seed, 1e-5);
+        let (t, th2) = rk4_unilateral_roll(&m, seed, 1e-5, RUN_S);
         let env = envelope(&t, &th2);
         let peak = th2.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         println!(
