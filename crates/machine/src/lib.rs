@@ -64,5 +64,5 @@ pub use terrain::{
     TerrainSpec, Track,
 };
 pub use toml_table::LoadError;
-pub use trace::{InitialState, Trace};
+pub use trace::{InitialState, Trace, WheelSample};
 pub use trace7::SevenDofTrace;

@@ -357,6 +357,19 @@ impl Machine {
         Wheel::ALL.map(|w| self.static_load_n(w))
     }
 
+    /// Static load of tire `w` on the road, N: the body's share ([`Machine::static_load_n`]) plus,
+    /// on a machine with an axle suspension, the weight m_u g of its wheel (`docs/seven-dof.md`);
+    /// the same as the body's share on the paper's machine, whose tires sit at the body's corners.
+    pub fn tire_static_load_n(&self, w: Wheel) -> f64 {
+        let wheel_n = self.suspension.as_ref().map_or(0.0, |s| s.of(w).m_u_kg * self.g_m_s2);
+        self.static_load_n(w) + wheel_n
+    }
+
+    /// [`Machine::tire_static_load_n`] of the four wheels in wheel order, N.
+    pub fn tire_static_loads_n(&self) -> [f64; 4] {
+        Wheel::ALL.map(|w| self.tire_static_load_n(w))
+    }
+
     /// Whether `key` is recorded as an assumption.
     pub fn is_assumed(&self, key: &str) -> bool {
         self.assumed.iter().any(|(k, _)| k == key)

@@ -127,6 +127,9 @@ pub struct Scene {
     pub corners_m: Vec<[[f64; 3]; 4]>,
     /// Tire contact point on the road per sample (world, m).
     pub tire_points_m: Vec<[[f64; 3]; 4]>,
+    /// Centre of each wheel body per sample (world, m), on a machine with an axle suspension;
+    /// empty otherwise (the tires then hang from the corners).
+    pub wheels_m: Vec<[[f64; 3]; 4]>,
 }
 
 #[cfg(test)]

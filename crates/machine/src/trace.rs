@@ -28,8 +28,36 @@ pub struct Trace {
     /// kinematics of eq. (2) ([`Seat::linear_accel_m_s2`](crate::Seat::linear_accel_m_s2)), the twin
     /// the exact ones of its rigid body.
     pub seat_accel_m_s2: Vec<[f64; 3]>,
-    /// Static load of each tire, N (the weight split by l1, l2).
+    /// Static load of each tire, N ([`Machine::tire_static_load_n`]: the weight split by l1, l2,
+    /// plus the wheel's weight on a machine with an axle suspension).
     pub static_load_n: [f64; 4],
+    /// The wheels of a machine with an axle suspension ([`Machine::suspension`]), one entry per
+    /// sample; empty for the paper's machine, whose tires sit at the body's corners. On such a
+    /// machine `road_m`, `deflection_m` and `tire_force_n` belong to the tire under each wheel:
+    /// the deflection is the wheel's height above its static position minus the road's, the force
+    /// the tire's on its wheel (`docs/seven-dof.md`).
+    pub wheels: Vec<WheelSample>,
+}
+
+/// The state of the four wheels of a machine with an axle suspension at one sample (wheel order;
+/// `docs/seven-dof.md`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WheelSample {
+    /// Height of each wheel's centre above its static position, z_w, m.
+    pub z_m: [f64; 4],
+    /// z_w', m/s.
+    pub zd_m_s: [f64; 4],
+    /// z_w'', m/s^2.
+    pub zdd_m_s2: [f64; 4],
+    /// Suspension travel (extension) s_w = B_w q - z_w: the body corner's rise above the wheel, from
+    /// the static position, m (negative: towards the bump stop).
+    pub travel_m: [f64; 4],
+    /// Force of each suspension spring, damper and actuator on its body corner (upwards), the
+    /// static load included: body load - k_s s_w - c_s s_w' + u_w, N.
+    pub suspension_force_n: [f64; 4],
+    /// Actuator force u_w between the corner and the wheel, held from this sample to the next, N
+    /// (+u_w on the corner, -u_w on the wheel; zero on a passive run).
+    pub actuator_n: [f64; 4],
 }
 
 impl Trace {
@@ -44,7 +72,8 @@ impl Trace {
             deflection_m: Vec::with_capacity(capacity),
             tire_force_n: Vec::with_capacity(capacity),
             seat_accel_m_s2: Vec::with_capacity(capacity),
-            static_load_n: machine.static_loads_n(),
+            static_load_n: machine.tire_static_loads_n(),
+            wheels: Vec::with_capacity(if machine.suspension.is_some() { capacity } else { 0 }),
         }
     }
 
@@ -61,6 +90,11 @@ impl Trace {
     /// The series of coordinate `i` of q.
     pub fn q_series(&self, i: usize) -> Vec<f64> {
         self.q.iter().map(|q| q[i]).collect()
+    }
+
+    /// Whether the trace has the wheels of an axle suspension ([`Trace::wheels`]).
+    pub fn has_wheels(&self) -> bool {
+        !self.wheels.is_empty()
     }
 
     /// Dynamic force of each tire (total minus static), N.
@@ -83,6 +117,7 @@ impl Trace {
         ]
         .iter()
         .all(|&len| len == n)
+            && (self.wheels.is_empty() || self.wheels.len() == n)
     }
 }
 

@@ -59,6 +59,7 @@ pub fn simulate(
         chassis: Vec::with_capacity(capacity),
         corners_m: Vec::with_capacity(capacity),
         tire_points_m: Vec::with_capacity(capacity),
+        wheels_m: Vec::new(),
     };
     // q'' by central differences needs q' one step before and after each sample.
     let mut qd_prev: Option<[f64; 3]> = None;

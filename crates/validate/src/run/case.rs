@@ -136,6 +136,7 @@ pub(crate) fn assemble(
             pick(&mut run.scene.chassis, &kept);
             pick(&mut run.scene.corners_m, &kept);
             pick(&mut run.scene.tire_points_m, &kept);
+            pick(&mut run.scene.wheels_m, &kept);
         }
         if scenario.wants_modes() {
             identified = Some(identify_twin(&run.trace, output_dt_s, &derived));

@@ -79,6 +79,9 @@ fn push(out: &mut Trace, from: &Trace, i: usize) {
     out.deflection_m.push(from.deflection_m[i]);
     out.tire_force_n.push(from.tire_force_n[i]);
     out.seat_accel_m_s2.push(from.seat_accel_m_s2[i]);
+    if let Some(w) = from.wheels.get(i) {
+        out.wheels.push(*w);
+    }
 }
 
 /// Keeps the elements of `v` at the indices `kept` (those past its end are dropped).
