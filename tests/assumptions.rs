@@ -198,6 +198,7 @@ fn large_roll_on_soft_tires_breaks_small_angles_and_linearity() {
     let initial = InitialState {
         q: [0.0; 3],
         qd: [0.0, 0.0, 12.0],
+        ..InitialState::REST
     };
     let case = run(soft, Terrain::Flat, initial, 1.0, TwinConfig::default());
     let a = check(&case);

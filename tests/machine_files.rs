@@ -156,26 +156,19 @@ fn the_axle_suspension_machine_loads_and_validate_refuses_it() {
     }
     m.check().unwrap();
 
-    // validate does not yet run the 7-DOF machine: exit 2, naming the machine file and the key.
-    let dir = crate::util::temp_dir("suspension");
-    let o = crate::cli::validate(
-        &[
-            "bump-front-right",
-            "--machine",
-            "validation/machines/mmt45-axle-suspension.toml",
-            "--no-record",
-        ],
-        &dir,
-    );
+    // Wheel initial states belong to a machine with a suspension: on the paper's machine they are
+    // exit 2, naming the scenario file and the key.
+    let dir = crate::util::temp_dir("wheel-initial");
+    let path = crate::limits::edited_scenario(&dir, "free-damped", "wheels-on-paper", None, &|t| {
+        t.replace(
+            "qd = [0.1, 0.1, 0.1]",
+            "qd = [0.1, 0.1, 0.1]\nwheel_qd_m_s = [0.1, 0.0, 0.0, 0.0]",
+        )
+    });
+    let o = crate::cli::validate(&[path.to_str().unwrap(), "--no-record"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", crate::cli::text(&o));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("mmt45-axle-suspension.toml"),
-        "the file is not named: {err}"
-    );
-    assert!(err.contains("`suspension`"), "the key is not named: {err}");
-    assert!(
-        err.contains("not yet run by validate"),
-        "the reason is not given: {err}"
-    );
+    assert!(err.contains("wheels-on-paper.toml"), "the file is not named: {err}");
+    assert!(err.contains("`initial.wheel_qd_m_s`"), "the key is not named: {err}");
+    assert!(err.contains("has no [suspension]"), "the reason is not given: {err}");
 }

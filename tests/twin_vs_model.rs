@@ -150,6 +150,7 @@ fn heave_and_pitch_couple_as_in_the_model_when_l1_differs_from_l2() {
     let heave_only = InitialState {
         q: [0.0; 3],
         qd: [0.1, 0.0, 0.0],
+        ..InitialState::REST
     };
     let e = compare(&m, &Terrain::Flat, heave_only, &config);
     assert_within("heave-only start, l1 = 1.5 m, l2 = 2.5 m", [e[0], e[1], 0.0], ACCURACY);

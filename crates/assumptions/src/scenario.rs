@@ -88,6 +88,8 @@ impl CheckRun {
                 initial: InitialState {
                     q: initial.q.map(|x| x * LINEARITY_SCALE),
                     qd: initial.qd.map(|x| x * LINEARITY_SCALE),
+                    wheel_q_m: initial.wheel_q_m.map(|x| x * LINEARITY_SCALE),
+                    wheel_qd_m_s: initial.wheel_qd_m_s.map(|x| x * LINEARITY_SCALE),
                 },
                 config: *config,
             },
@@ -245,6 +247,7 @@ mod tests {
         let rolling = InitialState {
             q: [0.0; 3],
             qd: [0.0, 0.0, 1.0],
+            ..InitialState::REST
         };
         assert_eq!(CheckRun::needed(&Terrain::Flat, &InitialState::REST), []);
         assert_eq!(CheckRun::needed(&Terrain::Flat, &rolling), [CheckRun::Small]);

@@ -4,6 +4,7 @@
 //! terminal, JSON, entity paths), converted with `name()` / `from_name()`.
 
 use crate::machine::Coord;
+use crate::suspension::HopPattern;
 
 /// Which family a quantity belongs to, i.e. which run produces it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -93,11 +94,24 @@ pub enum Quantity {
     /// road: the analytic model's expected value from its output PSDs weighted by ISO 2631-1
     /// (sqrt of the integral of |W|^2 S per axis), the twin's from its time history, m/s^2.
     PsdSeatAw,
+    /// |lambda| of a wheel-hop mode of a machine with an axle suspension (`docs/seven-dof.md`),
+    /// rad/s: `wn_hop_bounce_rad_s`. The twin's is identified from its free response as the body
+    /// modes are.
+    HopPulsation(HopPattern),
+    /// Damping ratio of a wheel-hop mode: `zeta_hop_bounce`.
+    HopDampingRatio(HopPattern),
+    /// Largest |twin - analytic| of a wheel's height z_w over the analytic peak, the largest over
+    /// the four wheels of an axle suspension.
+    WheelErrorOverPeak,
+    /// Peak |suspension travel| per wheel, m (the stop is at `travel_m`).
+    PeakTravel,
+    /// RMS of the suspension travel per wheel, m.
+    RmsTravel,
 }
 
 impl Quantity {
     /// Every quantity, in the order of the reports.
-    pub const ALL: [Quantity; 46] = [
+    pub const ALL: [Quantity; 57] = [
         Quantity::Pulsation(Coord::Heave),
         Quantity::Pulsation(Coord::Pitch),
         Quantity::Pulsation(Coord::Roll),
@@ -144,6 +158,17 @@ impl Quantity {
         Quantity::SeatVdv,
         Quantity::SeatMtvv,
         Quantity::PsdSeatAw,
+        Quantity::HopPulsation(HopPattern::Bounce),
+        Quantity::HopPulsation(HopPattern::Pitch),
+        Quantity::HopPulsation(HopPattern::Roll),
+        Quantity::HopPulsation(HopPattern::Warp),
+        Quantity::HopDampingRatio(HopPattern::Bounce),
+        Quantity::HopDampingRatio(HopPattern::Pitch),
+        Quantity::HopDampingRatio(HopPattern::Roll),
+        Quantity::HopDampingRatio(HopPattern::Warp),
+        Quantity::WheelErrorOverPeak,
+        Quantity::PeakTravel,
+        Quantity::RmsTravel,
     ];
 
     /// The name in files and reports (`p_heave_rad_s`, `max_error_over_peak`, ...).
@@ -196,6 +221,17 @@ impl Quantity {
             Quantity::SeatVdv => "seat_vdv_m_s175",
             Quantity::SeatMtvv => "seat_mtvv_m_s2",
             Quantity::PsdSeatAw => "psd_seat_aw_m_s2",
+            Quantity::HopPulsation(HopPattern::Bounce) => "wn_hop_bounce_rad_s",
+            Quantity::HopPulsation(HopPattern::Pitch) => "wn_hop_pitch_rad_s",
+            Quantity::HopPulsation(HopPattern::Roll) => "wn_hop_roll_rad_s",
+            Quantity::HopPulsation(HopPattern::Warp) => "wn_hop_warp_rad_s",
+            Quantity::HopDampingRatio(HopPattern::Bounce) => "zeta_hop_bounce",
+            Quantity::HopDampingRatio(HopPattern::Pitch) => "zeta_hop_pitch",
+            Quantity::HopDampingRatio(HopPattern::Roll) => "zeta_hop_roll",
+            Quantity::HopDampingRatio(HopPattern::Warp) => "zeta_hop_warp",
+            Quantity::WheelErrorOverPeak => "max_wheel_error_over_peak",
+            Quantity::PeakTravel => "peak_travel_m",
+            Quantity::RmsTravel => "rms_travel_m",
         }
     }
 
@@ -212,8 +248,8 @@ impl Quantity {
     /// SI unit (`1` for ratios).
     pub fn unit(self) -> &'static str {
         match self {
-            Quantity::Pulsation(_) | Quantity::DampedPulsation(_) => "rad/s",
-            Quantity::PeakZ | Quantity::RmsQ(Coord::Heave) => "m",
+            Quantity::Pulsation(_) | Quantity::DampedPulsation(_) | Quantity::HopPulsation(_) => "rad/s",
+            Quantity::PeakZ | Quantity::RmsQ(Coord::Heave) | Quantity::PeakTravel | Quantity::RmsTravel => "m",
             Quantity::PeakPitch
             | Quantity::PeakRoll
             | Quantity::RmsQ(_)
@@ -238,7 +274,9 @@ impl Quantity {
             | Quantity::RoadPsdError
             | Quantity::RoadVarianceError
             | Quantity::PsdRmsDlc
-            | Quantity::Coherence(_) => "1",
+            | Quantity::Coherence(_)
+            | Quantity::HopDampingRatio(_)
+            | Quantity::WheelErrorOverPeak => "1",
         }
     }
 
@@ -253,10 +291,26 @@ impl Quantity {
         }
     }
 
+    /// Whether the quantity needs the wheels of an axle suspension (`Machine::suspension`).
+    pub fn needs_wheels(self) -> bool {
+        matches!(
+            self,
+            Quantity::HopPulsation(_)
+                | Quantity::HopDampingRatio(_)
+                | Quantity::WheelErrorOverPeak
+                | Quantity::PeakTravel
+                | Quantity::RmsTravel
+        )
+    }
+
     /// The family of the quantity.
     pub fn group(self) -> QuantityGroup {
         match self {
-            Quantity::Pulsation(_) | Quantity::DampedPulsation(_) | Quantity::DampingRatio(_) => QuantityGroup::Mode,
+            Quantity::Pulsation(_)
+            | Quantity::DampedPulsation(_)
+            | Quantity::DampingRatio(_)
+            | Quantity::HopPulsation(_)
+            | Quantity::HopDampingRatio(_) => QuantityGroup::Mode,
             Quantity::PeakDlc | Quantity::RmsDlc => QuantityGroup::Dlc,
             Quantity::Sensitivity(_) => QuantityGroup::Sensitivity,
             Quantity::RoadPsdError | Quantity::RoadVarianceError => QuantityGroup::Road,

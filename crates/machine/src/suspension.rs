@@ -165,6 +165,51 @@ pub fn is_suspension_key(key: &str) -> bool {
     SUSPENSION_KEY_PATHS.contains(&key)
 }
 
+/// The wheel pattern of a wheel-hop mode: the signs of the four wheel displacements in wheel order
+/// (fd, fs, sd, ss) that its wheel part is nearest to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum HopPattern {
+    /// (+, +, +, +): all four wheels in phase (couples with body heave).
+    Bounce,
+    /// (+, +, -, -): front against rear (couples with pitch).
+    Pitch,
+    /// (+, -, +, -): right against left (couples with roll).
+    Roll,
+    /// (+, -, -, +): diagonals against each other (axle warp; moves no body coordinate when the
+    /// axles are alike and l1 = l2).
+    Warp,
+}
+
+impl HopPattern {
+    /// The four patterns, in this order.
+    pub const ALL: [HopPattern; 4] = [
+        HopPattern::Bounce,
+        HopPattern::Pitch,
+        HopPattern::Roll,
+        HopPattern::Warp,
+    ];
+
+    /// The signs per wheel (wheel order).
+    pub fn signs(self) -> [f64; 4] {
+        match self {
+            HopPattern::Bounce => [1.0, 1.0, 1.0, 1.0],
+            HopPattern::Pitch => [1.0, 1.0, -1.0, -1.0],
+            HopPattern::Roll => [1.0, -1.0, 1.0, -1.0],
+            HopPattern::Warp => [1.0, -1.0, -1.0, 1.0],
+        }
+    }
+
+    /// Name for reports: `bounce`, `pitch`, `roll`, `warp`.
+    pub fn name(self) -> &'static str {
+        match self {
+            HopPattern::Bounce => "bounce",
+            HopPattern::Pitch => "pitch",
+            HopPattern::Roll => "roll",
+            HopPattern::Warp => "warp",
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use std::path::Path;

@@ -121,13 +121,20 @@ impl Trace {
     }
 }
 
-/// Initial state about static equilibrium: q(0) and q'(0) in the order (z, th1, th2).
+/// Initial state about static equilibrium: q(0) and q'(0) in the order (z, th1, th2), and on a
+/// machine with an axle suspension the wheels' (zero on the paper's machine, which has no wheel
+/// coordinates; a body motion alone never excites the wheels' warp hop, so a free response that
+/// shows every wheel-hop mode needs wheel velocities).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct InitialState {
     /// q(0): (m, rad, rad).
     pub q: [f64; 3],
     /// q'(0): (m/s, rad/s, rad/s).
     pub qd: [f64; 3],
+    /// Each wheel's height above its static position z_w(0), m (wheel order).
+    pub wheel_q_m: [f64; 4],
+    /// z_w'(0), m/s.
+    pub wheel_qd_m_s: [f64; 4],
 }
 
 impl InitialState {
@@ -135,11 +142,20 @@ impl InitialState {
     pub const REST: InitialState = InitialState {
         q: [0.0; 3],
         qd: [0.0; 3],
+        wheel_q_m: [0.0; 4],
+        wheel_qd_m_s: [0.0; 4],
     };
+
+    /// Whether the wheels start away from rest at their static position.
+    pub fn moves_wheels(&self) -> bool {
+        self.wheel_q_m.iter().chain(&self.wheel_qd_m_s).any(|&x| x != 0.0)
+    }
 
     /// The paper's free vibration of Fig. 2: q(0) = 0, z'(0) = 0.1 m/s, th1'(0) = th2'(0) = 0.1 rad/s.
     pub const PAPER_FIG2: InitialState = InitialState {
         q: [0.0; 3],
         qd: [0.1, 0.1, 0.1],
+        wheel_q_m: [0.0; 4],
+        wheel_qd_m_s: [0.0; 4],
     };
 }

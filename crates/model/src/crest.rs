@@ -147,6 +147,7 @@ impl CrestFinder {
         let start = InitialState {
             q: trace.q[first],
             qd: trace.qd[first],
+            ..InitialState::REST
         };
         let h = self.dense.dt_s;
         let steps = (((trace.t_s[last] - t0) / h).round() as usize).max(1);

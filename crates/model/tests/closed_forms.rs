@@ -311,6 +311,7 @@ fn damped_free_decay_matches_closed_form() {
     let initial = InitialState {
         q: [0.0; 3],
         qd: [0.0, 0.0, 0.1],
+        ..InitialState::REST
     };
     let trace = response_with_inputs(&m, Variant::Derived, &flat, initial, 1.0, 1e-4);
     let amp = 0.1 / omega_d;
@@ -370,6 +371,7 @@ fn constant_road_offset_gives_static_answer() {
         let start = InitialState {
             q: q_static.into(),
             qd: [0.0; 3],
+            ..InitialState::REST
         };
         let trace = response_with_inputs(&m, Variant::Derived, &inputs, start, 1.0, 1e-3);
         let drift = trace

@@ -100,6 +100,7 @@ fn the_seeded_peak_roll_is_reproducible() {
         let initial = InitialState {
             q: [z0, 0.0, 0.0],
             qd: [0.0; 3],
+            ..InitialState::REST
         };
         let run = simulate(&m, &road(&m), initial, RUN_S, &config).unwrap();
         run.trace.q.iter().fold(0.0_f64, |a, q| a.max(q[2].abs()))

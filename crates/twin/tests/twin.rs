@@ -198,6 +198,7 @@ fn heave_and_pitch_couple_for_offset_centre_of_mass() {
     let heave_only = InitialState {
         q: [0.0; 3],
         qd: [0.1, 0.0, 0.0],
+        ..InitialState::REST
     };
     let run = simulate(&m, &Terrain::Flat, heave_only, 0.5, &TwinConfig::default()).unwrap();
     let pitch = run.trace.q.iter().fold(0.0f64, |a, q| a.max(q[1].abs()));
@@ -212,6 +213,7 @@ fn heave_envelope(config: &TwinConfig) -> (f64, f64, Vec<f64>) {
     let start = InitialState {
         q: [0.0; 3],
         qd: [0.1, 0.0, 0.0],
+        ..InitialState::REST
     };
     let run = simulate(&m, &Terrain::Flat, start, 2.0, config).unwrap();
     let window = (0.2 / config.dt_s).round() as usize;
@@ -397,6 +399,7 @@ fn impossible_settings_are_refused_with_their_key() {
     let nan_start = InitialState {
         q: [f64::NAN, 0.0, 0.0],
         qd: [0.0; 3],
+        ..InitialState::REST
     };
     let err = simulate(&m, &Terrain::Flat, nan_start, 1.0, &d).unwrap_err();
     assert!(matches!(err, TwinError::InvalidConfig { key: "initial", .. }), "{err}");
@@ -464,6 +467,7 @@ fn seat_at_the_centre_of_mass_feels_the_heave_acceleration() {
     let heave_only = InitialState {
         q: [0.0; 3],
         qd: [0.1, 0.0, 0.0],
+        ..InitialState::REST
     };
     let run = simulate(&m, &Terrain::Flat, heave_only, 0.5, &TwinConfig::default()).unwrap();
     for ((a, qdd), pose) in run

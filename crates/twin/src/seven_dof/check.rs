@@ -57,6 +57,7 @@ pub(crate) fn check_seven_dof_run(
     let body = InitialState {
         q: [initial.q[0], initial.q[1], initial.q[2]],
         qd: [initial.qd[0], initial.qd[1], initial.qd[2]],
+        ..InitialState::REST
     };
     check_run(machine, terrain, &body, duration_s, config)?;
     let Some(suspension) = machine.suspension else {

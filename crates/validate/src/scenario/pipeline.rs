@@ -50,6 +50,15 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     let focus = outputs::read_focus(&mut t)?;
     let (machine, machine_overrides) = read_overrides(&mut t, &base_machine)?;
     let initial = read_initial(&mut t)?;
+    if machine.suspension.is_none() && initial.moves_wheels() {
+        return Err(t.error(
+            "initial.wheel_qd_m_s",
+            format!(
+                "the machine {} has no [suspension]: its tires sit at the body's corners and it has no wheel coordinates (wheel_q_m, wheel_qd_m_s)",
+                machine_file.display()
+            ),
+        ));
+    }
     let road = read_road(&mut t)?;
     let sweep = sweep::read_sweep(&mut t)?;
     let spectral_segment_s = read_spectral(&mut t, &road, timing.duration_s)?;
@@ -102,14 +111,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     })
 }
 
-/// Why a machine with a `[suspension]` table is refused: the twin and the 3-DOF analytic model of a
-/// run would ignore the suspension, so their agreement would say nothing about that machine.
-const SUSPENSION_NOT_RUN: &str = "the 7-DOF machine with axle suspension is not yet run by validate: \
-     its analytic model exists in ridecheck-model, its twin does not";
-
-/// `machine`: the machine file (relative to the scenario's folder, or `--machine`) and the machine;
-/// a machine with a `[suspension]` table is refused ([`SUSPENSION_NOT_RUN`]), naming its file and the
-/// key `suspension`.
+/// `machine`: the machine file (relative to the scenario's folder, or `--machine`) and the machine.
 fn read_machine(
     t: &mut TomlTable,
     dir: &Path,
@@ -121,11 +123,6 @@ fn read_machine(
         None => lexically_normal(&dir.join(&machine_rel)),
     };
     match Machine::load(&machine_file) {
-        Ok(m) if m.suspension.is_some() => Err(LoadError::Key {
-            file: machine_file,
-            key: "suspension".to_string(),
-            reason: SUSPENSION_NOT_RUN.to_string(),
-        }),
         Ok(m) => Ok((machine_file, m)),
         Err(LoadError::Io { file, reason }) => {
             let key = if machine_override.is_some() {
@@ -262,9 +259,23 @@ fn read_initial(t: &mut TomlTable) -> Result<InitialState, LoadError> {
             Some(v) => Err(i.error(key, format!("needs 3 numbers (z, th1, th2), found {}", v.len()))),
         }
     };
+    let vec4 = |i: &mut TomlTable, key: &str| -> Result<[f64; 4], LoadError> {
+        match i.opt_f64_list(key)? {
+            None => Ok([0.0; 4]),
+            Some(v) if v.len() == 4 => Ok([v[0], v[1], v[2], v[3]]),
+            Some(v) => Err(i.error(
+                key,
+                format!("needs 4 numbers, one per wheel (fd, fs, sd, ss), found {}", v.len()),
+            )),
+        }
+    };
     let state = InitialState {
         q: vec3(&mut i, "q")?,
         qd: vec3(&mut i, "qd")?,
+        // The wheels of an axle suspension (docs/seven-dof.md): heights above their static
+        // position and velocities; refused on a machine without one (`read_machine` stage).
+        wheel_q_m: vec4(&mut i, "wheel_q_m")?,
+        wheel_qd_m_s: vec4(&mut i, "wheel_qd_m_s")?,
     };
     i.finish()?;
     Ok(state)
