@@ -14,6 +14,10 @@ pub enum AssumptionKind {
     /// On a sampled road: the largest share of time a tire of the unilateral twin spends off the
     /// road (the linear model keeps every tire in contact).
     RoadContact,
+    /// On a machine with an axle suspension and bump stops: the largest share of the run the
+    /// linear model's suspension travel lies beyond a stop (it has none; the twin's stops hold the
+    /// travel there).
+    TravelWithinStops,
     /// On a sampled road: the linear model's RMS of z'', th1, th2 and of each tire's dynamic load
     /// coefficient (eq. 9) against the unilateral twin's.
     RandomRoadRms,
@@ -39,10 +43,11 @@ pub enum AssumptionKind {
 
 impl AssumptionKind {
     /// Every kind, in the order of the thresholds file and of the reports.
-    pub const ALL: [AssumptionKind; 12] = [
+    pub const ALL: [AssumptionKind; 13] = [
         AssumptionKind::TiresPushOnly,
         AssumptionKind::UnilateralTwin,
         AssumptionKind::RoadContact,
+        AssumptionKind::TravelWithinStops,
         AssumptionKind::RandomRoadRms,
         AssumptionKind::ComfortPrediction,
         AssumptionKind::SmallAngles,
@@ -60,6 +65,7 @@ impl AssumptionKind {
             AssumptionKind::TiresPushOnly => "tires_push_only",
             AssumptionKind::UnilateralTwin => "unilateral_twin",
             AssumptionKind::RoadContact => "road_contact",
+            AssumptionKind::TravelWithinStops => "travel_within_stops",
             AssumptionKind::RandomRoadRms => "random_road_rms",
             AssumptionKind::ComfortPrediction => "comfort_prediction",
             AssumptionKind::SmallAngles => "small_angles",
@@ -80,6 +86,7 @@ impl AssumptionKind {
             AssumptionKind::EngineDamping => "N s/m",
             AssumptionKind::UnilateralTwin
             | AssumptionKind::RoadContact
+            | AssumptionKind::TravelWithinStops
             | AssumptionKind::RandomRoadRms
             | AssumptionKind::ComfortPrediction
             | AssumptionKind::SmallAngles

@@ -38,6 +38,7 @@ mod random_road;
 mod scenario;
 mod small_angles;
 mod thresholds;
+mod travel;
 mod unilateral;
 
 pub use assumption::{Assumption, AssumptionKind, Bound};
@@ -47,3 +48,4 @@ pub use machine::check_machine;
 pub use random_road::{ContactPoint, ContactReport, contact_point, holds_up_to};
 pub use scenario::{CheckRun, ScenarioAssumptions, ScenarioError, ScenarioRun, TwinInput, check_scenario};
 pub use thresholds::{Threshold, Thresholds};
+pub use travel::ON_STOP_SLACK_M;

@@ -7,13 +7,16 @@
 //! would go below it (c = 0). `value <= threshold` is the verdict.
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{Matrices, Variant, modes};
-use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m};
+use ridecheck_model::{Matrices, SevenDofMatrices, Variant, modes, seven_dof_undamped_modes};
+use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m, suspension_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};
 
-/// `engine_damping` and `stability_margin` of the twin's settings on this machine.
-pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Thresholds) -> [Assumption; 2] {
+/// `engine_damping` and `stability_margin` of the twin's settings on this machine; on a machine with
+/// an axle suspension also `engine_damping` of the suspension joints (their implicit motor adds
+/// k_s h to c_s as the tire's adds k h to c), and the stiffest mode is then taken over the body and
+/// the wheel-hop modes of the 7-DOF model.
+pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Thresholds) -> Vec<Assumption> {
     let h_s = config.substep_s();
     let engine_n_s_m = m.k_n_m * h_s;
     // The damper the body feels is the motor's c_m plus the engine's k h; what exceeds c is the
@@ -29,13 +32,19 @@ pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Th
     } else {
         "c = 0".into()
     };
-    let p_max = modes(&Matrices::new(m, Variant::Derived))
-        .undamped
-        .iter()
-        .map(|md| md.p_rad_s)
-        .fold(0.0, f64::max);
+    let p_max = match &m.suspension {
+        Some(s) => {
+            let (body, hop) = seven_dof_undamped_modes(&SevenDofMatrices::new(m, s));
+            body.iter().chain(&hop).map(|md| md.p_rad_s).fold(0.0, f64::max)
+        }
+        None => modes(&Matrices::new(m, Variant::Derived))
+            .undamped
+            .iter()
+            .map(|md| md.p_rad_s)
+            .fold(0.0, f64::max),
+    };
     let p_h = p_max * h_s;
-    [
+    let mut out = vec![
         Assumption {
             scenario: scenario.to_string(),
             assumption: AssumptionKind::EngineDamping,
@@ -63,5 +72,38 @@ pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Th
                 2.0 * std::f64::consts::PI / p_h
             ),
         },
-    ]
+    ];
+    if let Some(s) = &m.suspension {
+        // The suspension joints: the same measure against c_s, the larger residual of the axles.
+        let (residual_n_s_m, allowed_n_s_m, c_s, kh) = [s.front, s.rear]
+            .iter()
+            .map(|a| {
+                let kh = a.k_s_n_m * h_s;
+                let motor = suspension_damping_n_s_m(a.k_s_n_m, a.c_s_n_s_m, config);
+                let residual = (motor + kh - a.c_s_n_s_m).max(0.0);
+                let allowed = th.limit(AssumptionKind::EngineDamping) * a.c_s_n_s_m + MIN_IMPLICIT_DAMPING_N_S_M;
+                (residual, allowed, a.c_s_n_s_m, kh)
+            })
+            .fold((-1.0, 0.0, 0.0, 0.0), |b, x| if x.0 - x.1 > b.0 - b.1 { x } else { b });
+        out.insert(
+            1,
+            Assumption {
+                scenario: scenario.to_string(),
+                assumption: AssumptionKind::EngineDamping,
+                value: residual_n_s_m,
+                threshold: allowed_n_s_m,
+                holds: residual_n_s_m <= allowed_n_s_m,
+                detail: format!(
+                    "suspension joints: damping beyond c_s {residual_n_s_m:.3} N s/m (allowed {allowed_n_s_m:.3}); the implicit motor adds k_s h = {kh:.3} N s/m ({:.2}% of c_s = {c_s} N s/m), {}",
+                    100.0 * kh / c_s.max(f64::MIN_POSITIVE),
+                    if config.compensate_damping {
+                        "compensated: motor damping c_s - k_s h"
+                    } else {
+                        "NOT compensated"
+                    }
+                ),
+            },
+        );
+    }
+    out
 }

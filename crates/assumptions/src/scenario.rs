@@ -212,6 +212,13 @@ pub fn check_scenario(run: &ScenarioRun, th: &Thresholds) -> Result<ScenarioAssu
             (lift, None)
         }
     };
+    out.extend(crate::travel::travel_within_stops(
+        name,
+        run.machine,
+        run.analytic,
+        run.twin,
+        th,
+    ));
     out.push(small_angles(name, run.machine, run.twin, th));
     if let Some(small) = run.small {
         out.push(linearity(name, run.machine, run.twin, small, th));

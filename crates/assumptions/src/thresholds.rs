@@ -38,6 +38,7 @@ fn entry(kind: AssumptionKind) -> Entry {
         AssumptionKind::TiresPushOnly => ("tires_push_only", "min_total_force_n", "why", true),
         AssumptionKind::UnilateralTwin => ("unilateral_twin", "max_relative_difference", "why", false),
         AssumptionKind::RoadContact => ("road_contact", "max_off_road_share", "why", false),
+        AssumptionKind::TravelWithinStops => ("travel_within_stops", "max_share_beyond_stops", "why", false),
         AssumptionKind::RandomRoadRms => ("random_road_rms", "max_relative_difference", "why", false),
         AssumptionKind::ComfortPrediction => ("comfort_prediction", "max_relative_difference", "why", false),
         AssumptionKind::SmallAngles => ("small_angles", "max_corner_error_over_peak", "why", false),

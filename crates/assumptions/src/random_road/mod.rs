@@ -64,7 +64,7 @@ pub struct ContactPoint {
 
 /// The time each sample stands for, s: half the interval to each neighbour. Samples all at one
 /// time (or a single sample) stand for 1 each, so that shares become shares of samples.
-fn sample_weights_s(t_s: &[f64]) -> Vec<f64> {
+pub(crate) fn sample_weights_s(t_s: &[f64]) -> Vec<f64> {
     let n = t_s.len();
     let w: Vec<f64> = (0..n)
         .map(|k| {
@@ -82,7 +82,7 @@ fn sum(values: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// The weighted share of the samples where `pred` holds (0 for no samples).
-fn share(weights: &[f64], pred: impl Fn(usize) -> bool) -> f64 {
+pub(crate) fn share(weights: &[f64], pred: impl Fn(usize) -> bool) -> f64 {
     let total = sum(weights.iter().copied());
     if total <= 0.0 {
         return 0.0;

@@ -74,7 +74,7 @@ mod world;
 pub use check::{MAX_WHEEL_INERTIA_SHARE, seven_dof_p_max_bound_rad_s};
 pub use sample::SevenDofSample;
 pub use simulate::simulate_seven_dof;
-pub use world::{SevenDofTwin, WHEEL_GYRATION_RADIUS_M, wheel_inertia_kg_m2};
+pub use world::{SevenDofTwin, WHEEL_GYRATION_RADIUS_M, suspension_damping_n_s_m, wheel_inertia_kg_m2};
 
 /// Actuator forces u_i (N, wheel order) as a function of time: each is held over a step at its
 /// value at the step's start.
