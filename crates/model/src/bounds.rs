@@ -65,6 +65,13 @@ pub enum ModelError {
         /// The step, s.
         dt_s: f64,
     },
+    /// [`Variant::PrintedEq7`](crate::Variant::PrintedEq7) was asked of a machine with an axle
+    /// suspension: the paper prints only its 3-DOF system (eq. 6-7), and the 7-DOF model has no
+    /// printed variant.
+    #[error(
+        "the printed matrices of eq. (7) are the paper's 3-DOF system: a machine with an axle suspension (7-DOF) has no printed variant"
+    )]
+    PrintedSevenDof,
     /// The eigen decomposition did not give three modes.
     #[error("the modes cannot be computed: {reason}")]
     Modes {

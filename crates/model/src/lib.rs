@@ -113,11 +113,13 @@ pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
 pub use modes::{
-    DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_modes, undamped_modes,
+    DampedMode, MachineModes, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_machine_modes,
+    try_modes, undamped_modes,
 };
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{
-    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs, try_response_every,
+    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs,
+    try_response_every, try_response_with_inputs_every,
 };
 pub use section4::{
     Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,
@@ -133,7 +135,7 @@ pub use seven_dof::{
 pub use spectral::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputMatrix,
     OutputPsd, POLE_CELL_FRACTION, PowerLawRoad, RoadSpectrum, SeatAxis, SpectralError, SpectralModel, TrackTransfer,
-    WheelTransfer, WheelbaseNotches, trapezoid_integral, wheel_transfer, wheelbase_notches,
+    WheelTransfer, WheelbaseNotches, seven_dof_wheel_transfer, trapezoid_integral, wheel_transfer, wheelbase_notches,
 };
 
 #[doc(no_inline)]

@@ -4,8 +4,9 @@ use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
 use ridecheck_machine::Coord;
 
 use crate::bounds::{ModelError, check_matrices};
-use crate::matrices::Matrices;
+use crate::matrices::{Matrices, Variant};
 use crate::pairing::{assign_labels, energy_shares};
+use crate::seven_dof::{SevenDofLabel, SevenDofMatrices, SevenDofModes, seven_dof_modes};
 
 /// An undamped mode (eq. 8).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,6 +57,77 @@ impl Modes {
     /// The damped mode labelled `c`.
     pub fn damped_of(&self, c: Coord) -> &DampedMode {
         &self.damped[c.index()]
+    }
+}
+
+impl Modes {
+    /// The body modes of a 7-DOF machine in the 3-DOF type: for each body mode of `seven` (heave,
+    /// pitch, roll by label), the undamped pulsation, the damped omega_n, omega_d and zeta, and as
+    /// `shape` the body part (z, th1, th2) of the 7-DOF shape, renormalised so that
+    /// phi_b^T diag(m, J1, J2) phi_b = 1 (the invariant of [`Mode::shape`]; the 7-DOF shape is
+    /// normalised over all seven coordinates, its body part to the mode's body share of kinetic
+    /// energy, [`crate::SevenDofMode::body_share`]) with its labelled component positive. The wheel
+    /// parts, the hop modes and the complex damped shapes stay in `seven`.
+    pub fn from_seven_dof(seven: &SevenDofModes) -> Modes {
+        let coord = |label: SevenDofLabel| match label {
+            SevenDofLabel::Body(c) => c,
+            SevenDofLabel::Hop(p) => {
+                unreachable!("a body mode is labelled by a body coordinate, found hop {}", p.name())
+            }
+        };
+        let undamped = seven.body.map(|m| {
+            let label = coord(m.label);
+            let body = [m.shape[0], m.shape[1], m.shape[2]];
+            // phi^T M phi = 1 over the seven coordinates, so the body part's kinetic-energy norm
+            // is the body share.
+            let norm = m.body_share.sqrt();
+            let sign = if body[label.index()] < 0.0 { -1.0 } else { 1.0 };
+            Mode {
+                label,
+                p_rad_s: m.p_rad_s,
+                shape: body.map(|x| sign * x / norm),
+            }
+        });
+        let damped = seven.damped_body.map(|d| DampedMode {
+            label: coord(d.label),
+            omega_n_rad_s: d.omega_n_rad_s,
+            omega_d_rad_s: d.omega_d_rad_s,
+            zeta: d.zeta,
+        });
+        Modes { undamped, damped }
+    }
+}
+
+/// The modes of a machine's own model: the paper's 3-DOF model, or the 7-DOF one of a machine with
+/// an axle suspension ([`try_machine_modes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MachineModes {
+    /// The three body modes (heave, pitch, roll) in the 3-DOF type: those of the derived matrices
+    /// (eq. 2-5, 8), or on a machine with an axle suspension the 7-DOF body modes
+    /// ([`Modes::from_seven_dof`]).
+    pub body: Modes,
+    /// Every mode of the 7-DOF model (body and wheel-hop, undamped and damped, with their shapes and
+    /// damping ratios); `None` on the paper's machine.
+    pub seven_dof: Option<SevenDofModes>,
+}
+
+/// The modes of `machine`'s own model, derived matrices: [`try_modes`] of the 3-DOF matrices for
+/// the paper's machine, or [`seven_dof_modes`] for a machine with `suspension` (its body modes also
+/// in the 3-DOF type). Errors as those functions. The printed variant of eq. (7) stays a 3-DOF
+/// matter: `try_modes(&Matrices::new(machine, Variant::PrintedEq7))` on any machine's body.
+pub fn try_machine_modes(machine: &ridecheck_machine::Machine) -> Result<MachineModes, ModelError> {
+    match &machine.suspension {
+        None => Ok(MachineModes {
+            body: try_modes(&Matrices::new(machine, Variant::Derived))?,
+            seven_dof: None,
+        }),
+        Some(suspension) => {
+            let seven = seven_dof_modes(&SevenDofMatrices::new(machine, suspension))?;
+            Ok(MachineModes {
+                body: Modes::from_seven_dof(&seven),
+                seven_dof: Some(seven),
+            })
+        }
     }
 }
 
@@ -275,8 +347,8 @@ impl ModalRow {
 /// The modal table of `machine` (data only; formatting belongs to the caller): one row per label,
 /// ordered heave, pitch, roll, with the derived and the printed-eq.-7 modes side by side.
 pub fn modal_table(machine: &ridecheck_machine::Machine) -> [ModalRow; 3] {
-    let derived = modes(&Matrices::new(machine, crate::Variant::Derived));
-    let printed = modes(&Matrices::new(machine, crate::Variant::PrintedEq7));
+    let derived = modes(&Matrices::new(machine, Variant::Derived));
+    let printed = modes(&Matrices::new(machine, Variant::PrintedEq7));
     Coord::ALL.map(|c| ModalRow {
         label: c,
         undamped: *derived.undamped_of(c),

@@ -6,6 +6,7 @@ use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::matrices::{Matrices, Variant};
+use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
 type Matrix3x4 = SMatrix<f64, 3, 4>;
@@ -313,10 +314,12 @@ pub fn output_steps(duration_s: f64, dt_s: f64) -> usize {
 
 /// Exact response of `variant` for `machine` to road inputs given as a function of time
 /// (`inputs(t)` = (heights z_r m, rates z_r' m/s) in wheel order), from `initial` at t = 0, sampled at
-/// t = n dt for n = 0..=round(duration / dt). See [`ExactStepper`] for the method.
+/// t = n dt for n = 0..=round(duration / dt). See [`ExactStepper`] for the method; a machine with an
+/// axle suspension gets the 7-DOF response ([`try_response_with_inputs_every`]).
 ///
 /// # Panics
-/// If `duration_s` is not finite and >= 0, or `dt_s` not finite and > 0.
+/// If `duration_s` is not finite and >= 0, or `dt_s` not finite and > 0, or where
+/// [`try_response_with_inputs_every`] returns an error.
 pub fn response_with_inputs(
     machine: &Machine,
     variant: Variant,
@@ -326,15 +329,51 @@ pub fn response_with_inputs(
     dt_s: f64,
 ) -> Trace {
     let steps = output_steps(duration_s, dt_s);
-    let stepper = ExactStepper::new(machine, &Matrices::new(machine, variant), dt_s);
-    stepper.run(machine, inputs, initial, steps)
+    try_response_with_inputs_every(machine, variant, inputs, initial, steps, dt_s, 1).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The exact response of `machine` to `inputs` over `n_steps` steps of `dt_s` from `initial`,
+/// keeping every `every`-th sample (0 is taken as 1), for either kind of machine:
+/// - the paper's machine (no `suspension`): the 3-DOF model of `variant` ([`ExactStepper`]);
+/// - a machine with an axle suspension: the exact 7-DOF response
+///   ([`SevenDofStepper::run_trace_every`], passive: no actuator force) as the same [`Trace`], its
+///   `wheels` filled. The initial state is the body's q(0), q'(0) from `initial` with every wheel at
+///   rest at its static position (z_w = 0, z_w' = 0; [`SevenDofState::from_body`]), the road at its
+///   t = 0 height (the twin's convention too). `variant` must be [`Variant::Derived`]: the
+///   paper prints only its 3-DOF system, and reading its printed coefficients into the 7-DOF
+///   model's tire rows would be a model the paper never wrote ([`ModelError::PrintedSevenDof`]).
+pub fn try_response_with_inputs_every(
+    machine: &Machine,
+    variant: Variant,
+    inputs: &dyn Fn(f64) -> RoadInputs,
+    initial: InitialState,
+    n_steps: usize,
+    dt_s: f64,
+    every: usize,
+) -> Result<Trace, ModelError> {
+    let every = every.max(1);
+    match &machine.suspension {
+        None => {
+            let stepper = ExactStepper::try_new(machine, &Matrices::new(machine, variant), dt_s)?;
+            Ok(stepper.run_every(machine, inputs, initial, n_steps, every))
+        }
+        Some(suspension) => {
+            if variant != Variant::Derived {
+                return Err(ModelError::PrintedSevenDof);
+            }
+            let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
+            let state = SevenDofState::from_body(initial);
+            Ok(stepper.run_trace_every(machine, inputs, None, state, n_steps, every))
+        }
+    }
 }
 
 /// Exact response of `variant` for `machine` on `terrain` from `initial`, sampled every
 /// `output_dt_s` for `duration_s` (matrix exponential, first-order hold on the road inputs).
 ///
 /// The road inputs are `terrain.wheel_heights_m` and `terrain.wheel_rates_m_s` at the sample times
-/// (see [`response_with_inputs`] and [`ExactStepper`]).
+/// (see [`response_with_inputs`] and [`ExactStepper`]); a machine with an axle suspension gets the
+/// 7-DOF response ([`try_response_with_inputs_every`]).
 ///
 /// # Panics
 /// If `duration_s` is not finite and >= 0, or `output_dt_s` not finite and > 0.
@@ -354,6 +393,10 @@ pub fn response(
 /// sample (t = n every dt), thinned while stepping ([`ExactStepper::run_every`]): the samples are
 /// those of the full response at those times, and memory holds only the kept ones. Checks the
 /// inputs first ([`ExactStepper::try_new`]): an error, never a hang or a panic in the solvers.
+///
+/// A machine with an axle suspension (`machine.suspension`) gets the exact 7-DOF response in the
+/// same [`Trace`] (see [`try_response_with_inputs_every`] for its contents, initial state and
+/// variant).
 pub fn try_response_every(
     machine: &Machine,
     variant: Variant,
@@ -363,10 +406,12 @@ pub fn try_response_every(
     dt_s: f64,
     every: usize,
 ) -> Result<Trace, ModelError> {
-    let stepper = ExactStepper::try_new(machine, &Matrices::new(machine, variant), dt_s)?;
+    if !(dt_s.is_finite() && dt_s > 0.0) {
+        return Err(ModelError::Step { dt_s });
+    }
     let steps = output_steps(duration_s, dt_s);
     let inputs = road_inputs(machine, terrain);
-    Ok(stepper.run_every(machine, &inputs, initial, steps, every.max(1)))
+    try_response_with_inputs_every(machine, variant, &inputs, initial, steps, dt_s, every)
 }
 
 /// The road inputs of `machine` on `terrain` as a function of time: the same values as

@@ -2,7 +2,7 @@
 //! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
 
 use nalgebra::{SMatrix, SVector, Vector4};
-use ridecheck_machine::{Machine, SevenDofTrace, Terrain};
+use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, Trace, WheelSample};
 
 use crate::bounds::{ModelError, check_exponential};
 use crate::response::{RoadInputs, output_steps, road_inputs};
@@ -36,6 +36,16 @@ impl SevenDofState {
         q: [0.0; 7],
         qd: [0.0; 7],
     };
+
+    /// The body's q(0), q'(0) from `initial` with every wheel at rest at its static position
+    /// (z_w = 0, z_w' = 0): the convention of the ordinary response of a machine with an axle
+    /// suspension ([`crate::try_response_every`]), and of the twin's.
+    pub fn from_body(initial: InitialState) -> SevenDofState {
+        let mut state = SevenDofState::REST;
+        state.q[..3].copy_from_slice(&initial.q);
+        state.qd[..3].copy_from_slice(&initial.qd);
+        state
+    }
 }
 
 /// The exact discrete-time 7-DOF system at one output step h.
@@ -156,6 +166,119 @@ impl SevenDofStepper {
         n_steps: usize,
     ) {
         trace.clear_and_reserve(n_steps + 1);
+        self.for_each_sample(road, actuator, initial, n_steps, 1, |s| {
+            trace.t_s.push(s.t_s);
+            trace.q.push(s.q);
+            trace.qd.push(s.qd);
+            trace.qdd.push(s.qdd);
+            trace.road_m.push(s.road_m);
+            trace.actuator_n.push(s.actuator_n);
+            trace.tire_force_n.push(s.tire_force_n);
+            trace.suspension_travel_m.push(s.travel_m);
+            trace.suspension_force_n.push(s.suspension_force_n);
+        });
+    }
+
+    /// The 7-DOF response as the workspace's general [`Trace`] of `machine` (the machine these
+    /// matrices were built for), keeping every `every`-th sample (from the first; the road is still
+    /// interpolated every step h), n_steps / every + 1 samples:
+    /// - q, q', q'' are the body's (z, th1, th2);
+    /// - `road_m` is the road under each wheel, `deflection_m` the tire's, z_w - h_w, and
+    ///   `tire_force_n` the tire's total force on its wheel, m_u g + body share - k d_w - c d_w';
+    ///   `static_load_n` is [`Machine::tire_static_loads_n`];
+    /// - `seat_accel_m_s2` is the linearised seat kinematics of the body's q''
+    ///   ([`ridecheck_machine::Seat::linear_accel_m_s2`], as for the 3-DOF model);
+    /// - `wheels` holds one [`WheelSample`] per sample: z_w, z_w', z_w'', the suspension travel and
+    ///   force, and the actuator force.
+    ///
+    /// Every value is the one [`SevenDofStepper::run`] gives at that sample, to the bit (one
+    /// computation writes both).
+    ///
+    /// # Panics
+    /// If `every` is 0.
+    pub fn run_trace_every(
+        &self,
+        machine: &Machine,
+        road: &dyn Fn(f64) -> RoadInputs,
+        actuator: Option<ActuatorInputs<'_>>,
+        initial: SevenDofState,
+        n_steps: usize,
+        every: usize,
+    ) -> Trace {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
+        self.run_trace_into(&mut trace, machine, road, actuator, initial, n_steps, every);
+        trace
+    }
+
+    /// As [`SevenDofStepper::run_trace_every`], into `trace`, whose buffers are cleared and reused.
+    ///
+    /// # Panics
+    /// If `every` is 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_trace_into(
+        &self,
+        trace: &mut Trace,
+        machine: &Machine,
+        road: &dyn Fn(f64) -> RoadInputs,
+        actuator: Option<ActuatorInputs<'_>>,
+        initial: SevenDofState,
+        n_steps: usize,
+        every: usize,
+    ) {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        let samples = n_steps / every + 1;
+        macro_rules! each {
+            ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
+        }
+        each!(
+            t_s,
+            q,
+            qd,
+            qdd,
+            road_m,
+            deflection_m,
+            tire_force_n,
+            seat_accel_m_s2,
+            wheels
+        );
+        trace.static_load_n = machine.tire_static_loads_n();
+        let seat = machine.seat;
+        self.for_each_sample(road, actuator, initial, n_steps, every, |s| {
+            let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
+            let wheels = |v: &[f64; 7]| [v[3], v[4], v[5], v[6]];
+            let qdd = body(&s.qdd);
+            let z_w = wheels(&s.q);
+            trace.t_s.push(s.t_s);
+            trace.q.push(body(&s.q));
+            trace.qd.push(body(&s.qd));
+            trace.qdd.push(qdd);
+            trace.road_m.push(s.road_m);
+            trace.deflection_m.push(std::array::from_fn(|i| z_w[i] - s.road_m[i]));
+            trace.tire_force_n.push(s.tire_force_n);
+            trace.seat_accel_m_s2.push(seat.linear_accel_m_s2(qdd));
+            trace.wheels.push(WheelSample {
+                z_m: z_w,
+                zd_m_s: wheels(&s.qd),
+                zdd_m_s2: wheels(&s.qdd),
+                travel_m: s.travel_m,
+                suspension_force_n: s.suspension_force_n,
+                actuator_n: s.actuator_n,
+            });
+        });
+    }
+
+    /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
+    /// the one loop behind every writer.
+    fn for_each_sample(
+        &self,
+        road: &dyn Fn(f64) -> RoadInputs,
+        actuator: Option<ActuatorInputs<'_>>,
+        initial: SevenDofState,
+        n_steps: usize,
+        every: usize,
+        mut sink: impl FnMut(&Sample),
+    ) {
         let gamma_now = self.gamma1 - self.gamma2;
         let (z0, mut zd) = road(0.0);
         let mut z = Vector4::from(z0);
@@ -164,7 +287,9 @@ impl SevenDofStepper {
         for n in 0..=n_steps {
             let t = n as f64 * self.dt_s;
             let u = Vector4::from(actuator.map_or([0.0; 4], |f| f(t)));
-            self.push_sample(trace, t, &x, &z, &Vector4::from(zd), &u);
+            if n % every == 0 {
+                sink(&self.sample(t, &x, &z, &Vector4::from(zd), &u));
+            }
             if n == n_steps {
                 break;
             }
@@ -179,15 +304,7 @@ impl SevenDofStepper {
         }
     }
 
-    fn push_sample(
-        &self,
-        trace: &mut SevenDofTrace,
-        t_s: f64,
-        x: &Vector14,
-        z: &Vector4<f64>,
-        zd: &Vector4<f64>,
-        u: &Vector4<f64>,
-    ) {
+    fn sample(&self, t_s: f64, x: &Vector14, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
         let q: Vector7 = x.fixed_rows::<7>(0).into_owned();
         let qd: Vector7 = x.fixed_rows::<7>(7) + self.g * z;
         let corner = self.wheel * q.fixed_rows::<3>(0);
@@ -217,16 +334,32 @@ impl SevenDofStepper {
         for c in 0..3 {
             qdd[c] = generalized[c] * self.minv_body[c];
         }
-        trace.t_s.push(t_s);
-        trace.q.push(q.into());
-        trace.qd.push(qd.into());
-        trace.qdd.push(qdd);
-        trace.road_m.push((*z).into());
-        trace.actuator_n.push((*u).into());
-        trace.tire_force_n.push(tire);
-        trace.suspension_travel_m.push(travel);
-        trace.suspension_force_n.push(suspension);
+        Sample {
+            t_s,
+            q: q.into(),
+            qd: qd.into(),
+            qdd,
+            road_m: (*z).into(),
+            actuator_n: (*u).into(),
+            tire_force_n: tire,
+            travel_m: travel,
+            suspension_force_n: suspension,
+        }
     }
+}
+
+/// One sample of the 7-DOF response, computed once for every writer (see [`SevenDofTrace`]'s
+/// fields for the meanings).
+struct Sample {
+    t_s: f64,
+    q: [f64; 7],
+    qd: [f64; 7],
+    qdd: [f64; 7],
+    road_m: [f64; 4],
+    actuator_n: [f64; 4],
+    tire_force_n: [f64; 4],
+    travel_m: [f64; 4],
+    suspension_force_n: [f64; 4],
 }
 
 /// The exact 7-DOF response of `machine` on `suspension` driving over `terrain` (the road inputs of

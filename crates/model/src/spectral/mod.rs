@@ -95,4 +95,7 @@ pub use integration::{
 pub use model::SpectralModel;
 pub use output::{OUTPUT_COUNT, Output, SeatAxis, SpectralError};
 pub use road::{InputSpectrum, OutputPsd, PowerLawRoad, RoadSpectrum};
-pub use transfer::{OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheel_transfer, wheelbase_notches};
+pub use transfer::{
+    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, seven_dof_wheel_transfer, wheel_transfer,
+    wheelbase_notches,
+};

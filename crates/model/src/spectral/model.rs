@@ -8,23 +8,35 @@ use ridecheck_machine::{Machine, Wheel};
 use super::transfer::rear_delay_s;
 use super::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputPsd,
-    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheel_transfer,
+    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, seven_dof_wheel_transfer,
+    wheel_transfer,
 };
+use crate::bounds::ModelError;
 use crate::matrices::{Matrices, Variant};
-use crate::modes::{DampedMode, try_modes};
+use crate::modes::{DampedMode, try_machine_modes, try_modes};
+use crate::seven_dof::{SevenDofDampedMode, SevenDofLabel, SevenDofMatrices};
 
 /// The frequency-domain model of a travelling machine: its matrices, tire k and c, speed, the delay
 /// of each wheel behind the front axle and the damped modes (for the integration grids).
+///
+/// On a machine with an axle suspension (`machine.suspension`) the transfers are the 7-DOF model's
+/// ([`seven_dof_wheel_transfer`]: the body's q and q'', the tire forces on the wheels, the seat's
+/// accelerations) and the grids resolve the wheel-hop modes' poles as well as the body's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpectralModel {
-    /// The matrices of eq. (6).
+    /// The 3-DOF matrices of eq. (6) of the machine's body (the model itself on the paper's machine).
     pub matrices: Matrices,
+    /// The 7-DOF matrices of a machine with an axle suspension, which then give every transfer;
+    /// `None` on the paper's machine.
+    pub seven_dof: Option<SevenDofMatrices>,
     /// The machine.
     pub machine: Machine,
     /// Delay of each wheel behind the front axle, (l1 - x_w) / v, s (wheel order).
     pub delay_s: [f64; 4],
-    /// The damped modes of the matrices.
+    /// The damped body modes (heave, pitch, roll) of the model.
     pub damped: [DampedMode; 3],
+    /// The damped wheel-hop modes of the 7-DOF model (empty on the paper's machine).
+    pub damped_hop: Vec<SevenDofDampedMode>,
 }
 
 /// A pole of the PSD near the real frequency axis: (real part, distance from the axis), Hz.
@@ -32,18 +44,32 @@ type Pole = (f64, f64);
 
 impl SpectralModel {
     /// The model of `machine` with the matrices of `variant`, after checking v > 0 and the matrices
-    /// and modes ([`try_modes`]).
+    /// and modes ([`try_modes`]). A machine with an axle suspension gets its 7-DOF model
+    /// ([`try_machine_modes`]), which has no printed variant: `variant` must then be
+    /// [`Variant::Derived`] ([`ModelError::PrintedSevenDof`]).
     pub fn new(machine: &Machine, variant: Variant) -> Result<SpectralModel, SpectralError> {
         rear_delay_s(machine)?;
         let matrices = Matrices::new(machine, variant);
-        let modes = try_modes(&matrices)?;
         let l1 = machine.l1_m;
         let delay_s = Wheel::ALL.map(|w| (l1 - machine.wheel_x_m(w)) / machine.speed_m_s);
+        let (seven_dof, damped, damped_hop) = match &machine.suspension {
+            None => (None, try_modes(&matrices)?.damped, Vec::new()),
+            Some(suspension) => {
+                if variant != Variant::Derived {
+                    return Err(ModelError::PrintedSevenDof.into());
+                }
+                let modes = try_machine_modes(machine)?;
+                let hop = modes.seven_dof.map_or_else(Vec::new, |m| m.damped_hop.to_vec());
+                (Some(SevenDofMatrices::new(machine, suspension)), modes.body.damped, hop)
+            }
+        };
         Ok(SpectralModel {
             matrices,
+            seven_dof,
             machine: machine.clone(),
             delay_s,
-            damped: modes.damped,
+            damped,
+            damped_hop,
         })
     }
 
@@ -52,9 +78,13 @@ impl SpectralModel {
         self.machine.wheelbase_m() / self.machine.speed_m_s
     }
 
-    /// The per-wheel transfer functions at `omega_rad_s` ([`wheel_transfer`]).
+    /// The per-wheel transfer functions at `omega_rad_s` ([`wheel_transfer`], or
+    /// [`seven_dof_wheel_transfer`] on a machine with an axle suspension).
     pub fn wheel_transfer(&self, omega_rad_s: f64) -> Result<WheelTransfer, SpectralError> {
-        wheel_transfer(&self.machine, &self.matrices, omega_rad_s)
+        match &self.seven_dof {
+            None => wheel_transfer(&self.machine, &self.matrices, omega_rad_s),
+            Some(seven) => seven_dof_wheel_transfer(&self.machine, seven, omega_rad_s),
+        }
     }
 
     /// The track transfer functions at `omega_rad_s`, with the wheelbase delay.
@@ -135,25 +165,37 @@ impl SpectralModel {
         })
     }
 
-    /// The poles of H nearest the real frequency axis, one per mode (see the `spectral` module docs), after
-    /// refusing an undamped mode inside [lo, hi].
-    fn poles(&self, lo_hz: f64, hi_hz: f64) -> Result<[Pole; 3], SpectralError> {
-        let mut poles = [(0.0, 0.0); 3];
-        for (pole, mode) in poles.iter_mut().zip(&self.damped) {
-            let f_n = mode.omega_n_rad_s / TAU;
-            *pole = if mode.omega_d_rad_s > 0.0 {
+    /// The poles of H nearest the real frequency axis, one per mode (the body's, then the wheel
+    /// hop's; see the `spectral` module docs), after refusing an undamped mode inside [lo, hi].
+    fn poles(&self, lo_hz: f64, hi_hz: f64) -> Result<Vec<Pole>, SpectralError> {
+        let body = self
+            .damped
+            .iter()
+            .map(|m| (m.label.name(), m.omega_n_rad_s, m.omega_d_rad_s, m.zeta));
+        let hop = self.damped_hop.iter().map(|m| {
+            let name = match m.label {
+                SevenDofLabel::Body(c) => c.name(),
+                SevenDofLabel::Hop(p) => p.name(),
+            };
+            (name, m.omega_n_rad_s, m.omega_d_rad_s, m.zeta)
+        });
+        let mut poles = Vec::with_capacity(self.damped.len() + self.damped_hop.len());
+        for (name, omega_n, omega_d, zeta) in body.chain(hop) {
+            let f_n = omega_n / TAU;
+            let pole = if omega_d > 0.0 {
                 // lambda = -zeta w_n + i w_d: H(i w) is singular at w = w_d + i zeta w_n.
-                (mode.omega_d_rad_s / TAU, mode.zeta * f_n)
+                (omega_d / TAU, zeta * f_n)
             } else {
                 // Overdamped: the real eigenvalue nearest 0, -w_n (zeta - sqrt(zeta^2 - 1)).
-                (0.0, f_n * (mode.zeta - (mode.zeta * mode.zeta - 1.0).max(0.0).sqrt()))
+                (0.0, f_n * (zeta - (zeta * zeta - 1.0).max(0.0).sqrt()))
             };
             if pole.1 <= 0.0 && (lo_hz..=hi_hz).contains(&pole.0) {
                 return Err(SpectralError::Undamped {
-                    mode: mode.label.name(),
+                    mode: name,
                     freq_hz: pole.0,
                 });
             }
+            poles.push(pole);
         }
         Ok(poles)
     }
