@@ -43,13 +43,18 @@
 //!   [`wheelbase_notches`], the output PSDs S_y = H S_in H^* of a [`RoadSpectrum`] (Gd(n) and the
 //!   coherence of the tracks, S(f) = Gd(f/v)/v) and their RMS over a band on a grid clustered at the
 //!   damped peaks ([`SpectralModel::band_rms`]).
-//! - The full-vehicle 7-DOF model (groundwork, used nowhere else yet): [`SevenDofMatrices`] (the
+//! - The full-vehicle 7-DOF model of a machine with an axle suspension: [`SevenDofMatrices`] (the
 //!   body of eq. 2-5 on four unsprung masses, each on a suspension spring and damper, the tire
 //!   between wheel and road; road and actuator input matrices), [`seven_dof_modes`] (three body and
 //!   four wheel-hop modes, undamped and damped), [`SevenDofStepper`] (exact response to
 //!   piecewise-linear roads and held actuator forces, as a [`SevenDofTrace`]) and
 //!   [`seven_dof_frequency_response`]. It reduces to the derived 3-DOF model as k_s -> infinity and
-//!   m_u -> 0 ([`rigid_limit`]).
+//!   m_u -> 0 ([`rigid_limit`]). The ordinary API gives it whenever `machine.suspension` is set:
+//!   [`try_response_every`] and [`response`] (the exact 7-DOF response as a [`Trace`] with its
+//!   `wheels`; the wheels start at rest at their static position; no printed variant,
+//!   [`ModelError::PrintedSevenDof`]), [`try_machine_modes`] (the body modes as [`Modes`],
+//!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
+//!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids).
 //! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
 //!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!

@@ -8,8 +8,12 @@
 //! - [`seven_dof_modes`]: undamped and damped modes, three body modes and four wheel-hop modes
 //!   ([`SevenDofLabel`], [`HopPattern`]).
 //! - [`SevenDofStepper`]: the exact response to piecewise-linear road inputs (first-order hold) and
-//!   actuator forces (zero-order hold), as a [`SevenDofTrace`]: a trace type of the machine crate (shared with the twin), since
-//!   [`crate::Trace`] is the 3-DOF one. Nothing else of the workspace uses this model yet.
+//!   actuator forces (zero-order hold), as a [`SevenDofTrace`] (all seven coordinates) or as the
+//!   general [`crate::Trace`] ([`SevenDofStepper::run_trace_every`]: the body's q, the tires under
+//!   the wheels, [`crate::Trace::wheels`]).
+//! - The ordinary API dispatches to this model on a machine with `suspension`: the time response
+//!   ([`crate::try_response_every`], [`crate::response`]), the modes ([`crate::try_machine_modes`])
+//!   and the spectral model ([`crate::SpectralModel::new`]); `docs/seven-dof.md` says how.
 //! - [`seven_dof_frequency_response`]: H(i w) from each road input and each actuator to q, q'' and
 //!   the tire and suspension forces.
 

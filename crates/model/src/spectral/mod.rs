@@ -12,6 +12,10 @@
 //! F   = -(k + i w c) (B H - I)                                (4x4, eq. 2, 4-5: dynamic tire force)
 //! ```
 //!
+//! On a machine with an axle suspension the same rows come from the 7-DOF model's frequency
+//! response ([`seven_dof_wheel_transfer`]: the body's Q and Q'', the tire forces on the wheels, the
+//! seat's L Q''), and the integration grid counts its four wheel-hop poles with the body's three.
+//!
 //! # Track transfer functions and the wheelbase delay
 //! The machine meets each point of a track with its front wheel first; wheel w, at x_w from the
 //! centre of mass (+l1 front, -l2 rear), meets it tau_w = (l1 - x_w) / v later: tau = 0 at the front

@@ -41,7 +41,8 @@ pub enum Output {
     /// Its second derivative q'' = -w^2 q: m/s^2 or rad/s^2.
     Qdd(Coord),
     /// The dynamic force of a tire on the machine, -(k delta + c delta') (eq. 2, 4-5), N (the static
-    /// load is constant and has no spectrum).
+    /// load is constant and has no spectrum); on a machine with an axle suspension, the tire's on its
+    /// wheel, -(k d + c d') with d = z_w - z_r.
     TireForce(Wheel),
     /// The acceleration of the operator's seat along an axis, m/s^2: the linearised kinematics of
     /// [`ridecheck_machine::Seat::kinematics`] applied to q''.

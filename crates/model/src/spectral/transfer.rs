@@ -135,6 +135,11 @@ pub struct WheelbaseNotches {
 /// The wheelbase-filter notch frequencies of `machine` at or below `below_hz`, for the derived
 /// system (the printed eq. 6 drives roll by the sum of the four inputs and pitch by +c l2 on the rear:
 /// its notches differ).
+///
+/// On a machine with an axle suspension the road forces the wheels, not the body: these are zeros
+/// of its response only when it is symmetric fore and aft (l1 = l2 and the same suspension on both
+/// axles, so that a front wheel and the rear wheel behind it have equal transfers, opposite in
+/// pitch); otherwise they are minima (`docs/seven-dof.md`).
 pub fn wheelbase_notches(machine: &Machine, below_hz: f64) -> Result<WheelbaseNotches, SpectralError> {
     let delay_s = rear_delay_s(machine)?;
     let list = |first: f64| -> Vec<f64> {
