@@ -7,16 +7,21 @@
 //! road's eight sines and cosines per sample) and the memory of a fresh full trace alone (allocate,
 //! fill, drop: 336 bytes per sample, whose first touch costs page faults).
 //!
+//! Then the path `validate` takes: the ordinary API on the suspended machine
+//! (`try_response_with_inputs_every`: the discretization and a fresh general `Trace` with its
+//! wheels, 392 bytes per sample), keeping every sample and every 10th, and the memory of such a
+//! fresh trace alone.
+//!
 //! Run by hand: `cargo run --release -p ridecheck-model --example seven_dof_bench`.
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 
-use ridecheck_machine::{AxleSuspension, Machine, Suspension};
+use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Trace, WheelSample};
 use ridecheck_model::{
     RoadInputs, SevenDofDampedMode, SevenDofLabel, SevenDofMatrices, SevenDofMode, SevenDofState, SevenDofStepper,
-    SevenDofTrace, seven_dof_modes,
+    SevenDofTrace, Variant, seven_dof_modes, try_response_with_inputs_every,
 };
 
 /// Timed runs per case; the median is reported.
@@ -166,6 +171,64 @@ fn main() {
         median * 1e6 / SAMPLES as f64,
         verdict(median)
     );
+    // The ordinary API, as validate calls it: discretization + a fresh general Trace.
+    let suspended = Machine {
+        suspension: Some(suspension),
+        ..machine.clone()
+    };
+    for every in [1, 10] {
+        let (median, fastest) = median_ms(|| {
+            let trace = try_response_with_inputs_every(
+                &suspended,
+                Variant::Derived,
+                &road,
+                InitialState::REST,
+                steps,
+                DT_S,
+                every,
+            )
+            .expect("in range");
+            trace.q[trace.len() - 1][0]
+        });
+        println!(
+            "  ordinary API, every {every:<2} (fresh Trace) {median:8.3} ({fastest:8.3}) ms  {:6.1} ns/step  {}",
+            median * 1e6 / SAMPLES as f64,
+            verdict(median)
+        );
+    }
+    let mut general = Trace::default();
+    let (median, fastest) = median_ms(|| {
+        stepper.run_trace_into(&mut general, &suspended, &road, None, SevenDofState::REST, steps, 1);
+        general.q[steps][0]
+    });
+    println!(
+        "  general Trace (reused)      {median:8.3} ({fastest:8.3}) ms  {:6.1} ns/sample  {}",
+        median * 1e6 / SAMPLES as f64,
+        verdict(median)
+    );
+    let (median, fastest) = median_ms(|| {
+        let trace = Trace {
+            t_s: vec![1.0; SAMPLES],
+            q: vec![[1.0; 3]; SAMPLES],
+            qd: vec![[1.0; 3]; SAMPLES],
+            qdd: vec![[1.0; 3]; SAMPLES],
+            road_m: vec![[1.0; 4]; SAMPLES],
+            deflection_m: vec![[1.0; 4]; SAMPLES],
+            tire_force_n: vec![[1.0; 4]; SAMPLES],
+            seat_accel_m_s2: vec![[1.0; 3]; SAMPLES],
+            static_load_n: [1.0; 4],
+            wheels: vec![
+                WheelSample {
+                    z_m: [1.0; 4],
+                    ..WheelSample::default()
+                };
+                SAMPLES
+            ],
+        };
+        black_box(&trace);
+        trace.q[steps][0]
+    });
+    println!("  fresh general Trace memory  {median:8.3} ({fastest:8.3}) ms  (allocate, fill, drop)");
     let (median, fastest) = median_ms(|| seven_dof_modes(&matrices).expect("oscillates").body[0].p_rad_s);
     println!("  modes (undamped + damped)   {median:8.3} ({fastest:8.3}) ms");
 }
