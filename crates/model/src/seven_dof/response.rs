@@ -1,7 +1,7 @@
 //! The exact response of the 7-DOF model to road inputs (first-order hold on the heights, as
 //! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
 
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector, Vector4};
 use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, Trace, WheelSample};
 
 use crate::bounds::{ModelError, check_exponential};
@@ -12,6 +12,7 @@ use super::modes::check_rates;
 
 type Matrix14 = SMatrix<f64, 14, 14>;
 type Matrix14x4 = SMatrix<f64, 14, 4>;
+type Vector14 = SVector<f64, 14>;
 /// Size of the step's augmented exponential: 14 states, the held heights, the held actuator forces
 /// and the heights' ramp.
 const AUGMENTED: usize = 14 + 4 + 4 + 4;
@@ -79,13 +80,6 @@ pub struct SevenDofStepper {
     pub gamma_u: Matrix14x4,
     /// G = M^-1 Cr: q' = w + G h_r.
     pub g: Matrix7x4,
-    /// The columns of [Phi, Gamma1 - Gamma2, Gamma2, Gu] as plain arrays: the one product of a
-    /// step, x_n+1 = Phi x_n + (Gamma1 - Gamma2) h_n + Gamma2 h_n+1 (+ Gu u_n), on the stack.
-    step_columns: [[f64; 14]; 26],
-    /// The columns of G, plain.
-    g_columns: [[f64; 7]; 4],
-    /// The rows of B (corner rise = B q_body), plain.
-    wheel_rows: [[f64; 3]; 4],
     minv_body: [f64; 3],
     minv_wheel: [f64; 4],
     wheel: SMatrix<f64, 4, 3>,
@@ -127,29 +121,13 @@ impl SevenDofStepper {
         let e = aug.exp();
         let body_load_n = machine.static_loads_n();
         let tire_load_n = std::array::from_fn(|i| body_load_n[i] + md[WHEEL_OFFSET + i] * machine.g_m_s2);
-        let phi: Matrix14 = e.fixed_view::<14, 14>(0, 0).into_owned();
-        let gamma1: Matrix14x4 = e.fixed_view::<14, 4>(0, 14).into_owned();
-        let gamma_u: Matrix14x4 = e.fixed_view::<14, 4>(0, 18).into_owned();
-        let gamma2: Matrix14x4 = e.fixed_view::<14, 4>(0, 22).into_owned();
-        let gamma_now = gamma1 - gamma2;
-        let step_columns = std::array::from_fn(|j| {
-            std::array::from_fn(|i| match j {
-                0..14 => phi[(i, j)],
-                14..18 => gamma_now[(i, j - 14)],
-                18..22 => gamma2[(i, j - 18)],
-                _ => gamma_u[(i, j - 22)],
-            })
-        });
         Ok(SevenDofStepper {
             dt_s,
-            phi,
-            gamma1,
-            gamma_u,
-            gamma2,
+            phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
+            gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
+            gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
+            gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
             g,
-            step_columns,
-            g_columns: std::array::from_fn(|j| std::array::from_fn(|i| g[(i, j)])),
-            wheel_rows: std::array::from_fn(|w| std::array::from_fn(|c| matrices.wheel[(w, c)])),
             minv_body: std::array::from_fn(|i| 1.0 / md[i]),
             minv_wheel: std::array::from_fn(|i| 1.0 / md[WHEEL_OFFSET + i]),
             wheel: matrices.wheel,
@@ -291,8 +269,7 @@ impl SevenDofStepper {
     }
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
-    /// the one loop behind every writer. Plain arrays on the stack, one product of the step
-    /// columns per step (measured ~2x faster than nalgebra's three products, which are not inlined).
+    /// the one loop behind every writer.
     fn for_each_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
@@ -302,58 +279,36 @@ impl SevenDofStepper {
         every: usize,
         mut sink: impl FnMut(&Sample),
     ) {
-        let (mut z, mut zd) = road(0.0);
-        let mut x = [0.0; 14];
-        x[..SEVEN_DOF].copy_from_slice(&initial.q);
-        x[SEVEN_DOF..].copy_from_slice(&initial.qd);
-        for (j, column) in self.g_columns.iter().enumerate() {
-            for i in 0..SEVEN_DOF {
-                x[SEVEN_DOF + i] -= column[i] * z[j];
-            }
-        }
-        let mut next_sample = 0;
+        let gamma_now = self.gamma1 - self.gamma2;
+        let (z0, mut zd) = road(0.0);
+        let mut z = Vector4::from(z0);
+        let w0 = Vector7::from(initial.qd) - self.g * z;
+        let mut x = Vector14::from_fn(|i, _| if i < SEVEN_DOF { initial.q[i] } else { w0[i - SEVEN_DOF] });
         for n in 0..=n_steps {
             let t = n as f64 * self.dt_s;
-            let u = actuator.map_or([0.0; 4], |f| f(t));
-            if n == next_sample {
-                sink(&self.sample(t, &x, &z, &zd, &u));
-                next_sample += every;
+            let u = Vector4::from(actuator.map_or([0.0; 4], |f| f(t)));
+            if n % every == 0 {
+                sink(&self.sample(t, &x, &z, &Vector4::from(zd), &u));
             }
             if n == n_steps {
                 break;
             }
             let (z_next, zd_next) = road((n + 1) as f64 * self.dt_s);
-            let mut input = [0.0; 26];
-            input[..14].copy_from_slice(&x);
-            input[14..18].copy_from_slice(&z);
-            input[18..22].copy_from_slice(&z_next);
-            input[22..].copy_from_slice(&u);
-            let columns = if actuator.is_some() { 26 } else { 22 };
-            let mut next = [0.0; 14];
-            for (column, &a) in self.step_columns[..columns].iter().zip(&input) {
-                for i in 0..14 {
-                    next[i] += column[i] * a;
-                }
+            let z_next = Vector4::from(z_next);
+            x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
+            if actuator.is_some() {
+                x += self.gamma_u * u;
             }
-            x = next;
             z = z_next;
             zd = zd_next;
         }
     }
 
-    #[inline]
-    fn sample(&self, t_s: f64, x: &[f64; 14], z: &[f64; 4], zd: &[f64; 4], u: &[f64; 4]) -> Sample {
-        let q: [f64; 7] = std::array::from_fn(|i| x[i]);
-        let mut qd: [f64; 7] = std::array::from_fn(|i| x[SEVEN_DOF + i]);
-        for (j, column) in self.g_columns.iter().enumerate() {
-            for i in 0..SEVEN_DOF {
-                qd[i] += column[i] * z[j];
-            }
-        }
-        let rise = |v: &[f64; 7], w: usize| {
-            let b = &self.wheel_rows[w];
-            b[0] * v[0] + b[1] * v[1] + b[2] * v[2]
-        };
+    fn sample(&self, t_s: f64, x: &Vector14, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
+        let q: Vector7 = x.fixed_rows::<7>(0).into_owned();
+        let qd: Vector7 = x.fixed_rows::<7>(7) + self.g * z;
+        let corner = self.wheel * q.fixed_rows::<3>(0);
+        let corner_d = self.wheel * qd.fixed_rows::<3>(0);
         let mut tire = [0.0; 4];
         let mut travel = [0.0; 4];
         let mut suspension = [0.0; 4];
@@ -363,30 +318,29 @@ impl SevenDofStepper {
         // T_w = -k d_w - c d_w' on wheel w, m z'' = sum P_w, J th'' = sum B_w^T P_w,
         // m_u z_w'' = T_w - P_w.
         let mut qdd = [0.0; 7];
-        let mut generalized = [0.0; 3];
+        let mut body_force = nalgebra::Vector4::zeros();
         for i in 0..4 {
             let (zw, zwd) = (q[WHEEL_OFFSET + i], qd[WHEEL_OFFSET + i]);
             let dynamic_tire = -self.k_n_m * (zw - z[i]) - self.c_n_s_m * (zwd - zd[i]);
-            let (s, sd) = (rise(&q, i) - zw, rise(&qd, i) - zwd);
+            let (s, sd) = (corner[i] - zw, corner_d[i] - zwd);
             let p = -self.k_s_n_m[i] * s - self.c_s_n_s_m[i] * sd + u[i];
-            for (c, g) in generalized.iter_mut().enumerate() {
-                *g += self.wheel_rows[i][c] * p;
-            }
+            body_force[i] = p;
             qdd[WHEEL_OFFSET + i] = (dynamic_tire - p) * self.minv_wheel[i];
             tire[i] = self.tire_load_n[i] + dynamic_tire;
             travel[i] = s;
             suspension[i] = self.body_load_n[i] + p;
         }
+        let generalized = self.wheel.transpose() * body_force;
         for c in 0..3 {
             qdd[c] = generalized[c] * self.minv_body[c];
         }
         Sample {
             t_s,
-            q,
-            qd,
+            q: q.into(),
+            qd: qd.into(),
             qdd,
-            road_m: *z,
-            actuator_n: *u,
+            road_m: (*z).into(),
+            actuator_n: (*u).into(),
             tire_force_n: tire,
             travel_m: travel,
             suspension_force_n: suspension,
