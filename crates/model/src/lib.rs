@@ -43,13 +43,18 @@
 //!   [`wheelbase_notches`], the output PSDs S_y = H S_in H^* of a [`RoadSpectrum`] (Gd(n) and the
 //!   coherence of the tracks, S(f) = Gd(f/v)/v) and their RMS over a band on a grid clustered at the
 //!   damped peaks ([`SpectralModel::band_rms`]).
-//! - The full-vehicle 7-DOF model (groundwork, used nowhere else yet): [`SevenDofMatrices`] (the
+//! - The full-vehicle 7-DOF model of a machine with an axle suspension: [`SevenDofMatrices`] (the
 //!   body of eq. 2-5 on four unsprung masses, each on a suspension spring and damper, the tire
 //!   between wheel and road; road and actuator input matrices), [`seven_dof_modes`] (three body and
 //!   four wheel-hop modes, undamped and damped), [`SevenDofStepper`] (exact response to
 //!   piecewise-linear roads and held actuator forces, as a [`SevenDofTrace`]) and
 //!   [`seven_dof_frequency_response`]. It reduces to the derived 3-DOF model as k_s -> infinity and
-//!   m_u -> 0 ([`rigid_limit`]).
+//!   m_u -> 0 ([`rigid_limit`]). The ordinary API gives it whenever `machine.suspension` is set:
+//!   [`try_response_every`] and [`response`] (the exact 7-DOF response as a [`Trace`] with its
+//!   `wheels`; the wheels start at rest at their static position; no printed variant,
+//!   [`ModelError::PrintedSevenDof`]), [`try_machine_modes`] (the body modes as [`Modes`],
+//!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
+//!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids).
 //! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
 //!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!
@@ -113,11 +118,13 @@ pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
 pub use modes::{
-    DampedMode, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_modes, undamped_modes,
+    DampedMode, MachineModes, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_machine_modes,
+    try_modes, undamped_modes,
 };
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{
-    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs, try_response_every,
+    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs,
+    try_response_every, try_response_with_inputs_every,
 };
 pub use section4::{
     Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,
@@ -133,7 +140,7 @@ pub use seven_dof::{
 pub use spectral::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputMatrix,
     OutputPsd, POLE_CELL_FRACTION, PowerLawRoad, RoadSpectrum, SeatAxis, SpectralError, SpectralModel, TrackTransfer,
-    WheelTransfer, WheelbaseNotches, trapezoid_integral, wheel_transfer, wheelbase_notches,
+    WheelTransfer, WheelbaseNotches, seven_dof_wheel_transfer, trapezoid_integral, wheel_transfer, wheelbase_notches,
 };
 
 #[doc(no_inline)]
