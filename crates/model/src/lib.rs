@@ -54,7 +54,8 @@
 //!   `wheels`; the wheels start at rest at their static position; no printed variant,
 //!   [`ModelError::PrintedSevenDof`]), [`try_machine_modes`] (the body modes as [`Modes`],
 //!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
-//!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids).
+//!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the
+//!   7-DOF model between samples, and [`check_machine_step`] checks the step the response will take.
 //! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
 //!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!
@@ -123,8 +124,8 @@ pub use modes::{
 };
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{
-    ExactStepper, RoadInputs, check_step, output_steps, response, response_with_inputs, road_inputs,
-    try_response_every, try_response_with_inputs_every,
+    ExactStepper, RoadInputs, check_machine_step, check_step, output_steps, response, response_with_inputs,
+    road_inputs, try_response_every, try_response_with_inputs_every,
 };
 pub use section4::{
     Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,

@@ -295,6 +295,21 @@ pub fn check_step(matrices: &Matrices, dt_s: f64) -> Result<(), ModelError> {
     augmented(matrices, dt_s).map(|_| ())
 }
 
+/// Checks whether `machine`'s own model of `variant` can be stepped exactly at `dt_s`, as
+/// [`try_response_every`] will step it: [`check_step`] on the 3-DOF matrices of the paper's
+/// machine; on a machine with an axle suspension the 7-DOF step ([`SevenDofStepper::try_new`],
+/// whose 26x26 exponential takes ~0.05 ms) and [`ModelError::PrintedSevenDof`] for the printed
+/// variant.
+pub fn check_machine_step(machine: &Machine, variant: Variant, dt_s: f64) -> Result<(), ModelError> {
+    match &machine.suspension {
+        None => check_step(&Matrices::new(machine, variant), dt_s),
+        Some(_) if variant != Variant::Derived => Err(ModelError::PrintedSevenDof),
+        Some(suspension) => {
+            SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s).map(|_| ())
+        }
+    }
+}
+
 /// Number of output steps for `duration_s` at `dt_s`: round(duration / dt), so the samples are
 /// t = n dt for n = 0..=steps and the last one is within dt/2 of `duration_s`.
 ///

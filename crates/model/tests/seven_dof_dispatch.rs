@@ -8,8 +8,9 @@ use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, Seat, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
     ExactStepper, Matrices, ModelError, Modes, Output, PowerLawRoad, RoadInputs, SevenDofMatrices, SevenDofState,
-    SpectralError, SpectralModel, Variant, response_with_inputs, road_inputs, seven_dof_frequency_response,
-    seven_dof_modes, seven_dof_response, try_machine_modes, try_modes, try_response_every, wheelbase_notches,
+    SpectralError, SpectralModel, Variant, check_machine_step, response_with_inputs, road_inputs,
+    seven_dof_frequency_response, seven_dof_modes, seven_dof_response, try_machine_modes, try_modes,
+    try_response_every, wheelbase_notches,
 };
 
 fn axle(m_u_kg: f64, k_s_n_m: f64, c_s_n_s_m: f64) -> AxleSuspension {
@@ -118,6 +119,16 @@ fn ordinary_response_of_a_suspended_machine_is_the_seven_dof_response() {
 #[test]
 fn the_seven_dof_model_has_no_printed_variant() {
     let machine = suspended();
+    assert_eq!(
+        check_machine_step(&machine, Variant::PrintedEq7, 1e-3),
+        Err(ModelError::PrintedSevenDof)
+    );
+    assert_eq!(check_machine_step(&machine, Variant::Derived, 1e-3), Ok(()));
+    // A step too long for the wheel hop's exponential: refused before any run.
+    assert!(matches!(
+        check_machine_step(&machine, Variant::Derived, 1e5),
+        Err(ModelError::Exponential { .. })
+    ));
     let run = try_response_every(&machine, Variant::PrintedEq7, &bump(), InitialState::REST, 0.1, 1e-3, 1);
     assert_eq!(run, Err(ModelError::PrintedSevenDof));
     assert_eq!(
@@ -404,4 +415,63 @@ fn wheelbase_notches_are_zeros_of_a_fore_aft_symmetric_suspended_machine_only() 
         t.symmetric_of(heave).norm() > NO_NOTCH_REL * scale,
         "no heave zero at {f} Hz"
     );
+}
+
+/// A crest found by re-running the 7-DOF model between samples against the vertex of the parabola
+/// through the top of a 1e-5 s response, relative to the signal's range: the finder's dense grid
+/// (1e-4 s) errs by ~(p h)^4 / 24 = 1e-8 at the 130 rad/s wheel hop, and the road's first-order
+/// hold at 1e-4 s against 1e-5 s by up to h |jump of z_r'| / 4 after the bump's edges (measured
+/// 1e-7 in all).
+const CREST_REL_TOL: f64 = 1e-6;
+
+#[test]
+fn crests_of_a_suspended_machine_are_found_by_the_seven_dof_model() {
+    use ridecheck_machine::{Side, parabola_vertex};
+    use ridecheck_model::{CrestFinder, Signal};
+    let machine = uneven();
+    let terrain = bump();
+    let inputs = road_inputs(&machine, &terrain);
+    let (duration, dt, every) = (2.5, 1e-4, 10);
+    let trace = try_response_every(
+        &machine,
+        Variant::Derived,
+        &terrain,
+        InitialState::REST,
+        duration,
+        dt,
+        every,
+    )
+    .unwrap();
+    let finder = CrestFinder::new(&machine, Variant::Derived, dt * every as f64);
+    let fine = try_response_every(
+        &machine,
+        Variant::Derived,
+        &terrain,
+        InitialState::REST,
+        duration,
+        1e-5,
+        1,
+    )
+    .unwrap();
+    for signal in [
+        Signal::TireForce(Wheel::FrontLeft),
+        Signal::TireForce(Wheel::RearLeft),
+        Signal::Acceleration(Coord::Heave),
+        Signal::Coordinate(Coord::Roll),
+    ] {
+        let crest = finder.extreme(&trace, &inputs, signal, Side::Max);
+        let series = signal.series(&fine);
+        let (j, _) = series.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).unwrap();
+        let (_, reference) = parabola_vertex(series[j - 1], series[j], series[j + 1]);
+        let sampled = signal.series(&trace).into_iter().fold(f64::NEG_INFINITY, f64::max);
+        let range = reference - series.iter().copied().fold(f64::INFINITY, f64::min);
+        let err = (crest.value - reference).abs() / range;
+        println!(
+            "{signal:?}: crest {} vs {reference} (sampled {sampled}): {err:e}",
+            crest.value
+        );
+        assert!(err < CREST_REL_TOL, "{signal:?}: {err:e}");
+        assert!(crest.value >= sampled);
+    }
+    assert!(CrestFinder::try_new(&machine, Variant::PrintedEq7, 1e-3).is_err());
 }
