@@ -10,7 +10,11 @@
 //! Then the path `validate` takes: the ordinary API on the suspended machine
 //! (`try_response_with_inputs_every`: the discretization and a fresh general `Trace` with its
 //! wheels, 392 bytes per sample), keeping every sample and every 10th, and the memory of such a
-//! fresh trace alone.
+//! fresh trace alone. On a fresh trace the first touch of its pages costs more than the model: 39 MB
+//! of a fresh general trace took ~40 ms to allocate, fill and drop (4 KiB page faults) against
+//! ~4 ms with transparent huge pages for glibc's allocations (`GLIBC_TUNABLES=glibc.malloc.hugetlb=1`
+//! in the environment, glibc >= 2.35, THP in `madvise` mode): every = 1 then took ~26 ms instead of
+//! ~66 ms (measured on two shared cores).
 //!
 //! Run by hand: `cargo run --release -p ridecheck-model --example seven_dof_bench`.
 
