@@ -84,7 +84,8 @@ pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Th
                 let allowed = th.limit(AssumptionKind::EngineDamping) * a.c_s_n_s_m + MIN_IMPLICIT_DAMPING_N_S_M;
                 (residual, allowed, a.c_s_n_s_m, kh)
             })
-            .fold((-1.0, 0.0, 0.0, 0.0), |b, x| if x.0 - x.1 > b.0 - b.1 { x } else { b });
+            .max_by(|x, y| (x.0 - x.1).total_cmp(&(y.0 - y.1)))
+            .expect("two axles");
         out.insert(
             1,
             Assumption {

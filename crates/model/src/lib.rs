@@ -51,7 +51,7 @@
 //!   [`seven_dof_frequency_response`]. It reduces to the derived 3-DOF model as k_s -> infinity and
 //!   m_u -> 0 ([`rigid_limit`]). The ordinary API gives it whenever `machine.suspension` is set:
 //!   [`try_response_every`] and [`response`] (the exact 7-DOF response as a [`Trace`] with its
-//!   `wheels`; the wheels start at rest at their static position; no printed variant,
+//!   `wheels`; the wheels start from `InitialState::wheel_q_m`, `wheel_qd_m_s`; no printed variant,
 //!   [`ModelError::PrintedSevenDof`]), [`try_machine_modes`] (the body modes as [`Modes`],
 //!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
 //!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the

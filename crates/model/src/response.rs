@@ -352,8 +352,8 @@ pub fn response_with_inputs(
 /// - the paper's machine (no `suspension`): the 3-DOF model of `variant` ([`ExactStepper`]);
 /// - a machine with an axle suspension: the exact 7-DOF response
 ///   ([`SevenDofStepper::run_trace_every`], passive: no actuator force) as the same [`Trace`], its
-///   `wheels` filled. The initial state is the body's q(0), q'(0) from `initial` with every wheel at
-///   rest at its static position (z_w = 0, z_w' = 0; [`SevenDofState::from_body`]), the road at its
+///   `wheels` filled. The initial state is the body's q(0), q'(0) and the wheels' z_w(0), z_w'(0)
+///   from `initial` (zero: at rest at their static position; [`SevenDofState::from_body`]), the road at its
 ///   t = 0 height (the twin's convention too). `variant` must be [`Variant::Derived`]: the
 ///   paper prints only its 3-DOF system, and reading its printed coefficients into the 7-DOF
 ///   model's tire rows would be a model the paper never wrote ([`ModelError::PrintedSevenDof`]).

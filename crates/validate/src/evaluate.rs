@@ -3,7 +3,9 @@
 
 mod crests;
 
-use ridecheck_machine::{Coord, Model, Quantity, QuantityGroup, Side, SweepParameter, Trace, Wheel};
+use ridecheck_machine::{
+    Coord, HopPattern, Model, Quantity, QuantityGroup, Side, SweepParameter, Trace, Wheel, WheelSample,
+};
 use ridecheck_model::Signal;
 
 use self::crests::{AnalyticCrests, signed_peak, twin_extremes};
@@ -196,7 +198,10 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
             let p = r.modes.undamped[i].p_rad_s;
             let twin = ident.and_then(|m| nearest_pulsation(m, p));
             let mut row = Row::new(Quantity::Pulsation(c), p, twin);
-            row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
+            // The printed eq. (7) is the paper's 3-DOF machine: no value for one with a suspension.
+            if r.seven_dof.is_none() {
+                row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
+            }
             rows.push(row);
         }
         if scenario.wants(Quantity::DampedPulsation(c)) {
@@ -287,6 +292,7 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
     }
     spectral_rows(scenario, r, rows);
     comfort_rows(scenario, r, rows);
+    wheel_rows(scenario, r, rows);
     // Dynamic load coefficient per tire (eq. 9): the peak total force (continuous) over the static
     // load, and the RMS dynamic force over it (on the samples).
     for w in Wheel::ALL {
@@ -307,6 +313,77 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
             let da = dlc(t, &f(a), a.static_load_n[i]);
             let db = twin_trace.map(|tr| dlc(&tr.t_s, &f(tr), tr.static_load_n[i]));
             let mut row = Row::new(Quantity::RmsDlc, da.rms_dynamic, db.map(|d| d.rms_dynamic));
+            row.tire = Some(w);
+            rows.push(row);
+        }
+    }
+}
+
+/// The rows of the wheels of a machine with an axle suspension (`docs/seven-dof.md`): the wheel-hop
+/// modes (|lambda| and damping ratio, the twin's identified with its body modes), the largest error
+/// of a wheel's height over its peak, and the suspension travel per wheel (peak |s| and RMS).
+fn wheel_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
+    if let Some(seven) = &r.seven_dof {
+        for (k, pattern) in HopPattern::ALL.into_iter().enumerate() {
+            let d = seven.damped_hop[k];
+            let tw = r.identified_hop.map(|m| m[k]);
+            if scenario.wants(Quantity::HopPulsation(pattern)) {
+                rows.push(Row::new(
+                    Quantity::HopPulsation(pattern),
+                    d.omega_n_rad_s,
+                    tw.map(|m| m.omega_n_rad_s),
+                ));
+            }
+            if scenario.wants(Quantity::HopDampingRatio(pattern)) {
+                rows.push(Row::new(Quantity::HopDampingRatio(pattern), d.zeta, tw.map(|m| m.zeta)));
+            }
+        }
+    }
+    let a = &r.analytic;
+    if !a.has_wheels() {
+        return;
+    }
+    let twin = r.twin.as_ref().map(|t| &t.trace).filter(|t| t.has_wheels());
+    let series = |tr: &Trace, f: &dyn Fn(&WheelSample) -> f64| tr.wheels.iter().map(f).collect::<Vec<f64>>();
+    if scenario.wants(Quantity::WheelErrorOverPeak)
+        && let Some(tb) = twin
+    {
+        // The wheel whose height the twin misses most, relative to its own analytic peak.
+        let mut worst: Option<Row> = None;
+        for w in Wheel::ALL {
+            let i = w.index();
+            let za = series(a, &|s| s.z_m[i]);
+            let zb = series(tb, &|s| s.z_m[i]);
+            let peak = za.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            if peak == 0.0 {
+                continue;
+            }
+            let e = history_error(&a.t_s, &za, &zb);
+            let mut row = Row::new(
+                Quantity::WheelErrorOverPeak,
+                peak,
+                Some(zb.iter().fold(0.0_f64, |m, x| m.max(x.abs()))),
+            );
+            row.tire = Some(w);
+            row.metric_error = Some(over_peak(e.max_abs_error, peak));
+            row.at_s = Some((e.t_max_error_s, Some(e.t_max_error_s)));
+            if worst.as_ref().is_none_or(|b| b.metric_error < row.metric_error) {
+                worst = Some(row);
+            }
+        }
+        rows.extend(worst);
+    }
+    for w in Wheel::ALL {
+        let i = w.index();
+        let travel = |tr: &Trace| series(tr, &|s| s.travel_m[i]);
+        if scenario.wants(Quantity::PeakTravel) {
+            let peak = |x: Vec<f64>| x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let mut row = Row::new(Quantity::PeakTravel, peak(travel(a)), twin.map(|tb| peak(travel(tb))));
+            row.tire = Some(w);
+            rows.push(row);
+        }
+        if scenario.wants(Quantity::RmsTravel) {
+            let mut row = Row::new(Quantity::RmsTravel, rms(&travel(a)), twin.map(|tb| rms(&travel(tb))));
             row.tire = Some(w);
             rows.push(row);
         }

@@ -65,6 +65,41 @@ pub fn matrix_pencil(
     n_modes: usize,
     with_offset: bool,
 ) -> Result<Vec<IdentifiedMode>, IdentifyError> {
+    let lambdas = pencil_eigenvalues(channels, dt_s, decimate, n_modes, with_offset)?;
+    let mut modes: Vec<IdentifiedMode> = lambdas
+        .iter()
+        .filter(|lambda| lambda.im > 0.0)
+        .map(|lambda| {
+            let omega_n = lambda.norm();
+            IdentifiedMode {
+                omega_n_rad_s: omega_n,
+                omega_d_rad_s: lambda.im,
+                zeta: -lambda.re / omega_n,
+            }
+        })
+        .collect();
+    if modes.len() < n_modes {
+        return Err(IdentifyError::ModesMissing {
+            wanted: n_modes,
+            found: modes.len(),
+        });
+    }
+    modes.sort_by(|a, b| a.omega_n_rad_s.total_cmp(&b.omega_n_rad_s));
+    Ok(modes)
+}
+
+/// The continuous-time eigenvalues lambda = ln(z) / dt of the matrix pencil of `channels`, for a
+/// model of `n_modes` modes (2 n_modes exponentials, each oscillating mode a conjugate pair and each
+/// overdamped one two real exponentials) and an offset when `with_offset` (see [`matrix_pencil`]).
+/// A real z gives a real lambda (Im exactly 0 from the real Schur form, or pi / dt for a negative
+/// z, which no sampled decay gives).
+pub fn pencil_eigenvalues(
+    channels: &[Vec<f64>],
+    dt_s: f64,
+    decimate: usize,
+    n_modes: usize,
+    with_offset: bool,
+) -> Result<Vec<Complex<f64>>, IdentifyError> {
     let decimate = decimate.max(1);
     let data: Vec<Vec<f64>> = channels
         .iter()
@@ -119,28 +154,10 @@ pub fn matrix_pencil(
     let qt_v2 = qr.q().transpose() * v2;
     let a = qr.r().solve_upper_triangular(&qt_v2).expect("V1 has full column rank");
     let eig = a.complex_eigenvalues();
-    let mut modes: Vec<IdentifiedMode> = eig
+    Ok(eig
         .iter()
-        .filter_map(|z: &Complex<f64>| {
-            let lambda = Complex::new(z.norm().ln(), z.arg()) / dt;
-            (lambda.im > 0.0).then(|| {
-                let omega_n = lambda.norm();
-                IdentifiedMode {
-                    omega_n_rad_s: omega_n,
-                    omega_d_rad_s: lambda.im,
-                    zeta: -lambda.re / omega_n,
-                }
-            })
-        })
-        .collect();
-    if modes.len() < n_modes {
-        return Err(IdentifyError::ModesMissing {
-            wanted: n_modes,
-            found: modes.len(),
-        });
-    }
-    modes.sort_by(|a, b| a.omega_n_rad_s.total_cmp(&b.omega_n_rad_s));
-    Ok(modes)
+        .map(|z: &Complex<f64>| Complex::new(z.norm().ln(), z.arg()) / dt)
+        .collect())
 }
 
 /// How far a pulsation is from a reference, on a log scale: |ln(omega / reference)|. Both pairings

@@ -24,10 +24,10 @@ use std::sync::Arc;
 
 use ridecheck_assumptions::{Assumption, ScenarioError, Thresholds};
 use ridecheck_machine::Trace;
-use ridecheck_model::{ModelError, Modes};
+use ridecheck_model::{ModelError, Modes, SevenDofModes};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun};
 
-use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil};
+use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil, pencil_eigenvalues};
 use crate::scenario::{Case, Scenario};
 
 pub use budget::Limits;
@@ -158,6 +158,12 @@ pub struct CaseResult {
     /// The twin's modes identified from its free response, in the order heave, pitch, roll
     /// (labelled by the nearest analytic pulsation), when the scenario asks for modes.
     pub identified: Option<Result<[IdentifiedMode; 3], IdentifyError>>,
+    /// The full modes of a machine with an axle suspension (body and wheel-hop, `docs/seven-dof.md`);
+    /// `modes` then holds its body modes.
+    pub seven_dof: Option<SevenDofModes>,
+    /// The twin's wheel-hop modes identified with its body modes, in
+    /// [`ridecheck_machine::HopPattern::ALL`] order (a machine with an axle suspension).
+    pub identified_hop: Option<[IdentifiedMode; 4]>,
     /// Verdicts of the assumption checks ([`ridecheck_assumptions::check_scenario`]) for
     /// single-run scenarios, when thresholds were given.
     pub assumptions: Vec<Assumption>,
@@ -218,6 +224,83 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
     Ok([found[idx[0]], found[idx[1]], found[idx[2]]])
 }
 
+/// The twin's modes of a machine with an axle suspension from its free response, as a black box:
+/// the matrix pencil on the seven coordinates (z, th1, th2 and the four wheels' heights). The
+/// oscillating modes are labelled by the one-to-one pairing with the analytic |lambda| that is
+/// nearest on a log scale; an analytic mode that is overdamped (the body's pitch and roll can be,
+/// `docs/seven-dof.md`) is matched by the two real decays of the pencil nearest its own real
+/// eigenvalues l_a, l_b = -omega_n (zeta -+ sqrt(zeta^2 - 1)), and reported as the model reports
+/// it: omega_n = sqrt(l_a l_b), zeta = -(l_a + l_b) / (2 omega_n), omega_d = 0. Returns the body
+/// modes (heave, pitch, roll) and the wheel-hop modes in [`ridecheck_machine::HopPattern::ALL`]
+/// order.
+pub fn identify_twin_seven_dof(
+    trace: &Trace,
+    dt_s: f64,
+    reference: &SevenDofModes,
+) -> Result<([IdentifiedMode; 3], [IdentifiedMode; 4]), IdentifyError> {
+    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
+    channels.extend((0..4).map(|w| trace.wheels.iter().map(|s| s.z_m[w]).collect::<Vec<f64>>()));
+    let decimate = ((IDENTIFY_DT_S / dt_s).round() as usize).max(1);
+    let lambdas = pencil_eigenvalues(&channels, dt_s, decimate, 7, true)?;
+    let refs: Vec<_> = reference.damped_body.iter().chain(&reference.damped_hop).collect();
+    let oscillating: Vec<IdentifiedMode> = lambdas
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .map(|l| IdentifiedMode {
+            omega_n_rad_s: l.norm(),
+            omega_d_rad_s: l.im,
+            zeta: -l.re / l.norm(),
+        })
+        .collect();
+    let osc_refs: Vec<usize> = (0..7).filter(|&k| refs[k].omega_d_rad_s > 0.0).collect();
+    let missing = |found: usize| IdentifyError::ModesMissing { wanted: 7, found };
+    if oscillating.len() < osc_refs.len() {
+        return Err(missing(oscillating.len()));
+    }
+    let pairing = match_to_reference(
+        &oscillating,
+        &osc_refs.iter().map(|&k| refs[k].omega_n_rad_s).collect::<Vec<f64>>(),
+    );
+    let mut out: Vec<Option<IdentifiedMode>> = vec![None; 7];
+    for (j, &k) in osc_refs.iter().enumerate() {
+        out[k] = Some(oscillating[pairing[j]]);
+    }
+    // Real decays, without the offset's (|lambda| far below every mode's).
+    let slowest = refs.iter().map(|d| d.omega_n_rad_s).fold(f64::INFINITY, f64::min);
+    let mut reals: Vec<f64> = lambdas
+        .iter()
+        .filter(|l| l.im == 0.0 && l.re < -OFFSET_DECAY_SHARE * slowest)
+        .map(|l| l.re)
+        .collect();
+    for k in (0..7).filter(|&k| refs[k].omega_d_rad_s == 0.0) {
+        let (w, z) = (refs[k].omega_n_rad_s, refs[k].zeta);
+        let root = (z * z - 1.0).max(0.0).sqrt();
+        let mut pair = Vec::with_capacity(2);
+        for target in [-w * (z - root), -w * (z + root)] {
+            let nearest = reals
+                .iter()
+                .enumerate()
+                .min_by(|a, b| (a.1 / target).ln().abs().total_cmp(&(b.1 / target).ln().abs()))
+                .map(|(i, _)| i)
+                .ok_or_else(|| missing(7 - out.iter().filter(|m| m.is_none()).count()))?;
+            pair.push(reals.remove(nearest));
+        }
+        let omega_n = (pair[0] * pair[1]).sqrt();
+        out[k] = Some(IdentifiedMode {
+            omega_n_rad_s: omega_n,
+            omega_d_rad_s: 0.0,
+            zeta: -(pair[0] + pair[1]) / (2.0 * omega_n),
+        });
+    }
+    let mode = |k: usize| out[k].expect("every reference mode is matched");
+    Ok((std::array::from_fn(mode), std::array::from_fn(|i| mode(3 + i))))
+}
+
+/// A real decay of the pencil slower than this share of the slowest mode's omega_n is the offset
+/// term's (z = 1, lambda = 0 up to round-off), not a mode's: an overdamped mode's slower decay is
+/// omega_n (zeta - sqrt(zeta^2 - 1)) >= omega_n / (2 zeta), 1e-2 allows zeta up to 50.
+const OFFSET_DECAY_SHARE: f64 = 1e-2;
+
 /// Progress of a run: jobs done, jobs in all, and the label of the job just finished (scenario and
 /// job, e.g. `bump-front-right: unilateral twin`).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize, &str) + Sync);
@@ -260,6 +343,40 @@ mod tests {
             }
         }
     }
+
+    /// The exact 7-DOF response of the axle-suspension machine file (pitch overdamped, four
+    /// wheel-hop modes within 1% of each other) gives back every analytic mode.
+    #[test]
+    fn recovers_the_body_and_wheel_hop_modes_of_the_axle_suspension_machine() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let m = Machine::load(&root.join("validation/machines/mmt45-axle-suspension.toml")).unwrap();
+        let initial = InitialState {
+            qd: [0.1, 0.1, 0.1],
+            wheel_qd_m_s: [0.3, -0.1, 0.2, 0.05],
+            ..InitialState::REST
+        };
+        let dt = 1e-3;
+        let trace = response(&m, Variant::Derived, &Terrain::Flat, initial, 3.0, dt);
+        let reference = ridecheck_model::try_machine_modes(&m).unwrap().seven_dof.unwrap();
+        assert!(
+            reference.damped_body.iter().any(|d| d.omega_d_rad_s == 0.0),
+            "the file's pitch is overdamped: the test covers that path"
+        );
+        let (body, hop) = identify_twin_seven_dof(&trace, dt, &reference).unwrap();
+        let expected = reference.damped_body.iter().chain(&reference.damped_hop);
+        for (k, (f, d)) in body.iter().chain(&hop).zip(expected).enumerate() {
+            let ew = (f.omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
+            let ez = (f.zeta - d.zeta).abs() / d.zeta;
+            assert!(
+                ew < SEVEN_DOF_EXACT_RELATIVE_TOL && ez < SEVEN_DOF_EXACT_RELATIVE_TOL,
+                "mode {k}: found {f:?}, expected {d:?} ({ew:e}, {ez:e})"
+            );
+        }
+    }
+
+    /// Seven modes from seven channels of an exact response, the hop modes 1% apart and decayed
+    /// within 0.4 s of a 3 s record: the pencil's conditioning, still far below the twin's checks.
+    const SEVEN_DOF_EXACT_RELATIVE_TOL: f64 = 1e-5;
 
     #[test]
     fn the_queue_runs_the_plan_as_one_case_after_the_other_would() {

@@ -37,13 +37,15 @@ impl SevenDofState {
         qd: [0.0; 7],
     };
 
-    /// The body's q(0), q'(0) from `initial` with every wheel at rest at its static position
-    /// (z_w = 0, z_w' = 0): the convention of the ordinary response of a machine with an axle
-    /// suspension ([`crate::try_response_every`]), and of the twin's.
+    /// The body's q(0), q'(0) and the wheels' z_w(0), z_w'(0) from `initial` (the wheels at rest at
+    /// their static position unless it says otherwise): the initial state of the ordinary response
+    /// of a machine with an axle suspension ([`crate::try_response_every`]), and of the twin's.
     pub fn from_body(initial: InitialState) -> SevenDofState {
         let mut state = SevenDofState::REST;
         state.q[..3].copy_from_slice(&initial.q);
         state.qd[..3].copy_from_slice(&initial.qd);
+        state.q[3..].copy_from_slice(&initial.wheel_q_m);
+        state.qd[3..].copy_from_slice(&initial.wheel_qd_m_s);
         state
     }
 }

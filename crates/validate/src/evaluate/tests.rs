@@ -81,6 +81,8 @@ fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
                     crests,
                 }),
                 identified,
+                seven_dof: None,
+                identified_hop: None,
                 assumptions: Vec::new(),
                 unilateral: None,
                 spectral: None,

@@ -40,6 +40,15 @@ pub fn machine_json(m: &Machine) -> Value {
         "seat".into(),
         json!({"x_m": m.seat.x_m, "y_m": m.seat.y_m, "z_m": m.seat.z_m, "from_file": m.seat_from_file}),
     );
+    let axle = |a: &ridecheck_machine::AxleSuspension| json!({"m_u_kg": a.m_u_kg, "k_s_n_m": a.k_s_n_m, "c_s_n_s_m": a.c_s_n_s_m, "travel_m": a.travel_m});
+    map.insert(
+        "suspension".into(),
+        json!(
+            m.suspension
+                .as_ref()
+                .map(|s| json!({"front": axle(&s.front), "rear": axle(&s.rear)}))
+        ),
+    );
     map.insert(
         "assumed".into(),
         json!(
@@ -183,7 +192,8 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
                 "case": c.case.case,
                 "parameter": c.case.parameter.as_ref().map(parameter_json),
                 "terrain": c.case.terrain.describe(),
-                "initial": {"q": c.case.initial.q, "qd": c.case.initial.qd},
+                "initial": {"q": c.case.initial.q, "qd": c.case.initial.qd, "wheel_q_m": c.case.initial.wheel_q_m, "wheel_qd_m_s": c.case.initial.wheel_qd_m_s},
+                "seven_dof_modes": c.seven_dof.as_ref().map(|m| seven_dof_modes_json(m, c.identified_hop.as_ref())),
                 "duration_s": c.case.duration_s,
                 "twin": c.twin.is_some(),
                 "field_error": c.twin.as_ref().map(|t| json!({
@@ -235,5 +245,37 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
         "summary": {"checks": checks.len(), "failed": failed, "pass": failed == 0 && reports.iter().all(ScenarioReport::validated)},
         "checks": checks,
         "assumptions": assumptions,
+    })
+}
+
+/// The body and wheel-hop modes of a machine with an axle suspension (`docs/seven-dof.md`), with the
+/// twin's identified wheel-hop modes.
+fn seven_dof_modes_json(
+    m: &ridecheck_model::SevenDofModes,
+    twin_hop: Option<&[crate::identify::IdentifiedMode; 4]>,
+) -> Value {
+    let mode = |u: &ridecheck_model::SevenDofMode, d: &ridecheck_model::SevenDofDampedMode| {
+        json!({
+            "p_rad_s": u.p_rad_s,
+            "p_hz": u.frequency_hz(),
+            "omega_n_rad_s": d.omega_n_rad_s,
+            "omega_d_rad_s": d.omega_d_rad_s,
+            "zeta": d.zeta,
+            "body_share": d.body_share,
+            "shape": u.shape,
+        })
+    };
+    json!({
+        "body": ridecheck_machine::Coord::ALL.iter().enumerate().map(|(i, c)| {
+            let mut v = mode(&m.body[i], &m.damped_body[i]);
+            v["mode"] = json!(c.name());
+            v
+        }).collect::<Vec<_>>(),
+        "hop": ridecheck_machine::HopPattern::ALL.iter().enumerate().map(|(k, h)| {
+            let mut v = mode(&m.hop[k], &m.damped_hop[k]);
+            v["mode"] = json!(h.name());
+            v["twin"] = json!(twin_hop.map(|t| json!({"omega_n_rad_s": t[k].omega_n_rad_s, "omega_d_rad_s": t[k].omega_d_rad_s, "zeta": t[k].zeta})));
+            v
+        }).collect::<Vec<_>>(),
     })
 }

@@ -138,6 +138,14 @@ pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     let ident = c.identified.as_ref().and_then(|i| i.as_ref().ok());
+    // The printed eq. (7) is the paper's 3-DOF machine: no column for one with a suspension.
+    let printed = |p: f64| {
+        if c.seven_dof.is_none() {
+            num(p)
+        } else {
+            "–".to_string()
+        }
+    };
     for coord in Coord::ALL {
         let i = coord.index();
         let u = c.modes.undamped[i];
@@ -150,8 +158,8 @@ pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
             coord.name(),
             num(u.p_rad_s),
             num(u.p_rad_s / tau),
-            num(p.p_rad_s),
-            num(p.p_rad_s / tau),
+            printed(p.p_rad_s),
+            printed(p.p_rad_s / tau),
             num(d.omega_d_rad_s),
             num(d.omega_d_rad_s / tau),
             num(d.zeta),
@@ -159,6 +167,27 @@ pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
             opt(t.map(|m| m.omega_d_rad_s)),
             opt(t.map(|m| m.zeta)),
         );
+    }
+    // The wheel-hop modes of a machine with an axle suspension (docs/seven-dof.md).
+    if let Some(seven) = &c.seven_dof {
+        for (k, pattern) in ridecheck_machine::HopPattern::ALL.into_iter().enumerate() {
+            let u = seven.hop[k];
+            let d = seven.damped_hop[k];
+            let t = c.identified_hop.map(|m| m[k]);
+            let _ = writeln!(
+                s,
+                "| wheel hop ({}) | {} | {} | – | – | {} | {} | {} | {} | {} | {} |",
+                pattern.name(),
+                num(u.p_rad_s),
+                num(u.p_rad_s / tau),
+                num(d.omega_d_rad_s),
+                num(d.omega_d_rad_s / tau),
+                num(d.zeta),
+                opt(t.map(|m| m.omega_n_rad_s)),
+                opt(t.map(|m| m.omega_d_rad_s)),
+                opt(t.map(|m| m.zeta)),
+            );
+        }
     }
     if let Some(Err(e)) = &c.identified {
         let _ = writeln!(s, "\nidentification of the twin's modes failed: {e}");

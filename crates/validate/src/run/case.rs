@@ -3,12 +3,14 @@
 
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
 use ridecheck_machine::{Model, QuantityGroup, Trace};
-use ridecheck_model::{Matrices, ModelError, Modes, Variant, try_modes, try_response_every};
+use ridecheck_model::{
+    Matrices, ModelError, Modes, SevenDofModes, Variant, try_machine_modes, try_modes, try_response_every,
+};
 use ridecheck_twin::{TwinRun, simulate};
 
 use crate::run::grid::{align, pick};
 use crate::run::plan::{JobKind, checks_assumptions};
-use crate::run::{CaseResult, RunError, RunOptions, identify_twin, twin_config};
+use crate::run::{CaseResult, RunError, RunOptions, identify_twin, identify_twin_seven_dof, twin_config};
 use crate::scenario::{Case, Scenario};
 
 /// The analytic model on one case: the modes of both matrix variants and the response.
@@ -18,6 +20,9 @@ pub(crate) struct AnalyticRun {
     modes: Modes,
     /// Modes of the matrices as printed in eq. (7).
     printed_modes: Modes,
+    /// The body and wheel-hop modes of a machine with an axle suspension (`modes` holds its body
+    /// modes).
+    seven_dof: Option<SevenDofModes>,
     /// The response on the twin's output grid (before alignment).
     trace: Trace,
 }
@@ -66,9 +71,13 @@ pub(crate) fn run_job(
                 config.sample_every,
             )
             .map_err(model_error)?;
+            let modes = try_machine_modes(m).map_err(model_error)?;
             Ok(JobOutput::Analytic(Box::new(AnalyticRun {
-                modes: try_modes(&Matrices::new(m, Variant::Derived)).map_err(model_error)?,
+                modes: modes.body,
+                // The paper's printed eq. (7) concerns the body on its tires (the rigid limit of a
+                // machine with an axle suspension: `docs/seven-dof.md`).
                 printed_modes: try_modes(&Matrices::new(m, Variant::PrintedEq7)).map_err(model_error)?,
+                seven_dof: modes.seven_dof,
                 trace,
             })))
         }
@@ -124,10 +133,12 @@ pub(crate) fn assemble(
     let AnalyticRun {
         modes: derived,
         printed_modes,
+        seven_dof,
         trace: mut analytic,
     } = outputs.analytic.expect("every case has an analytic job");
     let mut twin = outputs.twin;
     let mut identified = None;
+    let mut identified_hop = None;
     if let Some(run) = &mut twin {
         let (a, b, kept) = align(&analytic, &run.trace, output_dt_s, &scenario.name)?;
         analytic = a;
@@ -139,7 +150,13 @@ pub(crate) fn assemble(
             pick(&mut run.scene.wheels_m, &kept);
         }
         if scenario.wants_modes() {
-            identified = Some(identify_twin(&run.trace, output_dt_s, &derived));
+            identified = Some(match &seven_dof {
+                Some(reference) => identify_twin_seven_dof(&run.trace, output_dt_s, reference).map(|(body, hop)| {
+                    identified_hop = Some(hop);
+                    body
+                }),
+                None => identify_twin(&run.trace, output_dt_s, &derived),
+            });
         }
     }
     // The unilateral run is on the twin's grid; align it with the analytic one as the twin is.
@@ -262,6 +279,8 @@ pub(crate) fn assemble(
         analytic,
         twin,
         identified,
+        seven_dof,
+        identified_hop,
         assumptions,
         unilateral,
         spectral,

@@ -17,7 +17,7 @@
 use std::path::PathBuf;
 
 use ridecheck_machine::{Machine, NUMERIC_KEYS};
-use ridecheck_model::{Matrices, ModelError, Variant, check_matrices, check_step, try_modes};
+use ridecheck_model::{Matrices, ModelError, Variant, check_matrices, try_modes};
 use ridecheck_twin::check_run;
 
 use crate::run::budget::{Budget, case_label, check_budget};
@@ -130,8 +130,9 @@ fn check_spectral_window(scenario: &Scenario, case: &Case, options: &RunOptions)
     if !wants {
         return Ok(());
     }
-    let modes = ridecheck_model::try_modes(&Matrices::new(&case.machine, Variant::Derived))
-        .map_err(|e| model_refusal(scenario, case, &e))?;
+    let modes = ridecheck_model::try_machine_modes(&case.machine)
+        .map_err(|e| model_refusal(scenario, case, &e))?
+        .body;
     let config = twin_config(scenario, options);
     let output_dt_s = config.dt_s * config.sample_every as f64;
     let t0 = crate::spectral::window_start_s(&case.machine, &case.terrain_spec, &modes);
@@ -184,7 +185,8 @@ fn check_model(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result
     for variant in Variant::ALL {
         check_matrices(&Matrices::new(&case.machine, variant)).map_err(|e| model_refusal(scenario, case, &e))?;
     }
-    check_step(&Matrices::new(&case.machine, Variant::Derived), config.dt_s)
+    // The machine's own model: the 7-DOF exponential on a machine with an axle suspension.
+    ridecheck_model::check_machine_step(&case.machine, Variant::Derived, config.dt_s)
         .map_err(|e| model_refusal(scenario, case, &e))
 }
 
@@ -201,8 +203,9 @@ fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions)
         })?;
     }
     if scenario.wants_modes() && case.twin {
-        let modes = try_modes(&Matrices::new(&case.machine, Variant::Derived))
-            .map_err(|e| model_refusal(scenario, case, &e))?;
+        let modes = ridecheck_model::try_machine_modes(&case.machine)
+            .map_err(|e| model_refusal(scenario, case, &e))?
+            .body;
         let slowest = modes
             .undamped
             .iter()

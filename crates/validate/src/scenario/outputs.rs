@@ -79,6 +79,18 @@ pub(super) fn check_runs_give_outputs(
     sweep: Option<&Sweep>,
     cases: &[Case],
 ) -> Result<(), LoadError> {
+    if let Some(q) = outputs.iter().find(|q| q.needs_wheels()) {
+        for c in cases {
+            if c.machine.suspension.is_none() {
+                return Err(t.error(
+                    "outputs",
+                    format!(
+                        "{q} needs the wheels of an axle suspension; the machine has no [suspension] (its tires sit at the body's corners)"
+                    ),
+                ));
+            }
+        }
+    }
     let wants_modes = wants_group(outputs, QuantityGroup::Mode);
     if wants_modes {
         for c in cases {
@@ -92,6 +104,15 @@ pub(super) fn check_runs_give_outputs(
                 return Err(t.error(
                     "initial",
                     "mode quantities need every coordinate excited (a nonzero q or qd for each)",
+                ));
+            }
+            // The twin's modes of a machine with an axle suspension are identified from all seven
+            // coordinates, and the body's motion never reaches the wheels' warp
+            // (docs/seven-dof.md): a free response that shows every mode starts the wheels too.
+            if c.machine.suspension.is_some() && !c.initial.moves_wheels() {
+                return Err(t.error(
+                    "initial",
+                    "mode quantities of a machine with an axle suspension need the wheels excited (wheel_q_m or wheel_qd_m_s): the body's motion alone never excites the warp hop",
                 ));
             }
         }
