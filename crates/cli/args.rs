@@ -58,7 +58,9 @@ pub enum Command {
 #[derive(Debug, clap::Args)]
 pub struct Options {
     /// Run the scenarios on this machine file instead of the one each scenario names (the
-    /// scenarios' machine overrides still apply).
+    /// scenarios' machine overrides still apply). With --all, only the scenarios written for a
+    /// machine of its kind run (with or without an axle suspension, `[suspension]`); the others
+    /// are skipped and named.
     #[arg(long, value_name = "FILE", global = true)]
     pub machine: Option<PathBuf>,
 

@@ -131,7 +131,29 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     if assumptions_only && o.no_assumptions {
         bail!("`validate assumptions` and --no-assumptions contradict each other");
     }
-    let files = scenario_files(args)?;
+    let mut files = scenario_files(args)?;
+    // Every file of the folder on one machine: only the scenarios written for its kind of machine.
+    if let (true, Some(path)) = (args.all || args.list || args.command.is_some(), &o.machine) {
+        let (same, other) = scenario::split_by_machine_kind(&files, &Machine::load(path)?)?;
+        if !other.is_empty() {
+            let names: Vec<String> = other
+                .iter()
+                .filter_map(|f| f.file_stem().map(|s| s.to_string_lossy().into_owned()))
+                .collect();
+            eprintln!(
+                "validate: --machine {}: skipping {} scenarios written for a machine {} an axle suspension: {}",
+                path.display(),
+                other.len(),
+                if Machine::load(path)?.suspension.is_some() {
+                    "without"
+                } else {
+                    "with"
+                },
+                names.join(", ")
+            );
+        }
+        files = same;
+    }
     let scenarios = ridecheck_validate::load_all(&files, o.machine.as_deref())?;
     if args.list {
         let mut out = String::new();

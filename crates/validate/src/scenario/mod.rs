@@ -262,6 +262,24 @@ pub fn list_dir(dir: &Path) -> Result<Vec<PathBuf>, LoadError> {
     Ok(files)
 }
 
+/// Of the scenario files `files`, those written for a machine of the same kind as `machine` (with
+/// or without an axle suspension, `[suspension]`), and the others: `--all --machine FILE` runs the
+/// first on FILE and skips the second (the axle-suspension scenarios start the wheels or report
+/// their quantities, which a machine without wheels cannot; the paper's scenarios are validated on
+/// machines without a suspension).
+pub fn split_by_machine_kind(files: &[PathBuf], machine: &Machine) -> Result<(Vec<PathBuf>, Vec<PathBuf>), LoadError> {
+    let mut same = Vec::new();
+    let mut other = Vec::new();
+    for f in files {
+        if pipeline::names_suspended_machine(f)? == machine.suspension.is_some() {
+            same.push(f.clone());
+        } else {
+            other.push(f.clone());
+        }
+    }
+    Ok((same, other))
+}
+
 /// Loads a scenario file. `machine_override` replaces the machine file the scenario names.
 pub fn load(path: &Path, machine_override: Option<&Path>) -> Result<Scenario, LoadError> {
     pipeline::load_depth(path, machine_override, 0)

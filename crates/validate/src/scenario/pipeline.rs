@@ -34,6 +34,15 @@ const TOP_LEVEL_KEYS: [&str; 20] = [
 ];
 
 /// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
+/// Whether the machine file scenario `path` names itself (not `--machine`) has an axle suspension:
+/// the kind of machine the scenario was written for.
+pub(super) fn names_suspended_machine(path: &Path) -> Result<bool, LoadError> {
+    let mut t = toml_table::read_file(path)?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let (_, machine) = read_machine(&mut t, dir, None)?;
+    Ok(machine.suspension.is_some())
+}
+
 pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: usize) -> Result<Scenario, LoadError> {
     let mut t = toml_table::read_file(path)?;
     t.declare(&TOP_LEVEL_KEYS);
