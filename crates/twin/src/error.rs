@@ -5,13 +5,16 @@ use thiserror::Error;
 /// Why a twin run was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TwinError {
-    /// The time step is too large for the stiffest mode (see [`MAX_P_H`](crate::MAX_P_H)).
+    /// The time step (`dt_s`, with `substeps`) is too large for the stiffest mode (see
+    /// [`MAX_P_H`](crate::MAX_P_H)).
     #[error(
-        "time step dt = {dt_s} s ({substeps} substeps) is too large: p_max h = {p_h:.3} for p_max = {p_max_rad_s:.1} rad/s, the stable limit used is {limit}"
+        "time step `dt_s` = {dt_s} s ({substeps} substeps) is too large for {mode}: p_max h = {p_h:.3} for p_max = {p_max_rad_s:.1} rad/s, the stable limit used is {limit}"
     )]
     StepTooLarge {
         /// Requested step, s.
         dt_s: f64,
+        /// The mode whose pulsation bounds the step, in words.
+        mode: &'static str,
         /// Substeps.
         substeps: usize,
         /// Stiffest undamped pulsation, rad/s.

@@ -1,7 +1,8 @@
 //! Refuses a run before any world is built: impossible machine values, settings, initial state or
 //! terrain ([`TwinError::InvalidConfig`], naming the key), a stiffness about rest beyond what the
 //! eigen solver can take ([`MAX_STIFFNESS_RATE`]), a step too large for the stiffest mode
-//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`]) and a heightfield beyond its limit; cheap checks
+//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`]; for a machine with an axle suspension the 7-DOF
+//! twin's, the wheel hop) and a heightfield beyond its limit; cheap checks
 //! only, in that order, so that none of them hangs or panics on any finite input ([`check_run`]).
 
 use ridecheck_machine::{InitialState, Machine, Terrain};
@@ -9,6 +10,7 @@ use ridecheck_machine::{InitialState, Machine, Terrain};
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
 use crate::field::field_samples;
+use crate::seven_dof::check::check_suspension;
 use crate::stability::{MAX_P_H, p_max_rad_s, stiffness_matrix};
 
 /// Largest magnitude of an entry of M^-1/2 K M^-1/2 (s^-2) that [`p_max_rad_s`] gives to the
@@ -105,16 +107,22 @@ pub fn check_run(
             ),
         ));
     }
-    let p_max = p_max_rad_s(machine);
-    let p_h = p_max * config.substep_s();
-    if !p_h.is_finite() || p_h > MAX_P_H {
-        return Err(TwinError::StepTooLarge {
-            dt_s: config.dt_s,
-            substeps: config.substeps,
-            p_max_rad_s: p_max,
-            p_h,
-            limit: MAX_P_H,
-        });
+    if let Some(suspension) = &machine.suspension {
+        // The 7-DOF twin: its own step limit (the wheel hop) and wheel inertia.
+        check_suspension(machine, suspension, config)?;
+    } else {
+        let p_max = p_max_rad_s(machine);
+        let p_h = p_max * config.substep_s();
+        if !p_h.is_finite() || p_h > MAX_P_H {
+            return Err(TwinError::StepTooLarge {
+                dt_s: config.dt_s,
+                mode: "the stiffest mode of the body on its tires",
+                substeps: config.substeps,
+                p_max_rad_s: p_max,
+                p_h,
+                limit: MAX_P_H,
+            });
+        }
     }
     let samples = field_samples(machine, terrain, duration_s, config.heightfield_cell_m);
     if samples > config.max_field_samples {

@@ -1,7 +1,8 @@
 //! `ridecheck_twin`: the machine as a rapier3d (f64) rigid body on four spring-damper joints over a
 //! parry3d heightfield. Never depends on the analytic model.
 //!
-//! [`simulate`] builds the world from a [`Machine`](ridecheck_machine::Machine) and a
+//! [`simulate`] builds the world (the 7-DOF twin of [`seven_dof`] when the machine has an axle
+//! suspension) from a [`Machine`](ridecheck_machine::Machine) and a
 //! [`Terrain`](ridecheck_machine::Terrain), lets rapier step it and returns the response as the same
 //! [`Trace`](ridecheck_machine::Trace) the analytic model produces, plus a
 //! [`Scene`](ridecheck_machine::Scene) and the [`HeightGrid`](ridecheck_machine::HeightGrid) for 3-D
@@ -52,7 +53,9 @@
 //!   [`TwinRun`]);
 //! - `error`: why a run is refused ([`TwinError`]);
 //! - [`seven_dof`]: the 7-DOF twin of a machine with an axle suspension (chassis, four dynamic
-//!   wheels on prismatic suspension joints, tires to the road), [`simulate_seven_dof`].
+//!   wheels on prismatic suspension joints with bump stops, linear or unilateral tires to the
+//!   road), [`simulate_seven_dof`]; [`simulate`] and [`check_run`] use it for every machine with
+//!   a suspension.
 
 #![deny(missing_docs)]
 

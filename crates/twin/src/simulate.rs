@@ -1,18 +1,21 @@
-//! A whole run: [`simulate`] builds the [`Twin`], steps it for the duration and collects the
+//! A whole run: [`simulate`] builds the world of the machine (the 3-DOF [`Twin`], or the 7-DOF
+//! twin when the machine has an axle suspension), steps it for the duration and collects the
 //! samples into the same [`Trace`] the analytic model produces (q'' by central differences of q'
 //! over the two steps around each sample; the seat's acceleration by the same differences of its
-//! world velocity, in the body's axes), with the [`Scene`] and the heightfield for 3-D views,
-//! and the crests of q, q'' and the tire forces over every step ([`TraceCrests`]), which the trace
-//! (every `sample_every`-th step) would miss.
+//! world velocity, in the body's axes; the wheels' z'' the same way), with the [`Scene`] and the
+//! heightfield for 3-D views, and the crests of q, q'' and the tire forces over every step
+//! ([`TraceCrests`]), which the trace (every `sample_every`-th step) would miss. One loop
+//! ([`collect`]) serves both worlds through [`SteppedWorld`].
 
 use ridecheck_machine::{
-    BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests,
+    BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample,
 };
 
 use crate::config::TwinConfig;
 use crate::error::TwinError;
-use crate::field::FieldError;
-use crate::world::Twin;
+use crate::field::{FieldError, RoadField};
+use crate::seven_dof::{SevenDofInitial, run_seven_dof};
+use crate::world::{Twin, TwinSample};
 
 /// The result of a twin run.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +37,14 @@ pub struct TwinRun {
 
 /// Runs the twin for `duration_s` from `initial` (about static equilibrium).
 ///
+/// A machine with an axle suspension (`machine.suspension`) runs on the 7-DOF twin
+/// ([`crate::seven_dof`]) and gives the same trace, in the terms `Trace` defines for such a machine:
+/// q, q', q'' are the body's; `road_m`, `deflection_m` (z_w - road) and `tire_force_n` (the tire's
+/// total force on its wheel) belong to the tire under each wheel; `trace.wheels` holds the wheels
+/// and `scene.wheels_m` their centres. Its initial state is the body's `initial` with every wheel
+/// at rest in its static position (z_w = 0, z_w' = 0), the convention the analytic 7-DOF model
+/// uses for an [`InitialState`].
+///
 /// The seat's acceleration (`Trace::seat_accel_m_s2`) is its exact rigid-body kinematics: the
 /// seat point's world velocity v_c + omega x (R r) ([`TwinSample::seat_velocity_m_s`]) differenced
 /// like q' for q'' (central over the two steps around the sample, forward at the first sample,
@@ -49,93 +60,209 @@ pub fn simulate(
     duration_s: f64,
     config: &TwinConfig,
 ) -> Result<TwinRun, TwinError> {
+    if machine.suspension.is_some() {
+        return run_seven_dof(
+            machine,
+            terrain,
+            SevenDofInitial::with_wheels_at_rest(initial),
+            duration_s,
+            config,
+            None,
+        );
+    }
     let mut twin = Twin::new(machine, terrain, initial, duration_s, config)?;
-    let n_steps = twin.n_steps();
+    collect(&mut twin, machine, config)
+}
+
+/// The wheels of a 7-DOF world at one instant, as [`collect`] reads them.
+pub(crate) struct WheelRead {
+    /// Wheel centre heights above their static position, m.
+    pub z_m: [f64; 4],
+    /// Their rates, m/s.
+    pub zd_m_s: [f64; 4],
+    /// Suspension travel, m.
+    pub travel_m: [f64; 4],
+    /// Suspension and actuator force on each corner, static load included, N.
+    pub suspension_force_n: [f64; 4],
+    /// Actuator forces held from now on, N.
+    pub actuator_n: [f64; 4],
+    /// Wheel centres (world), m.
+    pub wheels_m: [[f64; 3]; 4],
+}
+
+/// A world that [`collect`] can step and read.
+pub(crate) trait SteppedWorld {
+    /// Number of steps of the run.
+    fn n_steps(&self) -> usize;
+    /// One step.
+    fn step(&mut self);
+    /// Called at step `n` (after it was taken) before the state is read: the inputs held from now on.
+    fn before_sample(&mut self, _n: usize) -> Result<(), TwinError> {
+        Ok(())
+    }
+    /// The state now, and the wheels if the world has them.
+    fn read(&self) -> (TwinSample, Option<WheelRead>);
+    /// The road field.
+    fn field(&self) -> &RoadField;
+    /// The field error so far.
+    fn field_error(&self) -> FieldError;
+}
+
+impl SteppedWorld for Twin {
+    fn n_steps(&self) -> usize {
+        Twin::n_steps(self)
+    }
+    fn step(&mut self) {
+        Twin::step(self);
+    }
+    fn read(&self) -> (TwinSample, Option<WheelRead>) {
+        (self.sample(), None)
+    }
+    fn field(&self) -> &RoadField {
+        Twin::field(self)
+    }
+    fn field_error(&self) -> FieldError {
+        Twin::field_error(self)
+    }
+}
+
+/// The rates that are differenced for the accelerations: q' (3), the seat's world velocity (3),
+/// the wheels' z' (4, zero without wheels).
+const RATES: usize = 10;
+
+/// The differenced rates of one step ([`rates`]).
+type Rates = [f64; RATES];
+
+/// A sample waiting for the next step: its index, the rates one step before it (none at the
+/// first) and at it, its pose.
+type Pending = (usize, Option<Rates>, Rates, BodyPose);
+
+fn rates(s: &TwinSample, wheels: Option<&WheelRead>) -> [f64; RATES] {
+    let zd = wheels.map_or([0.0; 4], |w| w.zd_m_s);
+    [
+        s.qd[0],
+        s.qd[1],
+        s.qd[2],
+        s.seat_velocity_m_s[0],
+        s.seat_velocity_m_s[1],
+        s.seat_velocity_m_s[2],
+        zd[0],
+        zd[1],
+        zd[2],
+        zd[3],
+    ]
+}
+
+fn diff(a: [f64; RATES], b: [f64; RATES], span_s: f64) -> [f64; RATES] {
+    std::array::from_fn(|j| (a[j] - b[j]) / span_s)
+}
+
+fn body(d: &[f64; RATES]) -> [f64; 3] {
+    [d[0], d[1], d[2]]
+}
+
+/// Writes the accelerations `d` (the differences of [`rates`]) of sample `idx`, whose pose is `pose`.
+fn set_accelerations(trace: &mut Trace, idx: usize, d: [f64; RATES], pose: &BodyPose) {
+    trace.qdd[idx] = body(&d);
+    trace.seat_accel_m_s2[idx] = pose.rotate_inverse([d[3], d[4], d[5]]);
+    if let Some(w) = trace.wheels.get_mut(idx) {
+        w.zdd_m_s2 = [d[6], d[7], d[8], d[9]];
+    }
+}
+
+/// Steps `world` through its run and collects the trace, the scene, the field and the crests.
+pub(crate) fn collect<W: SteppedWorld>(
+    world: &mut W,
+    machine: &Machine,
+    config: &TwinConfig,
+) -> Result<TwinRun, TwinError> {
+    let n_steps = world.n_steps();
     let every = config.sample_every;
     let dt = config.dt_s;
     let capacity = n_steps / every + 1;
     let mut trace = Trace::with_capacity(machine, capacity);
+    let has_wheels = machine.suspension.is_some();
     let mut scene = Scene {
         chassis: Vec::with_capacity(capacity),
         corners_m: Vec::with_capacity(capacity),
         tire_points_m: Vec::with_capacity(capacity),
-        wheels_m: Vec::new(),
+        wheels_m: Vec::with_capacity(if has_wheels { capacity } else { 0 }),
     };
-    // q'' by central differences needs q' one step before and after each sample.
-    let mut qd_prev: Option<[f64; 3]> = None;
-    let mut pending: Option<(usize, Option<[f64; 3]>, [f64; 3])> = None;
-    // The same for the seat's world velocity, with the pose of the pending sample.
-    let mut seat_v_prev: Option<[f64; 3]> = None;
-    let mut seat_pending: Option<(Option<[f64; 3]>, [f64; 3], BodyPose)> = None;
-    let diff = |a: [f64; 3], b: [f64; 3], span_s: f64| [0, 1, 2].map(|j| (a[j] - b[j]) / span_s);
     let mut crests = TraceCrestTracker::default();
-    // q' two steps back, for q'' by central differences at every step (as the trace's samples).
-    let mut qd_prev2: Option<[f64; 3]> = None;
+    // The rates one and two steps back: the accelerations by central differences need the rates one
+    // step before and after each sample (the trace's samples and every step for the crests).
+    let mut prev: Option<[f64; RATES]> = None;
+    let mut prev2: Option<[f64; RATES]> = None;
+    let mut pending: Option<Pending> = None;
     for n in 0..=n_steps {
         if n > 0 {
-            twin.step();
+            world.step();
         }
-        let s = twin.sample();
+        world.before_sample(n)?;
+        let (s, wheels) = world.read();
+        let r = rates(&s, wheels.as_ref());
         crests.push_state(s.t_s, s.q, s.tire_force_n);
-        if let Some(b) = qd_prev {
+        if let Some(b) = prev {
             // q'' of the step before: central, or forward at the first step.
-            let qdd = match qd_prev2 {
-                Some(bb) => diff(s.qd, bb, 2.0 * dt),
-                None => diff(s.qd, b, dt),
+            let d = match prev2 {
+                Some(bb) => diff(r, bb, 2.0 * dt),
+                None => diff(r, b, dt),
             };
-            crests.push_qdd(s.t_s - dt, qdd);
+            crests.push_qdd(s.t_s - dt, body(&d));
         }
         if n == n_steps {
             // The last step: backward, as the trace's last sample.
-            let qdd = qd_prev.map_or([0.0; 3], |b| diff(s.qd, b, dt));
-            crests.push_qdd(s.t_s, qdd);
+            let d = prev.map_or([0.0; RATES], |b| diff(r, b, dt));
+            crests.push_qdd(s.t_s, body(&d));
         }
-        if let Some((idx, before, at)) = pending.take() {
-            trace.qdd[idx] = match before {
-                Some(b) => diff(s.qd, b, 2.0 * dt),
-                None => diff(s.qd, at, dt),
+        if let Some((idx, before, at, pose)) = pending.take() {
+            let d = match before {
+                Some(b) => diff(r, b, 2.0 * dt),
+                None => diff(r, at, dt),
             };
-            if let Some((before, at, pose)) = seat_pending.take() {
-                let world = match before {
-                    Some(b) => diff(s.seat_velocity_m_s, b, 2.0 * dt),
-                    None => diff(s.seat_velocity_m_s, at, dt),
-                };
-                trace.seat_accel_m_s2[idx] = pose.rotate_inverse(world);
-            }
+            set_accelerations(&mut trace, idx, d, &pose);
         }
         if n % every == 0 {
             let idx = trace.t_s.len();
             trace.t_s.push(s.t_s);
             trace.q.push(s.q);
             trace.qd.push(s.qd);
-            trace.qdd.push(match qd_prev {
-                Some(b) => diff(s.qd, b, dt),
-                None => [0.0; 3],
-            });
+            trace.qdd.push([0.0; 3]);
             trace.road_m.push(s.road_m);
             trace.deflection_m.push(s.deflection_m);
             trace.tire_force_n.push(s.tire_force_n);
-            trace.seat_accel_m_s2.push(match seat_v_prev {
-                Some(b) => s.chassis.rotate_inverse(diff(s.seat_velocity_m_s, b, dt)),
-                None => [0.0; 3],
-            });
+            trace.seat_accel_m_s2.push([0.0; 3]);
+            if let Some(w) = &wheels {
+                trace.wheels.push(WheelSample {
+                    z_m: w.z_m,
+                    zd_m_s: w.zd_m_s,
+                    zdd_m_s2: [0.0; 4],
+                    travel_m: w.travel_m,
+                    suspension_force_n: w.suspension_force_n,
+                    actuator_n: w.actuator_n,
+                });
+                scene.wheels_m.push(w.wheels_m);
+            }
+            // Backward at the last sample, zero at the first (overwritten by the central
+            // difference when the next step comes).
+            if let Some(b) = prev {
+                set_accelerations(&mut trace, idx, diff(r, b, dt), &s.chassis);
+            }
             scene.chassis.push(s.chassis);
             scene.corners_m.push(s.corners_m);
             scene.tire_points_m.push(s.tire_points_m);
             if n < n_steps {
-                pending = Some((idx, qd_prev, s.qd));
-                seat_pending = Some((seat_v_prev, s.seat_velocity_m_s, s.chassis));
+                pending = Some((idx, prev, r, s.chassis));
             }
         }
-        qd_prev2 = qd_prev;
-        qd_prev = Some(s.qd);
-        seat_v_prev = Some(s.seat_velocity_m_s);
+        prev2 = prev;
+        prev = Some(r);
     }
     Ok(TwinRun {
         trace,
         scene,
-        heightfield: twin.field().grid().clone(),
-        field_error: twin.field_error(),
+        heightfield: world.field().grid().clone(),
+        field_error: world.field_error(),
         crests: crests.finish(),
     })
 }

@@ -4,7 +4,7 @@
 
 use ridecheck_machine::{AxleSuspension, Machine, Suspension, Terrain, Wheel};
 use ridecheck_twin::seven_dof::{SevenDofSample, seven_dof_p_max_bound_rad_s};
-use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TireModel, TwinConfig, TwinError, simulate_seven_dof};
+use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TwinConfig, TwinError, simulate_seven_dof};
 
 /// The axle suspension of `validation/machines/mmt45-axle-suspension.toml`.
 const AXLE: AxleSuspension = AxleSuspension {
@@ -94,11 +94,6 @@ fn the_seven_dof_twin_refuses_what_it_cannot_run() {
     };
     let config = TwinConfig::default();
     assert_eq!(key(run(&Machine::paper_mmt45(), &config, [0.0; 4])), "suspension");
-    let unilateral = TwinConfig {
-        tires: TireModel::Unilateral,
-        ..config
-    };
-    assert_eq!(key(run(&m, &unilateral, [0.0; 4])), "tires");
     assert_eq!(key(run(&m, &config, [f64::NAN, 0.0, 0.0, 0.0])), "actuator");
     let bad_initial = SevenDofInitial {
         q: [0.0, 0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0],

@@ -1,12 +1,13 @@
 //! Refuses a 7-DOF run before any world is built: the checks of the 3-DOF twin ([`check_run`]),
-//! a machine without a suspension, unilateral tires (not built for the 7-DOF twin), wheels whose own
-//! inertia would take too much of the chassis' and a step too large for the wheel-hop modes.
+//! a machine without a suspension, wheels whose own inertia would take too much of the chassis' and
+//! a step too large for the wheel-hop modes (the last two are part of [`check_run`] for any machine
+//! with a suspension).
 
 use ridecheck_machine::{InitialState, Machine, Suspension, Terrain, Wheel};
 
 use super::SevenDofInitial;
 use super::world::wheel_inertia_kg_m2;
-use crate::config::{TireModel, TwinConfig};
+use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
 use crate::inputs::check_run;
 use crate::stability::MAX_P_H;
@@ -46,7 +47,8 @@ pub fn seven_dof_p_max_bound_rad_s(machine: &Machine, suspension: &Suspension) -
         .sqrt()
 }
 
-/// Checks every input of a 7-DOF run; returns the suspension.
+/// Checks every input of a 7-DOF run ([`check_run`], which holds the checks of the suspension,
+/// [`check_suspension`]); returns the suspension.
 pub(crate) fn check_seven_dof_run(
     machine: &Machine,
     terrain: &Terrain,
@@ -54,26 +56,35 @@ pub(crate) fn check_seven_dof_run(
     duration_s: f64,
     config: &TwinConfig,
 ) -> Result<Suspension, TwinError> {
-    let body = InitialState {
-        q: [initial.q[0], initial.q[1], initial.q[2]],
-        qd: [initial.qd[0], initial.qd[1], initial.qd[2]],
-    };
-    check_run(machine, terrain, &body, duration_s, config)?;
     let Some(suspension) = machine.suspension else {
         return Err(invalid(
             "suspension",
             "the 7-DOF twin needs a machine with a [suspension] table",
         ));
     };
-    if config.tires != TireModel::Linear {
-        return Err(invalid("tires", "the 7-DOF twin has linear tires only"));
-    }
+    let body = InitialState {
+        q: [initial.q[0], initial.q[1], initial.q[2]],
+        qd: [initial.qd[0], initial.qd[1], initial.qd[2]],
+    };
+    check_run(machine, terrain, &body, duration_s, config)?;
     if initial.q.iter().chain(initial.qd.iter()).any(|x| !x.is_finite()) {
         return Err(invalid(
             "initial",
             format!("q and q' must be finite, found {initial:?}"),
         ));
     }
+    Ok(suspension)
+}
+
+/// The checks of a machine with an axle suspension that [`check_run`] makes in place of the 3-DOF
+/// step limit: wheels whose own inertia would take too much of the chassis'
+/// ([`MAX_WHEEL_INERTIA_SHARE`]) and a substep too large for the stiffest mode of the 7-DOF machine
+/// (the wheel hop: [`seven_dof_p_max_bound_rad_s`] h > [`MAX_P_H`], [`TwinError::StepTooLarge`]).
+pub(crate) fn check_suspension(
+    machine: &Machine,
+    suspension: &Suspension,
+    config: &TwinConfig,
+) -> Result<(), TwinError> {
     let wheels: f64 = Wheel::ALL
         .iter()
         .map(|&w| wheel_inertia_kg_m2(suspension.of(w).m_u_kg))
@@ -91,16 +102,17 @@ pub(crate) fn check_seven_dof_run(
             ));
         }
     }
-    let p_max = seven_dof_p_max_bound_rad_s(machine, &suspension);
+    let p_max = seven_dof_p_max_bound_rad_s(machine, suspension);
     let p_h = p_max * config.substep_s();
     if !p_h.is_finite() || p_h > MAX_P_H {
         return Err(TwinError::StepTooLarge {
             dt_s: config.dt_s,
+            mode: "the wheel hop (the 7-DOF machine's stiffest mode, bounded by Gershgorin's theorem)",
             substeps: config.substeps,
             p_max_rad_s: p_max,
             p_h,
             limit: MAX_P_H,
         });
     }
-    Ok(suspension)
+    Ok(())
 }

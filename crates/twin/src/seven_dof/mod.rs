@@ -13,7 +13,22 @@
 //!   the corner) holds the static load.
 //! - **Tires**: as in the 3-DOF twin, a kinematic body on the road under each wheel and a lock-free
 //!   joint with one `ForceBased` motor along world z, now to the wheel's centre; its target
-//!   RIDE_HEIGHT_M + (F_i + m_u g) / k holds the wheel's static load. Linear tires only.
+//!   RIDE_HEIGHT_M + (F_i + m_u g) / k holds the wheel's static load. Linear, or unilateral
+//!   (`TireModel::Unilateral`: the tire only pushes on its wheel and the wheel can leave the road;
+//!   the 3-DOF twin's scheme, module `unilateral`).
+//! - **Bump stops** (`AxleSuspension::travel_m`, when given): the prismatic joint's `limits`,
+//!   symmetric about the static position, at travel s = -travel_m (bump) and s = +travel_m
+//!   (rebound); the joint's coordinate is d = -s and rests at d = 0 (the motor's target -F_i / k_s
+//!   is the spring's unloaded length, not where the joint rests), so the limits are
+//!   [-travel_m, travel_m] in d. rapier's limit is a velocity-level constraint row that becomes
+//!   active once the joint is past the limit at the start of a substep (no speculative contact),
+//!   with the joint's default softness (10^6 Hz: rigid) and a position correction capped at
+//!   rapier's largest corrective velocity: a hard, inelastic stop. Measured (heave of 3 m/s on the
+//!   axle-suspension machine, `tests/seven_dof_run.rs`): the corner and the wheel close at 1.6 m/s
+//!   and move together in the next step (travel rate after / before: 0.08, the spring parting
+//!   them), the joint overruns the stop by 2.5e-6 m (the bound is the closing speed times one
+//!   substep). A run that never reaches the stops is identical to the last bit to one without
+//!   them. The stop's force is not in the sampled suspension force (spring, damper, actuator).
 //! - **Actuators** (optional): u_i, held over each step at its value at the step's start, applied
 //!   along the chassis' z axis, +u_i on the corner and -u_i on the wheel (`add_force_at_point`,
 //!   `add_force`; the forces are reset every step).
@@ -58,22 +73,30 @@
 //! stabilization sweep (`num_internal_stabilization_iterations = 0`) saves 5 % and makes the errors
 //! 10^3 times larger.
 //!
-//! Not built: unilateral tires, the bump stops (`travel_m`), a seat.
+//! [`simulate`](crate::simulate) runs this twin for any machine with a suspension, from the body's
+//! initial state with every wheel at rest in its static position
+//! ([`SevenDofInitial::with_wheels_at_rest`]), and returns the general trace; the seat is read
+//! from the chassis as in the 3-DOF twin.
 //!
 //! Modules: `check` refuses impossible runs (the 3-DOF twin's checks, a machine without a
-//! suspension, the step limit from [`seven_dof_p_max_bound_rad_s`]), `world` builds and steps the
-//! world ([`SevenDofTwin`]), `sample` reads it back
-//! ([`SevenDofSample`]), `simulate` collects a run into a [`SevenDofTrace`](ridecheck_machine::SevenDofTrace)
-//! ([`simulate_seven_dof`]).
+//! suspension, the step limit from [`seven_dof_p_max_bound_rad_s`], which `check_run` makes for
+//! every machine with a suspension), `world` builds and steps the world ([`SevenDofTwin`]),
+//! `unilateral` decides which tires act, `sample` reads it back ([`SevenDofSample`]), `simulate`
+//! collects a run by the one loop of `simulate` into a `TwinRun` or a
+//! [`SevenDofTrace`](ridecheck_machine::SevenDofTrace) ([`simulate_seven_dof`]).
 
-mod check;
+pub(crate) mod check;
 mod sample;
 mod simulate;
+mod unilateral;
 mod world;
 
 pub use check::{MAX_WHEEL_INERTIA_SHARE, seven_dof_p_max_bound_rad_s};
+use ridecheck_machine::InitialState;
 pub use sample::SevenDofSample;
+pub(crate) use simulate::run_seven_dof;
 pub use simulate::simulate_seven_dof;
+
 pub use world::{SevenDofTwin, WHEEL_GYRATION_RADIUS_M, wheel_inertia_kg_m2};
 
 /// Actuator forces u_i (N, wheel order) as a function of time: each is held over a step at its
@@ -96,4 +119,16 @@ impl SevenDofInitial {
         q: [0.0; 7],
         qd: [0.0; 7],
     };
+
+    /// The body's `initial` with every wheel at rest in its static position (z_w = 0, z_w' = 0):
+    /// how [`simulate`](crate::simulate) (and the analytic 7-DOF model) read an [`InitialState`]
+    /// for a machine with an axle suspension.
+    pub fn with_wheels_at_rest(initial: InitialState) -> SevenDofInitial {
+        let [z, th1, th2] = initial.q;
+        let [zd, th1d, th2d] = initial.qd;
+        SevenDofInitial {
+            q: [z, th1, th2, 0.0, 0.0, 0.0, 0.0],
+            qd: [zd, th1d, th2d, 0.0, 0.0, 0.0, 0.0],
+        }
+    }
 }

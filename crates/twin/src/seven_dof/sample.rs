@@ -1,10 +1,12 @@
 //! The state of the 7-DOF world in the terms of `SevenDofTrace` ([`SevenDofSample`]).
 
 use rapier3d::math::Vector;
-use ridecheck_machine::{BodyPose, RIDE_HEIGHT_M};
+use ridecheck_machine::{BodyPose, Machine, RIDE_HEIGHT_M};
 
 use super::world::SevenDofTwin;
 use crate::angles::pitch_roll_rates;
+use crate::simulate::WheelRead;
+use crate::world::TwinSample;
 
 /// The state of the 7-DOF twin at one instant, with the signs of `SevenDofTrace`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,7 +25,7 @@ pub struct SevenDofSample {
     /// Actuator forces held from this sample on, N.
     pub actuator_n: [f64; 4],
     /// Tire force on each wheel (upwards), static load included: body load + m_u g
-    /// - k (z_w - h) - c (z_w' - h'), N.
+    /// - k (z_w - h) - c (z_w' - h'), N; 0 for a unilateral tire off in the last step.
     pub tire_force_n: [f64; 4],
     /// Suspension travel (extension) s_w: the corner above the wheel along the chassis' z axis (the
     /// prismatic joint's coordinate, negated; B_w q_body - z_w to first order), m.
@@ -37,6 +39,11 @@ pub struct SevenDofSample {
     pub chassis: BodyPose,
     /// Wheel centres (world), m.
     pub wheels_m: [[f64; 3]; 4],
+    /// Tire contact points on the road under the wheels (the tire bodies, world), m.
+    pub tire_points_m: [[f64; 3]; 4],
+    /// World velocity of the operator's seat point (`Machine::seat`), m/s: v_c + omega x (R r), the
+    /// velocities brought to the sample time as `qd`.
+    pub seat_velocity_m_s: [f64; 3],
 }
 
 impl SevenDofTwin {
@@ -76,6 +83,8 @@ impl SevenDofTwin {
             suspension_force_n: [0.0; 4],
             chassis,
             wheels_m: [[0.0; 3]; 4],
+            tire_points_m: [[0.0; 3]; 4],
+            seat_velocity_m_s: [0.0; 3],
         };
         for (i, &[x, y]) in self.wheel_xy_m.iter().enumerate() {
             let pw = self.bodies[self.wheels[i]].translation();
@@ -92,12 +101,52 @@ impl SevenDofTwin {
             out.suspension_rate_m_s[i] = rate;
             out.suspension_force_n[i] =
                 self.body_load_n[i] - self.k_s_n_m[i] * travel - self.c_s_n_s_m[i] * rate + self.actuator_n[i];
-            out.tire_force_n[i] =
-                self.tire_load_n[i] - k * (q[3 + i] - self.road_m[i]) - c * (qd[3 + i] - self.road_rate_m_s[i]);
+            out.tire_force_n[i] = if self.tire_on[i] {
+                self.tire_load_n[i] - k * (q[3 + i] - self.road_m[i]) - c * (qd[3 + i] - self.road_rate_m_s[i])
+            } else {
+                0.0
+            };
             out.wheels_m[i] = [pw.x, pw.y, pw.z];
+            let t = self.bodies[self.tires[i]].translation();
+            out.tire_points_m[i] = [t.x, t.y, t.z];
         }
+        let seat = vel + omega.cross(Vector::from(chassis.rotate(self.machine.seat.position_m())));
+        out.seat_velocity_m_s = [seat.x, seat.y, seat.z];
         out.q = q;
         out.qd = qd;
         out
+    }
+}
+
+impl SevenDofSample {
+    /// The sample in the terms of the 3-DOF twin's [`TwinSample`] (the body's q, q'; each tire's
+    /// road, deflection z_w - h, its rate and its force on the wheel; the chassis' corners) and the
+    /// wheels for the general trace.
+    pub(crate) fn split(&self, machine: &Machine) -> (TwinSample, WheelRead) {
+        let deflection_m = std::array::from_fn(|i| self.q[3 + i] - self.road_m[i]);
+        let deflection_rate_m_s = std::array::from_fn(|i| self.qd[3 + i] - self.road_rate_m_s[i]);
+        let body = TwinSample {
+            t_s: self.t_s,
+            q: [self.q[0], self.q[1], self.q[2]],
+            qd: [self.qd[0], self.qd[1], self.qd[2]],
+            road_m: self.road_m,
+            road_rate_m_s: self.road_rate_m_s,
+            deflection_m,
+            deflection_rate_m_s,
+            tire_force_n: self.tire_force_n,
+            chassis: self.chassis,
+            corners_m: self.chassis.corners_m(machine),
+            tire_points_m: self.tire_points_m,
+            seat_velocity_m_s: self.seat_velocity_m_s,
+        };
+        let wheels = WheelRead {
+            z_m: [self.q[3], self.q[4], self.q[5], self.q[6]],
+            zd_m_s: [self.qd[3], self.qd[4], self.qd[5], self.qd[6]],
+            travel_m: self.suspension_travel_m,
+            suspension_force_n: self.suspension_force_n,
+            actuator_n: self.actuator_n,
+            wheels_m: self.wheels_m,
+        };
+        (body, wheels)
     }
 }

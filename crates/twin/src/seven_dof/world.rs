@@ -14,9 +14,10 @@ use ridecheck_machine::{BodyPose, Machine, RIDE_HEIGHT_M, Terrain, Wheel};
 use super::SevenDofInitial;
 use super::check::check_seven_dof_run;
 use crate::angles::omega_for_rates;
+use crate::config::TireModel;
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
-use crate::field::RoadField;
+use crate::field::{FieldError, RoadField};
 use crate::motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};
 use crate::world::{insert_road_collider, solver_parameters, yaw_inertia_kg_m2};
 
@@ -37,6 +38,7 @@ pub fn wheel_inertia_kg_m2(m_u_kg: f64) -> f64 {
 /// The rapier world of a 7-DOF run, stepped by [`SevenDofTwin::step`].
 pub struct SevenDofTwin {
     pub(super) machine: Machine,
+    terrain: Terrain,
     pub(super) config: TwinConfig,
     n_steps: usize,
     pub(super) step_index: usize,
@@ -48,16 +50,19 @@ pub struct SevenDofTwin {
     narrow_phase: NarrowPhase,
     pub(super) bodies: RigidBodySet,
     colliders: ColliderSet,
-    impulse_joints: ImpulseJointSet,
+    pub(super) impulse_joints: ImpulseJointSet,
     multibody_joints: MultibodyJointSet,
     soft_bodies: SoftBodySet,
     ccd_solver: CCDSolver,
     pub(super) chassis: RigidBodyHandle,
     pub(super) wheels: [RigidBodyHandle; 4],
-    tires: [RigidBodyHandle; 4],
-    tire_joints: [ImpulseJointHandle; 4],
+    pub(super) tires: [RigidBodyHandle; 4],
+    pub(super) tire_joints: [ImpulseJointHandle; 4],
     suspension_joints: [ImpulseJointHandle; 4],
-    field: RoadField,
+    pub(super) field: RoadField,
+    field_error: FieldError,
+    /// Whether each tire's motor acted during the last step (always true for linear tires).
+    pub(super) tire_on: [bool; 4],
     pub(super) wheel_xy_m: [[f64; 2]; 4],
     pub(super) k_s_n_m: [f64; 4],
     pub(super) c_s_n_s_m: [f64; 4],
@@ -81,9 +86,9 @@ pub struct SevenDofTwin {
     /// Actuator forces applied in the coming steps, N.
     pub(super) actuator_n: [f64; 4],
     /// Actuator forces of the last step (nominal), N.
-    actuator_prev_n: [f64; 4],
+    pub(super) actuator_prev_n: [f64; 4],
     /// Whether user forces were added to the bodies (and must be reset).
-    forces_on: bool,
+    pub(super) forces_on: bool,
 }
 
 /// The first four entries of `v` as an array.
@@ -176,6 +181,7 @@ impl SevenDofTwin {
         let mut suspension_rest_target_m = [0.0; 4];
         let (mut k_s_n_m, mut c_s_n_s_m) = ([0.0; 4], [0.0; 4]);
         let (mut wheels, mut tires, mut tire_joints, mut suspension_joints) = (vec![], vec![], vec![], vec![]);
+        let mut field_error = FieldError::default();
         for w in Wheel::ALL {
             let i = w.index();
             let axle = suspension.of(w);
@@ -206,7 +212,7 @@ impl SevenDofTwin {
             // Suspension: joint coordinate d = wheel - corner along the chassis' z; the target
             // -F_i / k_s pushes the wheel down and the corner up by the body's static load.
             suspension_rest_target_m[i] = -body_load_n[i] / axle.k_s_n_m;
-            let joint = PrismaticJointBuilder::new(Vector::Z)
+            let mut joint = PrismaticJointBuilder::new(Vector::Z)
                 .local_anchor1(Vector::new(x, y, 0.0))
                 .local_anchor2(Vector::ZERO)
                 .motor_position(
@@ -214,11 +220,19 @@ impl SevenDofTwin {
                     axle.k_s_n_m,
                     suspension_damping_n_s_m(axle.k_s_n_m, axle.c_s_n_s_m, config),
                 )
-                .motor_model(MotorModel::ForceBased)
-                .build();
+                .motor_model(MotorModel::ForceBased);
+            if let Some(travel_m) = axle.travel_m {
+                // The bump stops: s = -d, so s = -travel (bump) is d = +travel and s = +travel
+                // (rebound) is d = -travel, about the joint's position at rest, d = 0 (the wheel at
+                // the corner; the motor's target -F_i / k_s is the spring's unloaded length, not
+                // where the joint rests).
+                joint = joint.limits([-travel_m, travel_m]);
+            }
+            let joint = joint.build();
             suspension_joints.push(impulse_joints.insert(chassis, wheel, joint, true));
 
             let (h, slope) = field.height_and_slope(x, y);
+            RoadField::record_error(&mut field_error, terrain, v, x, y, h, slope);
             road_m[i] = h;
             road_rate_m_s[i] = v * slope;
             let tire = bodies.insert(
@@ -241,6 +255,7 @@ impl SevenDofTwin {
         }
         let mut twin = SevenDofTwin {
             machine: machine.clone(),
+            terrain: terrain.clone(),
             config: *config,
             n_steps,
             step_index: 0,
@@ -262,6 +277,8 @@ impl SevenDofTwin {
             tire_joints: four(tire_joints),
             suspension_joints: four(suspension_joints),
             field,
+            field_error,
+            tire_on: [true; 4],
             wheel_xy_m,
             k_s_n_m,
             c_s_n_s_m,
@@ -302,6 +319,11 @@ impl SevenDofTwin {
         &self.field
     }
 
+    /// The field's error along the wheel paths at the points visited so far.
+    pub fn field_error(&self) -> FieldError {
+        self.field_error
+    }
+
     /// Sets the actuator forces u_i (N, wheel order) held over the coming steps: +u_i along the
     /// chassis' z axis on corner i, -u_i on wheel i.
     pub fn set_actuator_n(&mut self, actuator_n: [f64; 4]) {
@@ -309,8 +331,18 @@ impl SevenDofTwin {
     }
 
     /// Advances the world by one step: the tire bodies to the road at the end of the step, the
-    /// centred dampers' target shifts (compensated runs), the actuator forces, rapier's step.
+    /// centred dampers' target shifts (compensated runs), the actuator forces, rapier's step. With
+    /// unilateral tires, decides first which tires may act (as the 3-DOF twin, see `unilateral`).
     pub fn step(&mut self) {
+        if self.config.tires == TireModel::Unilateral {
+            self.step_unilateral();
+        } else {
+            self.advance();
+        }
+    }
+
+    /// One rapier step with the tires as they are.
+    pub(super) fn advance(&mut self) {
         let next = self.step_index + 1;
         let dt = self.config.dt_s;
         let h = self.config.substep_s();
@@ -323,7 +355,8 @@ impl SevenDofTwin {
         let mut road_next = [0.0; 4];
         for (i, &[xw, y]) in self.wheel_xy_m.iter().enumerate() {
             let x = xw + v * t_next;
-            let (height, _) = self.field.height_and_slope(x, y);
+            let (height, slope) = self.field.height_and_slope(x, y);
+            RoadField::record_error(&mut self.field_error, &self.terrain, v, x, y, height, slope);
             road_next[i] = height;
             if self.kick_drift {
                 // Item 1 (centred damper): target + c h a / (2 k), a the joint coordinate's
@@ -411,7 +444,7 @@ impl SevenDofTwin {
     }
 
     /// Reads rapier's velocities of the chassis and the wheels.
-    fn read_velocities(&mut self) {
+    pub(super) fn read_velocities(&mut self) {
         let rb = &self.bodies[self.chassis];
         self.chassis_vel = (rb.linvel(), rb.angvel());
         self.wheel_vel = self.wheels.map(|w| self.bodies[w].linvel());
@@ -427,8 +460,9 @@ impl SevenDofTwin {
         let (lin0, ang0) = self.chassis_vel;
         let wheel_vel0 = self.wheel_vel;
         let (road0, rate0) = (self.road_m, self.road_rate_m_s);
-        let actuator_prev = self.actuator_prev_n;
-        self.step();
+        let (actuator_prev, error0) = (self.actuator_prev_n, self.field_error);
+        self.advance();
+        self.field_error = error0;
         self.actuator_prev_n = actuator_prev;
         let half_h = 0.5 * self.config.substep_s();
         let (acc_lin, acc_ang) = self.chassis_acc;
