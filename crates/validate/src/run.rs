@@ -225,7 +225,8 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
 }
 
 /// The twin's modes of a machine with an axle suspension from its free response, as a black box:
-/// the matrix pencil on the seven coordinates (z, th1, th2 and the four wheels' heights). The
+/// the matrix pencil on the seven coordinates (z, th1, th2 and the four wheels' heights, taken as
+/// their hop patterns). The
 /// oscillating modes are labelled by the one-to-one pairing with the analytic |lambda| that is
 /// nearest on a log scale; an analytic mode that is overdamped (the body's pitch and roll can be,
 /// `docs/seven-dof.md`) is matched by the two real decays of the pencil nearest its own real
@@ -239,7 +240,18 @@ pub fn identify_twin_seven_dof(
     reference: &SevenDofModes,
 ) -> Result<([IdentifiedMode; 3], [IdentifiedMode; 4]), IdentifyError> {
     let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
-    channels.extend((0..4).map(|w| trace.wheels.iter().map(|s| s.z_m[w]).collect::<Vec<f64>>()));
+    // The wheels as their four hop patterns (sum_w sign_w z_w): the same signal space as the four
+    // heights, but each channel led by one hop mode, so that the pencil (every channel scaled to
+    // unit peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved
+    // the identified hop pulsations by up to 4e-3 (measured on axle-eigen).
+    channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
+        let signs = h.signs();
+        trace
+            .wheels
+            .iter()
+            .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
+            .collect::<Vec<f64>>()
+    }));
     let decimate = ((IDENTIFY_DT_S / dt_s).round() as usize).max(1);
     let lambdas = pencil_eigenvalues(&channels, dt_s, decimate, 7, true)?;
     let refs: Vec<_> = reference.damped_body.iter().chain(&reference.damped_hop).collect();

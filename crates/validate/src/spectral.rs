@@ -144,7 +144,7 @@ impl Channel {
     /// Scale from the analytic output's unit to the channel's (1 / static load for the tires).
     fn scale(self, machine: &Machine) -> f64 {
         match self {
-            Channel::Dlc(w) => 1.0 / machine.static_load_n(w),
+            Channel::Dlc(w) => 1.0 / machine.tire_static_load_n(w),
             _ => 1.0,
         }
     }
@@ -444,8 +444,11 @@ pub fn analyse(
         let mode = &modes.damped[c.index()];
         let f_mode = mode.omega_d_rad_s / TAU;
         let half = PEAK_SEARCH_HALF_BANDS * 2.0 * mode.zeta * mode.omega_n_rad_s / TAU;
+        // Within the road's band: a heavily damped mode's search would reach below 0 Hz (the
+        // axle-suspension machine's roll, zeta 0.59), an overdamped one (omega_d = 0) starts at 0.
+        let (lo, hi) = ((f_mode - half).max(band_hz.0), f_mode + half);
         let fs: Vec<f64> = (0..PEAK_SEARCH_POINTS)
-            .map(|i| f_mode - half + 2.0 * half * i as f64 / (PEAK_SEARCH_POINTS - 1) as f64)
+            .map(|i| lo + (hi - lo) * i as f64 / (PEAK_SEARCH_POINTS - 1) as f64)
             .collect();
         let hs: Vec<f64> = fs.iter().map(|&f| exact(f)).collect();
         let resonance = peak_near(&fs, &hs, f_mode, half).unwrap_or((f_mode, exact(f_mode)));
