@@ -270,9 +270,10 @@ impl Default for RecordOptions {
 impl RecordingContent<'_> {
     /// Refuses content that cannot be written as given: a rate that is not a positive number, a
     /// trace whose vectors differ in length or whose times do not increase, a label that is not an
-    /// entity name or that two runs share, a reference that is not another run, a scene or a
-    /// heightfield of the wrong size, spectra that cannot be plotted ([`Spectrum::check`]) and
-    /// signals that cannot be written ([`Signal::check`]), or either whose names collide.
+    /// entity name or that two runs share, a reference that is not another run, a scene (its wheel
+    /// centres, when it has them, included) or a heightfield of the wrong size, spectra that cannot
+    /// be plotted ([`Spectrum::check`]) and signals that cannot be written ([`Signal::check`]), or
+    /// either whose names collide.
     pub fn check(&self, options: &RecordOptions) -> Result<(), RecordError> {
         let invalid = |reason: String| RecordError::Invalid {
             scenario: self.scenario.to_string(),
@@ -319,6 +320,12 @@ impl RecordingContent<'_> {
                     return Err(invalid(format!(
                         "run `{label}`: its scene has {} poses for {n} trace samples",
                         scene.chassis.len()
+                    )));
+                }
+                if !scene.wheels_m.is_empty() && scene.wheels_m.len() != n {
+                    return Err(invalid(format!(
+                        "run `{label}`: its scene has {} wheel positions for {n} trace samples",
+                        scene.wheels_m.len()
                     )));
                 }
             }

@@ -100,6 +100,20 @@ pub fn legend_markdown(content: &RecordingContent) -> String {
              coloured by total force over static load: yellow 0, green 1 (static), blue 2; magenta with a large \
              marker `pulls_ground` when the force is below zero (the tire would pull the ground).\n",
         ));
+        if content.runs.iter().any(|r| r.trace.has_wheels()) {
+            md.push_str(&format!(
+                "- Axle suspension: each wheel is a body of its own, `world/<model>/wheels/<wheel>` ({:.1} m \
+                 across, drawn at its rest height {RIDE_HEIGHT_M} m plus its height above it); the tires then run \
+                 from the wheel centre to the road point and a thin dark line `world/<model>/suspension` from the \
+                 chassis corner to the wheel centre. Per corner, `suspension/<wheel>/travel/<model>` is the \
+                 suspension travel (m, negative towards the bump stop; the grey line `bump_stop` is the stop where \
+                 the axle has one), `suspension/<wheel>/force/<model>` the force of the suspension on the body \
+                 corner (N, static included; the grey line `static_load` is the body's static share), and the \
+                 tire force `tires/<wheel>/force` is the tire's force on its wheel; the tabs `suspension <wheel>` \
+                 show the three.\n",
+                2.0 * crate::scene::WHEEL_RADIUS_M
+            ));
+        }
     }
     match (content.heightfield, stride) {
         (Some(grid), Some((sx, sy))) => md.push_str(&format!(

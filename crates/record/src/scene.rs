@@ -1,11 +1,16 @@
 //! The 3-D scene under `world/` (paper frame, z up): the terrain mesh, each run's chassis box moving
 //! with its pose, and for the twins their tires (corner to road point, coloured by load), contact
-//! points and a marker on every tire that pulls the ground.
+//! points and a marker on every tire that pulls the ground. A run with the wheels of an axle
+//! suspension ([`ridecheck_machine::Trace::wheels`]) has each wheel as its own body
+//! (`world/<label>/wheels/<wheel>`, moving with the wheel's centre); its tires then run from the
+//! wheel centre to the road point, and a suspension line (`world/<label>/suspension`) from the
+//! chassis corner to the wheel centre.
 
 use rerun::{
-    Boxes3D, Color, FillMode, LineStrip3D, LineStrips3D, Points3D, RecordingStream, Transform3D, ViewCoordinates,
+    Boxes3D, Color, Ellipsoids3D, FillMode, LineStrip3D, LineStrips3D, Points3D, RecordingStream, Transform3D,
+    ViewCoordinates,
 };
-use ridecheck_machine::{BodyPose, Machine};
+use ridecheck_machine::{BodyPose, Machine, RIDE_HEIGHT_M, Wheel};
 
 use crate::style::{self, Palette};
 use crate::terrain::terrain_mesh;
@@ -32,6 +37,41 @@ const TIRE_RADIUS_M: f32 = 0.06;
 const CONTACT_RADIUS_M: f32 = 0.08;
 /// Radius of the marker of a tire whose total force is below zero, m (drawing only).
 const PULL_MARKER_RADIUS_M: f32 = 0.2;
+
+/// Radius of a wheel body, m (drawing only: about the 0.6 m diameter of a small loader's wheel;
+/// the models have no wheel size).
+pub const WHEEL_RADIUS_M: f64 = 0.3;
+/// Half width of a wheel body, m (drawing only).
+pub const WHEEL_HALF_WIDTH_M: f64 = 0.15;
+/// Radius of the suspension lines, m (drawing only: thinner than the tires).
+const SUSPENSION_RADIUS_M: f32 = 0.03;
+
+/// Entity path of the body of one wheel of a run: `world/twin/wheels/front_right`.
+pub fn wheel_path(label: &str, wheel: Wheel) -> String {
+    format!("world/{label}/wheels/{}", wheel.name())
+}
+
+/// Centre of each wheel per kept sample, for a run with wheels ([`ridecheck_machine::Trace::wheels`]):
+/// the twin's scene ([`ridecheck_machine::Scene::wheels_m`]), or for a run without one the x, y of
+/// its pose's corner at the height [`RIDE_HEIGHT_M`] + z_w (the wheel's rest height plus its
+/// height above it). `None` for a run without wheels.
+fn run_wheels(run: &ModelRun, machine: &Machine, kept: &[usize], poses: &[BodyPose]) -> Option<Vec<[[f64; 3]; 4]>> {
+    let trace = run.trace;
+    if !trace.has_wheels() {
+        return None;
+    }
+    Some(match run.scene {
+        Some(scene) if scene.wheels_m.len() == trace.len() => kept.iter().map(|&i| scene.wheels_m[i]).collect(),
+        _ => kept
+            .iter()
+            .zip(poses)
+            .map(|(&i, pose)| {
+                let corners = pose.corners_m(machine);
+                [0, 1, 2, 3].map(|w| [corners[w][0], corners[w][1], RIDE_HEIGHT_M + trace.wheels[i].z_m[w]])
+            })
+            .collect(),
+    })
+}
 
 /// Poses of a run per kept sample: the twin's own (its scene), or the analytic pose from q with the
 /// centre of mass at x = v t ([`BodyPose::from_q`]).
@@ -153,13 +193,26 @@ pub fn log_motion(
             .map_err(rerun_err)?;
         rec.send_columns(chassis.as_str(), [time_column(times.iter().copied())], transforms)
             .map_err(rerun_err)?;
+        let wheels = run_wheels(run, machine, kept, &poses);
+        if let Some(centres) = &wheels {
+            log_wheels(rec, &label, color, centres, &times)?;
+        }
 
         // Tires and contacts: for the twins (runs with a scene); for the reference only when no run
         // has a scene, so that two sets of nearly identical lines do not hide each other.
         if run.scene.is_none() && (any_scene || n > 0) {
             continue;
         }
-        let tires = run_tires(run, machine, kept, &poses);
+        let mut tires = run_tires(run, machine, kept, &poses);
+        if let Some(centres) = &wheels {
+            // The suspension from the corner to the wheel centre; the tire from there to the road.
+            log_suspension(rec, &label, &tires, centres, &times)?;
+            for (t, c) in tires.iter_mut().zip(centres) {
+                for w in 0..4 {
+                    t[w][0] = c[w];
+                }
+            }
+        }
         let ratios: Vec<[f64; 4]> = kept
             .iter()
             .map(|&i| [0, 1, 2, 3].map(|w| trace.tire_force_n[i][w] / trace.static_load_n[w]))
@@ -228,6 +281,76 @@ pub fn log_motion(
         }
     }
     Ok(())
+}
+
+/// Logs the body of each wheel of a run (`world/<label>/wheels/<wheel>`): an ellipsoid of
+/// [`WHEEL_RADIUS_M`] in `color` (static), moved to its `centres` at `times_s` (a translation column,
+/// as the chassis).
+fn log_wheels(
+    rec: &RecordingStream,
+    label: &str,
+    color: Color,
+    centres: &[[[f64; 3]; 4]],
+    times_s: &[f64],
+) -> Result<(), RecordError> {
+    let r = WHEEL_RADIUS_M as f32;
+    for w in Wheel::ALL {
+        let path = wheel_path(label, w);
+        rec.log_static(
+            path.as_str(),
+            &Ellipsoids3D::from_centers_and_half_sizes([[0.0, 0.0, 0.0]], [[r, WHEEL_HALF_WIDTH_M as f32, r]])
+                .with_colors([color])
+                .with_fill_mode(FillMode::Solid),
+        )
+        .map_err(rerun_err)?;
+    }
+    // The bodies ahead of their motion, as the chassis box.
+    rec.flush_blocking().map_err(rerun_err)?;
+    for w in Wheel::ALL {
+        let transforms = Transform3D::update_fields()
+            .with_many_translation(centres.iter().map(|c| f32x3(c[w.index()])))
+            .columns_of_unit_batches()
+            .map_err(rerun_err)?;
+        rec.send_columns(
+            wheel_path(label, w).as_str(),
+            [time_column(times_s.iter().copied())],
+            transforms,
+        )
+        .map_err(rerun_err)?;
+    }
+    Ok(())
+}
+
+/// Logs the suspension lines of a run (`world/<label>/suspension`): from each chassis corner (the
+/// first point of its `tires`) to its wheel centre, four strips a row, thinner than the tires and
+/// in [`style::SUSPENSION_LINE_RGB`].
+fn log_suspension(
+    rec: &RecordingStream,
+    label: &str,
+    tires: &[[[[f64; 3]; 2]; 4]],
+    centres: &[[[f64; 3]; 4]],
+    times_s: &[f64],
+) -> Result<(), RecordError> {
+    let path = format!("world/{label}/suspension");
+    let [r, g, b] = style::SUSPENSION_LINE_RGB;
+    rec.log_static(
+        path.as_str(),
+        &LineStrips3D::update_fields()
+            .with_radii([SUSPENSION_RADIUS_M])
+            .with_colors([Color::from_rgb(r, g, b)]),
+    )
+    .map_err(rerun_err)?;
+    rec.flush_blocking().map_err(rerun_err)?;
+    let strips = tires
+        .iter()
+        .zip(centres)
+        .flat_map(|(t, c)| (0..4).map(move |w| LineStrip3D::from_iter([f32x3(t[w][0]), f32x3(c[w])])));
+    let columns = LineStrips3D::update_fields()
+        .with_strips(strips)
+        .columns(std::iter::repeat_n(4usize, times_s.len()))
+        .map_err(rerun_err)?;
+    rec.send_columns(path.as_str(), [time_column(times_s.iter().copied())], columns)
+        .map_err(rerun_err)
 }
 
 /// Centre offset along x and half sizes of the chassis box, m: from behind the rear axle to ahead of

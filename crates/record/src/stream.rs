@@ -103,6 +103,7 @@ pub fn log_content_in(
     }
     for case in content.cases() {
         timeseries::log_static_load_lines(rec, &content.runs_of(case), case)?;
+        timeseries::log_suspension_lines(rec, content.machine, &content.runs_of(case), case)?;
     }
     for other in &content.runs {
         if let Some(r) = other.reference {

@@ -57,6 +57,10 @@ pub fn case_rgb(case: usize) -> [u8; 3] {
 /// Colour of reference lines (the static load): the grey of "tab10".
 pub const REFERENCE_LINE_RGB: [u8; 3] = [170, 170, 170];
 
+/// Colour of the suspension lines of the 3-D scene (chassis corner to wheel centre): a dark grey,
+/// apart from the tires' load colours ([`tire_color`]).
+pub const SUSPENSION_LINE_RGB: [u8; 3] = [80, 80, 80];
+
 /// The colours of one recording: in a single-case scenario each model its base colour
 /// ([`model_rgb`]); in a multi-case scenario each case its own hue ([`case_rgb`], by the order in
 /// which the cases first appear in the runs, bars, sweeps, spectra and signals) and each model a shade of it

@@ -1,10 +1,14 @@
 //! The time series of each run on the timeline `sim_time`: body quantities (`heave/<label>`, ...)
 //! and per-tire quantities (`tires/<wheel>/<leaf>/<label>`), sent as whole columns, with their
 //! legend entry (name, colour, width); and the static load of each tire as a reference line
-//! (`tires/<wheel>/{force,load}/static_load[_<case>]`) over each case's run.
+//! (`tires/<wheel>/{force,load}/static_load[_<case>]`) over each case's run. A run with the wheels
+//! of an axle suspension ([`Trace::wheels`]) also has per-corner suspension series
+//! (`suspension/<wheel>/{travel,force}/<label>`), framed by the static load of the body corner
+//! (`suspension/<wheel>/force/static_load[_<case>]`) and, where the axle has a bump stop, by the
+//! stop (`suspension/<wheel>/travel/bump_stop[_<case>]`).
 
 use rerun::{Color, RecordingStream, Scalars, SeriesLines, TimeColumn};
-use ridecheck_machine::{Focus, Trace, Wheel};
+use ridecheck_machine::{Focus, Machine, Trace, Wheel, WheelSample};
 
 use crate::style::{self, Palette};
 use crate::{ModelRun, RecordError};
@@ -105,6 +109,63 @@ pub const TIRE_QUANTITIES: [TireQuantity; 5] = [
 pub const LOAD_LEAF: &str = "load";
 /// Entity leaf of the total tire force.
 pub const FORCE_LEAF: &str = "force";
+
+/// A per-corner quantity of the axle suspension: entity leaf, view title and the value of one
+/// sample of the wheels ([`WheelSample`]) for the wheel index `w`.
+pub struct SuspensionQuantity {
+    /// Entity leaf, e.g. `travel`.
+    pub leaf: &'static str,
+    /// View title with the symbol and unit.
+    pub title: &'static str,
+    /// Value of a sample of wheel index `w`.
+    pub value: fn(&WheelSample, usize) -> f64,
+}
+
+/// The suspension quantities, in the order of the views (`docs/seven-dof.md`).
+pub const SUSPENSION_QUANTITIES: [SuspensionQuantity; 2] = [
+    SuspensionQuantity {
+        leaf: TRAVEL_LEAF,
+        title: "suspension travel s (m, - = towards the bump stop; grey: bump stop)",
+        value: |s, w| s.travel_m[w],
+    },
+    SuspensionQuantity {
+        leaf: SUSPENSION_FORCE_LEAF,
+        title: "suspension force on the body corner (N, static included; grey: static body load)",
+        value: |s, w| s.suspension_force_n[w],
+    },
+];
+
+/// Entity leaf of the suspension travel.
+pub const TRAVEL_LEAF: &str = "travel";
+/// Entity leaf of the suspension force on the body corner.
+pub const SUSPENSION_FORCE_LEAF: &str = "force";
+
+/// Entity path of a suspension quantity: `suspension/front_right/travel/twin`.
+pub fn suspension_path(wheel: Wheel, leaf: &str, label: &str) -> String {
+    format!("suspension/{}/{leaf}/{label}", wheel.name())
+}
+
+/// Label of the bump-stop reference line of a case: `bump_stop`, `bump_stop_<case>`.
+pub fn bump_stop_label(case: Option<&str>) -> String {
+    match case {
+        Some(c) => format!("bump_stop_{c}"),
+        None => "bump_stop".to_string(),
+    }
+}
+
+/// Legend name of the bump-stop line.
+pub const BUMP_STOP_NAME: &str = "bump stop";
+
+/// The travel at the bump stop of `wheel` on `machine`, m (negative: a compression), if its axle
+/// has a stop: -`travel_m` ([`ridecheck_machine::AxleSuspension::travel_m`], the travel from the
+/// static position to the stop).
+pub fn bump_stop_travel_m(machine: &Machine, wheel: Wheel) -> Option<f64> {
+    machine
+        .suspension
+        .as_ref()
+        .and_then(|s| s.of(wheel).travel_m)
+        .map(|t| -t)
+}
 
 /// Label of the static-load reference line of a case: `static_load`, `static_load_<case>`.
 pub fn static_load_label(case: Option<&str>) -> String {
@@ -207,6 +268,61 @@ pub fn log_run_series(
             log_series_style(rec, &path, name, color, width)?;
             let values = kept.iter().map(|&i| (q.value)(trace, i, w.index())).collect();
             send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+        }
+    }
+    if trace.has_wheels() {
+        for w in Wheel::ALL {
+            for q in &SUSPENSION_QUANTITIES {
+                let path = suspension_path(w, q.leaf, &label);
+                log_series_style(rec, &path, name, color, width)?;
+                let values = kept.iter().map(|&i| (q.value)(&trace.wheels[i], w.index())).collect();
+                send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The time range of `runs` (their first to their last sample), if it is not empty.
+fn time_range(runs: &[&ModelRun]) -> Option<(f64, f64)> {
+    let t0 = runs
+        .iter()
+        .filter_map(|r| r.trace.t_s.first())
+        .fold(f64::INFINITY, |a, &b| a.min(b));
+    let t1 = runs
+        .iter()
+        .filter_map(|r| r.trace.t_s.last())
+        .fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+    (t0.partial_cmp(&t1) == Some(std::cmp::Ordering::Less)).then_some((t0, t1))
+}
+
+/// Logs the reference lines of the suspension series of the runs of `case` when any of them has
+/// wheels, over their time range: the static body load of each corner
+/// ([`Machine::static_load_n`], which the spring carries at rest) beside the suspension force, and
+/// the bump stop ([`bump_stop_travel_m`]) beside the travel where the axle has one.
+pub fn log_suspension_lines(
+    rec: &RecordingStream,
+    machine: &Machine,
+    runs: &[&ModelRun],
+    case: Option<&str>,
+) -> Result<(), RecordError> {
+    if !runs.iter().any(|r| r.trace.has_wheels()) {
+        return Ok(());
+    }
+    let Some((t0, t1)) = time_range(runs) else {
+        return Ok(());
+    };
+    let [r, g, b] = style::REFERENCE_LINE_RGB;
+    let color = Color::from_rgb(r, g, b);
+    for w in Wheel::ALL {
+        let load_n = machine.static_load_n(w);
+        let path = suspension_path(w, SUSPENSION_FORCE_LEAF, &static_load_label(case));
+        log_series_style(rec, &path, STATIC_LOAD_NAME, color, STATIC_LOAD_LINE_WIDTH)?;
+        send_scalars(rec, &path, time_column([t0, t1]), vec![load_n, load_n])?;
+        if let Some(stop_m) = bump_stop_travel_m(machine, w) {
+            let path = suspension_path(w, TRAVEL_LEAF, &bump_stop_label(case));
+            log_series_style(rec, &path, BUMP_STOP_NAME, color, STATIC_LOAD_LINE_WIDTH)?;
+            send_scalars(rec, &path, time_column([t0, t1]), vec![stop_m, stop_m])?;
         }
     }
     Ok(())

@@ -7,8 +7,9 @@ use super::{Contents, Legend, Node, container};
 use crate::difference::error_series;
 use crate::legend::{PlotData, Plots};
 use crate::timeseries::{
-    BODY_QUANTITIES, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, TIRE_QUANTITIES, TireQuantity,
-    static_load_label,
+    BODY_QUANTITIES, BUMP_STOP_NAME, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, SUSPENSION_FORCE_LEAF,
+    SUSPENSION_QUANTITIES, SuspensionQuantity, TIRE_QUANTITIES, TRAVEL_LEAF, TireQuantity, bump_stop_label,
+    bump_stop_travel_m, static_load_label, suspension_path,
 };
 use crate::{ModelRun, RecordingContent};
 
@@ -35,11 +36,13 @@ pub(super) fn series_view(
     }
 }
 
-/// The runs of one case as the layout sees them, with the label of the case's static-load lines.
+/// The runs of one case as the layout sees them, with the labels of the case's static-load and
+/// bump-stop lines.
 pub(super) struct CaseRuns<'c, 'a> {
     content: &'c RecordingContent<'a>,
     runs: Vec<&'c ModelRun<'a>>,
     static_load: String,
+    bump_stop: String,
 }
 
 impl<'c, 'a> CaseRuns<'c, 'a> {
@@ -48,6 +51,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             content,
             runs: content.runs_of(case),
             static_load: static_load_label(case),
+            bump_stop: bump_stop_label(case),
         }
     }
 
@@ -133,6 +137,45 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         series_view(plots, &title, &base, entities, names, series)
     }
 
+    /// The view of a suspension quantity of wheel `w`: the runs with wheels, framed by the static
+    /// body load (the force) or the bump stop (the travel, where the axle has one), as
+    /// [`crate::timeseries::log_suspension_lines`] logs them.
+    fn suspension(&self, plots: &mut Plots, w: Wheel, q: &SuspensionQuantity) -> Node {
+        let base = format!("/suspension/{}/{}", w.name(), q.leaf);
+        let with_wheels: Vec<&ModelRun> = self.runs.iter().copied().filter(|r| r.trace.has_wheels()).collect();
+        let mut entities: Vec<String> = with_wheels
+            .iter()
+            .map(|r| format!("/{}", suspension_path(w, q.leaf, &r.series.label())))
+            .collect();
+        let mut names: Vec<String> = with_wheels.iter().map(|r| r.series.model.name().to_string()).collect();
+        let mut series: Vec<Vec<(f64, f64)>> = with_wheels
+            .iter()
+            .map(|r| {
+                (0..r.trace.len())
+                    .map(|i| (r.trace.t_s[i], (q.value)(&r.trace.wheels[i], w.index())))
+                    .collect()
+            })
+            .collect();
+        let machine = self.content.machine;
+        let reference = match q.leaf {
+            SUSPENSION_FORCE_LEAF => Some((&self.static_load, STATIC_LOAD_NAME, machine.static_load_n(w))),
+            TRAVEL_LEAF => bump_stop_travel_m(machine, w).map(|s| (&self.bump_stop, BUMP_STOP_NAME, s)),
+            _ => None,
+        };
+        if let Some((label, name, value)) = reference {
+            entities.insert(0, format!("{base}/{label}"));
+            names.insert(0, name.to_string());
+            let t = self
+                .runs
+                .iter()
+                .flat_map(|r| [r.trace.t_s.first(), r.trace.t_s.last()])
+                .flatten();
+            series.insert(0, t.map(|&t| (t, value)).collect());
+        }
+        let title = format!("{}: {}", w.name(), q.title);
+        series_view(plots, &title, &base, entities, names, series)
+    }
+
     /// The focus, its error and the other series of this case's runs, with their row shares.
     pub(super) fn block(&self, plots: &mut Plots, compact: bool) -> Vec<(Node, f32)> {
         let focus = BodyQuantity::of(self.content.focus);
@@ -198,6 +241,27 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
                 views,
                 Vec::new(),
             ));
+        }
+        // A machine with an axle suspension: per corner its travel, its force on the body and the
+        // tire's force on the wheel, beside the tires' tabs.
+        if self.runs.iter().any(|r| r.trace.has_wheels()) {
+            let force = TIRE_QUANTITIES
+                .iter()
+                .find(|q| q.leaf == FORCE_LEAF)
+                .expect("the force is a tire quantity");
+            for w in Wheel::ALL {
+                let mut views: Vec<Node> = SUSPENSION_QUANTITIES
+                    .iter()
+                    .map(|q| self.suspension(plots, w, q))
+                    .collect();
+                views.push(self.tire(plots, w, force));
+                tabs.push(container(
+                    ContainerKind::Vertical,
+                    Some(format!("suspension {}", w.name())),
+                    views,
+                    Vec::new(),
+                ));
+            }
         }
         if self.compared().next().is_some() {
             let views = BODY_QUANTITIES

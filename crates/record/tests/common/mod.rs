@@ -6,7 +6,9 @@
 
 use std::path::{Path, PathBuf};
 
-use ridecheck_machine::{BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace};
+use ridecheck_machine::{
+    BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace, Wheel,
+};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::{Bars, ModelRun, RecordOptions, RecordingContent, Spectrum, Sweep, resample, write_recording};
 
@@ -228,4 +230,80 @@ pub fn assert_series(d: &Decoded, path: &str, want: &[(f64, f64)]) {
         assert_eq!(v, vw, "{path}[{k}] at t = {t}");
     }
     assert!(e.timelines.contains("sim_time"), "{path}: {:?}", e.timelines);
+}
+
+/// The paper's machine with an axle suspension: a bump stop 0.1 m from the static position at the
+/// front, none at the rear (the rear's `travel_m` is absent), so both cases of the stop's line show.
+pub fn suspended_machine() -> Machine {
+    use ridecheck_machine::{AxleSuspension, Suspension};
+    let mut machine = Machine::paper_mmt45();
+    let axle = |travel_m| AxleSuspension {
+        m_u_kg: 300.0,
+        k_s_n_m: 2.0e5,
+        c_s_n_s_m: 8.0e3,
+        travel_m,
+    };
+    machine.suspension = Some(Suspension {
+        front: axle(Some(0.1)),
+        rear: axle(None),
+    });
+    machine
+}
+
+/// The wheels of a 7-DOF trace as known formulas of time and wheel index, for [`seven_dof_trace`].
+pub fn wheel_sample(machine: &Machine, t: f64, phase: f64) -> ridecheck_machine::WheelSample {
+    let s = (30.0 * t + phase).sin();
+    let k = |w: usize| (w + 1) as f64;
+    ridecheck_machine::WheelSample {
+        z_m: [0, 1, 2, 3].map(|w| 0.02 * k(w) * s),
+        zd_m_s: [0, 1, 2, 3].map(|w| 0.6 * k(w) * s),
+        zdd_m_s2: [0, 1, 2, 3].map(|w| 18.0 * k(w) * s),
+        travel_m: [0, 1, 2, 3].map(|w| -0.03 * k(w) * s),
+        suspension_force_n: Wheel::ALL.map(|w| machine.static_load_n(w) * (1.0 + 0.2 * k(w.index()) * s)),
+        actuator_n: [0.0; 4],
+    }
+}
+
+/// A synthetic trace of a machine with an axle suspension: [`trace`] with [`wheel_sample`]s.
+pub fn seven_dof_trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
+    let mut tr = trace(machine, dt_s, phase);
+    tr.wheels = tr.t_s.iter().map(|&t| wheel_sample(machine, t, phase)).collect();
+    tr
+}
+
+/// The scene of a 7-DOF twin trace: [`scene_of`] with the wheel centres under the corners at
+/// [`ridecheck_machine::RIDE_HEIGHT_M`] + z_w, shifted 1 cm outwards so that they differ from what
+/// the recorder would draw from the trace alone.
+pub fn seven_dof_scene_of(machine: &Machine, tr: &Trace) -> Scene {
+    let mut scene = scene_of(machine, tr);
+    scene.wheels_m = scene
+        .corners_m
+        .iter()
+        .zip(&tr.wheels)
+        .map(|(c, s)| {
+            [0, 1, 2, 3].map(|w| {
+                [
+                    c[w][0],
+                    c[w][1] + 0.01 * c[w][1].signum(),
+                    ridecheck_machine::RIDE_HEIGHT_M + s.z_m[w],
+                ]
+            })
+        })
+        .collect();
+    scene
+}
+
+/// The fixture with the machine of [`suspended_machine`] and traces with wheels.
+pub fn seven_dof_fixture() -> Fixture {
+    let machine = suspended_machine();
+    let analytic = seven_dof_trace(&machine, 1e-3, 0.0);
+    let twin = seven_dof_trace(&machine, 1e-4, 0.05);
+    let scene = seven_dof_scene_of(&machine, &twin);
+    Fixture {
+        machine,
+        analytic,
+        twin,
+        scene,
+        grid: grid(),
+    }
 }
