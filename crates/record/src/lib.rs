@@ -10,11 +10,15 @@
 //! - timeline `sim_time` (s): `heave/<label>`, `pitch/<label>`, `roll/<label>`, `accel/<label>`,
 //!   `tires/<wheel>/{road,deflection,force,load,lift_off}/<label>` and the static load
 //!   `tires/<wheel>/{force,load}/static_load[_<case>]` ([`timeseries`]) and
-//!   `error/<q>/<label>` (the run minus its reference, [`difference`]), all sent as columns at
-//!   [`RecordOptions::rate_hz`] ([`resample`]);
+//!   `error/<q>/<label>` (the run minus its reference, [`difference`]), and for a run with the
+//!   wheels of an axle suspension `suspension/<wheel>/{travel,force}/<label>` with the lines
+//!   `suspension/<wheel>/force/static_load[_<case>]` and `suspension/<wheel>/travel/bump_stop[_<case>]`,
+//!   all sent as columns at [`RecordOptions::rate_hz`] ([`resample`]);
 //! - `world/` in the paper's frame (z up, [`scene`]): `world/terrain` (the twin's heightfield as a
 //!   mesh, [`terrain`]), `world/<label>/chassis` (a box moving with the pose), `world/<label>/tires`,
-//!   `contacts` and `pulls_ground` (tires whose total force is below zero);
+//!   `contacts` and `pulls_ground` (tires whose total force is below zero); for a run with wheels
+//!   `world/<label>/wheels/<wheel>` (a body per wheel) and `world/<label>/suspension` (corner to
+//!   wheel centre), the tires then running from the wheel centres;
 //! - static: `report`, `machine`, `legend` ([`documents`]), `bars/<name>/<label>`,
 //!   `sweeps/<name>/<label>` (bars at the parameter values) and `tables/<name>` ([`charts`]);
 //!   `spectra/<name>/plot/<label>` (PSDs, |H|, coherences over log10 f as 2-D lines, with their

@@ -41,8 +41,12 @@ const PULL_MARKER_RADIUS_M: f32 = 0.2;
 /// Radius of a wheel body, m (drawing only: about the 0.6 m diameter of a small loader's wheel;
 /// the models have no wheel size).
 pub const WHEEL_RADIUS_M: f64 = 0.3;
-/// Half width of a wheel body, m (drawing only).
-pub const WHEEL_HALF_WIDTH_M: f64 = 0.15;
+/// Half width of a wheel body, m (drawing only: a loader's tire is about 0.4 m wide). The wheel
+/// centres sit under the box's sides, so that half of each wheel shows beside the box.
+pub const WHEEL_HALF_WIDTH_M: f64 = 0.2;
+/// How far the wheels' colour is moved towards black from their run's ([`style::shade`]): dark
+/// like a tire, and apart from the chassis box of the same run, which they touch.
+const WHEEL_SHADE: f64 = -0.6;
 /// Radius of the suspension lines, m (drawing only: thinner than the tires).
 const SUSPENSION_RADIUS_M: f32 = 0.03;
 
@@ -195,7 +199,15 @@ pub fn log_motion(
             .map_err(rerun_err)?;
         let wheels = run_wheels(run, machine, kept, &poses);
         if let Some(centres) = &wheels {
-            log_wheels(rec, &label, color, centres, &times)?;
+            let [r, g, b] = style::shade(palette.rgb(&run.series), WHEEL_SHADE);
+            let alpha = if run.scene.is_none() { ANALYTIC_BOX_ALPHA } else { 255 };
+            log_wheels(
+                rec,
+                &label,
+                Color::from_unmultiplied_rgba(r, g, b, alpha),
+                centres,
+                &times,
+            )?;
         }
 
         // Tires and contacts: for the twins (runs with a scene); for the reference only when no run
@@ -284,7 +296,8 @@ pub fn log_motion(
 }
 
 /// Logs the body of each wheel of a run (`world/<label>/wheels/<wheel>`): an ellipsoid of
-/// [`WHEEL_RADIUS_M`] in `color` (static), moved to its `centres` at `times_s` (a translation column,
+/// [`WHEEL_RADIUS_M`] in `color` (static: a dark shade of its run's, see-through for a pose
+/// drawn from q), moved to its `centres` at `times_s` (a translation column,
 /// as the chassis).
 fn log_wheels(
     rec: &RecordingStream,
