@@ -347,3 +347,30 @@ fn bounds(points: &[(f64, f64)]) -> [f64; 4] {
         |b, &(x, y)| [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)],
     )
 }
+
+#[test]
+fn a_suspended_machine_has_suspension_views_with_data_in_each_cases_tab() {
+    // A machine with an axle suspension, in one case and in two: every view (the suspension tabs
+    // included) shows data on the opening timeline, and each case's suspension views show its own
+    // runs and its own reference lines.
+    let f = seven_dof_fixture();
+    let dir = temp_dir("layout-suspension");
+    let d = write(&content(&f, "suspended-one"), &dir);
+    assert_every_view_has_data_on_the_opening_timeline(&d, "suspended, one case");
+    let d = write(&two_cases(&f), &dir);
+    assert_every_view_has_data_on_the_opening_timeline(&d, "suspended, two cases");
+    for case in ["sine-a", "sine-b"] {
+        let origin = "/suspension/front_right/travel";
+        let views: Vec<_> = d
+            .blueprint_views
+            .values()
+            .filter(|v| v.origin == origin && v.includes(&format!("{origin}/twin_{case}")))
+            .collect();
+        assert_eq!(views.len(), 1, "{case}");
+        let other = if case == "sine-a" { "sine-b" } else { "sine-a" };
+        assert!(views[0].includes(&format!("{origin}/bump_stop_{case}")));
+        assert!(!views[0].includes(&format!("{origin}/twin_{other}")));
+        assert!(!views[0].includes(&format!("{origin}/bump_stop_{other}")));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
