@@ -10,6 +10,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{anyhow, bail};
@@ -236,20 +237,7 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     if let Some(json_path) = &plan.json {
         write_atomic(json_path, serde_json::to_string_pretty(&outcome.json())?)?;
     }
-    let mut recorded = String::new();
-    for (r, path) in outcome.reports.iter().zip(&plan.recordings) {
-        let content = recording::content(r);
-        let stats = write_recording(path, &content, &RecordOptions::default())
-            .map_err(|e| anyhow!("recording {}: {e}", r.scenario.name))?;
-        writeln!(
-            recorded,
-            "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)",
-            path.display(),
-            stats.bytes as f64 / 1e6,
-            stats.write_s,
-            r.wall_s()
-        )?;
-    }
+    let recorded = write_recordings(&outcome.reports, &plan.recordings, options.workers)?;
 
     if !recorded.is_empty() {
         writeln!(out, "== recordings (Rerun .rrd)\n{}", recorded.trim_end())?;
@@ -271,6 +259,51 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     out.push_str(&outcome.failures(strict));
     print_stdout(&out)?;
     Ok(outcome.exit_code(strict))
+}
+
+/// Writes each scenario's recording (`plan.recordings[i]` for `reports[i]`), `workers` at a time:
+/// the recordings are independent, and encoding them is a sixth of a `validate --all`. Returns one
+/// line per recording, in scenario order; the first error in that order, if any (each file appears
+/// whole or not at all, `write_recording`).
+fn write_recordings(
+    reports: &[ridecheck_validate::ScenarioReport],
+    paths: &[PathBuf],
+    workers: usize,
+) -> anyhow::Result<String> {
+    let next = AtomicUsize::new(0);
+    let mut lines: Vec<(usize, anyhow::Result<String>)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers.clamp(1, reports.len().max(1)))
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut done = vec![];
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let (Some(r), Some(path)) = (reports.get(i), paths.get(i)) else {
+                            return done;
+                        };
+                        let line = write_recording(path, &recording::content(r), &RecordOptions::default())
+                            .map(|stats| {
+                                format!(
+                                    "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)\n",
+                                    path.display(),
+                                    stats.bytes as f64 / 1e6,
+                                    stats.write_s,
+                                    r.wall_s()
+                                )
+                            })
+                            .map_err(|e| anyhow!("recording {}: {e}", r.scenario.name));
+                        done.push((i, line));
+                    }
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("a recording thread panicked"))
+            .collect()
+    });
+    lines.sort_by_key(|(i, _)| *i);
+    lines.into_iter().map(|(_, line)| line).collect()
 }
 
 /// Prints the text; a closed stdout (`validate --all | head`) is not an error of the run, so the

@@ -46,7 +46,7 @@ pub fn machine_markdown(m: &Machine) -> String {
             key.unit
         ));
     }
-    let loads = m.static_loads_n();
+    let loads = m.tire_static_loads_n();
     md.push_str(&format!(
         "\nStatic load of each tire (N): front {:.1}, rear {:.1}.\n",
         loads[Wheel::FrontRight.index()],
