@@ -274,24 +274,56 @@ fn paper_coefficients_and_coupling() {
 }
 
 /// `validate assumptions` on the soft-tire machine (k = 4e5 N/m, the paper's sensitivity range):
-/// every scenario runs, only the assumption verdicts are printed, one section per scenario; the twin
-/// and the linear model still agree (exit 0), while the verdicts show where the linear model breaks
-/// (the 0.2 m inputs lift wheels) and where it holds (free vibrations). One run of every scenario
-/// covers the command and the verdicts.
+/// the named scenarios run, only the assumption verdicts are printed, one section per scenario; the
+/// twin and the linear model still agree (exit 0), while the verdicts show where the linear model
+/// breaks (the 0.2 m inputs lift wheels) and where it holds (free vibrations). One scenario of each
+/// kind the verdicts are asserted on (modes, free vibrations, the four bumps, the forced sine, a
+/// sweep) covers the command; the random roads' verdicts are tested on their own
+/// (tests/random_roads.rs, tests/comfort.rs).
 #[test]
 fn assumptions_command_on_soft_tires_reports_where_assumptions_break() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = std::env::temp_dir().join(format!("ridecheck-soft-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let json = dir.join("soft.json");
+    // A scenarios folder of those files, beside the machine files and the thresholds, as in
+    // validation/.
+    let validation = dir.join("validation");
+    let scenarios = validation.join("scenarios");
+    std::fs::create_dir_all(&scenarios).unwrap();
+    for name in [
+        "eigen",
+        "free-undamped",
+        "free-damped",
+        "bump-front-right",
+        "bump-rear-right",
+        "bump-front-axle",
+        "bump-rear-axle",
+        "forced-sine",
+        "sensitivity-stiffness",
+    ] {
+        let file = format!("{name}.toml");
+        std::fs::copy(root.join("validation/scenarios").join(&file), scenarios.join(&file)).unwrap();
+    }
+    std::fs::copy(
+        root.join("validation/assumptions.toml"),
+        validation.join("assumptions.toml"),
+    )
+    .unwrap();
+    let machines = validation.join("machines");
+    if !machines.exists() {
+        std::os::unix::fs::symlink(root.join("validation/machines"), &machines).unwrap();
+    }
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_validate"))
         .args([
             "assumptions",
             "--no-record",
             "--machine",
             "validation/machines/mmt45-soft-tires.toml",
-            "--json",
+            "--scenarios",
         ])
+        .arg(&scenarios)
+        .arg("--json")
         .arg(&json)
         .arg("--out")
         .arg(dir.join("out"))
@@ -311,7 +343,7 @@ fn assumptions_command_on_soft_tires_reports_where_assumptions_break() {
         "free-undamped",
         "bump-front-right",
         "forced-sine",
-        "sensitivity-damping",
+        "sensitivity-stiffness",
     ] {
         assert!(out.contains(&format!("== {s} [")), "no section for {s}:\n{out}");
     }

@@ -1,5 +1,5 @@
 //! The 7-DOF rapier twin (`ridecheck_twin::simulate_seven_dof`: a chassis on four dynamic wheels on
-//! prismatic suspension joints, tires to the road) against the exact 7-DOF model
+//! suspension joints sliding along the chassis, tires to the road) against the exact 7-DOF model
 //! (`ridecheck_model::seven_dof_response`) on the axle-suspension machine file.
 //!
 //! At the default step (1e-4 s, 4 substeps) the twin's numerics are far below the differences its

@@ -3,8 +3,8 @@
 //! 0.2 m bump, and the wall time of a whole 10 s `simulate_seven_dof` run (every step sampled), at
 //! the default step, on one core.
 //!
-//! `cargo run --release -p ridecheck-twin --example seven_dof_steps [substeps]` (default: the
-//! default configuration's).
+//! `cargo run --release -p ridecheck-twin --example seven_dof_steps [substeps] [duration_s]`
+//! (default: the default configuration's substeps, a 10 s run).
 
 use std::path::Path;
 use std::time::Instant;
@@ -12,7 +12,7 @@ use std::time::Instant;
 use ridecheck_machine::{Machine, TerrainSpec, Track};
 use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TwinConfig, simulate_seven_dof};
 
-/// Length of the benchmarked run, s.
+/// Length of the benchmarked run, s (default).
 const DURATION_S: f64 = 10.0;
 /// Repetitions; the best is reported (least disturbed by other processes).
 const REPEATS: usize = 3;
@@ -27,6 +27,9 @@ fn main() {
     if let Some(arg) = std::env::args().nth(1) {
         config.substeps = arg.parse().expect("substeps: a positive integer");
     }
+    let duration_s: f64 = std::env::args()
+        .nth(2)
+        .map_or(DURATION_S, |arg| arg.parse().expect("duration_s: a number > 0"));
     let initial = SevenDofInitial {
         q: [0.0; 7],
         qd: [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0],
@@ -36,7 +39,7 @@ fn main() {
     let mut steps = 0;
     for _ in 0..REPEATS {
         let mut twin =
-            SevenDofTwin::new(&machine, &terrain, initial, DURATION_S, &config, [0.0; 4]).expect("valid run");
+            SevenDofTwin::new(&machine, &terrain, initial, duration_s, &config, [0.0; 4]).expect("valid run");
         steps = twin.n_steps();
         let start = Instant::now();
         for _ in 0..steps {
@@ -45,12 +48,12 @@ fn main() {
         let elapsed = start.elapsed().as_secs_f64();
         best_steps_per_s = best_steps_per_s.max(steps as f64 / elapsed);
         let start = Instant::now();
-        let run = simulate_seven_dof(&machine, &terrain, initial, DURATION_S, &config, None).expect("valid run");
+        let run = simulate_seven_dof(&machine, &terrain, initial, duration_s, &config, None).expect("valid run");
         best_run_s = best_run_s.min(start.elapsed().as_secs_f64());
         assert_eq!(run.len(), steps + 1);
     }
     println!(
-        "7-DOF twin, dt = {} s, {} substeps, {steps} steps: {:.0} steps/s (SevenDofTwin::step), {DURATION_S} s run (simulate_seven_dof, every step sampled) in {:.3} s; best of {REPEATS}",
+        "7-DOF twin, dt = {} s, {} substeps, {steps} steps: {:.0} steps/s (SevenDofTwin::step), {duration_s} s run (simulate_seven_dof, every step sampled) in {:.3} s; best of {REPEATS}",
         config.dt_s, config.substeps, best_steps_per_s, best_run_s
     );
 }

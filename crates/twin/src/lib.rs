@@ -53,7 +53,7 @@
 //!   [`TwinRun`]);
 //! - `error`: why a run is refused ([`TwinError`]);
 //! - [`seven_dof`]: the 7-DOF twin of a machine with an axle suspension (chassis, four dynamic
-//!   wheels on prismatic suspension joints with bump stops, linear or unilateral tires to the
+//!   wheels sliding along the chassis on suspension joints with bump stops, linear or unilateral tires to the
 //!   road), [`simulate_seven_dof`]; [`simulate`] and [`check_run`] use it for every machine with
 //!   a suspension.
 

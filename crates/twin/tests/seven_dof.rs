@@ -103,8 +103,6 @@ fn the_seven_dof_twin_refuses_what_it_cannot_run() {
         key(simulate_seven_dof(&m, &Terrain::Flat, bad_initial, 0.1, &config, None).map(|_| ())),
         "initial"
     );
-    let heavy_wheels = with_suspension(AxleSuspension { m_u_kg: 2.0e4, ..AXLE });
-    assert_eq!(key(run(&heavy_wheels, &config, [0.0; 4])), "j1_pitch_kg_m2");
     // The wheel hop (about 102 rad/s) at h = 1e-2 s: p h > MAX_P_H.
     let coarse = TwinConfig {
         dt_s: 1e-2,

@@ -1,22 +1,14 @@
 //! Refuses a 7-DOF run before any world is built: the checks of the 3-DOF twin ([`check_run`]),
-//! a machine without a suspension, wheels whose own inertia would take too much of the chassis' and
-//! a step too large for the wheel-hop modes (the last two are part of [`check_run`] for any machine
-//! with a suspension).
+//! a machine without a suspension and a step too large for the wheel-hop modes (part of
+//! [`check_run`] for any machine with a suspension).
 
 use ridecheck_machine::{InitialState, Machine, Suspension, Terrain, Wheel};
 
 use super::SevenDofInitial;
-use super::world::wheel_inertia_kg_m2;
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
 use crate::inputs::check_run;
 use crate::stability::MAX_P_H;
-
-/// Largest share of J1 or J2 the four wheels' own inertia may take (it is subtracted from the
-/// chassis', see [`WHEEL_GYRATION_RADIUS_M`](super::WHEEL_GYRATION_RADIUS_M)): half, so that the
-/// chassis keeps at least half its inertia and the joint locks do not couple a light chassis to
-/// heavy wheels (an arbitrary bound; the axle-suspension machine uses 1 %).
-pub const MAX_WHEEL_INERTIA_SHARE: f64 = 0.5;
 
 /// An upper bound of the largest undamped eigenpulsation of the 7-DOF machine about rest, rad/s:
 /// Gershgorin's circle theorem on M^-1/2 K M^-1/2 (the largest eigenvalue of a symmetric matrix is
@@ -77,32 +69,14 @@ pub(crate) fn check_seven_dof_run(
     Ok(suspension)
 }
 
-/// The checks of a machine with an axle suspension that [`check_run`] makes in place of the 3-DOF
-/// step limit: wheels whose own inertia would take too much of the chassis'
-/// ([`MAX_WHEEL_INERTIA_SHARE`]) and a substep too large for the stiffest mode of the 7-DOF machine
-/// (the wheel hop: [`seven_dof_p_max_bound_rad_s`] h > [`MAX_P_H`], [`TwinError::StepTooLarge`]).
+/// The check of a machine with an axle suspension that [`check_run`] makes in place of the 3-DOF
+/// step limit: a substep too large for the stiffest mode of the 7-DOF machine (the wheel hop:
+/// [`seven_dof_p_max_bound_rad_s`] h > [`MAX_P_H`], [`TwinError::StepTooLarge`]).
 pub(crate) fn check_suspension(
     machine: &Machine,
     suspension: &Suspension,
     config: &TwinConfig,
 ) -> Result<(), TwinError> {
-    let wheels: f64 = Wheel::ALL
-        .iter()
-        .map(|&w| wheel_inertia_kg_m2(suspension.of(w).m_u_kg))
-        .sum();
-    for (key, j) in [
-        ("j1_pitch_kg_m2", machine.j1_pitch_kg_m2),
-        ("j2_roll_kg_m2", machine.j2_roll_kg_m2),
-    ] {
-        if wheels > MAX_WHEEL_INERTIA_SHARE * j {
-            return Err(invalid(
-                key,
-                format!(
-                    "the four wheels' own inertia {wheels} kg m^2 is more than {MAX_WHEEL_INERTIA_SHARE} of {j} kg m^2"
-                ),
-            ));
-        }
-    }
     let p_max = seven_dof_p_max_bound_rad_s(machine, suspension);
     let p_h = p_max * config.substep_s();
     if !p_h.is_finite() || p_h > MAX_P_H {

@@ -2,13 +2,15 @@
 //! wheel bodies between the chassis corners and the road, stepped by rapier.
 //!
 //! # The world (frame of the paper: x forward, y left, z up)
-//! - **Chassis**: the 3-DOF twin's body (x, y and yaw locked by `LockedAxes`, travelling at v), its
-//!   inertias J1, J2 less the four wheels' own ([`WHEEL_GYRATION_RADIUS_M`]), which the prismatic
-//!   joints make turn with it.
-//! - **Wheels**: one dynamic body of mass m_u per corner, on a `PrismaticJointBuilder::new(Z)` joint
-//!   from the chassis corner (anchor (+l1 / -l2, -+l, 0) in the chassis frame, in the plane of the
-//!   centre of mass as in eq. 2) to the wheel's centre: the wheel slides along the chassis' z axis and
-//!   turns with the chassis. At rest the wheel sits at the corner. The joint's `ForceBased` motor is
+//! - **Chassis**: the 3-DOF twin's body (x, y and yaw locked by `LockedAxes`, travelling at v), with
+//!   the machine's inertias J1, J2.
+//! - **Wheels**: one dynamic body of mass m_u per corner, its rotations locked (`LockedAxes`: a point
+//!   mass, as in the model), on a `GenericJoint` from the chassis corner (anchor (+l1 / -l2, -+l, 0)
+//!   in the chassis frame, in the plane of the centre of mass as in eq. 2) to the wheel's centre
+//!   that locks the two translations across the chassis' z axis (rapier takes a joint's linear axes
+//!   in body 1's frame, `JointConstraintHelper::new`): the wheel slides along the chassis' z axis and
+//!   follows the chassis' corner. At rest the wheel sits at the corner. The joint's `ForceBased`
+//!   motor on that axis (`LinZ`) is
 //!   the suspension spring k_s and damper c_s; its target -F_i / k_s (F_i the body's static load of
 //!   the corner) holds the static load.
 //! - **Tires**: as in the 3-DOF twin, a kinematic body on the road under each wheel and a lock-free
@@ -16,7 +18,7 @@
 //!   RIDE_HEIGHT_M + (F_i + m_u g) / k holds the wheel's static load. Linear, or unilateral
 //!   (`TireModel::Unilateral`: the tire only pushes on its wheel and the wheel can leave the road;
 //!   the 3-DOF twin's scheme, module `unilateral`).
-//! - **Bump stops** (`AxleSuspension::travel_m`, when given): the prismatic joint's `limits`,
+//! - **Bump stops** (`AxleSuspension::travel_m`, when given): the suspension joint's `limits`,
 //!   symmetric about the static position, at travel s = -travel_m (bump) and s = +travel_m
 //!   (rebound); the joint's coordinate is d = -s and rests at d = 0 (the motor's target -F_i / k_s
 //!   is the spring's unloaded length, not where the joint rests), so the limits are
@@ -54,7 +56,7 @@
 //! | the same, compensated (c - k h and the three repairs) | 9.7e-4 | 8.8e-5 | 9.8e-6 | 8.9e-7 |
 //!
 //! (worst of z and the four wheels): first order without compensation, second order with it. The
-//! suspension's centred damper (item 1 on the prismatic motor) is what makes it second order:
+//! suspension's centred damper (item 1 on the suspension motor) is what makes it second order:
 //! without it (c - k h and the other repairs) the error is 6.3e-3 at 1e-3 s and 1.8e-3 at 3e-4 s,
 //! first order (measured once by switching it off). With
 //! rotation the twin's exact geometry shows and does not move with the step: free vibration from the
@@ -69,7 +71,10 @@
 //! Cost (`examples/seven_dof_steps.rs`, one core): 5.6e4 to 5.9e4 steps/s at the default step
 //! (1e-4 s, 4 substeps), 9.3e4 with 2 substeps (heave and hop error 2.2e-5, free vibration 4.6e-4)
 //! and 1.3e5 with 1 (1.0e-4 and 1.7e-3, the rest drift in pitch grown to 1.6e-6 rad); rapier's joint
-//! rows (four prismatic joints of six rows, four motors) take most of it. Turning off rapier's
+//! rows take most of it. Since the wheels became point masses (rotations locked) on joints that lock
+//! only the two translations across the strut, with the stop rows armed only near a stop
+//! ([`STOP_ARMING_MARGIN_M`]), 6.1e4 steps/s at 4 substeps and 1.0e5 at 2 (the same errors to three
+//! digits on every scenario of the axle-suspension machine). Turning off rapier's
 //! stabilization sweep (`num_internal_stabilization_iterations = 0`) saves 5 % and makes the errors
 //! 10^3 times larger.
 //!
@@ -91,12 +96,12 @@ mod simulate;
 mod unilateral;
 mod world;
 
-pub use check::{MAX_WHEEL_INERTIA_SHARE, seven_dof_p_max_bound_rad_s};
+pub use check::seven_dof_p_max_bound_rad_s;
 use ridecheck_machine::InitialState;
 pub use sample::SevenDofSample;
 pub(crate) use simulate::run_seven_dof;
 pub use simulate::simulate_seven_dof;
-pub use world::{SevenDofTwin, WHEEL_GYRATION_RADIUS_M, suspension_damping_n_s_m, wheel_inertia_kg_m2};
+pub use world::{STOP_ARMING_MARGIN_M, SevenDofTwin, suspension_damping_n_s_m};
 
 /// Actuator forces u_i (N, wheel order) as a function of time: each is held over a step at its
 /// value at the step's start.

@@ -28,7 +28,7 @@ pub struct SevenDofSample {
     /// - k (z_w - h) - c (z_w' - h'), N; 0 for a unilateral tire off in the last step.
     pub tire_force_n: [f64; 4],
     /// Suspension travel (extension) s_w: the corner above the wheel along the chassis' z axis (the
-    /// prismatic joint's coordinate, negated; B_w q_body - z_w to first order), m.
+    /// suspension joint's coordinate, negated; B_w q_body - z_w to first order), m.
     pub suspension_travel_m: [f64; 4],
     /// s_w', m/s.
     pub suspension_rate_m_s: [f64; 4],

@@ -6,8 +6,7 @@ use rapier3d::math::{Pose, Rotation, Vector};
 use rapier3d::prelude::{
     BroadPhaseBvh, CCDSolver, ColliderSet, GenericJointBuilder, ImpulseJointHandle, ImpulseJointSet,
     IntegrationParameters, IslandManager, JointAxesMask, JointAxis, LockedAxes, MassProperties, MotorModel,
-    MultibodyJointSet, NarrowPhase, PhysicsPipeline, PrismaticJointBuilder, RigidBodyBuilder, RigidBodyHandle,
-    RigidBodySet, SoftBodySet,
+    MultibodyJointSet, NarrowPhase, PhysicsPipeline, RigidBodyBuilder, RigidBodyHandle, RigidBodySet, SoftBodySet,
 };
 use ridecheck_machine::{BodyPose, Machine, RIDE_HEIGHT_M, Terrain, Wheel};
 
@@ -21,19 +20,10 @@ use crate::field::{FieldError, RoadField};
 use crate::motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};
 use crate::world::{insert_road_collider, solver_parameters, yaw_inertia_kg_m2};
 
-/// Radius of gyration of each wheel body about its centre, m. The prismatic joint turns the wheel
-/// with the chassis, so the wheel's own inertia adds to the chassis' pitch and roll inertia; the
-/// twin takes the four wheels' inertia off the chassis' (the total stays J1, J2 as the model has
-/// them). Any positive value would do (rapier reads a zero inertia as an infinite one); 0.1 m keeps
-/// the wheels' share small (4 x 250 kg x 0.01 m^2 = 10 kg m^2, 1 % of the MMT 45's J1), so that the
-/// joints' angular locks carry little torque.
-pub const WHEEL_GYRATION_RADIUS_M: f64 = 0.1;
-
-/// Principal inertia of a wheel body of mass `m_u_kg` about its centre, kg m^2 (all three axes):
-/// m_u [`WHEEL_GYRATION_RADIUS_M`]^2.
-pub fn wheel_inertia_kg_m2(m_u_kg: f64) -> f64 {
-    m_u_kg * WHEEL_GYRATION_RADIUS_M * WHEEL_GYRATION_RADIUS_M
-}
+/// Margin of the bump stops' arming, m ([`SevenDofTwin::arm_stops`]): what the joint's coordinate
+/// may move in one step beyond 2 |d'| dt, 1 mm, which would take a relative acceleration of
+/// 2e5 m/s^2 at dt = 1e-4 s (the 0.2 m bump gives some 10^2).
+pub const STOP_ARMING_MARGIN_M: f64 = 1e-3;
 
 /// The rapier world of a 7-DOF run, stepped by [`SevenDofTwin::step`].
 pub struct SevenDofTwin {
@@ -59,6 +49,10 @@ pub struct SevenDofTwin {
     pub(super) tires: [RigidBodyHandle; 4],
     pub(super) tire_joints: [ImpulseJointHandle; 4],
     suspension_joints: [ImpulseJointHandle; 4],
+    /// Each suspension's clearance to its stops, if it has stops, m.
+    travel_m: [Option<f64>; 4],
+    /// Whether each suspension joint's limit row is in the solver for the coming step.
+    stops_armed: [bool; 4],
     pub(super) field: RoadField,
     field_error: FieldError,
     /// Whether each tire's motor acted during the last step (always true for linear tires).
@@ -140,7 +134,6 @@ impl SevenDofTwin {
         insert_road_collider(&mut colliders, &field);
 
         let m_u = Wheel::ALL.map(|w| suspension.of(w).m_u_kg);
-        let wheels_inertia: f64 = m_u.iter().map(|&m| wheel_inertia_kg_m2(m)).sum();
         let v = machine.speed_m_s;
         let pose0 = BodyPose::from_q(0.0, [initial.q[0], initial.q[1], initial.q[2] + config.roll_seed_rad]);
         let [qx, qy, qz, qw] = pose0.quaternion_xyzw;
@@ -155,9 +148,9 @@ impl SevenDofTwin {
                     Vector::ZERO,
                     machine.mass_kg,
                     Vector::new(
-                        machine.j2_roll_kg_m2 - wheels_inertia,
-                        machine.j1_pitch_kg_m2 - wheels_inertia,
-                        yaw_inertia_kg_m2(machine) - wheels_inertia,
+                        machine.j2_roll_kg_m2,
+                        machine.j1_pitch_kg_m2,
+                        yaw_inertia_kg_m2(machine),
                     ),
                 ))
                 .locked_axes(
@@ -179,6 +172,7 @@ impl SevenDofTwin {
         let mut tire_load_n = [0.0; 4];
         let mut tire_rest_target_m = [0.0; 4];
         let mut suspension_rest_target_m = [0.0; 4];
+        let mut travel_m = [None; 4];
         let (mut k_s_n_m, mut c_s_n_s_m) = ([0.0; 4], [0.0; 4]);
         let (mut wheels, mut tires, mut tire_joints, mut suspension_joints) = (vec![], vec![], vec![], vec![]);
         let mut field_error = FieldError::default();
@@ -198,13 +192,9 @@ impl SevenDofTwin {
             let wheel = bodies.insert(
                 RigidBodyBuilder::dynamic()
                     .pose(Pose::from_parts(p_wheel, rotation))
-                    .additional_mass_properties(MassProperties::new(
-                        Vector::ZERO,
-                        m_u[i],
-                        Vector::splat(wheel_inertia_kg_m2(m_u[i])),
-                    ))
+                    .additional_mass_properties(MassProperties::new(Vector::ZERO, m_u[i], Vector::ZERO))
                     .linvel(follow + axis * slide_rate)
-                    .angvel(omega0)
+                    .locked_axes(LockedAxes::ROTATION_LOCKED)
                     .gyroscopic_forces_enabled(false)
                     .can_sleep(false)
                     .build(),
@@ -212,22 +202,27 @@ impl SevenDofTwin {
             // Suspension: joint coordinate d = wheel - corner along the chassis' z; the target
             // -F_i / k_s pushes the wheel down and the corner up by the body's static load.
             suspension_rest_target_m[i] = -body_load_n[i] / axle.k_s_n_m;
-            let mut joint = PrismaticJointBuilder::new(Vector::Z)
+            let mut joint = GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Y)
                 .local_anchor1(Vector::new(x, y, 0.0))
                 .local_anchor2(Vector::ZERO)
-                .motor_position(
+                .set_motor(
+                    JointAxis::LinZ,
                     suspension_rest_target_m[i],
+                    0.0,
                     axle.k_s_n_m,
                     suspension_damping_n_s_m(axle.k_s_n_m, axle.c_s_n_s_m, config),
                 )
-                .motor_model(MotorModel::ForceBased);
+                .motor_model(JointAxis::LinZ, MotorModel::ForceBased);
             if let Some(travel_m) = axle.travel_m {
                 // The bump stops: s = -d, so s = -travel (bump) is d = +travel and s = +travel
                 // (rebound) is d = -travel, about the joint's position at rest, d = 0 (the wheel at
                 // the corner; the motor's target -F_i / k_s is the spring's unloaded length, not
                 // where the joint rests).
-                joint = joint.limits([-travel_m, travel_m]);
+                // Armed only near the stop ([`SevenDofTwin::arm_stops`]).
+                joint = joint.limits(JointAxis::LinZ, [-travel_m, travel_m]);
+                joint.0.limit_axes = JointAxesMask::empty();
             }
+            travel_m[i] = axle.travel_m;
             let joint = joint.build();
             suspension_joints.push(impulse_joints.insert(chassis, wheel, joint, true));
 
@@ -276,6 +271,8 @@ impl SevenDofTwin {
             tires: four(tires),
             tire_joints: four(tire_joints),
             suspension_joints: four(suspension_joints),
+            travel_m,
+            stops_armed: [false; 4],
             field,
             field_error,
             tire_on: [true; 4],
@@ -372,7 +369,7 @@ impl SevenDofTwin {
                     j.data.motors[JointAxis::LinZ as usize].target_pos = tire_target;
                 }
                 if let Some(j) = self.impulse_joints.get_mut(self.suspension_joints[i], false) {
-                    j.data.motors[JointAxis::LinX as usize].target_pos = suspension_target;
+                    j.data.motors[JointAxis::LinZ as usize].target_pos = suspension_target;
                 }
             }
             if let Some(tire) = self.bodies.get_mut(self.tires[i]) {
@@ -380,6 +377,7 @@ impl SevenDofTwin {
             }
         }
         self.apply_actuator(rotation);
+        self.arm_stops();
         self.pipeline.step(
             self.gravity,
             &self.params,
@@ -443,6 +441,39 @@ impl SevenDofTwin {
         self.forces_on = any;
     }
 
+    /// Puts each suspension joint's limit row (the bump stops) into the solver only when the joint
+    /// could reach a stop in the coming step: |d| + 2 |d'| dt + [`STOP_ARMING_MARGIN_M`] >= travel,
+    /// d the joint's coordinate. rapier's limit row gives no impulse while the joint is inside its
+    /// limits (`limit_linear`: both impulse bounds zero), so leaving it out far from the stops changes
+    /// nothing, and saves its cost (8 % of a step on the axle-suspension machine).
+    fn arm_stops(&mut self) {
+        let rb = &self.bodies[self.chassis];
+        let (p, r, vel, omega) = (rb.translation(), *rb.rotation(), rb.linvel(), rb.angvel());
+        let axis = r * Vector::Z;
+        let dt = self.config.dt_s;
+        for (i, &[x, y]) in self.wheel_xy_m.iter().enumerate() {
+            let Some(travel_m) = self.travel_m[i] else {
+                continue;
+            };
+            let wheel = &self.bodies[self.wheels[i]];
+            let arm = r * Vector::new(x, y, 0.0);
+            let offset = wheel.translation() - (p + arm);
+            let d = axis.dot(offset);
+            let rate = axis.dot(wheel.linvel() - vel - omega.cross(arm)) + omega.cross(axis).dot(offset);
+            let armed = d.abs() + 2.0 * rate.abs() * dt + STOP_ARMING_MARGIN_M >= travel_m;
+            if armed != self.stops_armed[i] {
+                if let Some(j) = self.impulse_joints.get_mut(self.suspension_joints[i], false) {
+                    j.data.limit_axes = if armed {
+                        JointAxesMask::LIN_Z
+                    } else {
+                        JointAxesMask::empty()
+                    };
+                }
+                self.stops_armed[i] = armed;
+            }
+        }
+    }
+
     /// Reads rapier's velocities of the chassis and the wheels.
     pub(super) fn read_velocities(&mut self) {
         let rb = &self.bodies[self.chassis];
@@ -474,7 +505,6 @@ impl SevenDofTwin {
             let wheel = &mut self.bodies[self.wheels[i]];
             wheel.set_position(wheel_pose0[i], true);
             wheel.set_linvel(wheel_vel0[i] - half_h * self.wheel_acc[i], true);
-            wheel.set_angvel(ang0 - half_h * acc_ang, true);
             self.bodies[self.tires[i]].set_position(tire_pose0[i], true);
         }
         self.step_index = 0;
