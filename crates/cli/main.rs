@@ -10,13 +10,13 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{anyhow, bail};
 use clap::Parser;
 use ridecheck_machine::{Machine, write_atomic};
 use ridecheck_record::{RecordOptions, write_recording};
+use ridecheck_validate::parallel::par_map;
 use ridecheck_validate::report::count;
 use ridecheck_validate::ridecheck_assumptions::Thresholds;
 use ridecheck_validate::run::RunOptions;
@@ -261,49 +261,29 @@ fn run(args: &Args) -> anyhow::Result<u8> {
     Ok(outcome.exit_code(strict))
 }
 
-/// Writes each scenario's recording (`plan.recordings[i]` for `reports[i]`), `workers` at a time:
-/// the recordings are independent, and encoding them is a sixth of a `validate --all`. Returns one
-/// line per recording, in scenario order; the first error in that order, if any (each file appears
-/// whole or not at all, `write_recording`).
+/// Writes each scenario's recording (`paths[i]` for `reports[i]`), `workers` at a time: the
+/// recordings are independent, and encoding them is a tenth of a `validate --all`. Returns one line
+/// per recording, in scenario order, or the first error in that order (each file appears whole or
+/// not at all, `write_recording`).
 fn write_recordings(
     reports: &[ridecheck_validate::ScenarioReport],
     paths: &[PathBuf],
     workers: usize,
 ) -> anyhow::Result<String> {
-    let next = AtomicUsize::new(0);
-    let mut lines: Vec<(usize, anyhow::Result<String>)> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers.clamp(1, reports.len().max(1)))
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut done = vec![];
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let (Some(r), Some(path)) = (reports.get(i), paths.get(i)) else {
-                            return done;
-                        };
-                        let line = write_recording(path, &recording::content(r), &RecordOptions::default())
-                            .map(|stats| {
-                                format!(
-                                    "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)\n",
-                                    path.display(),
-                                    stats.bytes as f64 / 1e6,
-                                    stats.write_s,
-                                    r.wall_s()
-                                )
-                            })
-                            .map_err(|e| anyhow!("recording {}: {e}", r.scenario.name));
-                        done.push((i, line));
-                    }
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().expect("a recording thread panicked"))
-            .collect()
-    });
-    lines.sort_by_key(|(i, _)| *i);
-    lines.into_iter().map(|(_, line)| line).collect()
+    let pairs: Vec<_> = reports.iter().zip(paths).collect();
+    par_map(&pairs, workers, |(r, path)| {
+        let stats = write_recording(path, &recording::content(r), &RecordOptions::default())
+            .map_err(|e| anyhow!("recording {}: {e}", r.scenario.name))?;
+        Ok(format!(
+            "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)\n",
+            path.display(),
+            stats.bytes as f64 / 1e6,
+            stats.write_s,
+            r.wall_s()
+        ))
+    })
+    .into_iter()
+    .collect()
 }
 
 /// Prints the text; a closed stdout (`validate --all | head`) is not an error of the run, so the

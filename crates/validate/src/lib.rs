@@ -12,7 +12,8 @@
 //! - [`report`]: the terminal tables, `report.md` and the JSON document; the paper section (printed
 //!   eq. 7 against the derivation).
 //! - [`recording`]: what the recorder ([`ridecheck_record`]) writes for a scenario.
-//! - `pipeline`: scenario files loaded, run and evaluated ([`validate`], [`ScenarioReport`]).
+//! - `pipeline`: scenario files loaded, run and evaluated ([`validate`], [`ScenarioReport`]); the
+//!   scenarios are evaluated side by side ([`parallel::par_map`]).
 //! - [`output_files`]: the files a run writes ([`OutputPlan`]), checked before any run: distinct
 //!   scenario names, no output that is an input or another output, one run per output folder.
 //! - [`outcome`]: a whole run ([`Outcome`]): counts, failed checks, violated assumptions, the texts
@@ -34,6 +35,7 @@ pub mod evaluate;
 pub mod identify;
 pub mod outcome;
 pub mod output_files;
+pub mod parallel;
 mod pipeline;
 pub mod recording;
 pub mod report;

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use ridecheck_machine::LoadError;
 
 use crate::evaluate::{Row, evaluate};
+use crate::parallel::par_map;
 use crate::run::{CaseResult, Progress, RunError, RunOptions, run_all};
 use crate::scenario;
 use crate::scenario::Scenario;
@@ -82,9 +83,14 @@ pub enum ValidateError {
     Run(#[from] RunError),
 }
 
-/// Loads every file (all before any run, so that a bad file stops the run at once).
+/// Loads every file (all before any run, so that a bad file stops the run at once), side by side on
+/// the available cores (a random road's synthesis takes a tenth of a second); the first bad file in
+/// the list's order is the one reported.
 pub fn load_all(files: &[PathBuf], machine: Option<&Path>) -> Result<Vec<Scenario>, LoadError> {
-    files.iter().map(|f| scenario::load(f, machine)).collect()
+    let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+    par_map(files, workers, |f| scenario::load(f, machine))
+        .into_iter()
+        .collect()
 }
 
 /// Runs and evaluates loaded scenarios.
@@ -94,16 +100,19 @@ pub fn run_scenarios(
     progress: Progress,
 ) -> Result<Vec<ScenarioReport>, RunError> {
     let results = run_all(&scenarios, options, progress)?;
+    // Each scenario's rows on its own (the spectra and comfort of the roads take most of it).
+    let pairs: Vec<(&Scenario, &Vec<CaseResult>)> = scenarios.iter().zip(&results).collect();
+    let rows = par_map(&pairs, options.workers, |(scenario, results)| {
+        evaluate(scenario, results)
+    });
     Ok(scenarios
         .into_iter()
         .zip(results)
-        .map(|(scenario, results)| {
-            let rows = evaluate(&scenario, &results);
-            ScenarioReport {
-                scenario,
-                results,
-                rows,
-            }
+        .zip(rows)
+        .map(|((scenario, results), rows)| ScenarioReport {
+            scenario,
+            results,
+            rows,
         })
         .collect())
 }
