@@ -136,7 +136,7 @@ fn every_machine_file_loads_the_values_it_holds() {
 }
 
 #[test]
-fn the_axle_suspension_machine_loads_and_validate_refuses_it() {
+fn the_axle_suspension_machine_loads_and_wheel_states_are_refused_without_it() {
     let path = root().join("validation/machines/mmt45-axle-suspension.toml");
     let m = Machine::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let s = m.suspension.expect("the file has a [suspension] table");

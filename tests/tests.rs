@@ -1,6 +1,7 @@
 //! End-to-end tests of ridecheck: one binary (`autotests = false`), one module per behaviour.
 
 mod assumptions;
+mod axle_suspension;
 mod cli;
 mod comfort;
 mod concurrency;
