@@ -108,6 +108,7 @@ mod matrices;
 mod modes;
 mod pairing;
 mod response;
+mod riccati;
 mod section4;
 mod seven_dof;
 mod spectral;
@@ -126,6 +127,9 @@ pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub use response::{
     ExactStepper, RoadInputs, check_machine_step, check_step, output_steps, response, response_with_inputs,
     road_inputs, try_response_every, try_response_with_inputs_every,
+};
+pub use riccati::{
+    Care, MAX_RELATIVE_RESIDUAL, MAX_SIGN_ITERATIONS, MIN_R_CONDITION, RiccatiError, SIGN_TOLERANCE, solve_care,
 };
 pub use section4::{
     Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,
