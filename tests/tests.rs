@@ -3,6 +3,7 @@
 mod assumptions;
 mod axle_suspension;
 mod cli;
+mod closed_loop;
 mod comfort;
 mod concurrency;
 mod limits;

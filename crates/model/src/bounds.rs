@@ -72,6 +72,14 @@ pub enum ModelError {
         "the printed matrices of eq. (7) are the paper's 3-DOF system: a machine with an axle suspension (7-DOF) has no printed variant"
     )]
     PrintedSevenDof,
+    /// A run's setting is impossible (e.g. a control period that is not a whole number of steps).
+    #[error("key `{key}`: {reason}")]
+    Invalid {
+        /// The setting, as a scenario file names it.
+        key: &'static str,
+        /// Why.
+        reason: String,
+    },
     /// The eigen decomposition did not give three modes.
     #[error("the modes cannot be computed: {reason}")]
     Modes {

@@ -139,8 +139,9 @@ pub use section4::{
 pub use seven_dof::{
     ActuatorInputs, HopPattern, Matrix7, Matrix7x4, Matrix14, SEVEN_DOF, SevenDofDampedMode, SevenDofFrf,
     SevenDofLabel, SevenDofMatrices, SevenDofMode, SevenDofModes, SevenDofState, SevenDofStepper, SevenDofTrace,
-    Vector7, WHEEL_OFFSET, rigid_limit, seven_dof_damped_modes, seven_dof_frequency_response, seven_dof_modes,
-    seven_dof_response, seven_dof_state_matrix, seven_dof_undamped_modes,
+    Vector7, WHEEL_OFFSET, rigid_limit, seven_dof_closed_loop_response, seven_dof_damped_modes,
+    seven_dof_frequency_response, seven_dof_modes, seven_dof_response, seven_dof_state_matrix,
+    seven_dof_undamped_modes,
 };
 pub use spectral::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputMatrix,

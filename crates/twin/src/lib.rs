@@ -76,7 +76,9 @@ pub use error::TwinError;
 pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField, field_samples};
 pub use inputs::{MAX_STIFFNESS_RATE, check_run};
 pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};
-pub use seven_dof::{SevenDofInitial, SevenDofTwin, simulate_seven_dof, suspension_damping_n_s_m};
+pub use seven_dof::{
+    SevenDofInitial, SevenDofTwin, simulate_seven_dof, simulate_seven_dof_closed_loop, suspension_damping_n_s_m,
+};
 pub use simulate::{TwinRun, simulate};
 pub use stability::{MAX_P_H, STABLE_P_H, p_max_rad_s, stiffness_matrix};
 pub use world::{Twin, TwinSample, yaw_inertia_kg_m2};

@@ -28,5 +28,7 @@ pub use modes::{
     HopPattern, Matrix14, SevenDofDampedMode, SevenDofLabel, SevenDofMode, SevenDofModes, seven_dof_damped_modes,
     seven_dof_modes, seven_dof_state_matrix, seven_dof_undamped_modes,
 };
-pub use response::{ActuatorInputs, SevenDofState, SevenDofStepper, seven_dof_response};
+pub use response::{
+    ActuatorInputs, SevenDofState, SevenDofStepper, seven_dof_closed_loop_response, seven_dof_response,
+};
 pub use ridecheck_machine::SevenDofTrace;

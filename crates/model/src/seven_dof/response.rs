@@ -2,7 +2,7 @@
 //! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
 
 use nalgebra::{SMatrix, SVector, Vector4};
-use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, Trace, WheelSample};
+use ridecheck_machine::{Controller, InitialState, Machine, Sensed, SevenDofTrace, Terrain, Trace, WheelSample};
 
 use crate::bounds::{ModelError, check_exponential};
 use crate::response::{RoadInputs, output_steps, road_inputs};
@@ -20,6 +20,9 @@ const AUGMENTED: usize = 14 + 4 + 4 + 4;
 /// Actuator forces u_w (N, wheel order) as a function of time; each is held over a step at its value
 /// at the step's start.
 pub type ActuatorInputs<'a> = &'a dyn Fn(f64) -> [f64; 4];
+
+/// The forces of a step from its start: `law(t, x, h)`, x = (q, w) the state, h the road heights.
+type Law<'a> = dyn FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a;
 
 /// The initial state of the 7-DOF model, from the static equilibrium on a flat road.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -168,7 +171,9 @@ impl SevenDofStepper {
         n_steps: usize,
     ) {
         trace.clear_and_reserve(n_steps + 1);
-        self.for_each_sample(road, actuator, initial, n_steps, 1, |s| {
+        let mut open = |t: f64, _: &Vector14, _: &Vector4<f64>| actuator.map_or([0.0; 4], |f| f(t));
+        let law: Option<&mut Law<'_>> = if actuator.is_some() { Some(&mut open) } else { None };
+        self.for_each_sample(road, law, initial, n_steps, 1, |s| {
             trace.t_s.push(s.t_s);
             trace.q.push(s.q);
             trace.qd.push(s.qd);
@@ -246,7 +251,9 @@ impl SevenDofStepper {
         );
         trace.static_load_n = machine.tire_static_loads_n();
         let seat = machine.seat;
-        self.for_each_sample(road, actuator, initial, n_steps, every, |s| {
+        let mut open = |t: f64, _: &Vector14, _: &Vector4<f64>| actuator.map_or([0.0; 4], |f| f(t));
+        let law: Option<&mut Law<'_>> = if actuator.is_some() { Some(&mut open) } else { None };
+        self.for_each_sample(road, law, initial, n_steps, every, |s| {
             let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
             let wheels = |v: &[f64; 7]| [v[3], v[4], v[5], v[6]];
             let qdd = body(&s.qdd);
@@ -272,10 +279,12 @@ impl SevenDofStepper {
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
     /// the one loop behind every writer.
+    /// Steps from `initial` and hands every `every`-th sample to `sink`; the forces of each step are
+    /// `law(t, x, h)` at its start (x = (q, w), h the road heights; none: passive).
     fn for_each_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
-        actuator: Option<ActuatorInputs<'_>>,
+        mut law: Option<&mut Law<'_>>,
         initial: SevenDofState,
         n_steps: usize,
         every: usize,
@@ -286,9 +295,10 @@ impl SevenDofStepper {
         let mut z = Vector4::from(z0);
         let w0 = Vector7::from(initial.qd) - self.g * z;
         let mut x = Vector14::from_fn(|i, _| if i < SEVEN_DOF { initial.q[i] } else { w0[i - SEVEN_DOF] });
+        let driven = law.is_some();
         for n in 0..=n_steps {
             let t = n as f64 * self.dt_s;
-            let u = Vector4::from(actuator.map_or([0.0; 4], |f| f(t)));
+            let u = law.as_mut().map_or(Vector4::zeros(), |f| Vector4::from(f(t, &x, &z)));
             if n % every == 0 {
                 sink(&self.sample(t, &x, &z, &Vector4::from(zd), &u));
             }
@@ -298,12 +308,57 @@ impl SevenDofStepper {
             let (z_next, zd_next) = road((n + 1) as f64 * self.dt_s);
             let z_next = Vector4::from(z_next);
             x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
-            if actuator.is_some() {
+            if driven {
                 x += self.gamma_u * u;
             }
             z = z_next;
             zd = zd_next;
         }
+    }
+
+    /// The closed loop: runs `n_steps` steps from `initial` as [`SevenDofStepper::run`] does, with
+    /// the forces `controller.force_n(sensed)` computed from the model's own state at the start of
+    /// every `control_every`-th step and held until the next (zero-order hold; `control_every` >= 1,
+    /// see [`ridecheck_machine::control_every`]). `corner_rows` are the rows b_i of eq. (2)
+    /// ([`Machine::corner_row`]) the sensed corner velocities are formed with.
+    ///
+    /// # Panics
+    /// If `control_every` is 0.
+    pub fn run_closed_loop(
+        &self,
+        road: &dyn Fn(f64) -> RoadInputs,
+        controller: &mut dyn Controller,
+        control_every: usize,
+        corner_rows: &[[f64; 3]; 4],
+        initial: SevenDofState,
+        n_steps: usize,
+    ) -> SevenDofTrace {
+        assert!(control_every > 0, "a control period of at least one step");
+        let mut trace = SevenDofTrace::default();
+        trace.clear_and_reserve(n_steps + 1);
+        let mut step = 0usize;
+        let mut held = [0.0; 4];
+        let mut law = |t: f64, x: &Vector14, z: &Vector4<f64>| {
+            if step.is_multiple_of(control_every) {
+                let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
+                let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
+                held = controller.force_n(&Sensed::from_state(t, &q, &qd, corner_rows));
+            }
+            step += 1;
+            held
+        };
+        self.for_each_sample(road, Some(&mut law), initial, n_steps, 1, |s| {
+            trace.t_s.push(s.t_s);
+            trace.q.push(s.q);
+            trace.qd.push(s.qd);
+            trace.qdd.push(s.qdd);
+            trace.road_m.push(s.road_m);
+            trace.actuator_n.push(s.actuator_n);
+            trace.tire_force_n.push(s.tire_force_n);
+            trace.suspension_travel_m.push(s.travel_m);
+            trace.suspension_force_n.push(s.suspension_force_n);
+        });
+        trace
     }
 
     fn sample(&self, t_s: f64, x: &Vector14, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
@@ -379,4 +434,37 @@ pub fn seven_dof_response(
     let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
     let inputs = road_inputs(machine, terrain);
     Ok(stepper.run(&inputs, actuator, initial, output_steps(duration_s, dt_s)))
+}
+
+/// The closed-loop 7-DOF response: as [`seven_dof_response`], with the actuator forces
+/// `controller.force_n(sensed)` from the model's own state every `control_dt_s` (a whole number of
+/// steps `dt_s`, [`ridecheck_machine::control_every`]), held in between
+/// ([`SevenDofStepper::run_closed_loop`]). A control period that is not a whole number (>= 1) of
+/// steps is refused as [`ModelError::Invalid`] naming `control_dt_s`.
+#[allow(clippy::too_many_arguments)]
+pub fn seven_dof_closed_loop_response(
+    machine: &Machine,
+    suspension: &ridecheck_machine::Suspension,
+    terrain: &Terrain,
+    controller: &mut dyn Controller,
+    control_dt_s: f64,
+    initial: SevenDofState,
+    duration_s: f64,
+    dt_s: f64,
+) -> Result<SevenDofTrace, ModelError> {
+    let every = ridecheck_machine::control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
+        key: "control_dt_s",
+        reason,
+    })?;
+    let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
+    let inputs = road_inputs(machine, terrain);
+    let rows = ridecheck_machine::Wheel::ALL.map(|w| machine.corner_row(w));
+    Ok(stepper.run_closed_loop(
+        &inputs,
+        controller,
+        every,
+        &rows,
+        initial,
+        output_steps(duration_s, dt_s),
+    ))
 }

@@ -100,7 +100,7 @@ pub use check::seven_dof_p_max_bound_rad_s;
 use ridecheck_machine::InitialState;
 pub use sample::SevenDofSample;
 pub(crate) use simulate::run_seven_dof;
-pub use simulate::simulate_seven_dof;
+pub use simulate::{simulate_seven_dof, simulate_seven_dof_closed_loop};
 pub use world::{STOP_ARMING_MARGIN_M, SevenDofTwin, suspension_damping_n_s_m};
 
 /// Actuator forces u_i (N, wheel order) as a function of time: each is held over a step at its

@@ -2,7 +2,7 @@
 //! [`simulate`](crate::simulate) (`collect`), and [`simulate_seven_dof`] gives the same run as a
 //! [`SevenDofTrace`].
 
-use ridecheck_machine::{Machine, SevenDofTrace, Terrain};
+use ridecheck_machine::{Controller, Machine, Sensed, SevenDofTrace, Terrain, Wheel, control_every};
 
 use super::world::SevenDofTwin;
 use super::{Actuator, SevenDofInitial};
@@ -12,15 +12,45 @@ use crate::field::{FieldError, RoadField};
 use crate::simulate::{SteppedWorld, TwinRun, WheelRead, collect};
 use crate::world::TwinSample;
 
+/// How the actuator forces of a run are set.
+enum Law<'a> {
+    /// Forces as a function of time (none: passive).
+    Open(Option<Actuator<'a>>),
+    /// A controller on the twin's sensed state, every `every` steps, its forces held in between.
+    Feedback {
+        controller: &'a mut dyn Controller,
+        every: usize,
+        rows: [[f64; 3]; 4],
+        held: [f64; 4],
+    },
+}
+
 /// The 7-DOF world with its actuator law, as `collect` steps it.
 struct Driven<'a> {
     twin: SevenDofTwin,
-    actuator: Option<Actuator<'a>>,
+    law: Law<'a>,
 }
 
 impl Driven<'_> {
-    fn force(&self, t_s: f64) -> [f64; 4] {
-        self.actuator.map_or([0.0; 4], |f| f(t_s))
+    /// The forces to hold over step n (from t = n dt).
+    fn force(&mut self, n: usize) -> [f64; 4] {
+        let t_s = n as f64 * self.twin.config.dt_s;
+        match &mut self.law {
+            Law::Open(actuator) => actuator.map_or([0.0; 4], |f| f(t_s)),
+            Law::Feedback {
+                controller,
+                every,
+                rows,
+                held,
+            } => {
+                // Step 0's forces were computed when the world was built (`feedback_start`).
+                if n > 0 && n.is_multiple_of(*every) {
+                    let s = self.twin.sample();
+                    *held = controller.force_n(&Sensed::from_state(t_s, &s.q, &s.qd, rows));
+                }
+                *held
+            }
+        }
     }
 }
 
@@ -33,7 +63,7 @@ impl SteppedWorld for Driven<'_> {
     }
     fn before_sample(&mut self, n: usize) -> Result<(), TwinError> {
         let t_s = n as f64 * self.twin.config.dt_s;
-        let u = self.force(t_s);
+        let u = self.force(n);
         if u.iter().any(|x| !x.is_finite()) {
             return Err(invalid(
                 "actuator",
@@ -68,8 +98,42 @@ pub(crate) fn run_seven_dof(
 ) -> Result<TwinRun, TwinError> {
     let u0 = actuator.map_or([0.0; 4], |f| f(0.0));
     let twin = SevenDofTwin::new(machine, terrain, initial, duration_s, config, u0)?;
-    let mut world = Driven { twin, actuator };
+    let mut world = Driven {
+        twin,
+        law: Law::Open(actuator),
+    };
     collect(&mut world, machine, config)
+}
+
+/// The closed loop: runs the 7-DOF twin as [`simulate_seven_dof`] does, with the actuator forces
+/// `controller.force_n(sensed)` computed from the twin's own sampled state (its q, q' as
+/// [`SevenDofTwin::sample`] reads them: what sensors on the machine give, never the analytic
+/// model's state) at the start of every control period `control_dt_s` and held over it (zero-order
+/// hold). The period must be a whole number (>= 1) of steps `config.dt_s`
+/// ([`ridecheck_machine::control_every`]); else the run is refused naming `control_dt_s`.
+pub fn simulate_seven_dof_closed_loop(
+    machine: &Machine,
+    terrain: &Terrain,
+    initial: SevenDofInitial,
+    duration_s: f64,
+    config: &TwinConfig,
+    controller: &mut dyn Controller,
+    control_dt_s: f64,
+) -> Result<SevenDofTrace, TwinError> {
+    let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
+    let rows = Wheel::ALL.map(|w| machine.corner_row(w));
+    let held = controller.force_n(&Sensed::from_state(0.0, &initial.q, &initial.qd, &rows));
+    let twin = SevenDofTwin::new(machine, terrain, initial, duration_s, config, held)?;
+    let mut world = Driven {
+        twin,
+        law: Law::Feedback {
+            controller,
+            every,
+            rows,
+            held,
+        },
+    };
+    Ok(seven_dof_trace(&collect(&mut world, machine, config)?.trace))
 }
 
 /// Runs the 7-DOF twin of `machine` (which must have a suspension) over `terrain` for `duration_s`
@@ -88,7 +152,11 @@ pub fn simulate_seven_dof(
     actuator: Option<Actuator<'_>>,
 ) -> Result<SevenDofTrace, TwinError> {
     let run = run_seven_dof(machine, terrain, initial, duration_s, config, actuator)?;
-    let t = run.trace;
+    Ok(seven_dof_trace(&run.trace))
+}
+
+/// The general trace of a 7-DOF run as a [`SevenDofTrace`].
+fn seven_dof_trace(t: &ridecheck_machine::Trace) -> SevenDofTrace {
     let seven = |body: &[f64; 3], wheel: &[f64; 4]| [body[0], body[1], body[2], wheel[0], wheel[1], wheel[2], wheel[3]];
     let mut trace = SevenDofTrace::default();
     trace.clear_and_reserve(t.len());
@@ -103,5 +171,5 @@ pub fn simulate_seven_dof(
         trace.suspension_travel_m.push(w.travel_m);
         trace.suspension_force_n.push(w.suspension_force_n);
     }
-    Ok(trace)
+    trace
 }

@@ -1,0 +1,157 @@
+//! Feedback of the actuator forces: what a controller senses ([`Sensed`]), the [`Controller`] trait
+//! both models call, and the classical laws ([`Passive`], [`Skyhook`], [`Groundhook`]).
+//!
+//! The actuator force u_i acts between body corner i and wheel i, equal and opposite, positive
+//! pushing them apart (`docs/seven-dof.md`, the actuator input matrix E_u = [B^T; -I4]). A
+//! controller sees only what sensors on a real machine give: the body's rates, the vertical
+//! velocity of each corner and each wheel, and the suspension travel and its rate, sampled at the
+//! start of a control period; its forces are then held over the period (zero-order hold), so a
+//! controller never sees the effect of the force it is computing (no algebraic loop).
+//!
+//! - [`Skyhook`] (Karnopp, Crosby & Harwood, "Vibration control using semi-active force
+//!   generators", J. Eng. Ind. 96(2), 1974, 619-626): a damper from each body corner to a fixed
+//!   "sky", `u_i = -c_sky v_corner,i`.
+//! - [`Groundhook`] (Valasek, Novak, Sika & Vaculin, "Extended ground-hook - new concept of
+//!   semi-active control of truck's suspension", Vehicle System Dynamics 27, 1997, 289-303): a
+//!   damper from each wheel to the ground's reference, acting on the wheel, `u_i = +c_ground v_wheel,i`
+//!   (the wheel feels -u_i).
+
+/// What a controller senses at the start of a control period (wheel order of [`crate::Wheel`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sensed {
+    /// Time, s.
+    pub t_s: f64,
+    /// The body's rates (z', th1', th2'), m/s and rad/s.
+    pub body_qd: [f64; 3],
+    /// Vertical velocity of each body corner, b_i . q_b' (eq. 2's corner rows), m/s.
+    pub corner_vz_m_s: [f64; 4],
+    /// Vertical velocity of each wheel, m/s.
+    pub wheel_vz_m_s: [f64; 4],
+    /// Suspension travel (extension, corner above wheel) from the static position, m.
+    pub travel_m: [f64; 4],
+    /// Its rate, m/s.
+    pub travel_rate_m_s: [f64; 4],
+}
+
+impl Sensed {
+    /// The sensed quantities of a 7-DOF state: the body's q_b, q_b', the wheels' z_w, z_w'
+    /// (`q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss)`), with `corner_rows` the rows b_i of eq. (2)
+    /// ([`crate::Machine::corner_row`]).
+    pub fn from_state(t_s: f64, q: &[f64; 7], qd: &[f64; 7], corner_rows: &[[f64; 3]; 4]) -> Sensed {
+        let dot = |b: &[f64; 3], v: &[f64; 7]| b[0] * v[0] + b[1] * v[1] + b[2] * v[2];
+        Sensed {
+            t_s,
+            body_qd: [qd[0], qd[1], qd[2]],
+            corner_vz_m_s: corner_rows.map(|b| dot(&b, qd)),
+            wheel_vz_m_s: [qd[3], qd[4], qd[5], qd[6]],
+            travel_m: std::array::from_fn(|i| dot(&corner_rows[i], q) - q[3 + i]),
+            travel_rate_m_s: std::array::from_fn(|i| dot(&corner_rows[i], qd) - qd[3 + i]),
+        }
+    }
+}
+
+/// A feedback law for the four actuator forces: called once per control period, in time order, by
+/// both models; it may keep state (filters, integrators) between calls.
+pub trait Controller {
+    /// A short name for reports (`skyhook`).
+    fn name(&self) -> &str;
+    /// The forces u_i, N (positive pushing corner and wheel apart), to hold over the coming period.
+    fn force_n(&mut self, sensed: &Sensed) -> [f64; 4];
+}
+
+/// No actuator force: the passive machine.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Passive;
+
+impl Controller for Passive {
+    fn name(&self) -> &str {
+        "passive"
+    }
+    fn force_n(&mut self, _: &Sensed) -> [f64; 4] {
+        [0.0; 4]
+    }
+}
+
+/// Skyhook damping of the body corners: `u_i = -c_sky,i v_corner,i`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Skyhook {
+    /// The sky damper of each corner, N s/m (>= 0).
+    pub c_sky_n_s_m: [f64; 4],
+}
+
+impl Controller for Skyhook {
+    fn name(&self) -> &str {
+        "skyhook"
+    }
+    fn force_n(&mut self, s: &Sensed) -> [f64; 4] {
+        std::array::from_fn(|i| -self.c_sky_n_s_m[i] * s.corner_vz_m_s[i])
+    }
+}
+
+/// Groundhook damping of the wheels: `u_i = +c_ground,i v_wheel,i` (the wheel feels -u_i).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Groundhook {
+    /// The ground damper of each wheel, N s/m (>= 0).
+    pub c_ground_n_s_m: [f64; 4],
+}
+
+impl Controller for Groundhook {
+    fn name(&self) -> &str {
+        "groundhook"
+    }
+    fn force_n(&mut self, s: &Sensed) -> [f64; 4] {
+        std::array::from_fn(|i| self.c_ground_n_s_m[i] * s.wheel_vz_m_s[i])
+    }
+}
+
+/// Steps of `dt_s` per control period `control_dt_s` (its zero-order hold), or why not: the period
+/// must be a positive whole number of steps (a control rate above the step rate cannot be held).
+pub fn control_every(control_dt_s: f64, dt_s: f64) -> Result<usize, String> {
+    let ratio = control_dt_s / dt_s;
+    let every = ratio.round();
+    if !(control_dt_s.is_finite() && control_dt_s > 0.0) {
+        return Err(format!(
+            "the control period must be a number > 0 s, found {control_dt_s}"
+        ));
+    }
+    if every < 1.0 || (ratio - every).abs() > 1e-6 * ratio {
+        return Err(format!(
+            "the control period {control_dt_s} s must be a whole number (>= 1) of time steps dt = {dt_s} s: \
+             a control rate above the step rate, or between two steps, cannot be held"
+        ));
+    }
+    Ok(every as usize)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_laws_oppose_the_motion_they_damp() {
+        let rows = [[1.0, 2.0, -1.0], [1.0, 2.0, 1.0], [1.0, -2.0, -1.0], [1.0, -2.0, 1.0]];
+        let s = Sensed::from_state(0.5, &[0.0; 7], &[0.1, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0], &rows);
+        assert_eq!(s.corner_vz_m_s, [0.1; 4]);
+        assert_eq!(s.travel_rate_m_s, [-0.1, 0.1, 0.1, 0.1]);
+        let sky = Skyhook { c_sky_n_s_m: [1e3; 4] }.force_n(&s);
+        // The body rises: the corners are pulled down (u < 0 draws corner and wheel together).
+        assert!(sky.iter().all(|&u| u < 0.0), "{sky:?}");
+        let ground = Groundhook {
+            c_ground_n_s_m: [1e3; 4],
+        }
+        .force_n(&s);
+        // The front-right wheel rises: it is pushed down (u > 0 pushes it away from the corner).
+        assert!(ground[0] > 0.0 && ground[1] == 0.0, "{ground:?}");
+        assert_eq!(Passive.force_n(&s), [0.0; 4]);
+    }
+
+    #[test]
+    fn the_control_period_is_a_whole_number_of_steps() {
+        assert_eq!(control_every(1e-3, 1e-4), Ok(10));
+        assert_eq!(control_every(1e-4, 1e-4), Ok(1));
+        assert!(control_every(5e-5, 1e-4).unwrap_err().contains("above the step rate"));
+        assert!(control_every(1.5e-4, 1e-4).is_err());
+        assert!(control_every(0.0, 1e-4).is_err());
+        assert!(control_every(f64::NAN, 1e-4).is_err());
+    }
+}
