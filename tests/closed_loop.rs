@@ -5,7 +5,8 @@
 //! classical laws do what they are for, and an impossible control period is refused in both.
 
 use ridecheck_machine::{
-    Controller, Groundhook, Machine, Passive, SevenDofTrace, Skyhook, Terrain, TerrainSpec, Track,
+    ActuatorChannel, ActuatorPower, Controller, Groundhook, Machine, Passive, SevenDofTrace, Skyhook, Terrain,
+    TerrainSpec, Track, Wheel,
 };
 use ridecheck_model::{ModelError, SevenDofState, seven_dof_closed_loop_response, seven_dof_response};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, TwinError, simulate_seven_dof, simulate_seven_dof_closed_loop};
@@ -191,6 +192,66 @@ fn the_closed_loops_agree_and_the_laws_do_what_they_are_for() {
         );
         assert!(wheel_vel(g) < 0.9 * wheel_vel(passive), "{model}");
     }
+}
+
+/// Force limit of the saturated skyhook, N: a quarter of its unlimited peak on the small bump.
+const FORCE_LIMIT_N: f64 = 500.0;
+
+/// Lag of the actuator, s: a hydraulic actuator of some 16 Hz bandwidth (1 / (2 pi 10 ms)).
+const LAG_S: f64 = 1e-2;
+
+/// Mean actuator power, twin against model, relative: the closed loops' agreement (see
+/// CLOSED_LOOP_TOLERANCE) on a product of two of their outputs; measured below 1e-3 (5.555 W in
+/// both, the front-right corner).
+const POWER_TOLERANCE: f64 = 1e-2;
+
+/// The power of each actuator of a 7-DOF trace: u times the extension rate b_i . q_b' - z_w'.
+fn power(m: &Machine, t: &SevenDofTrace) -> [ActuatorPower; 4] {
+    Wheel::ALL.map(|w| {
+        let (i, b) = (w.index(), m.corner_row(w));
+        let rate =
+            t.qd.iter()
+                .map(move |v| b[0] * v[0] + b[1] * v[1] + b[2] * v[2] - v[3 + i]);
+        ActuatorPower::of(t.actuator_n.iter().map(move |u| u[i]), rate)
+    })
+}
+
+#[test]
+fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agrees() {
+    let m = machine();
+    let terrain = bump(&m);
+    let channel = || -> Box<dyn Controller> {
+        Box::new(
+            ActuatorChannel::new(
+                Skyhook {
+                    c_sky_n_s_m: [C_SKY_N_S_M; 4],
+                },
+                FORCE_LIMIT_N,
+                LAG_S,
+                CONTROL_DT_S,
+            )
+            .unwrap(),
+        )
+    };
+    let (twin, model) = closed_loops(&m, &terrain, &channel);
+    for (name, t) in [("twin", &twin), ("model", &model)] {
+        let peak = t.actuator_n.iter().flatten().fold(0.0f64, |a, u| a.max(u.abs()));
+        println!("{name}: peak actuator force {peak:.1} N (limit {FORCE_LIMIT_N} N)");
+        assert!(peak <= FORCE_LIMIT_N && peak > 0.9 * FORCE_LIMIT_N, "{name}: {peak}");
+    }
+    let e = error_over_peak(&twin, &model);
+    assert!(e < CLOSED_LOOP_TOLERANCE, "saturated skyhook: {e:e}");
+    let (pt, pm) = (power(&m, &twin), power(&m, &model));
+    for w in 0..4 {
+        println!(
+            "wheel {w}: mean power twin {:.3} / model {:.3} W, peak {:.1} / {:.1} W, regenerative share {:.3} / {:.3}",
+            pt[w].mean_w, pm[w].mean_w, pt[w].peak_w, pm[w].peak_w, pt[w].regenerative_share, pm[w].regenerative_share
+        );
+        assert!((0.0..=1.0).contains(&pm[w].regenerative_share));
+    }
+    // The bumped corner: the actuator works hardest there.
+    let rel = (pt[0].mean_w - pm[0].mean_w).abs() / pm[0].mean_w.abs();
+    assert!(rel < POWER_TOLERANCE, "mean power, front right: {rel:e}");
 }
 
 #[test]

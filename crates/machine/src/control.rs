@@ -1,5 +1,7 @@
 //! Feedback of the actuator forces: what a controller senses ([`Sensed`]), the [`Controller`] trait
-//! both models call, and the classical laws ([`Passive`], [`Skyhook`], [`Groundhook`]).
+//! both models call, the classical laws ([`Passive`], [`Skyhook`], [`Groundhook`]), the actuator
+//! between them and the machine ([`ActuatorChannel`]: saturation and a first-order lag) and its
+//! power ([`ActuatorPower`]).
 //!
 //! The actuator force u_i acts between body corner i and wheel i, equal and opposite, positive
 //! pushing them apart (`docs/seven-dof.md`, the actuator input matrix E_u = [B^T; -I4]). A
@@ -104,6 +106,119 @@ impl Controller for Groundhook {
     }
 }
 
+/// The actuator between a controller and the machine: the commanded forces limited to
+/// +-`force_limit_n` (saturation), then through a first-order lag of time constant `lag_s`
+/// (`tau u' = u_cmd - u`), sampled at the control period `period_s`: over each period the lag is
+/// solved exactly for the command held, `u_k+1 = u_cmd + (u_k - u_cmd) exp(-T / tau)`, and the force
+/// of the period is u_k+1 (the actuator's state at its end, held; a discrete lag, the same in both
+/// models). `lag_s` = 0 is no lag; `force_limit_n` infinite is no limit.
+#[derive(Debug, Clone)]
+pub struct ActuatorChannel<C> {
+    /// The controller whose commands the actuator follows.
+    pub controller: C,
+    /// Largest force magnitude, N (> 0).
+    pub force_limit_n: f64,
+    /// First-order lag, s (>= 0).
+    pub lag_s: f64,
+    /// The control period T, s.
+    pub period_s: f64,
+    /// The actuator's forces now.
+    state_n: [f64; 4],
+    /// Periods in which a command exceeded the limit, and periods in all.
+    saturated: (usize, usize),
+}
+
+impl<C: Controller> ActuatorChannel<C> {
+    /// A channel on `controller`, or why not (a limit <= 0, a negative lag, a period <= 0: each
+    /// named by its scenario key).
+    pub fn new(controller: C, force_limit_n: f64, lag_s: f64, period_s: f64) -> Result<Self, (&'static str, String)> {
+        if force_limit_n.is_nan() || force_limit_n <= 0.0 {
+            return Err(("force_limit_n", format!("must be > 0 N, found {force_limit_n}")));
+        }
+        if !(lag_s.is_finite() && lag_s >= 0.0) {
+            return Err(("lag_s", format!("must be a number >= 0 s, found {lag_s}")));
+        }
+        if !(period_s.is_finite() && period_s > 0.0) {
+            return Err(("control_dt_s", format!("must be a number > 0 s, found {period_s}")));
+        }
+        Ok(ActuatorChannel {
+            controller,
+            force_limit_n,
+            lag_s,
+            period_s,
+            state_n: [0.0; 4],
+            saturated: (0, 0),
+        })
+    }
+
+    /// The share of control periods in which some command exceeded the force limit.
+    pub fn saturated_share(&self) -> f64 {
+        if self.saturated.1 == 0 {
+            0.0
+        } else {
+            self.saturated.0 as f64 / self.saturated.1 as f64
+        }
+    }
+}
+
+impl<C: Controller> Controller for ActuatorChannel<C> {
+    fn name(&self) -> &str {
+        self.controller.name()
+    }
+    fn force_n(&mut self, sensed: &Sensed) -> [f64; 4] {
+        let command = self.controller.force_n(sensed);
+        let limit = self.force_limit_n;
+        self.saturated.1 += 1;
+        if command.iter().any(|u| u.abs() > limit) {
+            self.saturated.0 += 1;
+        }
+        let keep = if self.lag_s > 0.0 {
+            (-self.period_s / self.lag_s).exp()
+        } else {
+            0.0
+        };
+        for (u, cmd) in self.state_n.iter_mut().zip(command) {
+            let target = cmd.clamp(-limit, limit);
+            *u = target + (*u - target) * keep;
+        }
+        self.state_n
+    }
+}
+
+/// Power of an actuator over a run: P = u s', u the force (positive pushing corner and wheel apart)
+/// and s' the suspension's extension rate, positive when the actuator does work on the machine.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorPower {
+    /// Mean of P over the run, W.
+    pub mean_w: f64,
+    /// Largest |P|, W.
+    pub peak_w: f64,
+    /// The share of the energy the actuator takes back (P < 0) of all it handles:
+    /// integral of max(-P, 0) over the integral of |P|; 0 when no power flows.
+    pub regenerative_share: f64,
+}
+
+impl ActuatorPower {
+    /// The power of one actuator from its force and the extension rate at the same samples (the
+    /// samples equally spaced: each stands for the same time).
+    pub fn of(force_n: impl Iterator<Item = f64>, extension_rate_m_s: impl Iterator<Item = f64>) -> ActuatorPower {
+        let (mut sum, mut peak, mut back, mut all, mut n) = (0.0, 0.0f64, 0.0, 0.0, 0usize);
+        for (u, v) in force_n.zip(extension_rate_m_s) {
+            let p = u * v;
+            sum += p;
+            peak = peak.max(p.abs());
+            all += p.abs();
+            back += (-p).max(0.0);
+            n += 1;
+        }
+        ActuatorPower {
+            mean_w: if n == 0 { 0.0 } else { sum / n as f64 },
+            peak_w: peak,
+            regenerative_share: if all > 0.0 { back / all } else { 0.0 },
+        }
+    }
+}
+
 /// Steps of `dt_s` per control period `control_dt_s` (its zero-order hold), or why not: the period
 /// must be a positive whole number of steps (a control rate above the step rate cannot be held).
 pub fn control_every(control_dt_s: f64, dt_s: f64) -> Result<usize, String> {
@@ -143,6 +258,55 @@ mod tests {
         // The front-right wheel rises: it is pushed down (u > 0 pushes it away from the corner).
         assert!(ground[0] > 0.0 && ground[1] == 0.0, "{ground:?}");
         assert_eq!(Passive.force_n(&s), [0.0; 4]);
+    }
+
+    #[test]
+    fn the_channel_limits_and_lags_the_commands() {
+        struct Constant(f64);
+        impl Controller for Constant {
+            fn name(&self) -> &str {
+                "constant"
+            }
+            fn force_n(&mut self, _: &Sensed) -> [f64; 4] {
+                [self.0, -self.0, 0.5 * self.0, 0.0]
+            }
+        }
+        let s = Sensed::default();
+        let mut limited = ActuatorChannel::new(Constant(5e3), 2e3, 0.0, 1e-3).unwrap();
+        assert_eq!(limited.force_n(&s), [2e3, -2e3, 2e3, 0.0]);
+        assert_eq!(limited.saturated_share(), 1.0);
+        // tau = 10 ms, T = 1 ms: after k periods 1 - exp(-k T / tau) of the step.
+        let mut lagged = ActuatorChannel::new(Constant(1e3), f64::INFINITY, 1e-2, 1e-3).unwrap();
+        let mut u = [0.0; 4];
+        for _ in 0..10 {
+            u = lagged.force_n(&s);
+        }
+        assert!((u[0] - 1e3 * (1.0 - (-1.0f64).exp())).abs() < 1e-9, "{u:?}");
+        assert_eq!(lagged.saturated_share(), 0.0);
+        assert_eq!(
+            ActuatorChannel::new(Passive, 0.0, 0.0, 1e-3).unwrap_err().0,
+            "force_limit_n"
+        );
+        assert_eq!(ActuatorChannel::new(Passive, 1e3, -1.0, 1e-3).unwrap_err().0, "lag_s");
+        assert_eq!(
+            ActuatorChannel::new(Passive, 1e3, 0.0, 0.0).unwrap_err().0,
+            "control_dt_s"
+        );
+    }
+
+    #[test]
+    fn power_is_force_times_extension_rate_and_its_regenerative_share() {
+        // A damper-like force (u = -c s') only takes energy back; a force with the motion only gives.
+        let rate = [0.1, -0.2, 0.3, -0.1];
+        let damper = ActuatorPower::of(rate.iter().map(|v| -1e3 * v), rate.iter().copied());
+        assert!(damper.mean_w < 0.0 && damper.regenerative_share == 1.0, "{damper:?}");
+        assert_eq!(damper.peak_w, 1e3 * 0.3 * 0.3);
+        let pushing = ActuatorPower::of(rate.iter().map(|v| 1e3 * v), rate.iter().copied());
+        assert_eq!(pushing.regenerative_share, 0.0);
+        assert_eq!(
+            ActuatorPower::of([0.0; 3].into_iter(), rate.into_iter()).regenerative_share,
+            0.0
+        );
     }
 
     #[test]
