@@ -2,27 +2,13 @@
 //! joints (tire and suspension) and its compensation, seen in the energy of an undamped vibration,
 //! and the refusals.
 
-use ridecheck_machine::{AxleSuspension, Machine, Suspension, Terrain, Wheel};
+use ridecheck_machine::{AxleSuspension, Machine, Terrain, Wheel};
 use ridecheck_twin::seven_dof::{SevenDofSample, seven_dof_p_max_bound_rad_s};
 use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TwinConfig, TwinError, simulate_seven_dof};
 
-/// The axle suspension of `validation/machines/mmt45-axle-suspension.toml`.
-const AXLE: AxleSuspension = AxleSuspension {
-    m_u_kg: 250.0,
-    k_s_n_m: 9.2e4,
-    c_s_n_s_m: 5.8e3,
-    travel_m: Some(0.15),
-};
-
-fn with_suspension(axle: AxleSuspension) -> Machine {
-    Machine {
-        suspension: Some(Suspension {
-            front: axle,
-            rear: axle,
-        }),
-        ..Machine::paper_mmt45()
-    }
-}
+#[path = "support/axle.rs"]
+mod axle;
+use axle::{AXLE, with_suspension};
 
 /// Heave and wheel hop, no rotation: the springs stay vertical and the energy about rest is exactly
 /// the quadratic form below.

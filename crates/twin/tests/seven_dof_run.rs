@@ -2,29 +2,15 @@
 //! the general trace (the body, the tire under each wheel, the wheels); unilateral tires; the bump
 //! stops; the step limit of the wheel hop.
 
-use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Terrain, TerrainSpec, Track, Wheel};
+use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::seven_dof::seven_dof_p_max_bound_rad_s;
 use ridecheck_twin::{
     MAX_P_H, SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_seven_dof,
 };
 
-/// The axle suspension of `validation/machines/mmt45-axle-suspension.toml`.
-const AXLE: AxleSuspension = AxleSuspension {
-    m_u_kg: 250.0,
-    k_s_n_m: 9.2e4,
-    c_s_n_s_m: 5.8e3,
-    travel_m: Some(0.15),
-};
-
-fn with_suspension(axle: AxleSuspension) -> Machine {
-    Machine {
-        suspension: Some(Suspension {
-            front: axle,
-            rear: axle,
-        }),
-        ..Machine::paper_mmt45()
-    }
-}
+#[path = "support/axle.rs"]
+mod axle;
+use axle::{AXLE, with_suspension};
 
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
     TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()

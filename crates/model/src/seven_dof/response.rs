@@ -171,19 +171,7 @@ impl SevenDofStepper {
         n_steps: usize,
     ) {
         trace.clear_and_reserve(n_steps + 1);
-        let mut open = |t: f64, _: &Vector14, _: &Vector4<f64>| actuator.map_or([0.0; 4], |f| f(t));
-        let law: Option<&mut Law<'_>> = if actuator.is_some() { Some(&mut open) } else { None };
-        self.for_each_sample(road, law, initial, n_steps, 1, |s| {
-            trace.t_s.push(s.t_s);
-            trace.q.push(s.q);
-            trace.qd.push(s.qd);
-            trace.qdd.push(s.qdd);
-            trace.road_m.push(s.road_m);
-            trace.actuator_n.push(s.actuator_n);
-            trace.tire_force_n.push(s.tire_force_n);
-            trace.suspension_travel_m.push(s.travel_m);
-            trace.suspension_force_n.push(s.suspension_force_n);
-        });
+        self.for_each_open_loop_sample(road, actuator, initial, n_steps, 1, |s| s.push_into(trace));
     }
 
     /// The 7-DOF response as the workspace's general [`Trace`] of `machine` (the machine these
@@ -251,9 +239,7 @@ impl SevenDofStepper {
         );
         trace.static_load_n = machine.tire_static_loads_n();
         let seat = machine.seat;
-        let mut open = |t: f64, _: &Vector14, _: &Vector4<f64>| actuator.map_or([0.0; 4], |f| f(t));
-        let law: Option<&mut Law<'_>> = if actuator.is_some() { Some(&mut open) } else { None };
-        self.for_each_sample(road, law, initial, n_steps, every, |s| {
+        self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| {
             let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
             let wheels = |v: &[f64; 7]| [v[3], v[4], v[5], v[6]];
             let qdd = body(&s.qdd);
@@ -279,6 +265,22 @@ impl SevenDofStepper {
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
     /// the one loop behind every writer.
+    /// [`SevenDofStepper::for_each_sample`] with the forces `actuator(t)` (none: passive).
+    fn for_each_open_loop_sample(
+        &self,
+        road: &dyn Fn(f64) -> RoadInputs,
+        actuator: Option<ActuatorInputs<'_>>,
+        initial: SevenDofState,
+        n_steps: usize,
+        every: usize,
+        sink: impl FnMut(&Sample),
+    ) {
+        match actuator {
+            Some(f) => self.for_each_sample(road, Some(&mut |t, _, _| f(t)), initial, n_steps, every, sink),
+            None => self.for_each_sample(road, None, initial, n_steps, every, sink),
+        }
+    }
+
     /// Steps from `initial` and hands every `every`-th sample to `sink`; the forces of each step are
     /// `law(t, x, h)` at its start (x = (q, w), h the road heights; none: passive).
     fn for_each_sample(
@@ -347,17 +349,7 @@ impl SevenDofStepper {
             step += 1;
             held
         };
-        self.for_each_sample(road, Some(&mut law), initial, n_steps, 1, |s| {
-            trace.t_s.push(s.t_s);
-            trace.q.push(s.q);
-            trace.qd.push(s.qd);
-            trace.qdd.push(s.qdd);
-            trace.road_m.push(s.road_m);
-            trace.actuator_n.push(s.actuator_n);
-            trace.tire_force_n.push(s.tire_force_n);
-            trace.suspension_travel_m.push(s.travel_m);
-            trace.suspension_force_n.push(s.suspension_force_n);
-        });
+        self.for_each_sample(road, Some(&mut law), initial, n_steps, 1, |s| s.push_into(&mut trace));
         trace
     }
 
@@ -417,6 +409,21 @@ struct Sample {
     tire_force_n: [f64; 4],
     travel_m: [f64; 4],
     suspension_force_n: [f64; 4],
+}
+
+impl Sample {
+    /// Appends this sample to a [`SevenDofTrace`].
+    fn push_into(&self, trace: &mut SevenDofTrace) {
+        trace.t_s.push(self.t_s);
+        trace.q.push(self.q);
+        trace.qd.push(self.qd);
+        trace.qdd.push(self.qdd);
+        trace.road_m.push(self.road_m);
+        trace.actuator_n.push(self.actuator_n);
+        trace.tire_force_n.push(self.tire_force_n);
+        trace.suspension_travel_m.push(self.travel_m);
+        trace.suspension_force_n.push(self.suspension_force_n);
+    }
 }
 
 /// The exact 7-DOF response of `machine` on `suspension` driving over `terrain` (the road inputs of
