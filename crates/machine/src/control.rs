@@ -19,10 +19,24 @@
 //!   (the wheel feels -u_i).
 
 /// What a controller senses at the start of a control period (wheel order of [`crate::Wheel`]).
+///
+/// The classical laws use only what a real machine's sensors give directly: the body's rates, the
+/// corner and wheel velocities, the suspension travel and its rate. A full-state law (LQR) also
+/// reads `q`, `qd` and the road under each wheel (`road_m`): on a machine these come from an
+/// observer over the accelerometers and ride-height sensors; both models hand over their own
+/// state, the twin its sampled rigid bodies, never the analytic model's.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sensed {
     /// Time, s.
     pub t_s: f64,
+    /// The state q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss) about static equilibrium, m and rad; on
+    /// a machine without a suspension (actuator in parallel with the tire, the limit of a massless
+    /// wheel) the wheel heights are the road's under each corner.
+    pub q: [f64; 7],
+    /// Its rates q'.
+    pub qd: [f64; 7],
+    /// Road height under each wheel, m.
+    pub road_m: [f64; 4],
     /// The body's rates (z', th1', th2'), m/s and rad/s.
     pub body_qd: [f64; 3],
     /// Vertical velocity of each body corner, b_i . q_b' (eq. 2's corner rows), m/s.
@@ -37,18 +51,43 @@ pub struct Sensed {
 
 impl Sensed {
     /// The sensed quantities of a 7-DOF state: the body's q_b, q_b', the wheels' z_w, z_w'
-    /// (`q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss)`), with `corner_rows` the rows b_i of eq. (2)
-    /// ([`crate::Machine::corner_row`]).
-    pub fn from_state(t_s: f64, q: &[f64; 7], qd: &[f64; 7], corner_rows: &[[f64; 3]; 4]) -> Sensed {
+    /// (`q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss)`) and the road under the wheels, with
+    /// `corner_rows` the rows b_i of eq. (2) ([`crate::Machine::corner_row`]).
+    pub fn from_state(
+        t_s: f64,
+        q: &[f64; 7],
+        qd: &[f64; 7],
+        road_m: &[f64; 4],
+        corner_rows: &[[f64; 3]; 4],
+    ) -> Sensed {
         let dot = |b: &[f64; 3], v: &[f64; 7]| b[0] * v[0] + b[1] * v[1] + b[2] * v[2];
         Sensed {
             t_s,
+            q: *q,
+            qd: *qd,
+            road_m: *road_m,
             body_qd: [qd[0], qd[1], qd[2]],
             corner_vz_m_s: corner_rows.map(|b| dot(&b, qd)),
             wheel_vz_m_s: [qd[3], qd[4], qd[5], qd[6]],
             travel_m: std::array::from_fn(|i| dot(&corner_rows[i], q) - q[3 + i]),
             travel_rate_m_s: std::array::from_fn(|i| dot(&corner_rows[i], qd) - qd[3 + i]),
         }
+    }
+
+    /// The sensed quantities of the paper's 3-DOF machine, whose actuator acts in parallel with each
+    /// tire between the body corner and the road (the limit of a massless wheel): the "wheel" is
+    /// the tire's contact point, so its height and velocity are the road's and the travel is the
+    /// tire's deflection delta_i of eq. (2).
+    pub fn from_body_state(
+        t_s: f64,
+        q: &[f64; 3],
+        qd: &[f64; 3],
+        road_m: &[f64; 4],
+        road_rate_m_s: &[f64; 4],
+        corner_rows: &[[f64; 3]; 4],
+    ) -> Sensed {
+        let seven = |b: &[f64; 3], w: &[f64; 4]| [b[0], b[1], b[2], w[0], w[1], w[2], w[3]];
+        Sensed::from_state(t_s, &seven(q, road_m), &seven(qd, road_rate_m_s), road_m, corner_rows)
     }
 }
 
@@ -245,7 +284,7 @@ mod tests {
     #[test]
     fn the_laws_oppose_the_motion_they_damp() {
         let rows = [[1.0, 2.0, -1.0], [1.0, 2.0, 1.0], [1.0, -2.0, -1.0], [1.0, -2.0, 1.0]];
-        let s = Sensed::from_state(0.5, &[0.0; 7], &[0.1, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0], &rows);
+        let s = Sensed::from_state(0.5, &[0.0; 7], &[0.1, 0.0, 0.0, 0.2, 0.0, 0.0, 0.0], &[0.0; 4], &rows);
         assert_eq!(s.corner_vz_m_s, [0.1; 4]);
         assert_eq!(s.travel_rate_m_s, [-0.1, 0.1, 0.1, 0.1]);
         let sky = Skyhook { c_sky_n_s_m: [1e3; 4] }.force_n(&s);

@@ -344,7 +344,7 @@ impl SevenDofStepper {
             if step.is_multiple_of(control_every) {
                 let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
                 let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
-                held = controller.force_n(&Sensed::from_state(t, &q, &qd, corner_rows));
+                held = controller.force_n(&Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows));
             }
             step += 1;
             held

@@ -46,7 +46,7 @@ impl Driven<'_> {
                 // Step 0's forces were computed when the world was built (`feedback_start`).
                 if n > 0 && n.is_multiple_of(*every) {
                     let s = self.twin.sample();
-                    *held = controller.force_n(&Sensed::from_state(t_s, &s.q, &s.qd, rows));
+                    *held = controller.force_n(&Sensed::from_state(t_s, &s.q, &s.qd, &s.road_m, rows));
                 }
                 *held
             }
@@ -122,7 +122,10 @@ pub fn simulate_seven_dof_closed_loop(
 ) -> Result<SevenDofTrace, TwinError> {
     let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
     let rows = Wheel::ALL.map(|w| machine.corner_row(w));
-    let held = controller.force_n(&Sensed::from_state(0.0, &initial.q, &initial.qd, &rows));
+    // The first forces drive the world's trial step (`SevenDofTwin::new`), so they come from the
+    // initial state and the road under the wheels at t = 0, before the world exists.
+    let road0 = terrain.wheel_heights_m(machine, 0.0);
+    let held = controller.force_n(&Sensed::from_state(0.0, &initial.q, &initial.qd, &road0, &rows));
     let twin = SevenDofTwin::new(machine, terrain, initial, duration_s, config, held)?;
     let mut world = Driven {
         twin,
