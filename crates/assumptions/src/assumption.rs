@@ -25,6 +25,13 @@ pub enum AssumptionKind {
     /// twin's: how far the comfort the linear model predicts is from the machine whose tires can
     /// leave the road.
     ComfortPrediction,
+    /// The inherited error of a controller designed on the linear model: its predicted improvement
+    /// of the seat's vibration total value over passive, against the improvement the same law
+    /// gives on the unilateral twin (a difference of fractions).
+    ControlPrediction,
+    /// The share of control periods in which a controller's command exceeds the actuator's force
+    /// limit on the unilateral twin: a law that saturates most of the time is not the law designed.
+    ActuatorSaturation,
     /// eq. (2)'s `l th` against the rigid body's `l sin th` at the angles reached.
     SmallAngles,
     /// The twin's response against ten times its response to a tenth of the input.
@@ -43,13 +50,15 @@ pub enum AssumptionKind {
 
 impl AssumptionKind {
     /// Every kind, in the order of the thresholds file and of the reports.
-    pub const ALL: [AssumptionKind; 13] = [
+    pub const ALL: [AssumptionKind; 15] = [
         AssumptionKind::TiresPushOnly,
         AssumptionKind::UnilateralTwin,
         AssumptionKind::RoadContact,
         AssumptionKind::TravelWithinStops,
         AssumptionKind::RandomRoadRms,
         AssumptionKind::ComfortPrediction,
+        AssumptionKind::ControlPrediction,
+        AssumptionKind::ActuatorSaturation,
         AssumptionKind::SmallAngles,
         AssumptionKind::Linearity,
         AssumptionKind::RollDecoupled,
@@ -68,6 +77,8 @@ impl AssumptionKind {
             AssumptionKind::TravelWithinStops => "travel_within_stops",
             AssumptionKind::RandomRoadRms => "random_road_rms",
             AssumptionKind::ComfortPrediction => "comfort_prediction",
+            AssumptionKind::ControlPrediction => "control_prediction",
+            AssumptionKind::ActuatorSaturation => "actuator_saturation",
             AssumptionKind::SmallAngles => "small_angles",
             AssumptionKind::Linearity => "linearity",
             AssumptionKind::RollDecoupled => "roll_decoupled",
@@ -89,6 +100,8 @@ impl AssumptionKind {
             | AssumptionKind::TravelWithinStops
             | AssumptionKind::RandomRoadRms
             | AssumptionKind::ComfortPrediction
+            | AssumptionKind::ControlPrediction
+            | AssumptionKind::ActuatorSaturation
             | AssumptionKind::SmallAngles
             | AssumptionKind::Linearity
             | AssumptionKind::HeavePitchCoupling

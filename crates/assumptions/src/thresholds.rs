@@ -41,6 +41,8 @@ fn entry(kind: AssumptionKind) -> Entry {
         AssumptionKind::TravelWithinStops => ("travel_within_stops", "max_share_beyond_stops", "why", false),
         AssumptionKind::RandomRoadRms => ("random_road_rms", "max_relative_difference", "why", false),
         AssumptionKind::ComfortPrediction => ("comfort_prediction", "max_relative_difference", "why", false),
+        AssumptionKind::ControlPrediction => ("control_prediction", "max_improvement_difference", "why", false),
+        AssumptionKind::ActuatorSaturation => ("actuator_saturation", "max_saturated_share", "why", false),
         AssumptionKind::SmallAngles => ("small_angles", "max_corner_error_over_peak", "why", false),
         AssumptionKind::Linearity => ("linearity", "max_relative_difference", "why", false),
         AssumptionKind::RollDecoupled => ("decoupling", "max_roll_rad", "why", false),

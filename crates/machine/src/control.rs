@@ -100,6 +100,15 @@ pub trait Controller {
     fn force_n(&mut self, sensed: &Sensed) -> [f64; 4];
 }
 
+impl<C: Controller + ?Sized> Controller for Box<C> {
+    fn name(&self) -> &str {
+        (**self).name()
+    }
+    fn force_n(&mut self, sensed: &Sensed) -> [f64; 4] {
+        (**self).force_n(sensed)
+    }
+}
+
 /// No actuator force: the passive machine.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Passive;

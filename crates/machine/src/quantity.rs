@@ -25,6 +25,9 @@ pub enum QuantityGroup {
     /// ISO 2631-1 ride comfort at the operator's seat: the frequency-weighted seat accelerations of
     /// each model and their metrics.
     Comfort,
+    /// The closed loop of a scenario's `[controller]`: each law on the linear model against the
+    /// same law on the (linear) twin.
+    Control,
 }
 
 /// A reported quantity: the names of a scenario file's `outputs`, `[[check]] quantity` and
@@ -107,11 +110,20 @@ pub enum Quantity {
     PeakTravel,
     /// RMS of the suspension travel per wheel, m.
     RmsTravel,
+    /// Largest |twin - analytic| of z, th1, th2 over the analytic peak in the closed loop of each
+    /// controller of `[controller]` (linear tires in both), a metric per controller.
+    ClosedLoopErrorOverPeak,
+    /// Vibration total value at the seat (ISO 2631-1, comfort factors) in the closed loop of each
+    /// controller, analytic against twin, m/s^2.
+    ClosedLoopSeatAw,
+    /// Mean power of the actuators (summed over the corners) in the closed loop of each active
+    /// controller, analytic against twin, W.
+    ClosedLoopPower,
 }
 
 impl Quantity {
     /// Every quantity, in the order of the reports.
-    pub const ALL: [Quantity; 57] = [
+    pub const ALL: [Quantity; 60] = [
         Quantity::Pulsation(Coord::Heave),
         Quantity::Pulsation(Coord::Pitch),
         Quantity::Pulsation(Coord::Roll),
@@ -169,6 +181,9 @@ impl Quantity {
         Quantity::WheelErrorOverPeak,
         Quantity::PeakTravel,
         Quantity::RmsTravel,
+        Quantity::ClosedLoopErrorOverPeak,
+        Quantity::ClosedLoopSeatAw,
+        Quantity::ClosedLoopPower,
     ];
 
     /// The name in files and reports (`p_heave_rad_s`, `max_error_over_peak`, ...).
@@ -232,6 +247,9 @@ impl Quantity {
             Quantity::WheelErrorOverPeak => "max_wheel_error_over_peak",
             Quantity::PeakTravel => "peak_travel_m",
             Quantity::RmsTravel => "rms_travel_m",
+            Quantity::ClosedLoopErrorOverPeak => "closed_loop_error_over_peak",
+            Quantity::ClosedLoopSeatAw => "closed_loop_seat_aw_m_s2",
+            Quantity::ClosedLoopPower => "closed_loop_power_w",
         }
     }
 
@@ -260,7 +278,9 @@ impl Quantity {
             | Quantity::PsdRmsAccel
             | Quantity::SeatAw
             | Quantity::SeatMtvv
-            | Quantity::PsdSeatAw => "m/s^2",
+            | Quantity::PsdSeatAw
+            | Quantity::ClosedLoopSeatAw => "m/s^2",
+            Quantity::ClosedLoopPower => "W",
             Quantity::SeatVdv => "m/s^1.75",
             Quantity::Resonance(_) | Quantity::Notch(_) => "Hz",
             Quantity::PeakGain(Coord::Heave) => "m/m",
@@ -276,7 +296,8 @@ impl Quantity {
             | Quantity::PsdRmsDlc
             | Quantity::Coherence(_)
             | Quantity::HopDampingRatio(_)
-            | Quantity::WheelErrorOverPeak => "1",
+            | Quantity::WheelErrorOverPeak
+            | Quantity::ClosedLoopErrorOverPeak => "1",
         }
     }
 
@@ -324,6 +345,9 @@ impl Quantity {
             | Quantity::Coherence(_)
             | Quantity::PsdSeatAw => QuantityGroup::Spectral,
             Quantity::SeatAw | Quantity::SeatVdv | Quantity::SeatMtvv => QuantityGroup::Comfort,
+            Quantity::ClosedLoopErrorOverPeak | Quantity::ClosedLoopSeatAw | Quantity::ClosedLoopPower => {
+                QuantityGroup::Control
+            }
             _ => QuantityGroup::Time,
         }
     }

@@ -104,6 +104,7 @@
 mod bounds;
 mod crest;
 mod frequency;
+mod lqr;
 mod matrices;
 mod modes;
 mod pairing;
@@ -128,6 +129,7 @@ pub use response::{
     ExactStepper, RoadInputs, check_machine_step, check_step, output_steps, response, response_with_inputs,
     road_inputs, try_response_every, try_response_with_inputs_every,
 };
+pub use lqr::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LoopMode, Lqr, LqrDesign, LqrError, LqrWeights, design_lqr};
 pub use riccati::{
     Care, MAX_RELATIVE_RESIDUAL, MAX_SIGN_ITERATIONS, MIN_R_CONDITION, RiccatiError, SIGN_TOLERANCE, solve_care,
 };
