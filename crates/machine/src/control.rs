@@ -53,13 +53,7 @@ impl Sensed {
     /// The sensed quantities of a 7-DOF state: the body's q_b, q_b', the wheels' z_w, z_w'
     /// (`q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss)`) and the road under the wheels, with
     /// `corner_rows` the rows b_i of eq. (2) ([`crate::Machine::corner_row`]).
-    pub fn from_state(
-        t_s: f64,
-        q: &[f64; 7],
-        qd: &[f64; 7],
-        road_m: &[f64; 4],
-        corner_rows: &[[f64; 3]; 4],
-    ) -> Sensed {
+    pub fn from_state(t_s: f64, q: &[f64; 7], qd: &[f64; 7], road_m: &[f64; 4], corner_rows: &[[f64; 3]; 4]) -> Sensed {
         let dot = |b: &[f64; 3], v: &[f64; 7]| b[0] * v[0] + b[1] * v[1] + b[2] * v[2];
         Sensed {
             t_s,
@@ -88,6 +82,59 @@ impl Sensed {
     ) -> Sensed {
         let seven = |b: &[f64; 3], w: &[f64; 4]| [b[0], b[1], b[2], w[0], w[1], w[2], w[3]];
         Sensed::from_state(t_s, &seven(q, road_m), &seven(qd, road_rate_m_s), road_m, corner_rows)
+    }
+}
+
+/// Per sample of a closed-loop run (the same samples as its Trace).
+///
+/// Written by both models' closed-loop entry points (`ridecheck_model::try_closed_loop_response_every`,
+/// `ridecheck_twin::simulate_closed_loop`) for both machines. On the 7-DOF machine the actuator
+/// acts between body corner i and wheel i; on the paper's 3-DOF machine (no `[suspension]`) it acts
+/// in parallel with tire i, between the body corner and the road (the limit of a massless wheel),
+/// so its extension is the tire's deflection delta_i = b_i . q - z_r,i of eq. (2) (`b_i` the corner
+/// rows, [`crate::Machine::corner_row`]). Power: [`ActuatorPower::of`] on `force_n` and
+/// `extension_rate_m_s` of one corner.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ActuatorTrace {
+    /// Actuator force held from this sample on, N (u>0 pushes corner and wheel/road apart).
+    pub force_n: Vec<[f64; 4]>,
+    /// The actuator's extension rate s' (7-DOF: suspension travel rate; 3-DOF: tire deflection rate), m/s.
+    pub extension_rate_m_s: Vec<[f64; 4]>,
+}
+
+impl ActuatorTrace {
+    /// An empty trace with room for `samples` samples.
+    pub fn with_capacity(samples: usize) -> ActuatorTrace {
+        ActuatorTrace {
+            force_n: Vec::with_capacity(samples),
+            extension_rate_m_s: Vec::with_capacity(samples),
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.force_n.len()
+    }
+
+    /// Whether it holds no sample.
+    pub fn is_empty(&self) -> bool {
+        self.force_n.is_empty()
+    }
+
+    /// Appends one sample.
+    pub fn push(&mut self, force_n: [f64; 4], extension_rate_m_s: [f64; 4]) {
+        self.force_n.push(force_n);
+        self.extension_rate_m_s.push(extension_rate_m_s);
+    }
+
+    /// The power of each actuator over the run ([`ActuatorPower::of`], wheel order).
+    pub fn power(&self) -> [ActuatorPower; 4] {
+        std::array::from_fn(|i| {
+            ActuatorPower::of(
+                self.force_n.iter().map(|u| u[i]),
+                self.extension_rate_m_s.iter().map(|v| v[i]),
+            )
+        })
     }
 }
 

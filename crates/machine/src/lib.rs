@@ -49,7 +49,9 @@ mod trace;
 mod trace7;
 
 pub use atomic_file::{AtomicFile, WriteError, check_writable, remove_stale_temporaries, write_atomic};
-pub use control::{ActuatorChannel, ActuatorPower, Controller, Groundhook, Passive, Sensed, Skyhook, control_every};
+pub use control::{
+    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook, control_every,
+};
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
 pub use machine::{Coord, Machine, Wheel};
