@@ -56,6 +56,11 @@
 //!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
 //!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the
 //!   7-DOF model between samples, and [`check_machine_step`] checks the step the response will take.
+//! - [`try_closed_loop_response_every`]: the closed loop on either machine, a
+//!   [`ridecheck_machine::Controller`] on the model's own state every control period, its forces
+//!   held (the 7-DOF actuator between corner and wheel; on the paper's 3-DOF machine in parallel
+//!   with each tire, the limit of a massless wheel: generalized force B^T u with eq. 2's corner
+//!   rows, [`ExactStepper::run_closed_loop_every`]), with the [`ridecheck_machine::ActuatorTrace`].
 //! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
 //!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!
@@ -102,6 +107,7 @@
 #![deny(missing_docs)]
 
 mod bounds;
+mod closed_loop;
 mod crest;
 mod frequency;
 mod matrices;
@@ -114,6 +120,7 @@ mod seven_dof;
 mod spectral;
 
 pub use bounds::{MAX_EXPONENTIAL_NORM_1, MAX_RATE_MATRIX_ENTRY, ModelError, check_exponential, check_matrices};
+pub use closed_loop::try_closed_loop_response_every;
 pub use crest::{CrestFinder, DENSE_SUBDIVISIONS, Signal};
 pub use frequency::{SteadyState, frequency_response, steady_state, try_frequency_response};
 pub use matrices::{

@@ -2,7 +2,7 @@
 //! first-order hold on the road inputs.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
-use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
+use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Seat, Sensed, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::matrices::{Matrices, Variant};
@@ -60,6 +60,14 @@ pub struct ExactStepper {
     pub gamma2: Matrix6x4,
     /// G = M^-1 Cr: q' = w + G z_r.
     pub g: Matrix3x4,
+    /// Gu: response at t_n+1 to a unit actuator force held from t_n (zero-order hold). The actuator
+    /// of the paper's machine acts in parallel with each tire, between the body corner and the road
+    /// (the limit of a massless wheel): +u_i on corner i is the generalized force F3 u, F3 = B^T
+    /// (B's rows the corner rows b_i of eq. 2, [`Machine::corner_row`]; positive u pushes the
+    /// corner up, as a compressed tire does). See [`ExactStepper::run_closed_loop_every`].
+    pub gamma_u: Matrix6x4,
+    /// M^-1 F3 = M^-1 B^T: the actuator's part of q''.
+    minv_f: Matrix3x4,
     minv_k: Matrix3<f64>,
     minv_c: Matrix3<f64>,
     minv_kr: Matrix3x4,
@@ -94,6 +102,7 @@ impl ExactStepper {
             minv_cr,
         } = parts;
         let e = aug.exp();
+        let (gamma_u, minv_f) = actuator_input(matrices, &aug, dt_s);
         Ok(ExactStepper {
             variant: matrices.variant,
             dt_s,
@@ -101,6 +110,8 @@ impl ExactStepper {
             gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
             gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
             g,
+            gamma_u,
+            minv_f,
             minv_k,
             minv_c,
             minv_kr,
@@ -175,6 +186,75 @@ impl ExactStepper {
         n_steps: usize,
         every: usize,
     ) {
+        self.drive(trace, None, inputs, None, initial, n_steps, every);
+    }
+
+    /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
+    /// [`ExactStepper::run_every`] does, with actuator forces u_i in parallel with each tire
+    /// (between body corner i and the road: the limit of a massless wheel, generalized force
+    /// F3 u = B^T u, [`ExactStepper::gamma_u`]). The forces are `controller.force_n(sensed)` from
+    /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
+    /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
+    /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
+    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
+    /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
+    /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
+    /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
+    /// zero adds nothing, so the passive controller gives `run_every`'s trace to the bit.
+    ///
+    /// # Panics
+    /// If `every` or `control_every` is 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_closed_loop_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        controller: &mut dyn Controller,
+        control_every: usize,
+        corner_rows: &[[f64; 3]; 4],
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> (Trace, ActuatorTrace) {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        assert!(control_every > 0, "a control period of at least one step");
+        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
+        let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
+        let mut held = [0.0; 4];
+        let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
+            if n.is_multiple_of(control_every) {
+                let sensed =
+                    Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), corner_rows);
+                held = controller.force_n(&sensed);
+            }
+            held
+        };
+        self.drive(
+            &mut trace,
+            Some(&mut actuators),
+            inputs,
+            Some(&mut law),
+            initial,
+            n_steps,
+            every,
+        );
+        (trace, actuators)
+    }
+
+    /// The one loop behind every run: steps from `initial`, the forces of each step `law(n, t, q,
+    /// q', z_r, z_r')` at its start (none: passive, and no actuator term at all), every `every`-th
+    /// sample into `trace` (and `actuators`).
+    #[allow(clippy::too_many_arguments)]
+    fn drive(
+        &self,
+        trace: &mut Trace,
+        mut actuators: Option<&mut ActuatorTrace>,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        mut law: Option<&mut Law<'_>>,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) {
         let samples = n_steps / every + 1;
         trace.t_s.clear();
         trace.q.clear();
@@ -200,9 +280,19 @@ impl ExactStepper {
         let w0 = Vector3::from(initial.qd) - self.g * z;
         let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
         for n in 0..=n_steps {
+            let t = n as f64 * self.dt_s;
+            // The forces of this step, from the state at its start; `None` when zero (or passive).
+            let u = law.as_mut().and_then(|f| {
+                let q = Vector3::new(x[0], x[1], x[2]);
+                let qd = Vector3::new(x[3], x[4], x[5]) + self.g * z;
+                let u = Vector4::from(f(n, t, &q, &qd, &z, &Vector4::from(zd)));
+                if let Some(a) = actuators.as_mut().filter(|_| n % every == 0) {
+                    a.push(u.into(), (self.wheel * qd - Vector4::from(zd)).into());
+                }
+                (u != Vector4::zeros()).then_some(u)
+            });
             if n % every == 0 {
-                let t = n as f64 * self.dt_s;
-                self.push_sample(trace, t, &x, &z, &Vector4::from(zd));
+                self.push_sample(trace, t, &x, &z, &Vector4::from(zd), u.as_ref());
             }
             if n == n_steps {
                 break;
@@ -210,17 +300,32 @@ impl ExactStepper {
             let (z_next, zd_next) = inputs((n + 1) as f64 * self.dt_s);
             let z_next = Vector4::from(z_next);
             x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
+            if let Some(u) = u {
+                x += self.gamma_u * u;
+            }
             z = z_next;
             zd = zd_next;
         }
     }
 
-    fn push_sample(&self, trace: &mut Trace, t_s: f64, x: &Vector6, z: &Vector4<f64>, zd: &Vector4<f64>) {
+    fn push_sample(
+        &self,
+        trace: &mut Trace,
+        t_s: f64,
+        x: &Vector6,
+        z: &Vector4<f64>,
+        zd: &Vector4<f64>,
+        u: Option<&Vector4<f64>>,
+    ) {
         // Structured small products: measured ~3x faster here than one dense 14x14 output matrix.
         let q = Vector3::new(x[0], x[1], x[2]);
         let qd = Vector3::new(x[3], x[4], x[5]) + self.g * z;
         // Eq. (6): q'' = M^-1 (-K q - C q' + Kr z_r + Cr z_r').
-        let qdd = self.minv_kr * z + self.minv_cr * zd - self.minv_k * q - self.minv_c * qd;
+        let mut qdd = self.minv_kr * z + self.minv_cr * zd - self.minv_k * q - self.minv_c * qd;
+        // The actuator in parallel with the tires: + M^-1 B^T u.
+        if let Some(u) = u {
+            qdd += self.minv_f * u;
+        }
         // Eq. (2): delta = B q - z_r; eq. (4)-(5): dynamic force -k delta - c delta'.
         let delta = self.wheel * q - z;
         let delta_d = self.wheel * qd - zd;
@@ -236,6 +341,38 @@ impl ExactStepper {
             .tire_force_n
             .push([0, 1, 2, 3].map(|i| self.static_load_n[i] - self.k_n_m * delta[i] - self.c_n_s_m * delta_d[i]));
     }
+}
+
+/// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.
+type Law<'a> = dyn FnMut(usize, f64, &Vector3<f64>, &Vector3<f64>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
+
+/// The actuator's exact zero-order-hold input matrix Gu and M^-1 F3 (F3 = B^T: +u_i on corner i,
+/// eq. 2's rows): the top right 6x4 block of exp([[A h, Bu h], [0, 0]]) with Bu = [0; M^-1 B^T]
+/// (Van Loan 1978), A h the top left block of `aug` (whose norm [`check_exponential`] has bounded).
+/// Its own 10x10 exponential, so that Phi, Gamma1 and Gamma2 are those of the open loop to the bit.
+/// The block is linear in Bu: Bu h is scaled by a power of two to a 1-norm <= 1 (exact), so the
+/// argument's norm stays within the one checked, and the block scaled back.
+fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt_s: f64) -> (Matrix6x4, Matrix3x4) {
+    let minv = matrices
+        .mass
+        .try_inverse()
+        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
+    let minv_f = minv * matrices.wheel.transpose();
+    let bu = minv_f * dt_s;
+    let norm_1 = (0..4)
+        .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0f64, f64::max);
+    let scale = if norm_1 > 1.0 {
+        2f64.powi(-(norm_1.log2().ceil() as i32))
+    } else {
+        1.0
+    };
+    let mut held = SMatrix::<f64, 10, 10>::zeros();
+    held.fixed_view_mut::<6, 6>(0, 0)
+        .copy_from(&aug.fixed_view::<6, 6>(0, 0));
+    held.fixed_view_mut::<3, 4>(3, 6).copy_from(&(bu * scale));
+    let gamma_u = held.exp().fixed_view::<6, 4>(0, 6).into_owned() / scale;
+    (gamma_u, minv_f)
 }
 
 /// The products of M^-1 that the stepper keeps.
@@ -510,6 +647,40 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_actuator_input_matrix_is_the_held_force_response_of_the_closed_form() {
+        // Heave alone (l1 = l2), a unit force held at each corner: the generalized force B^T u
+        // has heave 4 N and no pitch or roll, so z'' + 2 zeta p z' + p^2 z = 4 / m from rest.
+        let machine = Machine::paper_mmt45();
+        let mats = Matrices::new(&machine, Variant::Derived);
+        let p = (4.0 * machine.k_n_m / machine.mass_kg).sqrt();
+        let zeta = 4.0 * machine.c_n_s_m / machine.mass_kg / (2.0 * p);
+        let omega_d = p * (1.0 - zeta * zeta).sqrt();
+        let force = 4.0 / machine.mass_kg;
+        for h in [1e-4, 1e-2, 0.1, 0.5] {
+            let st = ExactStepper::new(&machine, &mats, h);
+            let x = st.gamma_u * Vector4::from([1.0; 4]);
+            let (e, s, c) = ((-zeta * p * h).exp(), (omega_d * h).sin(), (omega_d * h).cos());
+            let z = force / (p * p) * (1.0 - e * (c + zeta * p / omega_d * s));
+            let zd = force / omega_d * e * s;
+            let scale = force / (p * p);
+            assert!((x[0] - z).abs() / scale < EXP_ABS_TOL, "h = {h}: z {} vs {z}", x[0]);
+            assert!(
+                (x[3] - zd).abs() / (scale * p) < EXP_ABS_TOL,
+                "h = {h}: z' {} vs {zd}",
+                x[3]
+            );
+            assert!(x[1].abs() < 1e-15 && x[2].abs() < 1e-15 && x[4].abs() < 1e-15 && x[5].abs() < 1e-15);
+        }
+        // A positive force at one corner lifts it, as a compressed tire does: B^T's column of the
+        // front-right corner is its corner row (1, l1, l).
+        let st = ExactStepper::new(&machine, &mats, 1e-3);
+        let x = st.gamma_u * Vector4::new(1.0, 0.0, 0.0, 0.0);
+        let corner = Vector3::from(machine.corner_row(Wheel::FrontRight));
+        assert!(corner.dot(&Vector3::new(x[0], x[1], x[2])) > 0.0);
+        assert!(corner.dot(&Vector3::new(x[3], x[4], x[5])) > 0.0);
     }
 
     #[test]

@@ -2,7 +2,9 @@
 //! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
 
 use nalgebra::{SMatrix, SVector, Vector4};
-use ridecheck_machine::{Controller, InitialState, Machine, Sensed, SevenDofTrace, Terrain, Trace, WheelSample};
+use ridecheck_machine::{
+    ActuatorTrace, Controller, InitialState, Machine, Sensed, SevenDofTrace, Terrain, Trace, WheelSample,
+};
 
 use crate::bounds::{ModelError, check_exponential};
 use crate::response::{RoadInputs, output_steps, road_inputs};
@@ -222,45 +224,65 @@ impl SevenDofStepper {
         every: usize,
     ) {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        let samples = n_steps / every + 1;
-        macro_rules! each {
-            ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
-        }
-        each!(
-            t_s,
-            q,
-            qd,
-            qdd,
-            road_m,
-            deflection_m,
-            tire_force_n,
-            seat_accel_m_s2,
-            wheels
-        );
-        trace.static_load_n = machine.tire_static_loads_n();
+        prepare_trace(trace, machine, n_steps / every + 1);
         let seat = machine.seat;
-        self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| {
-            let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
-            let wheels = |v: &[f64; 7]| [v[3], v[4], v[5], v[6]];
-            let qdd = body(&s.qdd);
-            let z_w = wheels(&s.q);
-            trace.t_s.push(s.t_s);
-            trace.q.push(body(&s.q));
-            trace.qd.push(body(&s.qd));
-            trace.qdd.push(qdd);
-            trace.road_m.push(s.road_m);
-            trace.deflection_m.push(std::array::from_fn(|i| z_w[i] - s.road_m[i]));
-            trace.tire_force_n.push(s.tire_force_n);
-            trace.seat_accel_m_s2.push(seat.linear_accel_m_s2(qdd));
-            trace.wheels.push(WheelSample {
-                z_m: z_w,
-                zd_m_s: wheels(&s.qd),
-                zdd_m_s2: wheels(&s.qdd),
-                travel_m: s.travel_m,
-                suspension_force_n: s.suspension_force_n,
-                actuator_n: s.actuator_n,
-            });
+        self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
+    }
+
+    /// The closed loop ([`SevenDofStepper::run_closed_loop`]: the forces from the model's own state
+    /// every `control_every`-th step, held in between) written as the general [`Trace`] of
+    /// `machine` as [`SevenDofStepper::run_trace_every`] writes it, every `every`-th sample, with
+    /// the [`ActuatorTrace`] of the same samples: the force held from each sample on and the
+    /// suspension's extension rate s' = b_i . q_b' - z_w' (`corner_rows` the rows b_i of eq. 2).
+    ///
+    /// # Panics
+    /// If `every` or `control_every` is 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_closed_loop_trace_every(
+        &self,
+        machine: &Machine,
+        road: &dyn Fn(f64) -> RoadInputs,
+        controller: &mut dyn Controller,
+        control_every: usize,
+        corner_rows: &[[f64; 3]; 4],
+        initial: SevenDofState,
+        n_steps: usize,
+        every: usize,
+    ) -> (Trace, ActuatorTrace) {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        assert!(control_every > 0, "a control period of at least one step");
+        let samples = n_steps / every + 1;
+        let mut trace = Trace::with_capacity(machine, samples);
+        let mut actuators = ActuatorTrace::with_capacity(samples);
+        prepare_trace(&mut trace, machine, samples);
+        let seat = machine.seat;
+        let mut law = self.feedback(controller, control_every, corner_rows);
+        self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
+            s.push_trace(&mut trace, &seat);
+            actuators.push(s.actuator_n, s.travel_rate_m_s);
         });
+        (trace, actuators)
+    }
+
+    /// The feedback law of the closed loops: `controller` on the state at the start of every
+    /// `control_every`-th step, its forces held in between.
+    fn feedback<'a>(
+        &'a self,
+        controller: &'a mut dyn Controller,
+        control_every: usize,
+        corner_rows: &'a [[f64; 3]; 4],
+    ) -> impl FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a {
+        let mut step = 0usize;
+        let mut held = [0.0; 4];
+        move |t: f64, x: &Vector14, z: &Vector4<f64>| {
+            if step.is_multiple_of(control_every) {
+                let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
+                let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
+                held = controller.force_n(&Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows));
+            }
+            step += 1;
+            held
+        }
     }
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
@@ -338,17 +360,7 @@ impl SevenDofStepper {
         assert!(control_every > 0, "a control period of at least one step");
         let mut trace = SevenDofTrace::default();
         trace.clear_and_reserve(n_steps + 1);
-        let mut step = 0usize;
-        let mut held = [0.0; 4];
-        let mut law = |t: f64, x: &Vector14, z: &Vector4<f64>| {
-            if step.is_multiple_of(control_every) {
-                let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
-                let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
-                held = controller.force_n(&Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows));
-            }
-            step += 1;
-            held
-        };
+        let mut law = self.feedback(controller, control_every, corner_rows);
         self.for_each_sample(road, Some(&mut law), initial, n_steps, 1, |s| s.push_into(&mut trace));
         trace
     }
@@ -360,6 +372,7 @@ impl SevenDofStepper {
         let corner_d = self.wheel * qd.fixed_rows::<3>(0);
         let mut tire = [0.0; 4];
         let mut travel = [0.0; 4];
+        let mut travel_rate = [0.0; 4];
         let mut suspension = [0.0; 4];
         // M q'' = -K q - C q' + Kr h + Cr h' + F u, written per corner (the same sums, structured:
         // measured ~2x faster than the dense 7x7 and 7x4 products): with the dynamic forces
@@ -377,6 +390,7 @@ impl SevenDofStepper {
             qdd[WHEEL_OFFSET + i] = (dynamic_tire - p) * self.minv_wheel[i];
             tire[i] = self.tire_load_n[i] + dynamic_tire;
             travel[i] = s;
+            travel_rate[i] = sd;
             suspension[i] = self.body_load_n[i] + p;
         }
         let generalized = self.wheel.transpose() * body_force;
@@ -392,6 +406,7 @@ impl SevenDofStepper {
             actuator_n: (*u).into(),
             tire_force_n: tire,
             travel_m: travel,
+            travel_rate_m_s: travel_rate,
             suspension_force_n: suspension,
         }
     }
@@ -408,10 +423,58 @@ struct Sample {
     actuator_n: [f64; 4],
     tire_force_n: [f64; 4],
     travel_m: [f64; 4],
+    /// The suspension's extension rate s' = b_i . q_b' - z_w', m/s.
+    travel_rate_m_s: [f64; 4],
     suspension_force_n: [f64; 4],
 }
 
+/// Clears `trace` and reserves `samples` in every buffer, for the general trace of `machine`.
+fn prepare_trace(trace: &mut Trace, machine: &Machine, samples: usize) {
+    macro_rules! each {
+        ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
+    }
+    each!(
+        t_s,
+        q,
+        qd,
+        qdd,
+        road_m,
+        deflection_m,
+        tire_force_n,
+        seat_accel_m_s2,
+        wheels
+    );
+    trace.static_load_n = machine.tire_static_loads_n();
+}
+
 impl Sample {
+    /// Appends this sample to the general [`Trace`] (see [`SevenDofStepper::run_trace_every`]),
+    /// `seat` the machine's.
+    fn push_trace(&self, trace: &mut Trace, seat: &ridecheck_machine::Seat) {
+        let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
+        let wheels = |v: &[f64; 7]| [v[3], v[4], v[5], v[6]];
+        let qdd = body(&self.qdd);
+        let z_w = wheels(&self.q);
+        trace.t_s.push(self.t_s);
+        trace.q.push(body(&self.q));
+        trace.qd.push(body(&self.qd));
+        trace.qdd.push(qdd);
+        trace.road_m.push(self.road_m);
+        trace
+            .deflection_m
+            .push(std::array::from_fn(|i| z_w[i] - self.road_m[i]));
+        trace.tire_force_n.push(self.tire_force_n);
+        trace.seat_accel_m_s2.push(seat.linear_accel_m_s2(qdd));
+        trace.wheels.push(WheelSample {
+            z_m: z_w,
+            zd_m_s: wheels(&self.qd),
+            zdd_m_s2: wheels(&self.qdd),
+            travel_m: self.travel_m,
+            suspension_force_n: self.suspension_force_n,
+            actuator_n: self.actuator_n,
+        });
+    }
+
     /// Appends this sample to a [`SevenDofTrace`].
     fn push_into(&self, trace: &mut SevenDofTrace) {
         trace.t_s.push(self.t_s);
