@@ -51,6 +51,9 @@
 //!   it back in the paper's terms ([`TwinSample`]);
 //! - `simulate`: a whole run collected into a trace, a scene and the heightfield ([`simulate`],
 //!   [`TwinRun`]);
+//! - `closed_loop`: a controller on the twin's own sampled state, for either machine
+//!   ([`simulate_closed_loop`]; on the 3-DOF machine the actuator acts in parallel with each tire,
+//!   between the chassis corner and the road, the limit of a massless wheel);
 //! - `error`: why a run is refused ([`TwinError`]);
 //! - [`seven_dof`]: the 7-DOF twin of a machine with an axle suspension (chassis, four dynamic
 //!   wheels sliding along the chassis on suspension joints with bump stops, linear or unilateral tires to the
@@ -60,6 +63,7 @@
 #![deny(missing_docs)]
 
 mod angles;
+mod closed_loop;
 mod config;
 mod error;
 mod field;
@@ -71,6 +75,7 @@ mod stability;
 mod world;
 
 pub use angles::pitch_roll_rates;
+pub use closed_loop::simulate_closed_loop;
 pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig};
 pub use error::TwinError;
 pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField, field_samples};

@@ -15,6 +15,9 @@
 //!   linearization). Its damping is [`motor_damping_n_s_m`](crate::motor_damping_n_s_m).
 //! - **Road**: before every step each tire body is moved to the field's height under its wheel at
 //!   the end of the step, by a vertical ray cast into the parry3d heightfield ([`RoadField`]).
+//! - **Actuators** (optional, [`Twin::set_actuator_n`]): u_i in parallel with tire i, between the
+//!   chassis corner and the road (the limit of a massless wheel), +u_i along world z at the corner
+//!   where tire joint i attaches (`add_force_at_point`, reset every step), held over each step.
 //! - **Gravity** is on; each motor's target RIDE_HEIGHT_M + F_i / k holds the static load F_i, so
 //!   q is measured about static equilibrium like the paper's.
 //!
@@ -124,10 +127,16 @@ pub struct Twin {
     chassis_vel: (Vector, Vector),
     /// Centred-damper shift of each motor's target (the spring's rest length) in the last step, m.
     centring_offset_m: [f64; 4],
+    /// Actuator forces held over the coming steps, N ([`Twin::set_actuator_n`]).
+    actuator_n: [f64; 4],
+    /// The forces of the step before (the jump's half-substep repair of a compensated run).
+    actuator_prev_n: [f64; 4],
+    /// Whether the chassis carries user forces from the last step (to be reset).
+    forces_on: bool,
 }
 
 impl Twin {
-    /// Builds the world for a run of `duration_s` (checks every input first).
+    /// Builds the world for a run of `duration_s` (checks every input first), with no actuator force.
     pub fn new(
         machine: &Machine,
         terrain: &Terrain,
@@ -135,7 +144,30 @@ impl Twin {
         duration_s: f64,
         config: &TwinConfig,
     ) -> Result<Twin, TwinError> {
+        Self::with_actuator(machine, terrain, initial, duration_s, config, [0.0; 4])
+    }
+
+    /// As [`Twin::new`], with actuator forces `actuator_n` (N, wheel order) held over the first
+    /// steps (until [`Twin::set_actuator_n`]): they drive the trial step a compensated world takes
+    /// here (item 2 of `stepping`), so a closed loop computes them from the initial state before
+    /// the world exists. The actuator acts in parallel with each tire, between the chassis corner
+    /// and the road (the limit of a massless wheel): +u_i along world z at the corner where tire
+    /// joint i attaches. Zero forces are never applied: the run is [`Twin::new`]'s to the bit.
+    pub fn with_actuator(
+        machine: &Machine,
+        terrain: &Terrain,
+        initial: InitialState,
+        duration_s: f64,
+        config: &TwinConfig,
+        actuator_n: [f64; 4],
+    ) -> Result<Twin, TwinError> {
         check_run(machine, terrain, &initial, duration_s, config)?;
+        if actuator_n.iter().any(|u| !u.is_finite()) {
+            return Err(invalid(
+                "actuator",
+                format!("forces must be finite, found {actuator_n:?}"),
+            ));
+        }
         let field = RoadField::build(
             machine,
             terrain,
@@ -256,6 +288,9 @@ impl Twin {
             chassis_acc: (Vector::ZERO, Vector::ZERO),
             chassis_vel: (Vector::ZERO, Vector::ZERO),
             centring_offset_m: [0.0; 4],
+            actuator_n,
+            actuator_prev_n: actuator_n,
+            forces_on: false,
         })
         .map(|mut twin| {
             twin.corner_vz_m_s = twin.corner_vertical_velocities_m_s();
@@ -280,6 +315,20 @@ impl Twin {
     /// Current time, s.
     pub fn time_s(&self) -> f64 {
         self.step_index as f64 * self.config.dt_s
+    }
+
+    /// Sets the actuator forces u_i (N, wheel order) held over the coming steps: +u_i along world z
+    /// on the chassis at corner i (where tire joint i attaches), positive pushing the corner up and
+    /// away from the road, in parallel with the tire (the 3-DOF machine's actuator, the limit of a
+    /// massless wheel; the road's reaction -u_i goes to the ground). With unilateral tires it acts
+    /// whether or not its tire touches the road (an ideal force, as the linear model has it).
+    pub fn set_actuator_n(&mut self, actuator_n: [f64; 4]) {
+        self.actuator_n = actuator_n;
+    }
+
+    /// The actuator forces held now, N.
+    pub fn actuator_n(&self) -> [f64; 4] {
+        self.actuator_n
     }
 
     /// The road field of the world.

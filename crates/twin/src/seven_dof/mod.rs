@@ -99,7 +99,7 @@ mod world;
 pub use check::seven_dof_p_max_bound_rad_s;
 use ridecheck_machine::InitialState;
 pub use sample::SevenDofSample;
-pub(crate) use simulate::run_seven_dof;
+pub(crate) use simulate::{run_seven_dof, run_seven_dof_closed_loop};
 pub use simulate::{simulate_seven_dof, simulate_seven_dof_closed_loop};
 pub use world::{STOP_ARMING_MARGIN_M, SevenDofTwin, suspension_damping_n_s_m};
 

@@ -121,6 +121,21 @@ pub fn simulate_seven_dof_closed_loop(
     control_dt_s: f64,
 ) -> Result<SevenDofTrace, TwinError> {
     let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
+    let run = run_seven_dof_closed_loop(machine, terrain, initial, duration_s, config, controller, every)?;
+    Ok(seven_dof_trace(&run.trace))
+}
+
+/// The closed loop of [`simulate_seven_dof_closed_loop`] with its control period as `every` steps
+/// (>= 1), collected as [`simulate`](crate::simulate) does.
+pub(crate) fn run_seven_dof_closed_loop(
+    machine: &Machine,
+    terrain: &Terrain,
+    initial: SevenDofInitial,
+    duration_s: f64,
+    config: &TwinConfig,
+    controller: &mut dyn Controller,
+    every: usize,
+) -> Result<TwinRun, TwinError> {
     let rows = Wheel::ALL.map(|w| machine.corner_row(w));
     // The first forces drive the world's trial step (`SevenDofTwin::new`), so they come from the
     // initial state and the road under the wheels at t = 0, before the world exists.
@@ -136,7 +151,7 @@ pub fn simulate_seven_dof_closed_loop(
             held,
         },
     };
-    Ok(seven_dof_trace(&collect(&mut world, machine, config)?.trace))
+    collect(&mut world, machine, config)
 }
 
 /// Runs the 7-DOF twin of `machine` (which must have a suspension) over `terrain` for `duration_s`

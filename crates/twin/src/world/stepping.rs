@@ -64,6 +64,7 @@ impl Twin {
                 tire.set_next_kinematic_translation(Vector::new(x, y, h));
             }
         }
+        self.apply_actuator();
         self.pipeline.step(
             self.gravity,
             &self.params,
@@ -90,6 +91,38 @@ impl Twin {
         self.chassis_vel = (lin, ang);
     }
 
+    /// Applies the held actuator forces along world z at the chassis corners (where the tire joints
+    /// attach), after clearing the last step's: rapier keeps user forces until they are reset
+    /// (`RigidBody::reset_forces`, "not cleared automatically"), and applies them in every substep
+    /// of the step, a zero-order hold (`/work/shared/notes`, rapier-0.36).
+    ///
+    /// Kick-drift kicks at the start of each substep, so a force that jumps by du at t_n would act
+    /// from t_n - h/2; a compensated run gives the step in which the force changes the impulse
+    /// (u - du h / (2 dt)) dt, which starts it half a substep later (the 7-DOF twin's repair).
+    fn apply_actuator(&mut self) {
+        let lag = if self.kick_drift {
+            self.config.substep_s() / (2.0 * self.config.dt_s)
+        } else {
+            0.0
+        };
+        let applied: [f64; 4] =
+            std::array::from_fn(|i| self.actuator_n[i] - lag * (self.actuator_n[i] - self.actuator_prev_n[i]));
+        self.actuator_prev_n = self.actuator_n;
+        let any = applied.iter().any(|&u| u != 0.0);
+        if !any && !self.forces_on {
+            return;
+        }
+        let rb = &mut self.bodies[self.chassis];
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        let (centre, rotation) = (rb.translation(), *rb.rotation());
+        for (i, &[x, y]) in self.wheel_xy_m.iter().enumerate() {
+            let corner = centre + rotation * Vector::new(x, y, 0.0);
+            rb.add_force_at_point(Vector::new(0.0, 0.0, applied[i]), corner, true);
+        }
+        self.forces_on = any;
+    }
+
     pub(super) fn chassis_velocities(&self) -> (Vector, Vector) {
         let rb = &self.bodies[self.chassis];
         (rb.linvel(), rb.angvel())
@@ -105,7 +138,9 @@ impl Twin {
         let (lin0, ang0) = self.chassis_vel;
         let tire_pose0 = self.tires.map(|t| *self.bodies[t].position());
         let (road0, rate0, error0) = (self.road_m, self.road_rate_m_s, self.field_error);
+        let actuator_prev0 = self.actuator_prev_n;
         self.advance();
+        self.actuator_prev_n = actuator_prev0;
         let half_h = 0.5 * self.config.substep_s();
         let (acc_lin, acc_ang) = self.chassis_acc;
         let corner_acc = self.corner_acc_m_s2;

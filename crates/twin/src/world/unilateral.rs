@@ -80,6 +80,7 @@ impl Twin {
             corner_acc_m_s2: self.corner_acc_m_s2,
             chassis_acc: self.chassis_acc,
             centring_offset_m: self.centring_offset_m,
+            actuator_prev_n: self.actuator_prev_n,
         }
     }
 
@@ -99,6 +100,7 @@ impl Twin {
         self.chassis_vel = s.chassis_vel;
         self.chassis_acc = s.chassis_acc;
         self.centring_offset_m = s.centring_offset_m;
+        self.actuator_prev_n = s.actuator_prev_n;
     }
 }
 
@@ -114,4 +116,5 @@ struct Snapshot {
     corner_acc_m_s2: [f64; 4],
     chassis_acc: (Vector, Vector),
     centring_offset_m: [f64; 4],
+    actuator_prev_n: [f64; 4],
 }
