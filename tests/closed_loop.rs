@@ -3,13 +3,23 @@
 //! twin (`simulate_seven_dof_closed_loop`), on the axle-suspension machine: the passive controller
 //! is the open-loop passive run to the bit, the two closed loops agree as the open loops do, the
 //! classical laws do what they are for, and an impossible control period is refused in both.
+//!
+//! The same on the paper's 3-DOF machine, through the one entry point per model for both machines
+//! (`try_closed_loop_response_every`, `simulate_closed_loop`): the actuator acts in parallel with
+//! each tire, between the body corner and the road (the limit of a massless wheel).
 
 use ridecheck_machine::{
-    ActuatorChannel, ActuatorPower, Controller, Groundhook, Machine, Passive, SevenDofTrace, Skyhook, Terrain,
-    TerrainSpec, Track, Wheel,
+    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, InitialState, Machine, Passive, Sensed,
+    SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
 };
-use ridecheck_model::{ModelError, SevenDofState, seven_dof_closed_loop_response, seven_dof_response};
-use ridecheck_twin::{SevenDofInitial, TwinConfig, TwinError, simulate_seven_dof, simulate_seven_dof_closed_loop};
+use ridecheck_model::{
+    ModelError, SevenDofState, Variant, seven_dof_closed_loop_response, seven_dof_response,
+    try_closed_loop_response_every, try_response_every,
+};
+use ridecheck_twin::{
+    SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop, simulate_seven_dof,
+    simulate_seven_dof_closed_loop,
+};
 
 use crate::util::root;
 
@@ -290,5 +300,367 @@ fn a_control_rate_above_the_step_rate_is_refused_by_both_models() {
             assert!(reason.contains("whole number"), "{reason}");
         }
         other => panic!("{:?}", other.map(|_| ())),
+    }
+}
+
+// The paper's 3-DOF machine: the actuator in parallel with each tire (the massless-wheel limit).
+
+/// Twin against model in closed loop on the 3-DOF machine, 0.02 m bump, largest error over peak
+/// of z, th1, th2 (skyhook, `C_SKY_N_S_M` per corner, 1 kHz): measured 6.4e-6 (roll; heave and
+/// pitch 1.3e-6), the bound the same as the 7-DOF machine's. The rigid body on its four tire joints
+/// is the twin's most accurate world (no suspension joint between two dynamic bodies).
+const THREE_DOF_CLOSED_LOOP_TOLERANCE: f64 = 1e-3;
+
+fn paper_machine() -> Machine {
+    Machine::load(&root().join("validation/machines/mmt45.toml")).unwrap()
+}
+
+fn skyhook() -> Box<dyn Controller> {
+    Box::new(Skyhook {
+        c_sky_n_s_m: [C_SKY_N_S_M; 4],
+    })
+}
+
+/// The twin's and the model's closed loops on a machine, 1 s from rest, at the twin's step.
+fn closed_loops_3dof(
+    m: &Machine,
+    terrain: &Terrain,
+    config: &TwinConfig,
+    controller: &dyn Fn() -> Box<dyn Controller>,
+) -> ((TwinRun, ActuatorTrace), (Trace, ActuatorTrace)) {
+    let twin = simulate_closed_loop(
+        m,
+        terrain,
+        InitialState::REST,
+        1.0,
+        config,
+        controller().as_mut(),
+        CONTROL_DT_S,
+    )
+    .unwrap();
+    let model = try_closed_loop_response_every(
+        m,
+        terrain,
+        controller().as_mut(),
+        CONTROL_DT_S,
+        InitialState::REST,
+        1.0,
+        config.dt_s,
+        config.sample_every,
+    )
+    .unwrap();
+    (twin, model)
+}
+
+fn body_error_over_peak(twin: &Trace, model: &Trace) -> f64 {
+    assert_eq!(twin.len(), model.len());
+    let each: Vec<f64> = (0..3)
+        .map(|i| {
+            let err = twin
+                .q
+                .iter()
+                .zip(&model.q)
+                .map(|(a, b)| (a[i] - b[i]).abs())
+                .fold(0.0, f64::max);
+            let peak = model.q.iter().map(|b| b[i].abs()).fold(0.0, f64::max);
+            err / peak
+        })
+        .collect();
+    println!(
+        "  per coordinate (z, th1, th2): {:?}",
+        each.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>()
+    );
+    each.into_iter().fold(0.0, f64::max)
+}
+
+#[test]
+fn three_dof_passive_closed_loop_is_the_open_loop_to_the_bit_in_both_models() {
+    let m = paper_machine();
+    assert!(m.suspension.is_none());
+    let terrain = bump(&m);
+    for tires in [TireModel::Linear, TireModel::Unilateral] {
+        let config = TwinConfig {
+            tires,
+            sample_every: 10,
+            ..TwinConfig::default()
+        };
+        let ((twin, twin_u), (model, model_u)) = closed_loops_3dof(&m, &terrain, &config, &|| Box::new(Passive));
+        let open_twin = simulate(&m, &terrain, InitialState::REST, 1.0, &config).unwrap();
+        assert!(
+            twin == open_twin,
+            "{tires:?}: the passive closed loop is not the open loop"
+        );
+        let open_model =
+            try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 10).unwrap();
+        assert_eq!(model, open_model);
+        for u in [&twin_u, &model_u] {
+            assert_eq!(u.len(), twin.trace.len());
+            assert!(u.force_n.iter().all(|f| *f == [0.0; 4]));
+        }
+    }
+    // The one entry point serves the 7-DOF machine too: the same runs as its open loops.
+    let m7 = machine();
+    let config = TwinConfig::default();
+    let ((twin, twin_u), (model, model_u)) = closed_loops_3dof(&m7, &bump(&m7), &config, &|| Box::new(Passive));
+    assert!(twin == simulate(&m7, &bump(&m7), InitialState::REST, 1.0, &config).unwrap());
+    let open = try_response_every(
+        &m7,
+        Variant::Derived,
+        &bump(&m7),
+        InitialState::REST,
+        1.0,
+        config.dt_s,
+        1,
+    )
+    .unwrap();
+    assert_eq!(model, open);
+    assert_eq!((twin_u.len(), model_u.len()), (twin.trace.len(), model.len()));
+}
+
+#[test]
+fn three_dof_closed_loops_agree_and_skyhook_calms_the_heave() {
+    let m = paper_machine();
+    let terrain = bump(&m);
+    let config = TwinConfig::default();
+    let ((passive_twin, _), (passive_model, _)) = closed_loops_3dof(&m, &terrain, &config, &|| Box::new(Passive));
+    let ((sky_twin, sky_twin_u), (sky_model, sky_model_u)) = closed_loops_3dof(&m, &terrain, &config, &skyhook);
+    let e = body_error_over_peak(&sky_twin.trace, &sky_model);
+    println!("3-DOF skyhook: twin vs model, closed loop, error over peak {e:.2e}");
+    assert!(e < THREE_DOF_CLOSED_LOOP_TOLERANCE, "{e:e}");
+    assert!(
+        sky_twin_u.force_n.iter().any(|u| u.iter().any(|&x| x.abs() > 100.0)),
+        "no force"
+    );
+    // The forces agree as the motion does (the largest difference over the largest force).
+    let peak_u = sky_model_u.force_n.iter().flatten().fold(0.0f64, |a, u| a.max(u.abs()));
+    let du = sky_twin_u
+        .force_n
+        .iter()
+        .flatten()
+        .zip(sky_model_u.force_n.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    println!(
+        "3-DOF skyhook: actuator force, twin vs model, {:.2e} of the peak {peak_u:.1} N",
+        du / peak_u
+    );
+    assert!(du / peak_u < 1e-2, "{:e}", du / peak_u);
+    let heave_vel = |t: &Trace| rms(t.qd.iter().map(|v| v[0]));
+    let heave_acc = |t: &Trace| rms(t.qdd.iter().map(|a| a[0]));
+    for (model, sky, passive) in [
+        ("twin", &sky_twin.trace, &passive_twin.trace),
+        ("model", &sky_model, &passive_model),
+    ] {
+        println!(
+            "3-DOF {model}: RMS heave velocity passive {:.5} / skyhook {:.5} m/s ({:.1} % less), RMS z'' {:.4} / {:.4} m/s^2",
+            heave_vel(passive),
+            heave_vel(sky),
+            100.0 * (1.0 - heave_vel(sky) / heave_vel(passive)),
+            heave_acc(passive),
+            heave_acc(sky)
+        );
+        assert!(heave_vel(sky) < 0.8 * heave_vel(passive), "{model}");
+    }
+    // Unilateral tires: the stiff tires of the paper's machine (k 0.02 m = 50 kN against a static
+    // load of 9.8 kN) lift off even on the small bump, so the closed loop is the linear model's only
+    // until the linear tire force first turns negative; after that the twin's tires carry no pull.
+    let unilateral = TwinConfig {
+        tires: TireModel::Unilateral,
+        ..config
+    };
+    let (uni, uni_u) = simulate_closed_loop(
+        &m,
+        &terrain,
+        InitialState::REST,
+        1.0,
+        &unilateral,
+        skyhook().as_mut(),
+        CONTROL_DT_S,
+    )
+    .unwrap();
+    assert_eq!(uni_u.len(), uni.trace.len());
+    assert!(uni.trace.tire_force_n.iter().flatten().all(|&f| f >= 0.0));
+    let contact = sky_model
+        .tire_force_n
+        .iter()
+        .position(|f| f.iter().any(|&x| x < 0.0))
+        .expect("the linear tire pulls on this bump");
+    let window = |t: &Trace| Trace {
+        q: t.q[..contact].to_vec(),
+        ..Trace::default()
+    };
+    let e = body_error_over_peak(&window(&uni.trace), &window(&sky_model));
+    println!(
+        "3-DOF skyhook, unilateral tires: twin vs linear model {e:.2e} until the first pull at t = {:.4} s",
+        sky_model.t_s[contact]
+    );
+    assert!(e < THREE_DOF_CLOSED_LOOP_TOLERANCE, "{e:e}");
+    assert!(
+        uni.trace.tire_force_n.iter().flatten().any(|&f| f == 0.0),
+        "a tire lifts off"
+    );
+}
+
+/// A skyhook that records every force it commands.
+struct Recording {
+    law: Skyhook,
+    commanded: Vec<[f64; 4]>,
+}
+
+impl Controller for Recording {
+    fn name(&self) -> &str {
+        "recording"
+    }
+    fn force_n(&mut self, s: &Sensed) -> [f64; 4] {
+        let u = self.law.force_n(s);
+        self.commanded.push(u);
+        u
+    }
+}
+
+#[test]
+fn three_dof_actuator_trace_is_the_held_command_and_the_deflection_rate() {
+    let m = paper_machine();
+    let terrain = bump(&m);
+    // Control every 10 steps (1 kHz), samples every 5 (one sample in two is inside a period).
+    let config = TwinConfig {
+        sample_every: 5,
+        ..TwinConfig::default()
+    };
+    let every = 5;
+    let period = 10;
+    let mut twin_law = Recording {
+        law: Skyhook {
+            c_sky_n_s_m: [C_SKY_N_S_M; 4],
+        },
+        commanded: Vec::new(),
+    };
+    let mut model_law = Recording {
+        law: twin_law.law,
+        commanded: Vec::new(),
+    };
+    let (twin, twin_u) = simulate_closed_loop(
+        &m,
+        &terrain,
+        InitialState::REST,
+        0.5,
+        &config,
+        &mut twin_law,
+        CONTROL_DT_S,
+    )
+    .unwrap();
+    let (model, model_u) = try_closed_loop_response_every(
+        &m,
+        &terrain,
+        &mut model_law,
+        CONTROL_DT_S,
+        InitialState::REST,
+        0.5,
+        config.dt_s,
+        every,
+    )
+    .unwrap();
+    let steps = 5000;
+    for (name, law, u, len) in [
+        ("twin", &twin_law, &twin_u, twin.trace.len()),
+        ("model", &model_law, &model_u, model.len()),
+    ] {
+        assert_eq!(law.commanded.len(), steps / period + 1, "{name}: one call per period");
+        assert_eq!(u.len(), len, "{name}");
+        assert_eq!(u.extension_rate_m_s.len(), len, "{name}");
+        for (k, f) in u.force_n.iter().enumerate() {
+            assert_eq!(*f, law.commanded[k * every / period], "{name}: sample {k}");
+        }
+    }
+    // The extension rate is the tire deflection rate delta' = b_i . q' - z_r' (eq. 2's rows b_i):
+    // on the model that of the trace's own q' and the road's rate, exactly.
+    let rows = Wheel::ALL.map(|w| m.corner_row(w));
+    for (k, qd) in model.qd.iter().enumerate() {
+        let zd = terrain.wheel_rates_m_s(&m, model.t_s[k]);
+        for i in 0..4 {
+            let corner = rows[i][0] * qd[0] + rows[i][1] * qd[1] + rows[i][2] * qd[2];
+            assert_eq!(
+                model_u.extension_rate_m_s[k][i],
+                corner - zd[i],
+                "sample {k}, wheel {i}"
+            );
+        }
+    }
+    // On the twin the same with its own road rate, the secant over the step before the sample
+    // (`TwinSample::road_rate_m_s`): against the model's q' less the terrain's secant, within the
+    // loops' agreement (its exact corner velocity; the field's heights).
+    let dt = config.dt_s;
+    let secant = |t: f64| -> [f64; 4] {
+        if t == 0.0 {
+            return [0.0; 4];
+        }
+        let (a, b) = (terrain.wheel_heights_m(&m, t), terrain.wheel_heights_m(&m, t - dt));
+        std::array::from_fn(|i| (a[i] - b[i]) / dt)
+    };
+    let (mut diff, mut peak) = (0.0f64, 0.0f64);
+    for (k, qd) in model.qd.iter().enumerate() {
+        let road = secant(model.t_s[k]);
+        for i in 0..4 {
+            let corner = rows[i][0] * qd[0] + rows[i][1] * qd[1] + rows[i][2] * qd[2];
+            let expect = corner - road[i];
+            diff = diff.max((twin_u.extension_rate_m_s[k][i] - expect).abs());
+            peak = peak.max(expect.abs());
+        }
+    }
+    println!(
+        "3-DOF extension rate, twin vs model: {:.2e} of the peak {peak:.4} m/s",
+        diff / peak
+    );
+    assert!(diff / peak < 1e-2, "{:e}", diff / peak);
+    // Signs: the bump lifts the front-right corner's tire, compressing it (s' < 0, corner and road
+    // closing), then the corner rises from the road (s' > 0). The skyhook pulls a rising corner down
+    // (u < 0 draws corner and road together); the power u s' is printed.
+    for (name, trace, u) in [("twin", &twin.trace, &twin_u), ("model", &model, &model_u)] {
+        let (mut closing, mut opening) = (false, false);
+        for (k, (f, v)) in u.force_n.iter().zip(&u.extension_rate_m_s).enumerate() {
+            closing |= v[0] < -1e-3;
+            opening |= v[0] > 1e-3;
+            let corner = rows[0][0] * trace.qd[k][0] + rows[0][1] * trace.qd[k][1] + rows[0][2] * trace.qd[k][2];
+            if corner.abs() > 1e-3 && k % (period / every) == 0 {
+                // At a control instant the force is -c_sky times the corner velocity.
+                assert!(f[0] * corner < 0.0, "{name}: sample {k}: u {} v {corner}", f[0]);
+            }
+        }
+        assert!(closing && opening, "{name}");
+        let p = u.power();
+        println!(
+            "3-DOF {name}: front-right actuator mean power {:.3} W, peak {:.1} W, regenerative share {:.3}",
+            p[0].mean_w, p[0].peak_w, p[0].regenerative_share
+        );
+    }
+}
+
+#[test]
+fn a_control_rate_above_the_step_rate_is_refused_on_the_3dof_machine() {
+    let m = paper_machine();
+    let config = TwinConfig::default();
+    let twin = simulate_closed_loop(&m, &Terrain::Flat, InitialState::REST, 0.1, &config, &mut Passive, 5e-5);
+    match twin {
+        Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s"),
+        other => panic!("{:?}", other.map(|_| ())),
+    }
+    for control_dt_s in [5e-5, 1.5e-4] {
+        let model = try_closed_loop_response_every(
+            &m,
+            &Terrain::Flat,
+            &mut Passive,
+            control_dt_s,
+            InitialState::REST,
+            0.1,
+            config.dt_s,
+            1,
+        );
+        match model {
+            Err(ModelError::Invalid { key, reason }) => {
+                assert_eq!(key, "control_dt_s");
+                assert!(reason.contains("whole number"), "{reason}");
+            }
+            other => panic!("{:?}", other.map(|_| ())),
+        }
     }
 }
