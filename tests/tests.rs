@@ -6,6 +6,7 @@ mod cli;
 mod closed_loop;
 mod comfort;
 mod concurrency;
+mod control;
 mod limits;
 mod machine_files;
 mod machine_values;

@@ -32,6 +32,10 @@ pub enum AssumptionKind {
     /// The share of control periods in which a controller's command exceeds the actuator's force
     /// limit on the unilateral twin: a law that saturates most of the time is not the law designed.
     ActuatorSaturation,
+    /// A controller keeps the twin's closed loop bounded: the largest travel (the tire's deflection
+    /// on a machine without a suspension) over the passive machine's on the same twin; a law that
+    /// runs away or destabilises the twin is reported, not hidden behind its numbers.
+    ClosedLoopBounded,
     /// eq. (2)'s `l th` against the rigid body's `l sin th` at the angles reached.
     SmallAngles,
     /// The twin's response against ten times its response to a tenth of the input.
@@ -50,7 +54,7 @@ pub enum AssumptionKind {
 
 impl AssumptionKind {
     /// Every kind, in the order of the thresholds file and of the reports.
-    pub const ALL: [AssumptionKind; 15] = [
+    pub const ALL: [AssumptionKind; 16] = [
         AssumptionKind::TiresPushOnly,
         AssumptionKind::UnilateralTwin,
         AssumptionKind::RoadContact,
@@ -59,6 +63,7 @@ impl AssumptionKind {
         AssumptionKind::ComfortPrediction,
         AssumptionKind::ControlPrediction,
         AssumptionKind::ActuatorSaturation,
+        AssumptionKind::ClosedLoopBounded,
         AssumptionKind::SmallAngles,
         AssumptionKind::Linearity,
         AssumptionKind::RollDecoupled,
@@ -79,6 +84,7 @@ impl AssumptionKind {
             AssumptionKind::ComfortPrediction => "comfort_prediction",
             AssumptionKind::ControlPrediction => "control_prediction",
             AssumptionKind::ActuatorSaturation => "actuator_saturation",
+            AssumptionKind::ClosedLoopBounded => "closed_loop_bounded",
             AssumptionKind::SmallAngles => "small_angles",
             AssumptionKind::Linearity => "linearity",
             AssumptionKind::RollDecoupled => "roll_decoupled",
@@ -102,6 +108,7 @@ impl AssumptionKind {
             | AssumptionKind::ComfortPrediction
             | AssumptionKind::ControlPrediction
             | AssumptionKind::ActuatorSaturation
+            | AssumptionKind::ClosedLoopBounded
             | AssumptionKind::SmallAngles
             | AssumptionKind::Linearity
             | AssumptionKind::HeavePitchCoupling

@@ -110,8 +110,9 @@ pub enum Quantity {
     PeakTravel,
     /// RMS of the suspension travel per wheel, m.
     RmsTravel,
-    /// Largest |twin - analytic| of z, th1, th2 over the analytic peak in the closed loop of each
-    /// controller of `[controller]` (linear tires in both), a metric per controller.
+    /// Largest |twin - analytic| of the body corners' heights (B q, eq. 2) over the analytic peak in
+    /// the closed loop of each controller of `[controller]` (linear tires in both), a metric per
+    /// controller.
     ClosedLoopErrorOverPeak,
     /// Vibration total value at the seat (ISO 2631-1, comfort factors) in the closed loop of each
     /// controller, analytic against twin, m/s^2.
@@ -119,11 +120,15 @@ pub enum Quantity {
     /// Mean power of the actuators (summed over the corners) in the closed loop of each active
     /// controller, analytic against twin, W.
     ClosedLoopPower,
+    /// The LQR's closed-loop poles identified from the twin's free response (matrix pencil) against
+    /// the design's (A - B K): the largest |lambda_twin - lambda_design| / |lambda_design| over the
+    /// machine's poles, a metric.
+    LqrPoleError,
 }
 
 impl Quantity {
     /// Every quantity, in the order of the reports.
-    pub const ALL: [Quantity; 60] = [
+    pub const ALL: [Quantity; 61] = [
         Quantity::Pulsation(Coord::Heave),
         Quantity::Pulsation(Coord::Pitch),
         Quantity::Pulsation(Coord::Roll),
@@ -184,6 +189,7 @@ impl Quantity {
         Quantity::ClosedLoopErrorOverPeak,
         Quantity::ClosedLoopSeatAw,
         Quantity::ClosedLoopPower,
+        Quantity::LqrPoleError,
     ];
 
     /// The name in files and reports (`p_heave_rad_s`, `max_error_over_peak`, ...).
@@ -250,6 +256,7 @@ impl Quantity {
             Quantity::ClosedLoopErrorOverPeak => "closed_loop_error_over_peak",
             Quantity::ClosedLoopSeatAw => "closed_loop_seat_aw_m_s2",
             Quantity::ClosedLoopPower => "closed_loop_power_w",
+            Quantity::LqrPoleError => "lqr_pole_error",
         }
     }
 
@@ -297,7 +304,8 @@ impl Quantity {
             | Quantity::Coherence(_)
             | Quantity::HopDampingRatio(_)
             | Quantity::WheelErrorOverPeak
-            | Quantity::ClosedLoopErrorOverPeak => "1",
+            | Quantity::ClosedLoopErrorOverPeak
+            | Quantity::LqrPoleError => "1",
         }
     }
 
@@ -345,9 +353,10 @@ impl Quantity {
             | Quantity::Coherence(_)
             | Quantity::PsdSeatAw => QuantityGroup::Spectral,
             Quantity::SeatAw | Quantity::SeatVdv | Quantity::SeatMtvv => QuantityGroup::Comfort,
-            Quantity::ClosedLoopErrorOverPeak | Quantity::ClosedLoopSeatAw | Quantity::ClosedLoopPower => {
-                QuantityGroup::Control
-            }
+            Quantity::ClosedLoopErrorOverPeak
+            | Quantity::ClosedLoopSeatAw
+            | Quantity::ClosedLoopPower
+            | Quantity::LqrPoleError => QuantityGroup::Control,
             _ => QuantityGroup::Time,
         }
     }

@@ -34,7 +34,11 @@ fn main() {
         }
         times.sort_by(f64::total_cmp);
         let design = design.expect("21 designs");
-        println!("== {file}: {} states, design {:.3} ms (median of 21)", design.gain.ncols(), times[10]);
+        println!(
+            "== {file}: {} states, design {:.3} ms (median of 21)",
+            design.gain.ncols(),
+            times[10]
+        );
         for line in design.describe() {
             println!("{line}");
         }

@@ -124,6 +124,7 @@ pub use bounds::{MAX_EXPONENTIAL_NORM_1, MAX_RATE_MATRIX_ENTRY, ModelError, chec
 pub use closed_loop::try_closed_loop_response_every;
 pub use crest::{CrestFinder, DENSE_SUBDIVISIONS, Signal};
 pub use frequency::{SteadyState, frequency_response, steady_state, try_frequency_response};
+pub use lqr::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LoopMode, Lqr, LqrDesign, LqrError, LqrWeights, design_lqr};
 pub use matrices::{
     Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
 };
@@ -136,7 +137,6 @@ pub use response::{
     ExactStepper, RoadInputs, check_machine_step, check_step, output_steps, response, response_with_inputs,
     road_inputs, try_response_every, try_response_with_inputs_every,
 };
-pub use lqr::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LoopMode, Lqr, LqrDesign, LqrError, LqrWeights, design_lqr};
 pub use riccati::{
     Care, MAX_RELATIVE_RESIDUAL, MAX_SIGN_ITERATIONS, MIN_R_CONDITION, RiccatiError, SIGN_TOLERANCE, solve_care,
 };

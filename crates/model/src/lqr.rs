@@ -132,7 +132,7 @@ impl Plant {
         let (n_dof, md, c, k, kr, cr, f) = match &machine.suspension {
             Some(s) => {
                 let m = SevenDofMatrices::new(machine, s);
-                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, |i, j| x(i, j));
+                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, x);
                 (
                     7,
                     m.mass_diagonal().to_vec(),
@@ -145,7 +145,7 @@ impl Plant {
             }
             None => {
                 let m = Matrices::new(machine, Variant::Derived);
-                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(3, cols, |i, j| x(i, j));
+                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(3, cols, x);
                 (
                     3,
                     m.mass_diagonal().to_vec(),
@@ -298,7 +298,10 @@ pub fn design_lqr(machine: &Machine, weights: &LqrWeights) -> Result<LqrDesign, 
     Ok(LqrDesign {
         n_dof: nd,
         gain,
-        passive_modes: modes_of(&plant.a.complex_eigenvalues().iter().copied().collect::<Vec<_>>(), Some(w0)),
+        passive_modes: modes_of(
+            &plant.a.complex_eigenvalues().iter().copied().collect::<Vec<_>>(),
+            Some(w0),
+        ),
         closed_loop_modes: modes_of(&care.closed_loop_poles, Some(w0)),
         care,
         road_cutoff_rad_s: w0,
@@ -319,15 +322,16 @@ impl LqrDesign {
     pub fn describe(&self) -> Vec<String> {
         let mut lines = vec![format!(
             "LQR on the {}-DOF linear model with {} road states (cut-off w0 = {:.3} rad/s): relative residual {:.1e}, {} sign steps",
-            self.n_dof,
-            4,
-            self.road_cutoff_rad_s,
-            self.care.relative_residual,
-            self.care.iterations
+            self.n_dof, 4, self.road_cutoff_rad_s, self.care.relative_residual, self.care.iterations
         )];
-        lines.push(format!("gain K (u = -K x), N per unit state; states {}", self.state_names.join(" ")));
+        lines.push(format!(
+            "gain K (u = -K x), N per unit state; states {}",
+            self.state_names.join(" ")
+        ));
         for (i, w) in Wheel::ALL.iter().enumerate() {
-            let row: Vec<String> = (0..self.gain.ncols()).map(|j| format!("{:.3e}", self.gain[(i, j)])).collect();
+            let row: Vec<String> = (0..self.gain.ncols())
+                .map(|j| format!("{:.3e}", self.gain[(i, j)]))
+                .collect();
             lines.push(format!("  u_{}: {}", w.name(), row.join(" ")));
         }
         let show = |m: &LoopMode| {
@@ -397,7 +401,12 @@ mod tests {
         assert!(d.care.relative_residual < 1e-9);
         assert!(d.closed_loop_modes.iter().all(|p| p.pole.re < 0.0));
         // The road's poles stay where the road model puts them (the actuators cannot move the road).
-        assert_eq!(d.closed_loop_modes.iter().filter(|p| p.road).count(), 4, "{:?}", d.closed_loop_modes);
+        assert_eq!(
+            d.closed_loop_modes.iter().filter(|p| p.road).count(),
+            4,
+            "{:?}",
+            d.closed_loop_modes
+        );
     }
 
     #[test]

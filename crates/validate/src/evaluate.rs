@@ -131,6 +131,7 @@ pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
             row.parameter = r.case.parameter;
             row.twin_ran = r.twin.is_some();
         }
+        control_rows(scenario, r, &mut rows);
     }
     sweep_rows(scenario, results, &mut rows);
     // The section-4 readings the scenario asks for (computed once, kept by the scenario).
@@ -144,6 +145,48 @@ pub fn evaluate(scenario: &Scenario, results: &[CaseResult]) -> Vec<Row> {
         apply_checks(&scenario.checks, row);
     }
     rows
+}
+
+/// The closed-loop rows of a `[controller]`: per law (the row's `case`), the linear model against
+/// the twin with linear tires.
+fn control_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
+    let Some(study) = &r.control else {
+        return;
+    };
+    let (linear, twin) = (
+        crate::control::ControlModel::Linear as usize,
+        crate::control::ControlModel::Twin as usize,
+    );
+    for law in &study.laws {
+        let mut add = |mut row: Row| {
+            row.case = Some(law.name.to_string());
+            rows.push(row);
+        };
+        if scenario.wants(Quantity::ClosedLoopErrorOverPeak) {
+            let mut row = Row::new(Quantity::ClosedLoopErrorOverPeak, 0.0, Some(law.closed_loop_error));
+            row.metric_error = Some(law.closed_loop_error);
+            add(row);
+        }
+        if scenario.wants(Quantity::ClosedLoopSeatAw) {
+            add(Row::new(
+                Quantity::ClosedLoopSeatAw,
+                law.metrics[linear].seat_aw_m_s2,
+                Some(law.metrics[twin].seat_aw_m_s2),
+            ));
+        }
+        if let (true, Some(p)) = (scenario.wants(Quantity::LqrPoleError), &law.poles) {
+            let mut row = Row::new(Quantity::LqrPoleError, p.linear_error, Some(p.twin_error));
+            row.metric_error = Some(p.twin_error);
+            add(row);
+        }
+        if scenario.wants(Quantity::ClosedLoopPower) && law.name != "passive" {
+            add(Row::new(
+                Quantity::ClosedLoopPower,
+                law.metrics[linear].power_mean_w,
+                Some(law.metrics[twin].power_mean_w),
+            ));
+        }
+    }
 }
 
 fn apply_checks(checks: &[CheckSpec], row: &mut Row) {

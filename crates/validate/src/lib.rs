@@ -31,6 +31,7 @@
 
 pub mod comfort;
 pub mod compare;
+pub mod control;
 pub mod evaluate;
 pub mod identify;
 pub mod outcome;

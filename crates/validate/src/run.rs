@@ -177,6 +177,10 @@ pub struct CaseResult {
     pub contact: Option<[ridecheck_assumptions::ContactReport; 4]>,
     /// A point of a road sweep: the linear model against the unilateral twin.
     pub contact_point: Option<ridecheck_assumptions::ContactPoint>,
+    /// The controllers compared, for a scenario with a `[controller]`.
+    pub control: Option<crate::control::ControlStudy>,
+    /// Their runs, `[law][model]` (passive first; [`crate::control::ControlModel::ALL`] order).
+    pub control_runs: Vec<[crate::control::ControlRun; 3]>,
     /// The twin settings used.
     pub twin_config: TwinConfig,
     /// Sample step of both traces, s.

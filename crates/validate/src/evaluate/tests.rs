@@ -61,6 +61,8 @@ fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
             let m = modes(&Matrices::new(&c.machine, Variant::Derived));
             let identified = s.wants_modes().then(|| identify_twin(&trace, dt, &m));
             CaseResult {
+                control: None,
+                control_runs: Vec::new(),
                 case: c.clone(),
                 modes: m,
                 printed_modes: modes(&Matrices::new(&c.machine, Variant::PrintedEq7)),

@@ -203,6 +203,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
                 "identification_error": c.identified.as_ref().and_then(|i| i.as_ref().err()).map(|e| e.to_string()),
                 "spectral": c.spectral.as_ref().map(spectral_json),
                 "comfort": c.comfort.as_ref().map(|x| super::comfort::comfort_json(x, c.spectral.as_ref())),
+                "control": c.control.as_ref().map(|x| x.json()),
                 "contact": c.contact.as_ref().map(|tires| tires.iter().map(|t| json!({
                     "tire": t.wheel.name(),
                     "off_road_share": t.off_road_share,

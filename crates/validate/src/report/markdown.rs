@@ -100,6 +100,14 @@ pub fn scenario_markdown(r: &ScenarioReport) -> String {
         s.push('\n');
         s.push_str(&t);
     }
+    for study in r.results.iter().filter_map(|c| c.control.as_ref()) {
+        s.push_str("\n```text\n");
+        for l in study.table() {
+            s.push_str(&l);
+            s.push('\n');
+        }
+        s.push_str("```\n");
+    }
     let assumptions: Vec<&Assumption> = r.results.iter().flat_map(|c| &c.assumptions).collect();
     if !assumptions.is_empty() {
         s.push_str("\nAssumptions of the linear model (findings, not failures):\n\n");

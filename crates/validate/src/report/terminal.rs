@@ -50,6 +50,11 @@ pub fn terminal(r: &ScenarioReport) -> String {
             let _ = writeln!(out, "   {l}");
         }
     }
+    for study in r.results.iter().filter_map(|c| c.control.as_ref()) {
+        for l in study.table() {
+            let _ = writeln!(out, "   {l}");
+        }
+    }
     for a in r.results.iter().flat_map(|c| &c.assumptions) {
         let _ = writeln!(out, "{}", assumption_line(a));
     }

@@ -128,7 +128,7 @@ fn run_steps(duration_s: f64, dt_s: f64) -> u64 {
 pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
     let every = config.sample_every.max(1) as u64;
     match kind {
-        JobKind::Analytic => {
+        JobKind::Analytic | JobKind::Control(_, crate::control::ControlModel::Linear) => {
             let steps = run_steps(case.duration_s, config.dt_s);
             let samples = steps / every + 1;
             JobCost {
@@ -138,7 +138,7 @@ pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
                 bytes: samples.saturating_mul(TRACE_SAMPLE_BYTES),
             }
         }
-        JobKind::Twin | JobKind::Check(_) => {
+        JobKind::Twin | JobKind::Check(_) | JobKind::Control(..) => {
             let n = run_steps(case.duration_s, config.dt_s).max(1);
             let samples = n / every + 1;
             let field = field_samples(&case.machine, &case.terrain, case.duration_s, config.heightfield_cell_m) as u64;

@@ -8,6 +8,7 @@ use ridecheck_model::{
 };
 use ridecheck_twin::{TwinRun, simulate};
 
+use crate::control::{ControlModel, ControlRun, ControlSpec, ControlStudy};
 use crate::run::grid::{align, pick};
 use crate::run::plan::{JobKind, checks_assumptions};
 use crate::run::{CaseResult, RunError, RunOptions, identify_twin, identify_twin_seven_dof, twin_config};
@@ -34,6 +35,8 @@ pub(crate) enum JobOutput {
     Analytic(Box<AnalyticRun>),
     /// A twin run: [`JobKind::Twin`] or [`JobKind::Check`].
     Twin(Box<TwinRun>),
+    /// A closed loop: [`JobKind::Control`].
+    Control(Box<ControlRun>),
 }
 
 /// Runs one job of a case.
@@ -90,7 +93,224 @@ pub(crate) fn run_job(
                 .map(|run| JobOutput::Twin(Box::new(run)))
                 .map_err(twin_error)
         }
+        JobKind::Control(law, model) => {
+            let spec = scenario
+                .control
+                .as_ref()
+                .expect("control jobs come from a [controller]");
+            run_closed_loop(scenario, case, spec, law as usize, model, &config).map(|r| JobOutput::Control(Box::new(r)))
+        }
     }
+}
+
+/// One law of a `[controller]` on one model, through the actuator channel (limit, lag, period).
+fn run_closed_loop(
+    scenario: &Scenario,
+    case: &Case,
+    spec: &ControlSpec,
+    law: usize,
+    model: ControlModel,
+    config: &ridecheck_twin::TwinConfig,
+) -> Result<ControlRun, RunError> {
+    let m = &case.machine;
+    let input = |key: &str, reason: String| RunError::Input {
+        scenario: scenario.name.clone(),
+        file: scenario.file.clone(),
+        case: case.case.clone(),
+        key: key.to_string(),
+        reason,
+    };
+    let law_spec = &spec.laws[law];
+    let controller = law_spec
+        .build(m)
+        .map_err(|e| input(&format!("controller.{}", law_spec.name()), e.to_string()))?;
+    let mut channel =
+        ridecheck_machine::ActuatorChannel::new(controller, spec.force_limit_n, spec.lag_s, spec.control_dt_s)
+            .map_err(|(key, reason)| input(&format!("controller.{key}"), reason))?;
+    match model {
+        ControlModel::Linear => {
+            let (trace, actuator) = ridecheck_model::try_closed_loop_response_every(
+                m,
+                &case.terrain,
+                &mut channel,
+                spec.control_dt_s,
+                case.initial,
+                case.duration_s,
+                config.dt_s,
+                1,
+            )
+            .map_err(|error| RunError::Model {
+                scenario: scenario.name.clone(),
+                file: scenario.file.clone(),
+                error,
+            })?;
+            let full = ControlRun {
+                trace,
+                actuator,
+                saturated_share: channel.saturated_share(),
+                twin: None,
+            };
+            Ok(crate::control::thin_as_twin(m, full, config.sample_every, config.dt_s))
+        }
+        ControlModel::Twin | ControlModel::Unilateral => {
+            let config = ridecheck_twin::TwinConfig {
+                tires: if model == ControlModel::Twin {
+                    ridecheck_twin::TireModel::Linear
+                } else {
+                    ridecheck_twin::TireModel::Unilateral
+                },
+                ..*config
+            };
+            let (mut run, actuator) = ridecheck_twin::simulate_closed_loop(
+                m,
+                &case.terrain,
+                case.initial,
+                case.duration_s,
+                &config,
+                &mut channel,
+                spec.control_dt_s,
+            )
+            .map_err(|error| RunError::Twin {
+                scenario: scenario.name.clone(),
+                file: scenario.file.clone(),
+                error,
+            })?;
+            Ok(ControlRun {
+                trace: std::mem::take(&mut run.trace),
+                actuator,
+                saturated_share: channel.saturated_share(),
+                twin: Some(run),
+            })
+        }
+    }
+}
+
+/// What [`assemble_control`] gives: the study, its runs `[law][model]` and its verdicts.
+type Compared = (
+    ControlStudy,
+    Vec<[ControlRun; 3]>,
+    Vec<ridecheck_assumptions::Assumption>,
+);
+
+/// The controllers of a case compared (`crate::control`): the runs put on one grid, their window,
+/// their seats' comfort, the study and its assumption verdicts.
+fn assemble_control(
+    scenario: &Scenario,
+    case: &Case,
+    spec: &ControlSpec,
+    runs: Vec<(u8, ControlModel, ControlRun)>,
+    derived: &Modes,
+    output_dt_s: f64,
+    options: &RunOptions,
+) -> Result<Compared, RunError> {
+    let input = |key: &str, reason: String| RunError::Input {
+        scenario: scenario.name.clone(),
+        file: scenario.file.clone(),
+        case: case.case.clone(),
+        key: key.to_string(),
+        reason,
+    };
+    let mut by_law: Vec<[Option<ControlRun>; 3]> = (0..spec.laws.len()).map(|_| [None, None, None]).collect();
+    for (law, model, run) in runs {
+        by_law[law as usize][model as usize] = Some(run);
+    }
+    let mut laws: Vec<[ControlRun; 3]> = by_law
+        .into_iter()
+        .map(|r| r.map(|x| x.expect("every law runs on every model")))
+        .collect();
+    for r in &mut laws {
+        let [a, b, c] = r;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
+        crate::control::common_grid(a, c, output_dt_s).map_err(|e| input("output_dt_s", e))?;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
+    }
+    let t0 = if crate::comfort::applies(&case.terrain) {
+        crate::comfort::window_start_s(&case.machine, &case.terrain_spec, derived)
+    } else {
+        0.0
+    };
+    let t = &laws[0][0].trace.t_s;
+    let i0 = t.partition_point(|&x| x < t0 - 0.5 * output_dt_s);
+    let mut seats = Vec::with_capacity(laws.len());
+    for r in &laws {
+        let mut three = Vec::with_capacity(3);
+        for run in r {
+            let a = crate::comfort::analyse(t0, None, &[(Model::Analytic, &run.trace)])
+                .map_err(|e| input(e.key, e.reason))?;
+            three.push(a.models[0].seat.clone());
+        }
+        seats.push(<[ridecheck_signal::SeatComfort; 3]>::try_from(three).expect("three models"));
+    }
+    let poles = match spec
+        .laws
+        .iter()
+        .position(|l| matches!(l, crate::control::LawSpec::Lqr(_)))
+    {
+        Some(k) if scenario.wants(ridecheck_machine::Quantity::LqrPoleError) => {
+            let crate::control::LawSpec::Lqr(w) = &spec.laws[k] else {
+                unreachable!("the position of an LQR")
+            };
+            let check =
+                crate::control::PoleCheck::new(&case.machine, w, &laws[k][0].trace, &laws[k][1].trace, output_dt_s)
+                    .map_err(|e| {
+                        input(
+                            "controller.lqr",
+                            format!("the closed-loop poles could not be identified: {e}"),
+                        )
+                    })?;
+            Some((k, check))
+        }
+        _ => None,
+    };
+    let study = ControlStudy::new(spec, &case.machine, t0, &laws, i0, &seats, poles);
+    let mut assumptions = Vec::new();
+    if let Some(th) = &options.assumptions {
+        use ridecheck_assumptions::{Assumption, AssumptionKind};
+        for law in study.laws.iter().skip(1) {
+            let u = ControlModel::Unilateral as usize;
+            for (kind, value, detail) in [
+                (
+                    AssumptionKind::ControlPrediction,
+                    law.inherited_error.abs(),
+                    format!(
+                        "{}: seat a_w improvement over passive {:.1} % on the linear model, {:.1} % on the twin, {:.1} % on the unilateral twin",
+                        law.name,
+                        100.0 * law.aw_improvement[0],
+                        100.0 * law.aw_improvement[1],
+                        100.0 * law.aw_improvement[u]
+                    ),
+                ),
+                (
+                    AssumptionKind::ClosedLoopBounded,
+                    law.travel_ratio[1].max(law.travel_ratio[u]),
+                    format!(
+                        "{}: largest travel x{:.2} of the passive machine's on the twin, x{:.2} on the unilateral twin",
+                        law.name, law.travel_ratio[1], law.travel_ratio[u]
+                    ),
+                ),
+                (
+                    AssumptionKind::ActuatorSaturation,
+                    law.metrics[u].saturated_share,
+                    format!(
+                        "{}: {:.1} % of the control periods at the force limit on the unilateral twin",
+                        law.name,
+                        100.0 * law.metrics[u].saturated_share
+                    ),
+                ),
+            ] {
+                let threshold = th.limit(kind);
+                assumptions.push(Assumption {
+                    scenario: format!("{} {}", scenario.name, law.name),
+                    assumption: kind,
+                    value,
+                    threshold,
+                    holds: kind.holds_if().admits(value, threshold),
+                    detail,
+                });
+            }
+        }
+    }
+    Ok((study, laws, assumptions))
 }
 
 /// The outputs of a case's jobs, collected as they finish.
@@ -100,6 +320,7 @@ pub(crate) struct CaseOutputs {
     twin: Option<TwinRun>,
     unilateral: Option<TwinRun>,
     small: Option<TwinRun>,
+    control: Vec<(u8, ControlModel, ControlRun)>,
     /// Summed wall time of the jobs, s.
     wall_s: f64,
 }
@@ -113,6 +334,7 @@ impl CaseOutputs {
             (JobKind::Twin, JobOutput::Twin(t)) => self.twin = Some(*t),
             (JobKind::Check(CheckRun::Unilateral), JobOutput::Twin(t)) => self.unilateral = Some(*t),
             (JobKind::Check(CheckRun::Small), JobOutput::Twin(t)) => self.small = Some(*t),
+            (JobKind::Control(law, model), JobOutput::Control(r)) => self.control.push((law, model, *r)),
             (kind, _) => unreachable!("a {} job produces its own kind of output", kind.name()),
         }
     }
@@ -272,7 +494,18 @@ pub(crate) fn assemble(
     } else {
         None
     };
+    let (control, control_runs) = match &scenario.control {
+        Some(spec) if !outputs.control.is_empty() => {
+            let (study, runs, verdicts) =
+                assemble_control(scenario, case, spec, outputs.control, &derived, output_dt_s, options)?;
+            assumptions.extend(verdicts);
+            (Some(study), runs)
+        }
+        _ => (None, Vec::new()),
+    };
     Ok(CaseResult {
+        control,
+        control_runs,
         case: case.clone(),
         modes: derived,
         printed_modes,

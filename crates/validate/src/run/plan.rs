@@ -7,6 +7,7 @@
 
 use ridecheck_assumptions::CheckRun;
 
+use crate::control::ControlModel;
 use crate::run::RunOptions;
 use crate::scenario::{Case, Scenario};
 
@@ -19,6 +20,9 @@ pub enum JobKind {
     Twin,
     /// An extra twin run of the assumption checks.
     Check(CheckRun),
+    /// A closed loop of a `[controller]`: the law (its index in [`crate::control::ControlSpec::laws`])
+    /// on one model.
+    Control(u8, ControlModel),
 }
 
 impl JobKind {
@@ -28,6 +32,11 @@ impl JobKind {
             JobKind::Analytic => "analytic",
             JobKind::Twin => "twin",
             JobKind::Check(run) => run.name(),
+            JobKind::Control(_, model) => match model {
+                ControlModel::Linear => "closed loop (linear)",
+                ControlModel::Twin => "closed loop (twin)",
+                ControlModel::Unilateral => "closed loop (unilateral)",
+            },
         }
     }
 }
@@ -52,6 +61,13 @@ pub fn checks_assumptions(scenario: &Scenario, case: &Case, options: &RunOptions
 /// The jobs of one case, in the order a case lists them.
 pub fn case_jobs(scenario: &Scenario, case: &Case, options: &RunOptions) -> Vec<JobKind> {
     let mut kinds = vec![JobKind::Analytic];
+    // A comparison of controllers: every law on every model; its passive runs are the open loops.
+    if let Some(control) = &scenario.control {
+        for law in 0..control.laws.len() {
+            kinds.extend(ControlModel::ALL.map(|m| JobKind::Control(law as u8, m)));
+        }
+        return kinds;
+    }
     if case.twin {
         kinds.push(JobKind::Twin);
     }
@@ -89,8 +105,8 @@ pub fn plan(s: usize, scenario: &Scenario, options: &RunOptions) -> Vec<Job> {
 /// analytic response is cheap beside it).
 pub fn cost(job: &Job, scenarios: &[Scenario]) -> f64 {
     match job.kind {
-        JobKind::Analytic => 0.0,
-        JobKind::Twin | JobKind::Check(_) => scenarios[job.scenario].cases[job.case].duration_s,
+        JobKind::Analytic | JobKind::Control(_, ControlModel::Linear) => 0.0,
+        JobKind::Twin | JobKind::Check(_) | JobKind::Control(..) => scenarios[job.scenario].cases[job.case].duration_s,
     }
 }
 

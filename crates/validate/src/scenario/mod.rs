@@ -35,6 +35,8 @@
 //! [road_sweep]                                        # optional, ISO 8608 roads: every class x speed
 //! classes = ["A", "B", "C"]                           # replaces the road's class
 //! speeds_km_h = [10.0, 20.0]                          # replaces the machine's speed
+//! [controller]                                        # optional: active suspension laws against passive
+//! compare = ["skyhook", "lqr"]                        # (crate::control: its keys and tables)
 //! [reference]                                         # optional: the paper's printed values, per quantity
 //! peak_dlc = 1.6
 //! [[check]]                                           # any number
@@ -229,6 +231,8 @@ pub struct Scenario {
     pub readings: Readings,
     /// Checks.
     pub checks: Vec<CheckSpec>,
+    /// The controllers compared in the closed loop (`[controller]`, [`crate::control`]).
+    pub control: Option<crate::control::ControlSpec>,
 }
 
 impl Scenario {

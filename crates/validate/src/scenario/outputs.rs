@@ -154,3 +154,22 @@ pub(super) fn check_runs_give_outputs(
     }
     Ok(())
 }
+
+/// The closed-loop quantities need a `[controller]`, and a `[controller]` runs on a single road
+/// (no sweep): the comparison is of laws, not of machines or roads.
+pub(super) fn check_control_outputs(
+    t: &TomlTable,
+    outputs: &[Quantity],
+    control: Option<&crate::control::ControlSpec>,
+    swept: bool,
+) -> Result<(), LoadError> {
+    let wants = wants_group(outputs, QuantityGroup::Control);
+    match control {
+        None if wants => Err(t.error(
+            "outputs",
+            "closed_loop_* quantities compare controllers: they need a [controller] table",
+        )),
+        Some(_) if swept => Err(t.error("controller", "cannot be combined with [sweep] or [road_sweep]")),
+        _ => Ok(()),
+    }
+}

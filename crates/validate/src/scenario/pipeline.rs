@@ -10,7 +10,7 @@ use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
 use super::{DEFAULT_OUTPUT_DT_S, MIN_SAMPLES_PER_RUN, Scenario, cases, checks, coverage, outputs, readings, sweep};
 
 /// Every top-level key of a scenario file (the format of the module docs).
-const TOP_LEVEL_KEYS: [&str; 20] = [
+const TOP_LEVEL_KEYS: [&str; 21] = [
     "description",
     "cites",
     "machine",
@@ -31,6 +31,7 @@ const TOP_LEVEL_KEYS: [&str; 20] = [
     "comfort",
     "reference",
     "check",
+    "controller",
 ];
 
 /// Loads the scenario at `path`; `depth` is 1 for a scenario named in another's `over`.
@@ -74,6 +75,9 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     let comfort_exposure_h = read_comfort(&mut t, &road)?;
     let road_sweep = cases::read_road_sweep(&mut t, &road, sweep.as_ref())?;
     let readings = readings::read_readings(&mut t, sweep.as_ref())?;
+    let twin_dt_s = timing.dt_s.unwrap_or(ridecheck_twin::TwinConfig::default().dt_s);
+    let control = crate::control::read_control(&mut t, &machine, twin_dt_s)?;
+    outputs::check_control_outputs(&t, &outputs, control.as_ref(), sweep.is_some() || road_sweep.is_some())?;
     let reference = outputs::read_reference(&mut t, &outputs)?;
     let checks = checks::read_checks(&mut t, &outputs)?;
     let cases = match road {
@@ -117,6 +121,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
         reference,
         readings,
         checks,
+        control,
     })
 }
 

@@ -1,0 +1,165 @@
+//! Active suspension through `validate` (`[controller]`, docs/control.md): a scenario's controllers
+//! run on the linear model, the twin and the unilateral twin; a bad `[controller]` is refused before
+//! any run with exit 2, naming the file and the key.
+
+use std::path::{Path, PathBuf};
+
+use crate::cli::{text, validate};
+use crate::util::{every_scenario_report, root, temp_dir};
+
+/// A copy of a default scenario in `dir`, edited by `edit`, its machine named by absolute path.
+fn edited(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
+    let mut text = text;
+    for m in ["mmt45-axle-suspension.toml", "mmt45.toml"] {
+        let machine = root().join("validation/machines").join(m);
+        text = text.replace(
+            &format!("\"../machines/{m}\""),
+            &format!("{:?}", machine.display().to_string()),
+        );
+    }
+    let path = dir.join(format!("{from}-edited.toml"));
+    std::fs::write(&path, edit(text)).unwrap();
+    path
+}
+
+/// Runs the edited scenario and expects exit 2 with `needles` in stderr.
+fn refused(tag: &str, from: &str, edit: impl Fn(String) -> String, needles: &[&str]) {
+    let dir = temp_dir(tag);
+    let file = edited(&dir, from, edit);
+    let o = validate(&[file.to_str().unwrap(), "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{tag}: {}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("-edited.toml"), "{tag}: the file is not named: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{tag}: `{n}` not in: {err}");
+    }
+}
+
+#[test]
+fn an_unknown_controller_is_refused_naming_the_key() {
+    refused(
+        "ctl-unknown",
+        "axle-control-road-c",
+        |t| t.replace("compare = [\"skyhook\",", "compare = [\"skyhok\","),
+        &["controller.compare", "unknown controller `skyhok`", "skyhook"],
+    );
+}
+
+#[test]
+fn a_negative_gain_is_refused_naming_the_key() {
+    refused(
+        "ctl-gain",
+        "axle-control-road-c",
+        |t| t.replace("c_sky_n_s_m = 1.5e4", "c_sky_n_s_m = -1.5e4"),
+        &["controller.skyhook.c_sky_n_s_m"],
+    );
+}
+
+#[test]
+fn a_negative_lqr_weight_is_refused_naming_the_key() {
+    refused(
+        "ctl-weight",
+        "axle-control-road-c",
+        |t| t.replace("travel_m = 0.05", "travel_m = -0.05"),
+        &["controller.lqr.travel_m", "> 0"],
+    );
+}
+
+#[test]
+fn a_riccati_equation_without_a_stabilising_solution_is_refused_saying_why() {
+    refused(
+        "ctl-riccati",
+        "axle-control-road-c",
+        |t| t.replace("force_n = 5e3", "force_n = 5e3\nroad_cutoff_cycles_m = 0.0"),
+        &[
+            "controller.lqr.road_cutoff_cycles_m",
+            "no stabilising solution",
+            "pure integrators",
+        ],
+    );
+}
+
+#[test]
+fn a_control_rate_above_the_step_rate_is_refused_naming_the_key() {
+    refused(
+        "ctl-rate",
+        "axle-control-road-c",
+        |t| t.replace("control_dt_s = 1e-3", "control_dt_s = 5e-4"),
+        &["controller.control_dt_s", "above the step rate"],
+    );
+}
+
+#[test]
+fn a_force_limit_not_above_zero_is_refused_naming_the_key() {
+    refused(
+        "ctl-limit",
+        "axle-control-road-c",
+        |t| t.replace("force_limit_n = 1e4", "force_limit_n = 0.0"),
+        &["controller.force_limit_n", "> 0"],
+    );
+}
+
+#[test]
+fn groundhook_is_refused_on_a_machine_without_wheels() {
+    refused(
+        "ctl-ground",
+        "axle-control-road-c",
+        |t| {
+            t.replace(
+                "../machines/mmt45-axle-suspension.toml",
+                &root().join("validation/machines/mmt45.toml").display().to_string(),
+            )
+            .replace(
+                &root()
+                    .join("validation/machines/mmt45-axle-suspension.toml")
+                    .display()
+                    .to_string(),
+                &root().join("validation/machines/mmt45.toml").display().to_string(),
+            )
+        },
+        &["controller.compare", "groundhook", "[suspension]"],
+    );
+}
+
+#[test]
+fn every_controller_runs_on_the_three_models_and_the_twin_agrees_with_the_linear_model() {
+    let reports: Vec<_> = every_scenario_report()
+        .iter()
+        .filter(|r| r.scenario.control.is_some())
+        .collect();
+    assert!(!reports.is_empty(), "no scenario with a [controller]");
+    for r in reports {
+        let name = &r.scenario.name;
+        let study = r.results[0].control.as_ref().expect("the study");
+        assert_eq!(study.laws[0].name, "passive", "{name}");
+        assert!(study.laws.len() >= 2, "{name}");
+        for law in &study.laws {
+            for m in &law.metrics {
+                assert!(
+                    m.seat_aw_m_s2.is_finite() && m.seat_aw_m_s2 > 0.0,
+                    "{name} {}",
+                    law.name
+                );
+            }
+            assert!(
+                law.closed_loop_error < 0.05,
+                "{name} {}: {}",
+                law.name,
+                law.closed_loop_error
+            );
+        }
+        // Passive is the reference of every improvement, and does no work.
+        assert!(study.laws[0].aw_improvement.iter().all(|&x| x == 0.0), "{name}");
+        assert!(study.laws[0].metrics.iter().all(|m| m.power_mean_w == 0.0), "{name}");
+        // Every active law reports its inherited error as an assumption verdict.
+        for law in study.laws.iter().skip(1) {
+            assert!(
+                r.results[0].assumptions.iter().any(|a| a.scenario.ends_with(law.name)
+                    && a.assumption == ridecheck_validate::ridecheck_assumptions::AssumptionKind::ControlPrediction),
+                "{name} {}: no control_prediction verdict",
+                law.name
+            );
+        }
+    }
+}
