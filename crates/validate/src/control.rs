@@ -493,6 +493,8 @@ impl PoleCheck {
 /// The controllers of a case compared.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControlStudy {
+    /// The case (a point of a `[road_sweep]`), if the scenario has several.
+    pub case: Option<String>,
     /// Start of the analysis window, s.
     pub window_start_s: f64,
     /// Control period, s.
@@ -657,6 +659,7 @@ impl ControlStudy {
             })
             .collect();
         ControlStudy {
+            case: None,
             window_start_s,
             control_dt_s: spec.control_dt_s,
             force_limit_n: spec.force_limit_n,
@@ -669,8 +672,9 @@ impl ControlStudy {
     /// The comparison table, as lines of text.
     pub fn table(&self) -> Vec<String> {
         let mut out = vec![format!(
-            "controllers ({}; control every {} ms, force limit {}, lag {} ms; window from {:.2} s): \
+            "controllers{} ({}; control every {} ms, force limit {}, lag {} ms; window from {:.2} s): \
              seat a_w m/s^2 (improvement over passive) | VDV | travel rms/peak mm | on stops | DLC rms | off road | force rms/peak kN | power mean/peak W, regenerated | saturated",
+            self.case.as_ref().map_or(String::new(), |c| format!(", {c}")),
             if self.parallel_to_tire {
                 "actuator in parallel with each tire: the massless-wheel limit"
             } else {
@@ -746,6 +750,7 @@ impl ControlStudy {
     pub fn json(&self) -> serde_json::Value {
         use serde_json::json;
         json!({
+            "case": self.case,
             "window_start_s": self.window_start_s,
             "control_dt_s": self.control_dt_s,
             "force_limit_n": if self.force_limit_n.is_finite() { Some(self.force_limit_n) } else { None },

@@ -262,7 +262,12 @@ fn assemble_control(
         }
         _ => None,
     };
-    let study = ControlStudy::new(spec, &case.machine, t0, &laws, i0, &seats, poles);
+    let mut study = ControlStudy::new(spec, &case.machine, t0, &laws, i0, &seats, poles);
+    study.case = case.case.clone();
+    let label = match &case.case {
+        Some(c) => format!("{} {c}", scenario.name),
+        None => scenario.name.clone(),
+    };
     let mut assumptions = Vec::new();
     if let Some(th) = &options.assumptions {
         use ridecheck_assumptions::{Assumption, AssumptionKind};
@@ -300,7 +305,7 @@ fn assemble_control(
             ] {
                 let threshold = th.limit(kind);
                 assumptions.push(Assumption {
-                    scenario: format!("{} {}", scenario.name, law.name),
+                    scenario: format!("{label} {}", law.name),
                     assumption: kind,
                     value,
                     threshold,

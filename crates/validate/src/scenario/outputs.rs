@@ -155,8 +155,8 @@ pub(super) fn check_runs_give_outputs(
     Ok(())
 }
 
-/// The closed-loop quantities need a `[controller]`, and a `[controller]` runs on a single road
-/// (no sweep): the comparison is of laws, not of machines or roads.
+/// The closed-loop quantities need a `[controller]`, and a `[controller]` does not combine with a
+/// `[sweep]` of the machine (the comparison is of laws; a `[road_sweep]` repeats it on every road).
 pub(super) fn check_control_outputs(
     t: &TomlTable,
     outputs: &[Quantity],
@@ -169,7 +169,7 @@ pub(super) fn check_control_outputs(
             "outputs",
             "closed_loop_* quantities compare controllers: they need a [controller] table",
         )),
-        Some(_) if swept => Err(t.error("controller", "cannot be combined with [sweep] or [road_sweep]")),
+        Some(_) if swept => Err(t.error("controller", "cannot be combined with [sweep]")),
         _ => Ok(()),
     }
 }

@@ -77,7 +77,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     let readings = readings::read_readings(&mut t, sweep.as_ref())?;
     let twin_dt_s = timing.dt_s.unwrap_or(ridecheck_twin::TwinConfig::default().dt_s);
     let control = crate::control::read_control(&mut t, &machine, twin_dt_s)?;
-    outputs::check_control_outputs(&t, &outputs, control.as_ref(), sweep.is_some() || road_sweep.is_some())?;
+    outputs::check_control_outputs(&t, &outputs, control.as_ref(), sweep.is_some())?;
     let reference = outputs::read_reference(&mut t, &outputs)?;
     let checks = checks::read_checks(&mut t, &outputs)?;
     let cases = match road {
