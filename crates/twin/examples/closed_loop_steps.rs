@@ -3,7 +3,8 @@
 //! saturated, lagging actuator at 1 kHz, against the same run open loop (passive), at the default
 //! step, on one core; the best of three.
 //!
-//! `cargo run --release -p ridecheck-twin --example closed_loop_steps`
+//! `cargo run --release -p ridecheck-twin --example closed_loop_steps [substeps]`: the substeps of
+//! the twin (default the twin's 4; the control scenarios run at 2).
 
 use std::path::Path;
 use std::time::Instant;
@@ -22,7 +23,13 @@ fn main() {
     let terrain = TerrainSpec::paper_bump(0.2, Track::Right)
         .resolve(&machine)
         .expect("the bump");
-    let config = TwinConfig::default();
+    let substeps = std::env::args()
+        .nth(1)
+        .map_or(TwinConfig::default().substeps, |a| a.parse().expect("substeps: a whole number"));
+    let config = TwinConfig {
+        substeps,
+        ..TwinConfig::default()
+    };
     let steps = (DURATION_S / config.dt_s).round();
     let (mut open_s, mut closed_s) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..REPEATS {
