@@ -14,6 +14,8 @@ fn every_axle_scenario_runs_the_seven_dof_pair_with_its_wheels() {
     let axle: Vec<_> = every_scenario_report()
         .iter()
         .filter(|r| r.scenario.cases[0].machine.suspension.is_some())
+        // The comparisons of controllers run closed loops only (tests/control.rs).
+        .filter(|r| r.scenario.control.is_none())
         .collect();
     assert!(axle.len() >= 10, "the axle-suspension scenarios: {}", axle.len());
     for r in axle {

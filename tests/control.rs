@@ -152,14 +152,46 @@ fn every_controller_runs_on_the_three_models_and_the_twin_agrees_with_the_linear
         // Passive is the reference of every improvement, and does no work.
         assert!(study.laws[0].aw_improvement.iter().all(|&x| x == 0.0), "{name}");
         assert!(study.laws[0].metrics.iter().all(|m| m.power_mean_w == 0.0), "{name}");
-        // Every active law reports its inherited error as an assumption verdict.
-        for law in study.laws.iter().skip(1) {
+        // On a machine with an axle suspension every closed loop has its wheels.
+        if r.scenario.machine.suspension.is_some() {
             assert!(
-                r.results[0].assumptions.iter().any(|a| a.scenario.ends_with(law.name)
-                    && a.assumption == ridecheck_validate::ridecheck_assumptions::AssumptionKind::ControlPrediction),
-                "{name} {}: no control_prediction verdict",
-                law.name
+                r.results[0]
+                    .control_runs
+                    .iter()
+                    .flatten()
+                    .all(|run| run.trace.has_wheels()),
+                "{name}"
             );
         }
     }
+}
+
+#[test]
+fn every_active_law_gets_its_verdicts_and_a_runaway_is_reported() {
+    let dir = temp_dir("ctl-verdicts");
+    let o = validate(&["axle-control-bump", "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    for law in ["skyhook", "groundhook", "lqr"] {
+        for kind in ["control_prediction", "closed_loop_bounded", "actuator_saturation"] {
+            assert!(
+                out.lines().any(|l| l.contains(kind) && l.contains(&format!("({law}:"))),
+                "no {kind} verdict for {law}: {out}"
+            );
+        }
+    }
+    // The paper's machine: its LQR (in parallel with the tires) runs away on the unilateral twin,
+    // and the table says so instead of printing an improvement.
+    let study = every_scenario_report()
+        .iter()
+        .find(|r| r.scenario.name == "control-road-c")
+        .and_then(|r| r.results[0].control.as_ref())
+        .expect("control-road-c's study");
+    let lqr = study.laws.iter().find(|l| l.name == "lqr").unwrap();
+    assert!(
+        lqr.travel_ratio[2] > 5.0 && lqr.travel_ratio[1] < 5.0,
+        "{:?}",
+        lqr.travel_ratio
+    );
+    assert!(study.table().iter().any(|l| l.contains("RUNS AWAY")));
 }

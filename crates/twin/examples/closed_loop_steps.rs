@@ -23,9 +23,9 @@ fn main() {
     let terrain = TerrainSpec::paper_bump(0.2, Track::Right)
         .resolve(&machine)
         .expect("the bump");
-    let substeps = std::env::args()
-        .nth(1)
-        .map_or(TwinConfig::default().substeps, |a| a.parse().expect("substeps: a whole number"));
+    let substeps = std::env::args().nth(1).map_or(TwinConfig::default().substeps, |a| {
+        a.parse().expect("substeps: a whole number")
+    });
     let config = TwinConfig {
         substeps,
         ..TwinConfig::default()

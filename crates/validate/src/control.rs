@@ -234,6 +234,13 @@ impl ControlModel {
     }
 }
 
+/// Whether the twin run of `law` (its index) on `model` keeps its heightfield: only the first (the
+/// passive machine on the twin), which the recording draws; the others drop theirs (a comparison
+/// of four laws runs eight twins over the same road).
+pub fn keeps_heightfield(law: u8, model: ControlModel) -> bool {
+    law == 0 && model == ControlModel::Twin
+}
+
 /// One closed-loop run.
 #[derive(Debug, Clone)]
 pub struct ControlRun {

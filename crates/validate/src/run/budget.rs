@@ -142,13 +142,19 @@ pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
             let n = run_steps(case.duration_s, config.dt_s).max(1);
             let samples = n / every + 1;
             let field = field_samples(&case.machine, &case.terrain, case.duration_s, config.heightfield_cell_m) as u64;
+            // A comparison of controllers keeps one heightfield, its first twin run's
+            // (`crate::control::keeps_heightfield`); the others drop theirs when they end.
+            let kept_field = match kind {
+                JobKind::Control(law, model) if !crate::control::keeps_heightfield(law, model) => 0,
+                _ => field,
+            };
             JobCost {
                 steps: n.saturating_mul(config.substeps as u64),
                 samples,
                 field_samples: field,
                 bytes: samples
                     .saturating_mul(TRACE_SAMPLE_BYTES + SCENE_SAMPLE_BYTES)
-                    .saturating_add(field.saturating_mul(FIELD_SAMPLE_BYTES)),
+                    .saturating_add(kept_field.saturating_mul(FIELD_SAMPLE_BYTES)),
             }
         }
     }

@@ -175,6 +175,11 @@ fn run_closed_loop(
                 file: scenario.file.clone(),
                 error,
             })?;
+            if !crate::control::keeps_heightfield(law as u8, model) {
+                run.heightfield.heights_m = Vec::new();
+                run.heightfield.nx = 0;
+                run.heightfield.ny = 0;
+            }
             Ok(ControlRun {
                 trace: std::mem::take(&mut run.trace),
                 actuator,
