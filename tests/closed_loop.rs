@@ -664,3 +664,89 @@ fn a_control_rate_above_the_step_rate_is_refused_on_the_3dof_machine() {
         }
     }
 }
+
+/// A law that records what it senses (and pushes with skyhook, so that the forces jump).
+struct Recorder {
+    sky: Skyhook,
+    seen: std::rc::Rc<std::cell::RefCell<Vec<Sensed>>>,
+}
+
+impl Controller for Recorder {
+    fn name(&self) -> &str {
+        "recorder"
+    }
+    fn force_n(&mut self, s: &Sensed) -> [f64; 4] {
+        self.seen.borrow_mut().push(*s);
+        self.sky.force_n(s)
+    }
+}
+
+/// Sensed accelerations against each other, corner by corner: measured 5.9e-5 of the largest on
+/// the 0.02 m bump with skyhook (the twin's and the model's, each the backward difference of its
+/// own q' over the step before the control instant); as CLOSED_LOOP_TOLERANCE.
+const SENSED_ACCEL_TOLERANCE: f64 = 1e-3;
+
+#[test]
+fn both_models_sense_the_same_accelerations() {
+    let m = machine();
+    let terrain = bump(&m);
+    let record = || {
+        let seen = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+        let law = Recorder {
+            sky: Skyhook {
+                c_sky_n_s_m: [C_SKY_N_S_M; 4],
+            },
+            seen: seen.clone(),
+        };
+        (law, seen)
+    };
+    let (mut twin_law, twin_seen) = record();
+    let (mut model_law, model_seen) = record();
+    let config = TwinConfig::default();
+    simulate_closed_loop(
+        &m,
+        &terrain,
+        InitialState::default(),
+        1.0,
+        &config,
+        &mut twin_law,
+        CONTROL_DT_S,
+    )
+    .unwrap();
+    try_closed_loop_response_every(
+        &m,
+        &terrain,
+        &mut model_law,
+        CONTROL_DT_S,
+        InitialState::default(),
+        1.0,
+        config.dt_s,
+        1,
+    )
+    .unwrap();
+    let (twin, model) = (twin_seen.borrow(), model_seen.borrow());
+    assert_eq!(twin.len(), model.len());
+    // The first instant has no step before it.
+    assert_eq!(model[0].qdd, [0.0; 7]);
+    let peak = model
+        .iter()
+        .flat_map(|s| s.corner_az_m_s2)
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let err = twin
+        .iter()
+        .zip(model.iter())
+        .flat_map(|(a, b)| (0..4).map(move |w| (a.corner_az_m_s2[w] - b.corner_az_m_s2[w]).abs()))
+        .fold(0.0f64, f64::max);
+    println!(
+        "sensed corner accelerations: largest {peak:.4} m/s^2, twin - model {:.2e} of it",
+        err / peak
+    );
+    assert!(peak > 0.1, "the bump accelerates the corners: {peak}");
+    assert!(err / peak < SENSED_ACCEL_TOLERANCE, "{}", err / peak);
+    // The wheels' accelerations are the fourth to seventh of q''.
+    let k = model.len() / 2;
+    assert_eq!(
+        model[k].wheel_az_m_s2,
+        [model[k].qdd[3], model[k].qdd[4], model[k].qdd[5], model[k].qdd[6]]
+    );
+}

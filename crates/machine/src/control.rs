@@ -35,6 +35,14 @@ pub struct Sensed {
     pub q: [f64; 7],
     /// Its rates q'.
     pub qd: [f64; 7],
+    /// Its accelerations over the last step, (q'(t) - q'(t - dt)) / dt: what an accelerometer
+    /// averaged over the step reads, the same estimator in both models ([`AccelerationSensor`]);
+    /// zero at the first control instant, which has no step before it.
+    pub qdd: [f64; 7],
+    /// The vertical acceleration of each body corner, b_i . q_b'' (eq. 2's rows), m/s^2.
+    pub corner_az_m_s2: [f64; 4],
+    /// The vertical acceleration of each wheel (on the paper's machine, the road's), m/s^2.
+    pub wheel_az_m_s2: [f64; 4],
     /// Road height under each wheel, m.
     pub road_m: [f64; 4],
     /// The body's rates (z', th1', th2'), m/s and rad/s.
@@ -59,6 +67,9 @@ impl Sensed {
             t_s,
             q: *q,
             qd: *qd,
+            qdd: [0.0; 7],
+            corner_az_m_s2: [0.0; 4],
+            wheel_az_m_s2: [0.0; 4],
             road_m: *road_m,
             body_qd: [qd[0], qd[1], qd[2]],
             corner_vz_m_s: corner_rows.map(|b| dot(&b, qd)),
@@ -66,6 +77,15 @@ impl Sensed {
             travel_m: std::array::from_fn(|i| dot(&corner_rows[i], q) - q[3 + i]),
             travel_rate_m_s: std::array::from_fn(|i| dot(&corner_rows[i], qd) - qd[3 + i]),
         }
+    }
+
+    /// These quantities with the accelerations `qdd` (of q = (z, th1, th2, wheels)), the corners'
+    /// formed with `corner_rows` as the velocities are.
+    pub fn with_accelerations(mut self, qdd: [f64; 7], corner_rows: &[[f64; 3]; 4]) -> Sensed {
+        self.qdd = qdd;
+        self.corner_az_m_s2 = corner_rows.map(|b| b[0] * qdd[0] + b[1] * qdd[1] + b[2] * qdd[2]);
+        self.wheel_az_m_s2 = [qdd[3], qdd[4], qdd[5], qdd[6]];
+        self
     }
 
     /// The sensed quantities of the paper's 3-DOF machine, whose actuator acts in parallel with each
@@ -135,6 +155,44 @@ impl ActuatorTrace {
                 self.extension_rate_m_s.iter().map(|v| v[i]),
             )
         })
+    }
+}
+
+/// The accelerations a closed loop senses: the backward difference of q' over the step before each
+/// control instant, in both models the same (the twin has no acceleration of its own; the model's
+/// exact q'' jumps with the held forces at the instant itself). A loop calls [`Self::wants`] at
+/// every step and [`Self::observe`] where it says yes.
+#[derive(Debug, Clone)]
+pub struct AccelerationSensor {
+    every: usize,
+    dt_s: f64,
+    before: Option<(usize, [f64; 7])>,
+}
+
+impl AccelerationSensor {
+    /// A sensor for a control period of `every` steps of `dt_s`.
+    pub fn new(every: usize, dt_s: f64) -> AccelerationSensor {
+        AccelerationSensor {
+            every: every.max(1),
+            dt_s,
+            before: None,
+        }
+    }
+
+    /// Whether the state at step `n` is needed: a control instant or the step before one.
+    pub fn wants(&self, n: usize) -> bool {
+        n.is_multiple_of(self.every) || (n + 1).is_multiple_of(self.every)
+    }
+
+    /// Records q' at step `n`; at a control instant returns the accelerations over the last step
+    /// (zero when the step before was not recorded: the first instant).
+    pub fn observe(&mut self, n: usize, qd: &[f64; 7]) -> [f64; 7] {
+        let qdd = match self.before {
+            Some((m, before)) if m + 1 == n => std::array::from_fn(|i| (qd[i] - before[i]) / self.dt_s),
+            _ => [0.0; 7],
+        };
+        self.before = Some((n, *qd));
+        qdd
     }
 }
 
@@ -402,6 +460,18 @@ mod tests {
             ActuatorPower::of([0.0; 3].into_iter(), rate.into_iter()).regenerative_share,
             0.0
         );
+    }
+
+    #[test]
+    fn the_sensed_acceleration_is_the_backward_difference_over_the_step_before_an_instant() {
+        let mut s = AccelerationSensor::new(3, 0.5);
+        let wanted: Vec<usize> = (0..7).filter(|&n| s.wants(n)).collect();
+        assert_eq!(wanted, [0, 2, 3, 5, 6]);
+        let qd = |n: usize| [n as f64 * n as f64; 7];
+        assert_eq!(s.observe(0, &qd(0)), [0.0; 7]);
+        s.observe(2, &qd(2));
+        // (9 - 4) / 0.5
+        assert_eq!(s.observe(3, &qd(3))[0], 10.0);
     }
 
     #[test]

@@ -50,7 +50,8 @@ mod trace7;
 
 pub use atomic_file::{AtomicFile, WriteError, check_writable, remove_stale_temporaries, write_atomic};
 pub use control::{
-    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook, control_every,
+    AccelerationSensor, ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed,
+    Skyhook, control_every,
 };
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};

@@ -221,11 +221,23 @@ impl ExactStepper {
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
         let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
         let mut held = [0.0; 4];
+        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
         let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
-            if n.is_multiple_of(control_every) {
-                let sensed =
-                    Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), corner_rows);
-                held = controller.force_n(&sensed);
+            if sensor.wants(n) {
+                let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
+                let qdd = sensor.observe(n, &seven);
+                if n.is_multiple_of(control_every) {
+                    let sensed = Sensed::from_body_state(
+                        t,
+                        &(*q).into(),
+                        &(*qd).into(),
+                        &(*z).into(),
+                        &(*zd).into(),
+                        corner_rows,
+                    )
+                    .with_accelerations(qdd, corner_rows);
+                    held = controller.force_n(&sensed);
+                }
             }
             held
         };

@@ -21,6 +21,7 @@ struct Looped<'a> {
     rows: [[f64; 3]; 4],
     held: [f64; 4],
     actuators: ActuatorTrace,
+    sensor: ridecheck_machine::AccelerationSensor,
 }
 
 impl SteppedWorld for Looped<'_> {
@@ -33,13 +34,29 @@ impl SteppedWorld for Looped<'_> {
     fn before_sample(&mut self, n: usize) -> Result<(), TwinError> {
         let control = n > 0 && n.is_multiple_of(self.every);
         let kept = n.is_multiple_of(self.sample_every);
-        if !(control || kept) {
+        let sensed_accel = self.sensor.wants(n);
+        if !(control || kept || sensed_accel) {
             return Ok(());
         }
         let s = self.twin.sample();
+        let qdd = if sensed_accel {
+            let qd = [
+                s.qd[0],
+                s.qd[1],
+                s.qd[2],
+                s.road_rate_m_s[0],
+                s.road_rate_m_s[1],
+                s.road_rate_m_s[2],
+                s.road_rate_m_s[3],
+            ];
+            self.sensor.observe(n, &qd)
+        } else {
+            [0.0; 7]
+        };
         // Step 0's forces were computed before the world was built (its trial step needs them).
         if control {
-            let sensed = Sensed::from_body_state(s.t_s, &s.q, &s.qd, &s.road_m, &s.road_rate_m_s, &self.rows);
+            let sensed = Sensed::from_body_state(s.t_s, &s.q, &s.qd, &s.road_m, &s.road_rate_m_s, &self.rows)
+                .with_accelerations(qdd, &self.rows);
             self.held = self.controller.force_n(&sensed);
             if self.held.iter().any(|u| !u.is_finite()) {
                 return Err(invalid(
@@ -123,6 +140,7 @@ pub fn simulate_closed_loop(
         rows,
         held,
         actuators: ActuatorTrace::with_capacity(samples),
+        sensor: ridecheck_machine::AccelerationSensor::new(every, config.dt_s),
     };
     let run = collect(&mut world, machine, config)?;
     Ok((run, world.actuators))

@@ -274,11 +274,17 @@ impl SevenDofStepper {
     ) -> impl FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a {
         let mut step = 0usize;
         let mut held = [0.0; 4];
+        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
         move |t: f64, x: &Vector14, z: &Vector4<f64>| {
-            if step.is_multiple_of(control_every) {
-                let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
+            if sensor.wants(step) {
                 let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
-                held = controller.force_n(&Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows));
+                let qdd = sensor.observe(step, &qd);
+                if step.is_multiple_of(control_every) {
+                    let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
+                    let sensed =
+                        Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows).with_accelerations(qdd, corner_rows);
+                    held = controller.force_n(&sensed);
+                }
             }
             step += 1;
             held

@@ -22,6 +22,7 @@ enum Law<'a> {
         every: usize,
         rows: [[f64; 3]; 4],
         held: [f64; 4],
+        sensor: ridecheck_machine::AccelerationSensor,
     },
 }
 
@@ -42,11 +43,17 @@ impl Driven<'_> {
                 every,
                 rows,
                 held,
+                sensor,
             } => {
-                // Step 0's forces were computed when the world was built (`feedback_start`).
-                if n > 0 && n.is_multiple_of(*every) {
+                if sensor.wants(n) {
                     let s = self.twin.sample();
-                    *held = controller.force_n(&Sensed::from_state(t_s, &s.q, &s.qd, &s.road_m, rows));
+                    let qdd = sensor.observe(n, &s.qd);
+                    // Step 0's forces were computed when the world was built (its trial step).
+                    if n > 0 && n.is_multiple_of(*every) {
+                        let sensed =
+                            Sensed::from_state(t_s, &s.q, &s.qd, &s.road_m, rows).with_accelerations(qdd, rows);
+                        *held = controller.force_n(&sensed);
+                    }
                 }
                 *held
             }
@@ -149,6 +156,7 @@ pub(crate) fn run_seven_dof_closed_loop(
             every,
             rows,
             held,
+            sensor: ridecheck_machine::AccelerationSensor::new(every, config.dt_s),
         },
     };
     collect(&mut world, machine, config)
