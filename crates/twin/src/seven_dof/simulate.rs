@@ -22,7 +22,8 @@ enum Law<'a> {
         every: usize,
         rows: [[f64; 3]; 4],
         held: [f64; 4],
-        sensor: ridecheck_machine::AccelerationSensor,
+        /// Boxed: the open-loop variant is small.
+        sensor: Box<ridecheck_machine::AccelerationSensor>,
     },
 }
 
@@ -156,7 +157,7 @@ pub(crate) fn run_seven_dof_closed_loop(
             every,
             rows,
             held,
-            sensor: ridecheck_machine::AccelerationSensor::new(every, config.dt_s),
+            sensor: Box::new(ridecheck_machine::AccelerationSensor::new(every, config.dt_s)),
         },
     };
     collect(&mut world, machine, config)
