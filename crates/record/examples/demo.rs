@@ -103,6 +103,7 @@ fn main() {
         spectra: synthetic_spectra(),
         signals: Vec::new(),
         focus: Focus::Accel,
+        control: None,
     };
     if let Some(dir) = out.parent() {
         ridecheck_record::check_output_dir(dir).unwrap_or_else(|e| panic!("{e}"));

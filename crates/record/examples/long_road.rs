@@ -202,6 +202,7 @@ fn main() {
         spectra,
         signals: Vec::new(),
         focus: Focus::Accel,
+        control: None,
     };
     if let Some(dir) = out.parent() {
         ridecheck_record::check_output_dir(dir).unwrap_or_else(|e| panic!("{e}"));

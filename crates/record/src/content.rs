@@ -2,7 +2,9 @@
 //! a compared run, the index of its reference), bars, sweeps and documents; and the checks that
 //! refuse content which cannot be written before any file is created.
 
-use ridecheck_machine::{Coord, Focus, HeightGrid, Machine, Quantity, Scene, Series, SweepParameter, Trace};
+use ridecheck_machine::{
+    ActuatorTrace, Coord, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace,
+};
 
 use crate::RecordError;
 
@@ -245,6 +247,54 @@ pub struct RecordingContent<'a> {
     pub signals: Vec<Signal>,
     /// The quantity of interest to put next to the 3-D view.
     pub focus: Focus,
+    /// A control scenario's closed loops: the runs' cases are the laws (`passive`, `lqr`, ...), and
+    /// the layout has a tab per active law with the passive runs overlaid; `None` otherwise.
+    pub control: Option<ControlContent<'a>>,
+}
+
+/// A control scenario's closed loops as the recorder sees them: which case of the runs is the
+/// passive machine and which are the active laws, the actuators' forces, the force limit and the
+/// cases drawn in the 3-D scene.
+#[derive(Debug, Clone)]
+pub struct ControlContent<'a> {
+    /// The case of the passive runs (`passive`).
+    pub passive: String,
+    /// The cases of the active laws, in the order of their tabs (`skyhook`, `groundhook`, `lqr`).
+    pub laws: Vec<String>,
+    /// The actuators' force limit, N (infinite: none, no line drawn).
+    pub force_limit_n: f64,
+    /// The cases whose runs with a scene are drawn in the 3-D view (the others are not, so that the
+    /// view holds two machines rather than eight).
+    pub scene_cases: Vec<String>,
+    /// The actuators of the active runs.
+    pub actuators: Vec<ActuatorRun<'a>>,
+}
+
+/// The actuator forces of one closed-loop run.
+#[derive(Debug, Clone)]
+pub struct ActuatorRun<'a> {
+    /// The run (model and law) they belong to, as in [`RecordingContent::runs`].
+    pub series: Series,
+    /// Sample times, s (the run's).
+    pub t_s: &'a [f64],
+    /// Force and extension rate per corner at those samples.
+    pub actuator: &'a ActuatorTrace,
+}
+
+impl ControlContent<'_> {
+    /// The legend name of a closed-loop series: its model and its law, `unilateral twin, lqr`.
+    pub fn legend_name(series: &Series) -> String {
+        let model = match series.model {
+            Model::Analytic => "linear model",
+            Model::Twin => "twin",
+            Model::Unilateral => "unilateral twin",
+            Model::PrintedEq7 => "printed eq. 7",
+        };
+        match &series.case {
+            Some(case) => format!("{model}, {case}"),
+            None => model.to_string(),
+        }
+    }
 }
 
 /// Recording settings.
@@ -330,6 +380,22 @@ impl RecordingContent<'_> {
                 }
             }
         }
+        if let Some(control) = &self.control {
+            for a in &control.actuators {
+                let label = a.series.label();
+                if a.actuator.force_n.len() != a.t_s.len() || a.actuator.extension_rate_m_s.len() != a.t_s.len() {
+                    return Err(invalid(format!(
+                        "actuator of `{label}`: {} forces and {} rates for {} samples",
+                        a.actuator.force_n.len(),
+                        a.actuator.extension_rate_m_s.len(),
+                        a.t_s.len()
+                    )));
+                }
+                if !self.runs.iter().any(|r| r.series == a.series) {
+                    return Err(invalid(format!("actuator of `{label}`: no run of that label")));
+                }
+            }
+        }
         if let Some(g) = self.heightfield
             && (g.nx < 2 || g.ny < 2 || g.heights_m.len() != g.nx * g.ny)
         {
@@ -367,6 +433,32 @@ impl RecordingContent<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The legend name of a run's series: its model (a tab names the case), or for a control
+    /// scenario its model and law ([`ControlContent::legend_name`]), whose tabs overlay two laws.
+    pub fn legend_name(&self, series: &Series) -> String {
+        match &self.control {
+            Some(_) => ControlContent::legend_name(series),
+            None => series.model.name().to_string(),
+        }
+    }
+
+    /// Whether run `i` is drawn in the 3-D view: every run, but in a control scenario only the runs
+    /// with a scene of [`ControlContent::scene_cases`].
+    pub fn in_scene(&self, i: usize) -> bool {
+        let run = &self.runs[i];
+        match &self.control {
+            None => true,
+            Some(c) => {
+                run.scene.is_some()
+                    && run
+                        .series
+                        .case
+                        .as_ref()
+                        .is_some_and(|case| c.scene_cases.contains(case))
+            }
+        }
     }
 
     /// Whether any run is measured against a reference (so that error series exist).

@@ -36,6 +36,7 @@
 
 #![deny(missing_docs)]
 
+pub mod actuator;
 pub mod blueprint;
 mod camera;
 pub mod charts;
@@ -56,6 +57,9 @@ pub mod style;
 pub mod terrain;
 pub mod timeseries;
 
-pub use content::{Bars, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Signal, Spectrum, Sweep};
+pub use content::{
+    ActuatorRun, Bars, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Signal, Spectrum,
+    Sweep,
+};
 pub use error::RecordError;
 pub use file::{RecordStats, check_output_dir, write_recording};

@@ -153,6 +153,10 @@ pub fn log_motion(
     let machine = content.machine;
     let any_scene = content.runs.iter().any(|r| r.scene.is_some());
     for (n, (run, kept)) in content.runs.iter().zip(kept).enumerate() {
+        // A control scenario draws the machines of its scene cases only.
+        if !content.in_scene(n) {
+            continue;
+        }
         let trace = run.trace;
         let times: Vec<f64> = kept.iter().map(|&i| trace.t_s[i]).collect();
         let poses = run_poses(run, machine, kept);

@@ -9,7 +9,7 @@ use crate::layout::{self, Node};
 use crate::spectra::{self, SpectrumPlot};
 use crate::style::Palette;
 use crate::{RecordError, RecordOptions, RecordingContent};
-use crate::{blueprint, charts, difference, documents, resample, scene, signals, timeseries};
+use crate::{actuator, blueprint, charts, difference, documents, resample, scene, signals, timeseries};
 
 /// Encodes the whole recording of `content`: the bytes of its `.rrd` file.
 pub(crate) fn encode_stream(content: &RecordingContent, options: &RecordOptions) -> Result<Vec<u8>, RecordError> {
@@ -93,13 +93,16 @@ pub fn log_content_in(
             .collect();
         scene::log_motion(rec, content, &kept, &palette)?;
     }
+    // A control scenario's seat accelerations and actuators, which its tabs open on, before the
+    // other series (the viewer shows what it has loaded).
+    actuator::log_control(rec, content, options.rate_hz, &palette)?;
     let kept: Vec<Vec<usize>> = content
         .runs
         .iter()
         .map(|run| resample::decimate(&run.trace.t_s, options.rate_hz))
         .collect();
     for (run, kept) in content.runs.iter().zip(&kept) {
-        timeseries::log_run_series(rec, run, kept, &palette)?;
+        timeseries::log_run_series(rec, run, &content.legend_name(&run.series), kept, &palette)?;
     }
     for case in content.cases() {
         timeseries::log_static_load_lines(rec, &content.runs_of(case), case)?;

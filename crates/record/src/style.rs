@@ -49,6 +49,16 @@ pub fn shade(rgb: [u8; 3], s: f64) -> [u8; 3] {
     rgb.map(|c| (c as f64 + s * (target - c as f64)).round() as u8)
 }
 
+/// Names of [`CASE_HUES`], for titles that say which colour is which case.
+const CASE_HUE_NAMES: [&str; 9] = [
+    "blue", "orange", "green", "red", "purple", "brown", "pink", "olive", "cyan",
+];
+
+/// The name of the hue of the case of index `case` ([`case_rgb`]): `blue`, `orange`, ...
+pub fn case_hue_name(case: usize) -> &'static str {
+    CASE_HUE_NAMES[case % CASE_HUE_NAMES.len()]
+}
+
 /// The hue of the case of index `case` ([`CASE_HUES`]).
 pub fn case_rgb(case: usize) -> [u8; 3] {
     CASE_HUES[case % CASE_HUES.len()]
@@ -112,6 +122,11 @@ impl Palette {
     pub fn color_alpha(&self, series: &Series, alpha: u8) -> Color {
         let [r, g, b] = self.rgb(series);
         Color::from_unmultiplied_rgba(r, g, b, alpha)
+    }
+
+    /// The index of `case` among the recording's cases (its hue, [`case_rgb`]), if it has it.
+    pub fn case_index(&self, case: &str) -> Option<usize> {
+        self.cases.iter().position(|c| c == case)
     }
 
     /// Whether the recording has more than one case (so that views are split by case).

@@ -238,17 +238,18 @@ pub fn send_scalars(rec: &RecordingStream, path: &str, times: TimeColumn, values
     rec.send_columns(path, [times], columns).map_err(rerun_err)
 }
 
-/// Logs the body and tire series of `run` at its `kept` samples.
+/// Logs the body and tire series of `run` at its `kept` samples, named `name` in the legends
+/// ([`crate::RecordingContent::legend_name`]: the model, as a view shows the runs of one case and
+/// its tab names the case; in a control scenario the model and the law).
 pub fn log_run_series(
     rec: &RecordingStream,
     run: &ModelRun,
+    name: &str,
     kept: &[usize],
     palette: &Palette,
 ) -> Result<(), RecordError> {
     let trace = run.trace;
     let label = run.series.label();
-    // The legend names the model: a view shows the runs of one case (its tab names the case).
-    let name = run.series.model.name();
     let color = palette.color(&run.series);
     let width = if run.series.model.is_reference() {
         REFERENCE_LINE_WIDTH

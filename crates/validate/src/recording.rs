@@ -3,9 +3,10 @@
 //! sweep curves built from the report's typed rows.
 
 use ridecheck_machine::{Coord, Model, Quantity, QuantityGroup, Series};
-use ridecheck_record::{Bars, ModelRun, RecordingContent, Signal, Spectrum, Sweep};
+use ridecheck_record::{ActuatorRun, Bars, ControlContent, ModelRun, RecordingContent, Signal, Spectrum, Sweep};
 
 use crate::ScenarioReport;
+use crate::control::ControlModel;
 use crate::evaluate::Row;
 use crate::report::scenario_markdown;
 
@@ -25,6 +26,22 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
     } else {
         (0..r.results.len()).collect()
     };
+    // A control scenario records its closed loops instead of the open-loop run.
+    if let Some((runs, heightfield, control)) = control_runs(r) {
+        return RecordingContent {
+            scenario: &sc.name,
+            machine: &r.results[0].case.machine,
+            report_markdown: scenario_markdown(r),
+            runs,
+            heightfield,
+            bars: Vec::new(),
+            sweeps: Vec::new(),
+            spectra: spectra(r),
+            signals: Vec::new(),
+            focus: sc.focus,
+            control: Some(control),
+        };
+    }
     let mut runs = Vec::new();
     for &i in &picked {
         let c = &r.results[i];
@@ -146,7 +163,79 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
         spectra: spectra(r),
         signals: comfort_signals(r, &picked),
         focus: sc.focus,
+        control: None,
     }
+}
+
+/// The models of a control scenario's closed loops that are recorded: the linear model (the
+/// prediction, recorded as `analytic`) and the twin whose tires push only (the machine), by their
+/// index in [`ControlModel::ALL`].
+const RECORDED_CONTROL_MODELS: [(usize, Model); 2] = [(0, Model::Analytic), (2, Model::Unilateral)];
+
+/// The closed loops of the first case with a control study, as runs labelled by model and law
+/// (`analytic_passive`, `unilateral_lqr`), the heightfield of its twin runs, and what the layout
+/// needs: the passive case, the active laws, the force limit, the actuators of the active runs, and
+/// the 3-D scene of the passive and of the best active law (the largest improvement of the seat's
+/// a_w on the unilateral twin). `None` without a control study.
+fn control_runs(
+    r: &ScenarioReport,
+) -> Option<(
+    Vec<ModelRun<'_>>,
+    Option<&ridecheck_machine::HeightGrid>,
+    ControlContent<'_>,
+)> {
+    let c = r
+        .results
+        .iter()
+        .find(|c| c.control.is_some() && !c.control_runs.is_empty())?;
+    let study = c.control.as_ref()?;
+    let passive = study.laws.first()?.name.to_string();
+    let mut runs = Vec::new();
+    let mut actuators = Vec::new();
+    for (law, model_runs) in study.laws.iter().zip(&c.control_runs) {
+        for (k, model) in RECORDED_CONTROL_MODELS {
+            let run = &model_runs[k];
+            let series = Series::with_case(model, Some(law.name));
+            if law.name != passive {
+                actuators.push(ActuatorRun {
+                    series: series.clone(),
+                    t_s: &run.trace.t_s,
+                    actuator: &run.actuator,
+                });
+            }
+            runs.push(ModelRun {
+                series,
+                trace: &run.trace,
+                scene: run.twin.as_ref().map(|t| &t.scene),
+                reference: None,
+            });
+        }
+    }
+    let unilateral = ControlModel::ALL
+        .iter()
+        .position(|&m| m == ControlModel::Unilateral)
+        .expect("the unilateral twin is a control model");
+    let best = study
+        .laws
+        .iter()
+        .skip(1)
+        .filter(|l| l.aw_improvement[unilateral].is_finite())
+        .max_by(|a, b| a.aw_improvement[unilateral].total_cmp(&b.aw_improvement[unilateral]));
+    let mut scene_cases = vec![passive.clone()];
+    scene_cases.extend(best.map(|l| l.name.to_string()));
+    let heightfield = c
+        .control_runs
+        .iter()
+        .flat_map(|m| m.iter())
+        .find_map(|run| run.twin.as_ref().map(|t| &t.heightfield));
+    let control = ControlContent {
+        passive,
+        laws: study.laws.iter().skip(1).map(|l| l.name.to_string()).collect(),
+        force_limit_n: study.force_limit_n,
+        scene_cases,
+        actuators,
+    };
+    Some((runs, heightfield, control))
 }
 
 /// The spectra of the first case that has a frequency-domain analysis: per channel the PSD (analytic

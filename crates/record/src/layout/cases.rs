@@ -4,14 +4,19 @@ use rerun::blueprint::components::ContainerKind;
 use ridecheck_machine::Wheel;
 
 use super::{Contents, Legend, Node, container};
+use crate::actuator::{
+    FORCE_LEAF as ACTUATOR_FORCE_LEAF, LIMIT_LABELS, LIMIT_NAME, POWER_LEAF, SEAT_ACCEL_ROOT, SEAT_ACCEL_TITLE,
+    actuator_path, limit_range, seat_accel_path,
+};
 use crate::difference::error_series;
 use crate::legend::{PlotData, Plots};
+use crate::style::{self, Palette};
 use crate::timeseries::{
     BODY_QUANTITIES, BUMP_STOP_NAME, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, SUSPENSION_FORCE_LEAF,
     SUSPENSION_QUANTITIES, SuspensionQuantity, TIRE_QUANTITIES, TRAVEL_LEAF, TireQuantity, bump_stop_label,
     bump_stop_travel_m, static_load_label, suspension_path,
 };
-use crate::{ModelRun, RecordingContent};
+use crate::{ActuatorRun, ModelRun, RecordingContent};
 
 /// A time series view of exactly `entities` (legend entries `names`), whose data are `series`
 /// (one per entity, (time s, value)), kept in `plots` to place its legend.
@@ -55,12 +60,173 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         }
     }
 
+    /// The runs of a control scenario's active `law` beside the passive runs, overlaid in its tab;
+    /// the reference lines are those logged for the law's case.
+    pub(super) fn of_law(content: &'c RecordingContent<'a>, passive: &str, law: &str) -> CaseRuns<'c, 'a> {
+        let mut runs = content.runs_of(Some(passive));
+        runs.extend(content.runs_of(Some(law)));
+        CaseRuns {
+            content,
+            runs,
+            static_load: static_load_label(Some(law)),
+            bump_stop: bump_stop_label(Some(law)),
+        }
+    }
+
+    /// The seat's vertical acceleration of these runs ([`crate::actuator::seat_accel_path`]).
+    pub(super) fn seat_accel(&self, plots: &mut Plots, title: &str) -> Node {
+        let runs: Vec<&ModelRun> = self
+            .runs
+            .iter()
+            .copied()
+            .filter(|r| r.trace.seat_accel_m_s2.len() == r.trace.len())
+            .collect();
+        let entities = runs
+            .iter()
+            .map(|r| format!("/{}", seat_accel_path(&r.series.label())))
+            .collect();
+        let names = runs.iter().map(|r| self.content.legend_name(&r.series)).collect();
+        let series = runs
+            .iter()
+            .map(|r| {
+                (0..r.trace.len())
+                    .map(|i| (r.trace.t_s[i], r.trace.seat_accel_m_s2[i][2]))
+                    .collect()
+            })
+            .collect();
+        series_view(plots, title, &format!("/{SEAT_ACCEL_ROOT}"), entities, names, series)
+    }
+
+    /// The actuator force (with the force limit, when finite) or power of wheel `w` for the active
+    /// runs of `law`.
+    pub(super) fn actuator(&self, plots: &mut Plots, w: Wheel, leaf: &str, law: &str, colours: &str) -> Node {
+        let Some(control) = &self.content.control else {
+            unreachable!("an actuator view of a recording without control");
+        };
+        let base = format!("/actuator/{}/{leaf}", w.name());
+        let runs: Vec<&ActuatorRun> = control
+            .actuators
+            .iter()
+            .filter(|a| a.series.case.as_deref() == Some(law))
+            .collect();
+        let mut entities: Vec<String> = runs
+            .iter()
+            .map(|a| format!("/{}", actuator_path(w, leaf, &a.series.label())))
+            .collect();
+        let mut names: Vec<String> = runs.iter().map(|a| self.content.legend_name(&a.series)).collect();
+        let k = w.index();
+        let mut series: Vec<Vec<(f64, f64)>> = runs
+            .iter()
+            .map(|a| {
+                (0..a.t_s.len())
+                    .map(|i| {
+                        let u = a.actuator.force_n[i][k];
+                        let v = if leaf == POWER_LEAF {
+                            u * a.actuator.extension_rate_m_s[i][k]
+                        } else {
+                            u
+                        };
+                        (a.t_s[i], v)
+                    })
+                    .collect()
+            })
+            .collect();
+        let title = if leaf == POWER_LEAF {
+            format!(
+                "{}: actuator power P = u s' (W, > 0: does work on the machine)",
+                w.name()
+            )
+        } else {
+            format!("{}: actuator force u (N, > 0 pushes body and wheel apart)", w.name())
+        };
+        let title = match limit_range(control) {
+            Some((t0, t1)) if leaf == ACTUATOR_FORCE_LEAF => {
+                for (label, sign) in LIMIT_LABELS.iter().zip([1.0, -1.0]) {
+                    entities.insert(0, format!("/{}", actuator_path(w, leaf, label)));
+                    names.insert(0, LIMIT_NAME.to_string());
+                    let f = sign * control.force_limit_n;
+                    series.insert(0, vec![(t0, f), (t1, f)]);
+                }
+                format!("{title}; grey: force limit +-{:.0} N", control.force_limit_n)
+            }
+            _ => title,
+        };
+        let title = format!("{title}; {colours}");
+        series_view(plots, &title, &base, entities, names, series)
+    }
+
+    /// The tab of an active law: the seat's vertical acceleration of the passive and the active
+    /// runs overlaid, then tabs with the actuators (force above power) per corner, the focus, the
+    /// body, suspension and tire series, every view holding both laws.
+    pub(super) fn law_block(&self, plots: &mut Plots, law: &str) -> Vec<(Node, f32)> {
+        let passive = self.content.control.as_ref().map_or("passive", |c| c.passive.as_str());
+        // The data of a rough road fill every corner, leaving no room for a legend: the title says
+        // which colour is which law, and which shade which model.
+        let palette = Palette::of(self.content);
+        let hue = |case: &str| palette.case_index(case).map_or("", style::case_hue_name);
+        let shades = "linear model dark and wide, unilateral twin light";
+        let colours = format!("{passive} {}, {law} {}; {shades}", hue(passive), hue(law));
+        let mut tabs = Vec::new();
+        for w in Wheel::ALL {
+            tabs.push(container(
+                ContainerKind::Vertical,
+                Some(format!("actuator {}", w.name())),
+                vec![
+                    self.actuator(
+                        plots,
+                        w,
+                        ACTUATOR_FORCE_LEAF,
+                        law,
+                        &format!("{law} {}, {shades}", hue(law)),
+                    ),
+                    self.actuator(plots, w, POWER_LEAF, law, &format!("{law} {}, {shades}", hue(law))),
+                ],
+                vec![1.0, 1.0],
+            ));
+        }
+        let focus = BodyQuantity::of(self.content.focus);
+        if let Some(q) = focus {
+            tabs.push(self.body(plots, q, &format!("{}: {passive} and {law}", q.title)));
+        }
+        let focus_path = focus.map(|q| q.path);
+        for q in BODY_QUANTITIES.iter().filter(|q| Some(q.path) != focus_path) {
+            tabs.push(self.body(plots, q, q.title));
+        }
+        if self.runs.iter().any(|r| r.trace.has_wheels()) {
+            for w in Wheel::ALL {
+                let views = SUSPENSION_QUANTITIES
+                    .iter()
+                    .map(|q| self.suspension(plots, w, q))
+                    .collect();
+                tabs.push(container(
+                    ContainerKind::Vertical,
+                    Some(format!("suspension {}", w.name())),
+                    views,
+                    Vec::new(),
+                ));
+            }
+        }
+        for w in Wheel::ALL {
+            let views = TIRE_QUANTITIES.iter().map(|q| self.tire(plots, w, q)).collect();
+            tabs.push(container(
+                ContainerKind::Vertical,
+                Some(format!("tires {}", w.name())),
+                views,
+                Vec::new(),
+            ));
+        }
+        vec![
+            (self.seat_accel(plots, &format!("{SEAT_ACCEL_TITLE}: {colours}")), 1.6),
+            (container(ContainerKind::Tabs, None, tabs, Vec::new()), 2.0),
+        ]
+    }
+
     fn compared(&self) -> impl Iterator<Item = &ModelRun<'a>> {
         self.runs.iter().copied().filter(|r| r.reference.is_some())
     }
 
     fn names(&self) -> Vec<String> {
-        self.runs.iter().map(|r| r.series.model.name().to_string()).collect()
+        self.runs.iter().map(|r| self.content.legend_name(&r.series)).collect()
     }
 
     fn body(&self, plots: &mut Plots, q: &BodyQuantity, title: &str) -> Node {
@@ -147,7 +313,10 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             .iter()
             .map(|r| format!("/{}", suspension_path(w, q.leaf, &r.series.label())))
             .collect();
-        let mut names: Vec<String> = with_wheels.iter().map(|r| r.series.model.name().to_string()).collect();
+        let mut names: Vec<String> = with_wheels
+            .iter()
+            .map(|r| self.content.legend_name(&r.series))
+            .collect();
         let mut series: Vec<Vec<(f64, f64)>> = with_wheels
             .iter()
             .map(|r| {

@@ -154,6 +154,11 @@ pub fn sweep_title(sweep: &crate::Sweep) -> String {
     )
 }
 
+/// Name of the tab of a control scenario's active `law`: `lqr vs passive`.
+pub fn control_tab_name(passive: &str, law: &str) -> String {
+    format!("{law} vs {passive}")
+}
+
 /// The layout of `content`, and the timeline the time panel starts on (always `sim_time`).
 pub fn layout(content: &RecordingContent) -> (Node, String) {
     // Left: the 3-D scene above the documents (and the sweeps' tables).
@@ -256,7 +261,27 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     }
     let cases = content.cases();
     let compact = !content.bars.is_empty() || !content.sweeps.is_empty();
+    // A control scenario: a tab per active law, its runs overlaid on the passive ones.
+    let law_tabs: Vec<Node> = content.control.as_ref().map_or_else(Vec::new, |control| {
+        control
+            .laws
+            .iter()
+            .map(|law| {
+                let (children, shares) = CaseRuns::of_law(content, &control.passive, law)
+                    .law_block(&mut plots, law)
+                    .into_iter()
+                    .unzip();
+                container(
+                    ContainerKind::Vertical,
+                    Some(control_tab_name(&control.passive, law)),
+                    children,
+                    shares,
+                )
+            })
+            .collect()
+    });
     match cases.as_slice() {
+        _ if content.control.is_some() => {}
         [] => {}
         [case] => {
             for (node, share) in CaseRuns::of(content, *case).block(&mut plots, compact) {
@@ -288,11 +313,11 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
     // histories, then the signals; without either, the time histories alone, as before.
     let spectra = spectra_container(content);
     let comfort = comfort_container(content, &mut plots);
-    if right.is_empty() && spectra.is_none() && comfort.is_none() {
+    if right.is_empty() && spectra.is_none() && comfort.is_none() && law_tabs.is_empty() {
         right.push(view("TextDocument", "report", "/report"));
         right_shares.push(1.0);
     }
-    let right = if spectra.is_none() && comfort.is_none() {
+    let right = if spectra.is_none() && comfort.is_none() && law_tabs.is_empty() {
         container(ContainerKind::Vertical, None, right, right_shares)
     } else {
         let mut tabs: Vec<Node> = spectra.into_iter().collect();
@@ -304,6 +329,7 @@ pub fn layout(content: &RecordingContent) -> (Node, String) {
                 right_shares,
             ));
         }
+        tabs.extend(law_tabs);
         tabs.extend(comfort);
         if tabs.len() == 1 {
             container(ContainerKind::Vertical, None, tabs, vec![1.0])

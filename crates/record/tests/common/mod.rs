@@ -140,6 +140,7 @@ pub fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
         spectra: Vec::new(),
         signals: Vec::new(),
         focus: Focus::Accel,
+        control: None,
     }
 }
 
