@@ -281,7 +281,7 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
             Some(content.report_markdown.clone())
         );
         assert!(d.blueprint_activated, "{name}");
-        for run in &content.runs {
+        for (i, run) in content.runs.iter().enumerate() {
             let label = run.series.label();
             let want = decimate(&run.trace.t_s, DEFAULT_RATE_HZ).len();
             for q in ["heave", "pitch", "roll", "accel"] {
@@ -289,6 +289,10 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
                     .entity(&format!("{q}/{label}"))
                     .unwrap_or_else(|| panic!("{name}: no {q}/{label}"));
                 assert_eq!(e.scalars.len(), want, "{name}: {q}/{label}");
+            }
+            // A control scenario draws only the machines of its passive and its best law.
+            if !content.in_scene(i) {
+                continue;
             }
             let body = d.entity(&format!("world/{label}/chassis"));
             assert!(
@@ -330,5 +334,127 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
         assert_views_have_data_and_free_legends(&d, &content);
         let _ = std::fs::remove_file(dir.join(format!("{name}.rrd")));
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn control_recording_overlays_passive_and_each_law_with_the_actuators_force_and_power() {
+    // A control scenario records its closed loops (no open-loop twin runs): each active law has a
+    // tab whose views overlay the passive runs and the law's on the linear model and the unilateral
+    // twin, and the actuator's force (with the force limit) and power per corner.
+    use ridecheck_record::actuator::{LIMIT_LABELS, actuator_path, seat_accel_path};
+    let dir = temp_dir("control");
+    let r = run_scenario("axle-control-road-c");
+    let content = recording::content(&r);
+    let control = content
+        .control
+        .as_ref()
+        .expect("a control scenario records its closed loops");
+    let study = r.results[0].control.as_ref().unwrap();
+    let runs = &r.results[0].control_runs;
+    assert_eq!(control.passive, "passive");
+    assert_eq!(control.laws, ["skyhook", "groundhook", "lqr"]);
+    assert_eq!(control.force_limit_n, 1e4);
+    let (d, _) = write_and_read(&r, &dir);
+    for (law, model_runs) in study.laws.iter().zip(runs) {
+        for (k, label) in [
+            (0, format!("analytic_{}", law.name)),
+            (2, format!("unilateral_{}", law.name)),
+        ] {
+            let run = &model_runs[k];
+            let tr = &run.trace;
+            assert_series(
+                &d,
+                &seat_accel_path(&label),
+                &expected(tr, DEFAULT_RATE_HZ, |i| tr.seat_accel_m_s2[i][2]),
+            );
+            assert_series(
+                &d,
+                &format!("accel/{label}"),
+                &expected(tr, DEFAULT_RATE_HZ, |i| tr.qdd[i][0]),
+            );
+            for w in Wheel::ALL {
+                let (wi, a) = (w.index(), &run.actuator);
+                let force = d.entity(&actuator_path(w, "force_n", &label));
+                let power = d.entity(&actuator_path(w, "power_w", &label));
+                if law.name == "passive" {
+                    assert!(
+                        force.is_none() && power.is_none(),
+                        "{label}: a passive machine has no actuator"
+                    );
+                    continue;
+                }
+                assert_series(
+                    &d,
+                    &actuator_path(w, "force_n", &label),
+                    &expected(tr, DEFAULT_RATE_HZ, |i| a.force_n[i][wi]),
+                );
+                assert_series(
+                    &d,
+                    &actuator_path(w, "power_w", &label),
+                    &expected(tr, DEFAULT_RATE_HZ, |i| a.force_n[i][wi] * a.extension_rate_m_s[i][wi]),
+                );
+                for (limit, sign) in LIMIT_LABELS.iter().zip([1.0, -1.0]) {
+                    let e = d
+                        .entity(&actuator_path(w, "force_n", limit))
+                        .expect("the force limit line");
+                    assert!(e.scalars.iter().all(|&(_, f)| f == sign * 1e4), "{limit}");
+                }
+            }
+        }
+        if law.name == "passive" {
+            continue;
+        }
+        // The law's tab: the seat's acceleration of passive and law, both models, in one view,
+        // named by model and law in the legend entries.
+        let overlaid = [
+            "analytic_passive".to_string(),
+            "unilateral_passive".to_string(),
+            format!("analytic_{}", law.name),
+            format!("unilateral_{}", law.name),
+        ];
+        let view = d
+            .blueprint_views
+            .values()
+            .find(|v| {
+                v.class == "TimeSeries" && overlaid.iter().all(|l| v.includes(&format!("/{}", seat_accel_path(l))))
+            })
+            .unwrap_or_else(|| panic!("no view overlays the seat acceleration of passive and {}", law.name));
+        assert!(view.name.contains(&format!("{} ", law.name)), "{}", view.name);
+        let names = &d
+            .entity(&seat_accel_path(&format!("unilateral_{}", law.name)))
+            .unwrap()
+            .series_names;
+        assert_eq!(names, &[format!("unilateral twin, {}", law.name)]);
+        assert_eq!(
+            d.entity(&seat_accel_path("analytic_passive")).unwrap().series_names,
+            ["linear model, passive"]
+        );
+        for w in Wheel::ALL {
+            for leaf in ["force_n", "power_w"] {
+                let path = format!("/{}", actuator_path(w, leaf, &format!("unilateral_{}", law.name)));
+                assert!(
+                    d.blueprint_views
+                        .values()
+                        .any(|v| v.class == "TimeSeries" && v.includes(&path)),
+                    "no view of {path}"
+                );
+            }
+        }
+    }
+    // The 3-D scene: the road and the passive and best law's unilateral twins, no other machine.
+    assert!(d.entity("world/terrain").is_some_and(|t| !t.mesh_vertices.is_empty()));
+    assert_eq!(control.scene_cases.len(), 2);
+    for (i, run) in content.runs.iter().enumerate() {
+        let body = d.entity(&format!("world/{}/chassis", run.series.label()));
+        assert_eq!(
+            body.is_some_and(|b| !b.translations.is_empty()),
+            content.in_scene(i),
+            "{}",
+            run.series
+        );
+    }
+    assert!(d.entity("world/unilateral_passive/chassis").is_some());
+    assert_views_have_data_and_free_legends(&d, &content);
     let _ = std::fs::remove_dir_all(&dir);
 }
