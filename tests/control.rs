@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::cli::{text, validate};
-use crate::util::{every_scenario_report, root, temp_dir};
+use crate::util::{control_reports, root, temp_dir};
 
 /// A copy of a default scenario in `dir`, edited by `edit`, its machine named by absolute path.
 fn edited(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
@@ -124,11 +124,8 @@ fn groundhook_is_refused_on_a_machine_without_wheels() {
 
 #[test]
 fn every_controller_runs_on_the_three_models_and_the_twin_agrees_with_the_linear_model() {
-    let reports: Vec<_> = every_scenario_report()
-        .iter()
-        .filter(|r| r.scenario.control.is_some())
-        .collect();
-    assert!(!reports.is_empty(), "no scenario with a [controller]");
+    let reports = control_reports();
+    assert!(reports.iter().all(|r| r.scenario.control.is_some()));
     for r in reports {
         let name = &r.scenario.name;
         let study = r.results[0].control.as_ref().expect("the study");
@@ -182,7 +179,7 @@ fn every_active_law_gets_its_verdicts_and_a_runaway_is_reported() {
     }
     // The paper's machine: its LQR (in parallel with the tires) runs away on the unilateral twin,
     // and the table says so instead of printing an improvement.
-    let study = every_scenario_report()
+    let study = control_reports()
         .iter()
         .find(|r| r.scenario.name == "control-road-c")
         .and_then(|r| r.results[0].control.as_ref())

@@ -24,12 +24,36 @@ pub fn temp_dir(tag: &str) -> PathBuf {
     dir
 }
 
-/// Every scenario file of `validation/scenarios`, run once for the whole test binary with the
-/// default options (the tests that check every file share it: one run of the folder, not one per test).
+/// Whether a scenario file compares controllers (has a `[controller]` table).
+fn compares_controllers(file: &std::path::Path) -> bool {
+    std::fs::read_to_string(file).is_ok_and(|t| t.lines().any(|l| l.trim() == "[controller]"))
+}
+
+/// Every scenario file of `validation/scenarios` but the comparisons of controllers, run once for
+/// the whole test binary with the default options (the tests that check every file share it: one
+/// run of the folder, not one per test). The comparisons run in [`control_reports`]; all of them
+/// run in `validate --all` (`.ci/run`).
 pub fn every_scenario_report() -> &'static [ridecheck_validate::ScenarioReport] {
     static REPORTS: std::sync::OnceLock<Vec<ridecheck_validate::ScenarioReport>> = std::sync::OnceLock::new();
     REPORTS.get_or_init(|| {
         let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
+        let files: Vec<_> = files.into_iter().filter(|f| !compares_controllers(f)).collect();
+        let options = ridecheck_validate::run::RunOptions::default();
+        ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap()
+    })
+}
+
+/// The comparisons of controllers the tests look into, run once: the paper's machine (its LQR runs
+/// away), the bump and the LQR's poles on the axle-suspension machine (the cheapest three of the
+/// six; the roads take 60 % of their time and run in `validate --all`).
+pub fn control_reports() -> &'static [ridecheck_validate::ScenarioReport] {
+    static REPORTS: std::sync::OnceLock<Vec<ridecheck_validate::ScenarioReport>> = std::sync::OnceLock::new();
+    REPORTS.get_or_init(|| {
+        let files: Vec<_> = ["control-road-c", "axle-control-bump", "axle-control-eigen"]
+            .iter()
+            .map(|n| root().join("validation/scenarios").join(format!("{n}.toml")))
+            .collect();
+        assert!(files.iter().all(|f| compares_controllers(f)));
         let options = ridecheck_validate::run::RunOptions::default();
         ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap()
     })
