@@ -176,7 +176,7 @@ const RECORDED_CONTROL_MODELS: [(usize, Model); 2] = [(0, Model::Analytic), (2, 
 /// (`analytic_passive`, `unilateral_lqr`), the heightfield of its twin runs, and what the layout
 /// needs: the passive case, the active laws, the force limit, the actuators of the active runs, and
 /// the 3-D scene of the passive and of the best active law (the largest improvement of the seat's
-/// a_w on the unilateral twin). `None` without a control study.
+/// a_w on the unilateral twin among the laws that do not run away). `None` without a control study.
 fn control_runs(
     r: &ScenarioReport,
 ) -> Option<(
@@ -220,6 +220,8 @@ fn control_runs(
         .iter()
         .skip(1)
         .filter(|l| l.aw_improvement[unilateral].is_finite())
+        // A law that runs away (its seat then still, its body off the road) is no best law.
+        .filter(|l| l.travel_ratio[unilateral] <= crate::control::RUNAWAY_TRAVEL_RATIO)
         .max_by(|a, b| a.aw_improvement[unilateral].total_cmp(&b.aw_improvement[unilateral]));
     let mut scene_cases = vec![passive.clone()];
     scene_cases.extend(best.map(|l| l.name.to_string()));
