@@ -166,7 +166,7 @@ fn every_controller_runs_on_the_three_models_and_the_twin_agrees_with_the_linear
 #[test]
 fn every_active_law_gets_its_verdicts_and_a_runaway_is_reported() {
     let dir = temp_dir("ctl-verdicts");
-    let o = validate(&["axle-control-bump", "--no-record"], &dir);
+    let o = validate(&["axle-control-bump-rear-right", "--no-record"], &dir);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let out = String::from_utf8_lossy(&o.stdout);
     for law in ["skyhook", "groundhook", "lqr"] {

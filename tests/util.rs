@@ -44,12 +44,12 @@ pub fn every_scenario_report() -> &'static [ridecheck_validate::ScenarioReport] 
 }
 
 /// The comparisons of controllers the tests look into, run once: the paper's machine (its LQR runs
-/// away), the bump and the LQR's poles on the axle-suspension machine (the cheapest three of the
-/// six; the roads take 60 % of their time and run in `validate --all`).
+/// away), a bump and the LQR's poles on the axle-suspension machine (three of the seven; the others
+/// run in `validate --all`).
 pub fn control_reports() -> &'static [ridecheck_validate::ScenarioReport] {
     static REPORTS: std::sync::OnceLock<Vec<ridecheck_validate::ScenarioReport>> = std::sync::OnceLock::new();
     REPORTS.get_or_init(|| {
-        let files: Vec<_> = ["control-road-c", "axle-control-bump", "axle-control-eigen"]
+        let files: Vec<_> = ["control-road-c", "axle-control-bump-rear-right", "axle-control-eigen"]
             .iter()
             .map(|n| root().join("validation/scenarios").join(format!("{n}.toml")))
             .collect();
