@@ -192,3 +192,18 @@ fn every_active_law_gets_its_verdicts_and_a_runaway_is_reported() {
     );
     assert!(study.table().iter().any(|l| l.contains("RUNS AWAY")));
 }
+
+#[test]
+fn a_step_that_breaks_a_control_period_is_refused_before_any_run() {
+    let dir = temp_dir("ctl-dt");
+    let start = std::time::Instant::now();
+    let o = validate(&["axle-control-eigen", "--dt", "1e-3", "--no-record"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--dt") && err.contains("controller.control_dt_s") && err.contains("axle-control-eigen.toml"),
+        "{err}"
+    );
+    // Refused by the plan's checks, before the closed loops run (a run of this scenario takes 1-2 s).
+    println!("refused in {:.2} s", start.elapsed().as_secs_f64());
+}

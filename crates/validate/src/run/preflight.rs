@@ -193,6 +193,27 @@ fn check_model(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result
 /// Checks 2 and 3 of the module: the twin's own checks, and a run long enough to identify modes.
 fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<(), RunError> {
     let config = twin_config(scenario, options);
+    // A `[controller]`'s period must stay a whole number of the step the run takes (the file's was
+    // checked on loading; `--dt` may change the step).
+    if let Some(control) = &scenario.control
+        && let Err(reason) = ridecheck_machine::control_every(control.control_dt_s, config.dt_s)
+    {
+        return Err(RunError::Input {
+            scenario: scenario.name.clone(),
+            file: if options.dt_s.is_some() {
+                PathBuf::new()
+            } else {
+                scenario.file.clone()
+            },
+            case: case_label(case),
+            key: if options.dt_s.is_some() {
+                format!("--dt (against {}'s controller.control_dt_s)", scenario.file.display())
+            } else {
+                "controller.control_dt_s".to_string()
+            },
+            reason,
+        });
+    }
     if case.twin {
         check_run(&case.machine, &case.terrain, &case.initial, case.duration_s, &config).map_err(|error| {
             RunError::Twin {
