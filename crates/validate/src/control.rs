@@ -423,17 +423,11 @@ pub struct PoleCheck {
 /// The exponentials of a closed-loop free response: the matrix pencil on z, th1, th2 and (on a
 /// machine with wheels) the four hop patterns, two per degree of freedom and a spare pair.
 pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Complex<f64>>, String> {
-    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
-    if trace.has_wheels() {
-        channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
-            let signs = h.signs();
-            trace
-                .wheels
-                .iter()
-                .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
-                .collect::<Vec<f64>>()
-        }));
-    }
+    let channels: Vec<Vec<f64>> = if trace.has_wheels() {
+        crate::run::seven_dof_channels(trace)
+    } else {
+        (0..3).map(|i| trace.q_series(i)).collect()
+    };
     let n_dof = if trace.has_wheels() { 7 } else { 3 };
     // At the identification's step (IDENTIFY_DT_S, as the twin's open-loop modes), with one spare
     // pair beyond the machine's n_dof to take what the twin's response holds beyond the linear

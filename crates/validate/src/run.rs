@@ -228,6 +228,24 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
     Ok([found[idx[0]], found[idx[1]], found[idx[2]]])
 }
 
+/// The signals the matrix pencil sees of a machine with an axle suspension: z, th1, th2 and the
+/// wheels as their four hop patterns (sum_w sign_w z_w). The same signal space as the four
+/// heights, but each channel led by one hop mode, so that the pencil (every channel scaled to unit
+/// peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved the
+/// identified hop pulsations by up to 4e-3 (measured on axle-eigen).
+pub fn seven_dof_channels(trace: &Trace) -> Vec<Vec<f64>> {
+    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
+    channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
+        let signs = h.signs();
+        trace
+            .wheels
+            .iter()
+            .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
+            .collect::<Vec<f64>>()
+    }));
+    channels
+}
+
 /// The twin's modes of a machine with an axle suspension from its free response, as a black box:
 /// the matrix pencil on the seven coordinates (z, th1, th2 and the four wheels' heights, taken as
 /// their hop patterns). The
@@ -243,19 +261,7 @@ pub fn identify_twin_seven_dof(
     dt_s: f64,
     reference: &SevenDofModes,
 ) -> Result<([IdentifiedMode; 3], [IdentifiedMode; 4]), IdentifyError> {
-    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
-    // The wheels as their four hop patterns (sum_w sign_w z_w): the same signal space as the four
-    // heights, but each channel led by one hop mode, so that the pencil (every channel scaled to
-    // unit peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved
-    // the identified hop pulsations by up to 4e-3 (measured on axle-eigen).
-    channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
-        let signs = h.signs();
-        trace
-            .wheels
-            .iter()
-            .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
-            .collect::<Vec<f64>>()
-    }));
+    let channels = seven_dof_channels(trace);
     let decimate = ((IDENTIFY_DT_S / dt_s).round() as usize).max(1);
     let lambdas = pencil_eigenvalues(&channels, dt_s, decimate, 7, true)?;
     let refs: Vec<_> = reference.damped_body.iter().chain(&reference.damped_hop).collect();

@@ -103,6 +103,17 @@ pub(crate) fn run_job(
     }
 }
 
+/// A refusal of `key` of the scenario's file for `case`.
+fn input_error(scenario: &Scenario, case: &Case, key: &str, reason: String) -> RunError {
+    RunError::Input {
+        scenario: scenario.name.clone(),
+        file: scenario.file.clone(),
+        case: case.case.clone(),
+        key: key.to_string(),
+        reason,
+    }
+}
+
 /// One law of a `[controller]` on one model, through the actuator channel (limit, lag, period).
 fn run_closed_loop(
     scenario: &Scenario,
@@ -113,13 +124,7 @@ fn run_closed_loop(
     config: &ridecheck_twin::TwinConfig,
 ) -> Result<ControlRun, RunError> {
     let m = &case.machine;
-    let input = |key: &str, reason: String| RunError::Input {
-        scenario: scenario.name.clone(),
-        file: scenario.file.clone(),
-        case: case.case.clone(),
-        key: key.to_string(),
-        reason,
-    };
+    let input = |key: &str, reason: String| input_error(scenario, case, key, reason);
     let law_spec = &spec.laws[law];
     let controller = law_spec
         .build(m)
@@ -208,13 +213,7 @@ fn assemble_control(
     output_dt_s: f64,
     options: &RunOptions,
 ) -> Result<Compared, RunError> {
-    let input = |key: &str, reason: String| RunError::Input {
-        scenario: scenario.name.clone(),
-        file: scenario.file.clone(),
-        case: case.case.clone(),
-        key: key.to_string(),
-        reason,
-    };
+    let input = |key: &str, reason: String| input_error(scenario, case, key, reason);
     let mut by_law: Vec<[Option<ControlRun>; 3]> = (0..spec.laws.len()).map(|_| [None, None, None]).collect();
     for (law, model, run) in runs {
         by_law[law as usize][model as usize] = Some(run);
