@@ -2,7 +2,7 @@
 //! first-order hold on the road inputs.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
-use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Seat, Sensed, Terrain, Trace, Wheel};
+use ridecheck_machine::{ActuatorTrace, InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::matrices::{Matrices, Variant};
@@ -102,7 +102,7 @@ impl ExactStepper {
             minv_cr,
         } = parts;
         let e = aug.exp();
-        let (gamma_u, minv_f) = actuator_input(matrices, &aug, dt_s);
+        let (gamma_u, minv_f) = actuator::actuator_input(matrices, &aug, dt_s);
         Ok(ExactStepper {
             variant: matrices.variant,
             dt_s,
@@ -187,70 +187,6 @@ impl ExactStepper {
         every: usize,
     ) {
         self.drive(trace, None, inputs, None, initial, n_steps, every);
-    }
-
-    /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
-    /// [`ExactStepper::run_every`] does, with actuator forces u_i in parallel with each tire
-    /// (between body corner i and the road: the limit of a massless wheel, generalized force
-    /// F3 u = B^T u, [`ExactStepper::gamma_u`]). The forces are `controller.force_n(sensed)` from
-    /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
-    /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
-    /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
-    /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
-    /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
-    /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
-    /// zero adds nothing, so the passive controller gives `run_every`'s trace to the bit.
-    ///
-    /// # Panics
-    /// If `every` or `control_every` is 0.
-    #[allow(clippy::too_many_arguments)]
-    pub fn run_closed_loop_every(
-        &self,
-        machine: &Machine,
-        inputs: &dyn Fn(f64) -> RoadInputs,
-        controller: &mut dyn Controller,
-        control_every: usize,
-        corner_rows: &[[f64; 3]; 4],
-        initial: InitialState,
-        n_steps: usize,
-        every: usize,
-    ) -> (Trace, ActuatorTrace) {
-        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        assert!(control_every > 0, "a control period of at least one step");
-        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
-        let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
-        let mut held = [0.0; 4];
-        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
-        let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
-            if sensor.wants(n) {
-                let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
-                let qdd = sensor.observe(n, &seven);
-                if n.is_multiple_of(control_every) {
-                    let sensed = Sensed::from_body_state(
-                        t,
-                        &(*q).into(),
-                        &(*qd).into(),
-                        &(*z).into(),
-                        &(*zd).into(),
-                        corner_rows,
-                    )
-                    .with_accelerations(qdd, corner_rows);
-                    held = controller.force_n(&sensed);
-                }
-            }
-            held
-        };
-        self.drive(
-            &mut trace,
-            Some(&mut actuators),
-            inputs,
-            Some(&mut law),
-            initial,
-            n_steps,
-            every,
-        );
-        (trace, actuators)
     }
 
     /// The one loop behind every run: steps from `initial`, the forces of each step `law(n, t, q,
@@ -357,35 +293,6 @@ impl ExactStepper {
 
 /// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.
 type Law<'a> = dyn FnMut(usize, f64, &Vector3<f64>, &Vector3<f64>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
-
-/// The actuator's exact zero-order-hold input matrix Gu and M^-1 F3 (F3 = B^T: +u_i on corner i,
-/// eq. 2's rows): the top right 6x4 block of exp([[A h, Bu h], [0, 0]]) with Bu = [0; M^-1 B^T]
-/// (Van Loan 1978), A h the top left block of `aug` (whose norm [`check_exponential`] has bounded).
-/// Its own 10x10 exponential, so that Phi, Gamma1 and Gamma2 are those of the open loop to the bit.
-/// The block is linear in Bu: Bu h is scaled by a power of two to a 1-norm <= 1 (exact), so the
-/// argument's norm stays within the one checked, and the block scaled back.
-fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt_s: f64) -> (Matrix6x4, Matrix3x4) {
-    let minv = matrices
-        .mass
-        .try_inverse()
-        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_f = minv * matrices.wheel.transpose();
-    let bu = minv_f * dt_s;
-    let norm_1 = (0..4)
-        .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())
-        .fold(0.0f64, f64::max);
-    let scale = if norm_1 > 1.0 {
-        2f64.powi(-(norm_1.log2().ceil() as i32))
-    } else {
-        1.0
-    };
-    let mut held = SMatrix::<f64, 10, 10>::zeros();
-    held.fixed_view_mut::<6, 6>(0, 0)
-        .copy_from(&aug.fixed_view::<6, 6>(0, 0));
-    held.fixed_view_mut::<3, 4>(3, 6).copy_from(&(bu * scale));
-    let gamma_u = held.exp().fixed_view::<6, 4>(0, 6).into_owned() / scale;
-    (gamma_u, minv_f)
-}
 
 /// The products of M^-1 that the stepper keeps.
 struct Parts {
@@ -617,157 +524,6 @@ pub fn road_inputs<'a>(machine: &Machine, terrain: &'a Terrain) -> impl Fn(f64) 
     }
 }
 
+mod actuator;
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::matrices::Matrices;
-    use ridecheck_machine::Track;
-
-    /// exp of the 14x14 augmented matrix vs the closed form of a damped oscillator: the Padé
-    /// approximant with scaling and squaring is accurate to ~1e-15 per entry (Al-Mohy & Higham
-    /// 2009); 1e-12 allows for the squarings at the largest step.
-    const EXP_ABS_TOL: f64 = 1e-12;
-
-    #[test]
-    fn transition_matrix_matches_closed_form_at_any_step() {
-        let machine = Machine::paper_mmt45();
-        let mats = Matrices::new(&machine, Variant::Derived);
-        // Heave alone (l1 = l2): z'' + 2 zeta p z' + p^2 z = 0 with p^2 = 4k/m, 2 zeta p = 4c/m.
-        let p = (4.0 * machine.k_n_m / machine.mass_kg).sqrt();
-        let zeta = 4.0 * machine.c_n_s_m / machine.mass_kg / (2.0 * p);
-        let omega_d = p * (1.0 - zeta * zeta).sqrt();
-        // From 1e-4 s (no squaring) to 0.5 s (p h = 25 rad: several squarings).
-        for h in [1e-4, 1e-2, 0.1, 0.5] {
-            let st = ExactStepper::new(&machine, &mats, h);
-            let (e, s, c) = ((-zeta * p * h).exp(), (omega_d * h).sin(), (omega_d * h).cos());
-            let expect = [
-                [e * (c + zeta * p / omega_d * s), e * s / omega_d],
-                [-e * p * p / omega_d * s, e * (c - zeta * p / omega_d * s)],
-            ];
-            // Heave rows/columns of Phi in x = (q, w): z at 0, w_z at 3 (w = q' on a flat road).
-            let got = [[st.phi[(0, 0)], st.phi[(0, 3)]], [st.phi[(3, 0)], st.phi[(3, 3)]]];
-            let scale = [[1.0, 1.0 / p], [p, 1.0]];
-            for i in 0..2 {
-                for j in 0..2 {
-                    let err = (got[i][j] - expect[i][j]).abs() / scale[i][j];
-                    assert!(
-                        err < EXP_ABS_TOL,
-                        "h = {h}: Phi[{i}][{j}] = {} vs {}, error {err:e}",
-                        got[i][j],
-                        expect[i][j]
-                    );
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_actuator_input_matrix_is_the_held_force_response_of_the_closed_form() {
-        // Heave alone (l1 = l2), a unit force held at each corner: the generalized force B^T u
-        // has heave 4 N and no pitch or roll, so z'' + 2 zeta p z' + p^2 z = 4 / m from rest.
-        let machine = Machine::paper_mmt45();
-        let mats = Matrices::new(&machine, Variant::Derived);
-        let p = (4.0 * machine.k_n_m / machine.mass_kg).sqrt();
-        let zeta = 4.0 * machine.c_n_s_m / machine.mass_kg / (2.0 * p);
-        let omega_d = p * (1.0 - zeta * zeta).sqrt();
-        let force = 4.0 / machine.mass_kg;
-        for h in [1e-4, 1e-2, 0.1, 0.5] {
-            let st = ExactStepper::new(&machine, &mats, h);
-            let x = st.gamma_u * Vector4::from([1.0; 4]);
-            let (e, s, c) = ((-zeta * p * h).exp(), (omega_d * h).sin(), (omega_d * h).cos());
-            let z = force / (p * p) * (1.0 - e * (c + zeta * p / omega_d * s));
-            let zd = force / omega_d * e * s;
-            let scale = force / (p * p);
-            assert!((x[0] - z).abs() / scale < EXP_ABS_TOL, "h = {h}: z {} vs {z}", x[0]);
-            assert!(
-                (x[3] - zd).abs() / (scale * p) < EXP_ABS_TOL,
-                "h = {h}: z' {} vs {zd}",
-                x[3]
-            );
-            assert!(x[1].abs() < 1e-15 && x[2].abs() < 1e-15 && x[4].abs() < 1e-15 && x[5].abs() < 1e-15);
-        }
-        // A positive force at one corner lifts it, as a compressed tire does: B^T's column of the
-        // front-right corner is its corner row (1, l1, l).
-        let st = ExactStepper::new(&machine, &mats, 1e-3);
-        let x = st.gamma_u * Vector4::new(1.0, 0.0, 0.0, 0.0);
-        let corner = Vector3::from(machine.corner_row(Wheel::FrontRight));
-        assert!(corner.dot(&Vector3::new(x[0], x[1], x[2])) > 0.0);
-        assert!(corner.dot(&Vector3::new(x[3], x[4], x[5])) > 0.0);
-    }
-
-    #[test]
-    fn road_inputs_equal_the_terrain_wheel_inputs() {
-        let machine = Machine {
-            l1_m: 1.5,
-            l2_m: 2.5,
-            ..Machine::paper_mmt45()
-        };
-        let bump = Terrain::Bump {
-            height_m: 0.2,
-            length_m: 1.3,
-            start_x_m: 2.0,
-            track: Track::Left,
-        };
-        let wave = Terrain::Sinusoid {
-            amplitude_m: 0.1,
-            wavelength_m: 3.0,
-            start_x_m: 0.5,
-            crest_angle_rad: 0.3,
-        };
-        // A profile with its ends inside the run: before, on and after the samples.
-        let left: Vec<f64> = (0..400).map(|i| (i as f64 * 0.37).sin() * 0.05).collect();
-        let right: Vec<f64> = (0..400).map(|i| (i as f64 * 0.23).cos() * 0.04).collect();
-        let profile = Terrain::Profile(std::sync::Arc::new(
-            ridecheck_machine::RoadProfile::new(-1.0, 0.013, left, right).unwrap(),
-        ));
-        for terrain in [Terrain::Flat, bump, wave, profile] {
-            let inputs = road_inputs(&machine, &terrain);
-            for n in 0..2000 {
-                let t = n as f64 * 1e-3;
-                let expect = (
-                    terrain.wheel_heights_m(&machine, t),
-                    terrain.wheel_rates_m_s(&machine, t),
-                );
-                assert_eq!(inputs(t), expect, "{terrain:?} at t = {t}");
-            }
-        }
-    }
-
-    #[test]
-    fn seat_accelerations_are_the_linearised_kinematics_of_each_sample() {
-        let bump = Terrain::Bump {
-            height_m: 0.05,
-            length_m: 1.3,
-            start_x_m: 2.5,
-            track: Track::Right,
-        };
-        // At the centre of mass (the default): the heave acceleration, to the bit, and nothing else.
-        let machine = Machine::paper_mmt45();
-        let trace = response(&machine, Variant::Derived, &bump, InitialState::REST, 1.0, 1e-3);
-        assert!(trace.is_consistent());
-        let mut rolled = false;
-        for (a, qdd) in trace.seat_accel_m_s2.iter().zip(&trace.qdd) {
-            assert_eq!(*a, [0.0, 0.0, qdd[0]]);
-            rolled |= qdd[2] != 0.0;
-        }
-        assert!(rolled, "the bump under one track rolls the machine");
-        // Ahead, left and above: the formula of eq. (2) on every sample, including `run_every`.
-        let machine = Machine {
-            seat: ridecheck_machine::Seat {
-                x_m: 1.0,
-                y_m: 0.5,
-                z_m: 1.2,
-            },
-            ..Machine::paper_mmt45()
-        };
-        let trace = response(&machine, Variant::Derived, &bump, InitialState::REST, 1.0, 1e-3);
-        for (a, qdd) in trace.seat_accel_m_s2.iter().zip(&trace.qdd) {
-            assert_eq!(*a, [-1.2 * qdd[1], 1.2 * qdd[2], qdd[0] + qdd[1] - 0.5 * qdd[2]]);
-        }
-        let every = try_response_every(&machine, Variant::Derived, &bump, InitialState::REST, 1.0, 1e-3, 10).unwrap();
-        assert!(every.is_consistent());
-        for (k, a) in every.seat_accel_m_s2.iter().enumerate() {
-            assert_eq!(*a, trace.seat_accel_m_s2[10 * k]);
-        }
-    }
-}
+mod tests;

@@ -1,0 +1,103 @@
+//! The actuator of the paper's 3-DOF machine in the exact stepper: its zero-order-hold input
+//! matrix and the closed loop (the actuator in parallel with each tire, the massless-wheel limit).
+
+use nalgebra::{SMatrix, Vector3, Vector4};
+use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace};
+
+use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
+use crate::matrices::Matrices;
+
+impl ExactStepper {
+    /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
+    /// [`ExactStepper::run_every`] does, with actuator forces u_i in parallel with each tire
+    /// (between body corner i and the road: the limit of a massless wheel, generalized force
+    /// F3 u = B^T u, [`ExactStepper::gamma_u`]). The forces are `controller.force_n(sensed)` from
+    /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
+    /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
+    /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
+    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
+    /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
+    /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
+    /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
+    /// zero adds nothing, so the passive controller gives `run_every`'s trace to the bit.
+    ///
+    /// # Panics
+    /// If `every` or `control_every` is 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_closed_loop_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        controller: &mut dyn Controller,
+        control_every: usize,
+        corner_rows: &[[f64; 3]; 4],
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> (Trace, ActuatorTrace) {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        assert!(control_every > 0, "a control period of at least one step");
+        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
+        let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
+        let mut held = [0.0; 4];
+        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
+        let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
+            if sensor.wants(n) {
+                let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
+                let qdd = sensor.observe(n, &seven);
+                if n.is_multiple_of(control_every) {
+                    let sensed = Sensed::from_body_state(
+                        t,
+                        &(*q).into(),
+                        &(*qd).into(),
+                        &(*z).into(),
+                        &(*zd).into(),
+                        corner_rows,
+                    )
+                    .with_accelerations(qdd, corner_rows);
+                    held = controller.force_n(&sensed);
+                }
+            }
+            held
+        };
+        self.drive(
+            &mut trace,
+            Some(&mut actuators),
+            inputs,
+            Some(&mut law),
+            initial,
+            n_steps,
+            every,
+        );
+        (trace, actuators)
+    }
+}
+
+/// The actuator's exact zero-order-hold input matrix Gu and M^-1 F3 (F3 = B^T: +u_i on corner i,
+/// eq. 2's rows): the top right 6x4 block of exp([[A h, Bu h], [0, 0]]) with Bu = [0; M^-1 B^T]
+/// (Van Loan 1978), A h the top left block of `aug` (whose norm [`check_exponential`] has bounded).
+/// Its own 10x10 exponential, so that Phi, Gamma1 and Gamma2 are those of the open loop to the bit.
+/// The block is linear in Bu: Bu h is scaled by a power of two to a 1-norm <= 1 (exact), so the
+/// argument's norm stays within the one checked, and the block scaled back.
+pub(super) fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt_s: f64) -> (Matrix6x4, Matrix3x4) {
+    let minv = matrices
+        .mass
+        .try_inverse()
+        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
+    let minv_f = minv * matrices.wheel.transpose();
+    let bu = minv_f * dt_s;
+    let norm_1 = (0..4)
+        .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0f64, f64::max);
+    let scale = if norm_1 > 1.0 {
+        2f64.powi(-(norm_1.log2().ceil() as i32))
+    } else {
+        1.0
+    };
+    let mut held = SMatrix::<f64, 10, 10>::zeros();
+    held.fixed_view_mut::<6, 6>(0, 0)
+        .copy_from(&aug.fixed_view::<6, 6>(0, 0));
+    held.fixed_view_mut::<3, 4>(3, 6).copy_from(&(bu * scale));
+    let gamma_u = held.exp().fixed_view::<6, 4>(0, 6).into_owned() / scale;
+    (gamma_u, minv_f)
+}

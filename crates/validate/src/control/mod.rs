@@ -1,0 +1,266 @@
+//! Active suspension: the controllers of a scenario's `[controller]` table, each run in the closed
+//! loop on three models (the linear analytic model, the twin with linear tires, the twin whose
+//! tires push only), judged against the passive machine on each model.
+//!
+//! # Format
+//! ```toml
+//! [controller]
+//! compare = ["skyhook", "groundhook", "lqr"]  # the laws compared with passive (which always runs)
+//! control_dt_s = 1e-3                         # optional: control period (default 1e-3 s, 1 kHz)
+//! force_limit_n = 2e4                         # optional: actuator force limit (default none)
+//! lag_s = 0.0                                 # optional: actuator first-order lag (default none)
+//! [controller.skyhook]
+//! c_sky_n_s_m = 2e4                           # sky damper per corner (>= 0)
+//! [controller.groundhook]
+//! c_ground_n_s_m = 5e3                        # ground damper per wheel (>= 0; needs [suspension])
+//! [controller.lqr]                            # sizes of the cost's terms (Bryson's rule)
+//! seat_accel_m_s2 = 0.5
+//! travel_m = 0.05
+//! tire_deflection_m = 0.01
+//! force_n = 5e3
+//! road_cutoff_cycles_m = 0.011                # optional: the road model's cut-off n0
+//! ```
+//! A law named in `compare` needs its table (passive needs none); a table of a law not compared is
+//! refused, as is an unknown name, a negative gain, a size <= 0, a force limit <= 0, a control
+//! period shorter than the twin's step (or not a whole number of steps), and an LQR whose Riccati
+//! equation has no stabilising solution (the design runs when the file loads): each names the key.
+//!
+//! On the paper's machine (no `[suspension]`) the actuator acts in parallel with each tire, between
+//! the body corner and the road: the limit of a massless wheel (`docs/control.md`).
+
+//!
+//! The modules: this one reads the table and runs nothing; `study` turns the runs into metrics,
+//! improvements and the comparison table; `grid` puts the runs of a law on one grid (and the
+//! linear model's accelerations on the twin's estimator); `poles` checks an LQR's poles.
+
+mod grid;
+mod poles;
+mod study;
+
+pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
+pub use poles::{PoleCheck, identified_poles};
+pub use study::{ControlMetrics, ControlStudy, LawResult};
+
+use ridecheck_machine::toml_table::TomlTable;
+use ridecheck_machine::{ActuatorTrace, Controller, Groundhook, LoadError, Machine, Passive, Skyhook, Trace};
+use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
+
+/// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
+/// samples per period of the wheel hop (about 16 Hz on the axle-suspension machine) and more.
+pub const DEFAULT_CONTROL_DT_S: f64 = 1e-3;
+
+/// The travel ratio (a law's largest travel over passive's on the same model) beyond which the
+/// table says the closed loop runs away instead of printing an improvement; the verdict's own
+/// threshold is `closed_loop_bounded` in `validation/assumptions.toml`.
+pub const RUNAWAY_TRAVEL_RATIO: f64 = 5.0;
+
+/// The laws a `[controller]` may compare, by name.
+pub const LAW_NAMES: [&str; 4] = ["passive", "skyhook", "groundhook", "lqr"];
+
+/// One law and its parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LawSpec {
+    /// u = 0.
+    Passive,
+    /// Skyhook at the corners, N s/m.
+    Skyhook(f64),
+    /// Groundhook at the wheels, N s/m.
+    Groundhook(f64),
+    /// LQR with these sizes of its cost.
+    Lqr(LqrWeights),
+}
+
+impl LawSpec {
+    /// Its name in files and reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            LawSpec::Passive => "passive",
+            LawSpec::Skyhook(_) => "skyhook",
+            LawSpec::Groundhook(_) => "groundhook",
+            LawSpec::Lqr(_) => "lqr",
+        }
+    }
+
+    /// The law for `machine` (the LQR designed on it), or the design's refusal.
+    pub fn build(&self, machine: &Machine) -> Result<Box<dyn Controller + Send>, ridecheck_model::LqrError> {
+        Ok(match self {
+            LawSpec::Passive => Box::new(Passive),
+            LawSpec::Skyhook(c) => Box::new(Skyhook { c_sky_n_s_m: [*c; 4] }),
+            LawSpec::Groundhook(c) => Box::new(Groundhook {
+                c_ground_n_s_m: [*c; 4],
+            }),
+            LawSpec::Lqr(w) => Box::new(design_lqr(machine, w)?.controller()),
+        })
+    }
+
+    /// The gains and closed-loop modes of an LQR's design (empty for the other laws).
+    pub fn design_lines(&self, machine: &Machine) -> Vec<String> {
+        match self {
+            LawSpec::Lqr(w) => design_lqr(machine, w).map(|d| d.describe()).unwrap_or_default(),
+            _ => Vec::new(),
+        }
+    }
+}
+
+/// A scenario's `[controller]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlSpec {
+    /// Passive first, then the laws of `compare` in their order.
+    pub laws: Vec<LawSpec>,
+    /// Control period, s.
+    pub control_dt_s: f64,
+    /// Force limit, N (infinite: none).
+    pub force_limit_n: f64,
+    /// First-order lag, s.
+    pub lag_s: f64,
+}
+
+/// Reads `[controller]` (module docs); `dt_s` is the twin's step the scenario runs at.
+pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> Result<Option<ControlSpec>, LoadError> {
+    let Some(mut c) = t.opt_table("controller")? else {
+        return Ok(None);
+    };
+    c.declare(&[
+        "compare",
+        "control_dt_s",
+        "force_limit_n",
+        "lag_s",
+        "skyhook",
+        "groundhook",
+        "lqr",
+    ]);
+    let names = c
+        .opt_string_list("compare")?
+        .ok_or_else(|| c.error("compare", "missing (a list of controllers is required)"))?;
+    let control_dt_s = c.opt_f64("control_dt_s")?.unwrap_or(DEFAULT_CONTROL_DT_S);
+    ridecheck_machine::control_every(control_dt_s, dt_s)
+        .map_err(|reason| c.error("control_dt_s", format!("{reason} (the twin's step here)")))?;
+    let force_limit_n = match c.opt_f64("force_limit_n")? {
+        Some(f) if f.is_nan() || f <= 0.0 => return Err(c.error("force_limit_n", format!("must be > 0 N, found {f}"))),
+        Some(f) => f,
+        None => f64::INFINITY,
+    };
+    let lag_s = match c.opt_f64("lag_s")? {
+        Some(l) if !(l.is_finite() && l >= 0.0) => {
+            return Err(c.error("lag_s", format!("must be a number >= 0 s, found {l}")));
+        }
+        Some(l) => l,
+        None => 0.0,
+    };
+    let mut laws = vec![LawSpec::Passive];
+    for name in &names {
+        let law = match name.as_str() {
+            "passive" => continue,
+            "skyhook" => {
+                let mut s = c.table("skyhook")?;
+                let v = s.non_negative("c_sky_n_s_m")?;
+                s.finish()?;
+                LawSpec::Skyhook(v)
+            }
+            "groundhook" => {
+                if machine.suspension.is_none() {
+                    return Err(c.error(
+                        "compare",
+                        "groundhook damps the wheels, and the machine has no [suspension]: its actuator acts \
+                         between the body and the road, whose \"wheel\" moves with the road",
+                    ));
+                }
+                let mut s = c.table("groundhook")?;
+                let v = s.non_negative("c_ground_n_s_m")?;
+                s.finish()?;
+                LawSpec::Groundhook(v)
+            }
+            "lqr" => {
+                let mut s = c.table("lqr")?;
+                let w = LqrWeights {
+                    seat_accel_m_s2: s.f64("seat_accel_m_s2")?,
+                    travel_m: s.f64("travel_m")?,
+                    tire_deflection_m: s.f64("tire_deflection_m")?,
+                    force_n: s.f64("force_n")?,
+                    road_cutoff_cycles_m: s
+                        .opt_f64("road_cutoff_cycles_m")?
+                        .unwrap_or(DEFAULT_ROAD_CUTOFF_CYCLES_M),
+                };
+                design_lqr(machine, &w).map_err(|e| match &e {
+                    ridecheck_model::LqrError::Weight { key, reason } => s.error(key, reason.clone()),
+                    ridecheck_model::LqrError::Riccati(r) => s.error(
+                        "road_cutoff_cycles_m",
+                        format!("the LQR design has no stabilising solution of its Riccati equation: {r}"),
+                    ),
+                })?;
+                s.finish()?;
+                LawSpec::Lqr(w)
+            }
+            other => {
+                let hint = ridecheck_machine::toml_table::suggestion(ridecheck_machine::toml_table::did_you_mean(
+                    other, LAW_NAMES,
+                ));
+                return Err(c.error(
+                    "compare",
+                    format!("unknown controller `{other}`{hint}; known: {}", LAW_NAMES.join(", ")),
+                ));
+            }
+        };
+        if laws.iter().any(|l| l.name() == law.name()) {
+            return Err(c.error("compare", format!("`{name}` is named twice")));
+        }
+        laws.push(law);
+    }
+    for table in ["skyhook", "groundhook", "lqr"] {
+        if c.has(table) && !laws.iter().any(|l| l.name() == table) {
+            return Err(c.error(table, format!("a table for `{table}`, which `compare` does not name")));
+        }
+    }
+    c.finish()?;
+    Ok(Some(ControlSpec {
+        laws,
+        control_dt_s,
+        force_limit_n,
+        lag_s,
+    }))
+}
+
+/// The model a closed loop runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ControlModel {
+    /// The linear analytic model.
+    Linear,
+    /// The twin with linear tires.
+    Twin,
+    /// The twin whose tires push only.
+    Unilateral,
+}
+
+impl ControlModel {
+    /// Every model, in the order of the reports.
+    pub const ALL: [ControlModel; 3] = [ControlModel::Linear, ControlModel::Twin, ControlModel::Unilateral];
+
+    /// Its name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControlModel::Linear => "linear",
+            ControlModel::Twin => "twin",
+            ControlModel::Unilateral => "unilateral",
+        }
+    }
+}
+
+/// Whether the twin run of `law` (its index) on `model` keeps its heightfield: only the first (the
+/// passive machine on the twin), which the recording draws; the others drop theirs (a comparison
+/// of four laws runs eight twins over the same road).
+pub fn keeps_heightfield(law: u8, model: ControlModel) -> bool {
+    law == 0 && model == ControlModel::Twin
+}
+
+/// One closed-loop run.
+#[derive(Debug, Clone)]
+pub struct ControlRun {
+    /// The response.
+    pub trace: Trace,
+    /// The actuators' forces and extension rates at the trace's samples.
+    pub actuator: ActuatorTrace,
+    /// The share of control periods whose command exceeded the force limit.
+    pub saturated_share: f64,
+    /// The twin's scene (twin runs), for recordings.
+    pub twin: Option<ridecheck_twin::TwinRun>,
+}
