@@ -1,4 +1,4 @@
-//! A controller of your own, plugged into both models: implement `ridecheck_machine::Controller`
+//! A controller of your own, plugged into both models: implement `ridecheck_control::Controller`
 //! and hand it to the closed-loop entry points of the linear model and of the twin.
 //!
 //! `cargo run --release --example user_controller`
@@ -14,7 +14,8 @@
 
 use std::path::Path;
 
-use ridecheck_machine::{ActuatorChannel, Controller, InitialState, Machine, Passive, Sensed, TerrainSpec, Trace};
+use ridecheck_control::{ActuatorChannel, Controller, Passive, Sensed};
+use ridecheck_machine::{InitialState, Machine, TerrainSpec, Trace};
 use ridecheck_twin::{TireModel, TwinConfig};
 
 /// The hybrid law (module docs).

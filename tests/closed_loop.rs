@@ -1,4 +1,4 @@
-//! The actuator channel in feedback: a controller (`ridecheck_machine::Controller`) closes the loop
+//! The actuator channel in feedback: a controller (`ridecheck_control::Controller`) closes the loop
 //! on each model's own sensed state, the 7-DOF model (`seven_dof_closed_loop_response`) and its
 //! twin (`simulate_seven_dof_closed_loop`), on the axle-suspension machine: the passive controller
 //! is the open-loop passive run to the bit, the two closed loops agree as the open loops do, the
@@ -8,10 +8,10 @@
 //! (`try_closed_loop_response_every`, `simulate_closed_loop`): the actuator acts in parallel with
 //! each tire, between the body corner and the road (the limit of a massless wheel).
 
-use ridecheck_machine::{
-    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, InitialState, Machine, Passive, Sensed,
-    SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
+use ridecheck_control::{
+    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook,
 };
+use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{
     ModelError, SevenDofState, Variant, seven_dof_closed_loop_response, seven_dof_response,
     try_closed_loop_response_every, try_response_every,

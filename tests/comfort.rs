@@ -2,7 +2,8 @@
 //! naming the file and the key), the comfort of every scenario with a road for each model that ran,
 //! its `comfort_prediction` verdict, and what the recordings carry of it.
 
-use ridecheck_machine::{Model, Terrain};
+use ridecheck_machine::Terrain;
+use ridecheck_record::Model;
 use ridecheck_validate::comfort::ComfortAnalysis;
 
 use crate::limits::{REFUSAL_BOUND, assert_refused, edited_scenario, validate_bounded};

@@ -111,7 +111,7 @@ fn dlc_opens_on_the_load_of_each_tire_per_case_with_the_static_load() {
     let dir = temp_dir("dlc");
     let r = run_scenario("dlc");
     let content = recording::content(&r);
-    assert_eq!(content.focus, ridecheck_machine::Focus::TireLoad);
+    assert_eq!(content.focus, ridecheck_record::Focus::TireLoad);
     let cases: Vec<String> = content.cases().into_iter().flatten().map(str::to_string).collect();
     assert_eq!(cases.len(), 5, "{cases:?}");
     let (d, _) = write_and_read(&r, &dir);
@@ -155,8 +155,8 @@ fn dlc_opens_on_the_load_of_each_tire_per_case_with_the_static_load() {
     let twin_rgb: Vec<[u8; 3]> = cases
         .iter()
         .map(|c| {
-            palette.rgb(&ridecheck_machine::Series::with_case(
-                ridecheck_machine::Model::Twin,
+            palette.rgb(&ridecheck_record::Series::with_case(
+                ridecheck_record::Model::Twin,
                 Some(c),
             ))
         })

@@ -14,7 +14,8 @@ use std::time::Instant;
 
 use anyhow::{anyhow, bail};
 use clap::Parser;
-use ridecheck_machine::{Machine, write_atomic};
+use ridecheck_files::write_atomic;
+use ridecheck_machine::Machine;
 use ridecheck_record::{RecordOptions, write_recording};
 use ridecheck_validate::output_files::JsonSink;
 use ridecheck_validate::parallel::par_map;

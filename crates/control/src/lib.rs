@@ -17,10 +17,15 @@
 //!   semi-active control of truck's suspension", Vehicle System Dynamics 27, 1997, 289-303): a
 //!   damper from each wheel to the ground's reference, acting on the wheel, `u_i = +c_ground v_wheel,i`
 //!   (the wheel feels -u_i).
+//!
+//! This crate sits above `ridecheck-machine` (it needs only its number formatter and its wheel
+//! order) and below both models, which call the same [`Controller`] in closed loop.
 
-use crate::toml_table::show;
+#![deny(missing_docs)]
 
-/// What a controller senses at the start of a control period (wheel order of [`crate::Wheel`]).
+use ridecheck_machine::show;
+
+/// What a controller senses at the start of a control period (wheel order of [`ridecheck_machine::Wheel`]).
 ///
 /// The classical laws use only what a real machine's sensors give directly: the body's rates, the
 /// corner and wheel velocities, the suspension travel and its rate. A full-state law (LQR) also
@@ -62,7 +67,7 @@ pub struct Sensed {
 impl Sensed {
     /// The sensed quantities of a 7-DOF state: the body's q_b, q_b', the wheels' z_w, z_w'
     /// (`q = (z, th1, th2, z_fd, z_fs, z_sd, z_ss)`) and the road under the wheels, with
-    /// `corner_rows` the rows b_i of eq. (2) ([`crate::Machine::corner_row`]).
+    /// `corner_rows` the rows b_i of eq. (2) ([`ridecheck_machine::Machine::corner_row`]).
     pub fn from_state(t_s: f64, q: &[f64; 7], qd: &[f64; 7], road_m: &[f64; 4], corner_rows: &[[f64; 3]; 4]) -> Sensed {
         let dot = |b: &[f64; 3], v: &[f64; 7]| b[0] * v[0] + b[1] * v[1] + b[2] * v[2];
         Sensed {
@@ -114,7 +119,7 @@ impl Sensed {
 /// acts between body corner i and wheel i; on the paper's 3-DOF machine (no `[suspension]`) it acts
 /// in parallel with tire i, between the body corner and the road (the limit of a massless wheel),
 /// so its extension is the tire's deflection delta_i = b_i . q - z_r,i of eq. (2) (`b_i` the corner
-/// rows, [`crate::Machine::corner_row`]). Power: [`ActuatorPower::of`] on `force_n` and
+/// rows, [`ridecheck_machine::Machine::corner_row`]). Power: [`ActuatorPower::of`] on `force_n` and
 /// `extension_rate_m_s` of one corner.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ActuatorTrace {

@@ -15,9 +15,18 @@
 //! `take(cap + 1)`, so a file that grows while it is read is refused rather than read on.
 
 use std::io::Read;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use crate::toml_table::LoadError;
+/// An input file that is not read: it names the file and says why (the machine crate turns it into
+/// its `LoadError::Io`, with the same message).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}: cannot read the file: {reason}", .file.display())]
+pub struct ReadError {
+    /// The file.
+    pub file: PathBuf,
+    /// The operating system's reason, or why the file is refused.
+    pub reason: String,
+}
 
 /// Largest TOML input (machine, scenario, thresholds), bytes: 16 MB. The largest file of
 /// `validation/` is under 7 kB; a sweep's `values` list of a million points stays below 16 MB.
@@ -39,8 +48,8 @@ fn kind_of(meta: &std::fs::Metadata) -> &'static str {
 }
 
 /// The refusal of `path` for `reason`.
-fn refuse(path: &Path, reason: String) -> LoadError {
-    LoadError::Io {
+fn refuse(path: &Path, reason: String) -> ReadError {
+    ReadError {
         file: path.to_path_buf(),
         reason,
     }
@@ -49,7 +58,7 @@ fn refuse(path: &Path, reason: String) -> LoadError {
 /// Reads the regular file `path` (symbolic links followed) as UTF-8 text of at most `cap` bytes.
 /// Anything else is refused without blocking or reading on (see the module documentation); the
 /// error names the file and says why.
-pub fn read_text(path: &Path, cap: u64) -> Result<String, LoadError> {
+pub fn read_text(path: &Path, cap: u64) -> Result<String, ReadError> {
     let io = |e: std::io::Error| refuse(path, e.to_string());
     let not_regular = |meta: &std::fs::Metadata| {
         refuse(

@@ -13,15 +13,11 @@
 //!   paper's 3-DOF machine.
 //! - [`Trace`]: the sampled response both models produce; [`Scene`], [`BodyPose`] and [`HeightGrid`]:
 //!   plain data for 3-D views.
-//! - [`Quantity`], [`Focus`], [`SweepParameter`], [`Model`] and [`Series`]: the typed vocabulary the
-//!   crates exchange (names and units once, here); [`NUMERIC_KEYS`]: the one table of machine keys.
+//! - [`NUMERIC_KEYS`]: the one table of machine keys (unit, rule, meaning).
 //! - [`Crest`], [`CrestTracker`], [`TraceCrests`]: extremes of sampled signals, refined between
 //!   samples by a parabola (the twin tracks them on every step, where its trace keeps every n-th).
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
-//! - [`input_file`]: the one reader of input files: a regular file only (a FIFO or `/dev/zero` is
-//!   refused before it is opened), up to a stated size.
-//! - [`atomic_file`]: files written under a unique temporary name, synced and renamed whole
-//!   ([`write_atomic`]); stale temporaries of dead processes removed ([`remove_stale_temporaries`]).
+//!   Input files are read by `ridecheck_files::read_text` (regular files only, up to a cap).
 //!
 //! # Frame and signs
 //! World frame: x forward (direction of travel), y to the left, z up; right-handed. The centre of
@@ -34,39 +30,24 @@
 
 #![deny(missing_docs)]
 
-pub mod atomic_file;
-pub mod control;
 mod crest;
-pub mod input_file;
 mod keys;
 mod machine;
-mod quantity;
 pub mod road;
 mod scene;
 mod seat;
-mod series;
 mod suspension;
 mod terrain;
 pub mod toml_table;
 mod trace;
 mod trace7;
 
-pub use atomic_file::{
-    AtomicFile, WriteError, check_writable, final_target, remove_stale_temporaries, remove_temporaries_under_lock,
-    special_kind, write_atomic,
-};
-pub use control::{
-    AccelerationSensor, ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed,
-    Skyhook, control_every,
-};
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
 pub use machine::{Coord, Machine, Wheel};
-pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
 pub use road::{RandomRoad, RoadClass, RoadProfile, TrackRelation};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use seat::{SEAT_KEYS, Seat};
-pub use series::{Model, Series};
 pub use suspension::{
     AXLE_MATRIX_VALUES, AxleSuspension, HopPattern, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS,
     SUSPENSION_KEYS, Suspension, is_suspension_key,

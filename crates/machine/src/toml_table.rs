@@ -49,6 +49,16 @@ pub enum LoadError {
     },
 }
 
+impl From<ridecheck_files::ReadError> for LoadError {
+    /// An input file refused by [`ridecheck_files::read_text`]: the same file and reason.
+    fn from(e: ridecheck_files::ReadError) -> LoadError {
+        LoadError::Io {
+            file: e.file,
+            reason: e.reason,
+        }
+    }
+}
+
 impl LoadError {
     /// The file the error is about.
     pub fn file(&self) -> &Path {
@@ -140,9 +150,9 @@ pub fn show(x: f64) -> String {
 }
 
 /// Reads a whole file as a TOML table (a regular file of at most
-/// [`MAX_TOML_BYTES`](crate::input_file::MAX_TOML_BYTES), [`crate::input_file::read_text`]).
+/// [`MAX_TOML_BYTES`](ridecheck_files::MAX_TOML_BYTES), [`ridecheck_files::read_text`]).
 pub fn read_file(path: &Path) -> Result<TomlTable, LoadError> {
-    let text = crate::input_file::read_text(path, crate::input_file::MAX_TOML_BYTES)?;
+    let text = ridecheck_files::read_text(path, ridecheck_files::MAX_TOML_BYTES)?;
     parse(path, &text)
 }
 

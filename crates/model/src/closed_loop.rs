@@ -1,6 +1,7 @@
 //! One closed-loop entry point for both machines: [`try_closed_loop_response_every`].
 
-use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Terrain, Trace, Wheel, control_every};
+use ridecheck_control::{ActuatorTrace, Controller, control_every};
+use ridecheck_machine::{InitialState, Machine, Terrain, Trace, Wheel};
 
 use crate::bounds::ModelError;
 use crate::matrices::{Matrices, Variant};
@@ -14,12 +15,12 @@ use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
 /// the next (zero-order hold), for either kind of machine:
 /// - a machine with an axle suspension (`machine.suspension`): the 7-DOF model, the actuator
 ///   between body corner i and wheel i ([`SevenDofStepper::run_closed_loop_trace_every`]; initial
-///   state [`SevenDofState::from_body`], sensed by [`ridecheck_machine::Sensed::from_state`]); the
+///   state [`SevenDofState::from_body`], sensed by [`ridecheck_control::Sensed::from_state`]); the
 ///   trace as [`SevenDofStepper::run_trace_every`] writes it;
 /// - the paper's machine (no suspension): the derived 3-DOF model, the actuator in parallel with
 ///   tire i between the body corner and the road (the limit of a massless wheel; generalized force
 ///   B^T u with B's rows the corner rows of eq. 2, [`ExactStepper::run_closed_loop_every`]; sensed
-///   by [`ridecheck_machine::Sensed::from_body_state`]); the trace as [`crate::try_response_every`]
+///   by [`ridecheck_control::Sensed::from_body_state`]); the trace as [`crate::try_response_every`]
 ///   writes it.
 ///
 /// The passive controller gives exactly [`crate::try_response_every`]'s trace of

@@ -57,10 +57,10 @@
 //!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the
 //!   7-DOF model between samples, and [`check_machine_step`] checks the step the response will take.
 //! - [`try_closed_loop_response_every`]: the closed loop on either machine, a
-//!   [`ridecheck_machine::Controller`] on the model's own state every control period, its forces
+//!   [`ridecheck_control::Controller`] on the model's own state every control period, its forces
 //!   held (the 7-DOF actuator between corner and wheel; on the paper's 3-DOF machine in parallel
 //!   with each tire, the limit of a massless wheel: generalized force B^T u with eq. 2's corner
-//!   rows, [`ExactStepper::run_closed_loop_every`]), with the [`ridecheck_machine::ActuatorTrace`].
+//!   rows, [`ExactStepper::run_closed_loop_every`]), with the [`ridecheck_control::ActuatorTrace`].
 //! - [`section4_readings`] and [`damping_readings`]: the figures of section 4 (DLC = 1.6 of eq. 9,
 //!   "decreases by only 128 %") under every reading of its text ([`RoadReading`], [`Regime`]).
 //!

@@ -39,7 +39,8 @@
 //! its heightfield under the wheels, never the analytic model's state.
 
 use nalgebra::{Complex, DMatrix};
-use ridecheck_machine::{Controller, Machine, Sensed, Wheel, show};
+use ridecheck_control::{Controller, Sensed};
+use ridecheck_machine::{Machine, Wheel, show};
 
 use crate::riccati::{Care, RiccatiError, solve_care};
 use crate::{Matrices, SevenDofMatrices, Variant};

@@ -17,8 +17,9 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use ridecheck_machine::{Focus, InitialState, Machine, Model, Series, Terrain, Track};
+use ridecheck_machine::{InitialState, Machine, Terrain, Track};
 use ridecheck_model::{Variant, response};
+use ridecheck_record::{Focus, Model, Series};
 use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, Spectrum, write_recording};
 use ridecheck_twin::{TwinConfig, simulate};
 

@@ -12,9 +12,10 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use ridecheck_machine::{BodyPose, Focus, HeightGrid, Machine, Model, Scene, Series, Trace};
+use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace};
 use ridecheck_record::terrain::terrain_stride;
 use ridecheck_record::{DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Spectrum, write_recording};
+use ridecheck_record::{Focus, Model, Series};
 
 /// Output step of the runs, s (the scenarios' default `output_dt_s`).
 const DT_S: f64 = 1e-3;

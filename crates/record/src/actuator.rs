@@ -38,7 +38,7 @@ pub fn seat_accel_path(label: &str) -> String {
     format!("{SEAT_ACCEL_ROOT}/{label}")
 }
 
-fn width(series: &ridecheck_machine::Series) -> f32 {
+fn width(series: &crate::Series) -> f32 {
     if series.model.is_reference() {
         REFERENCE_LINE_WIDTH
     } else {

@@ -154,7 +154,7 @@ pub fn log_sweep(rec: &RecordingStream, sweep: &Sweep, palette: &Palette) -> Res
 
 #[cfg(test)]
 mod tests {
-    use ridecheck_machine::{Model, Quantity, Series, SweepParameter};
+    use crate::{Model, Quantity, Series, SweepParameter};
 
     use super::*;
 

@@ -2,9 +2,9 @@
 //! a compared run, the index of its reference), bars, sweeps and documents; and the checks that
 //! refuse content which cannot be written before any file is created.
 
-use ridecheck_machine::{
-    ActuatorTrace, Coord, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace,
-};
+use crate::{Focus, Model, Quantity, Series, SweepParameter};
+use ridecheck_control::ActuatorTrace;
+use ridecheck_machine::{Coord, HeightGrid, Machine, Scene, Trace};
 
 use crate::RecordError;
 

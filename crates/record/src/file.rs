@@ -1,5 +1,5 @@
 //! Files on disk: a recording is encoded in memory, then written through ridecheck's one atomic
-//! writer ([`ridecheck_machine::atomic_file`]: a unique temporary name in the target folder, synced,
+//! writer ([`ridecheck_files::atomic_file`]: a unique temporary name in the target folder, synced,
 //! renamed; removed on any error), so an interrupted run never leaves a truncated file under the
 //! final name and a full disk is reported as such, naming the file; and the output folder is
 //! checked before any simulation runs.
@@ -7,7 +7,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use ridecheck_machine::{AtomicFile, WriteError, write_atomic};
+use ridecheck_files::{AtomicFile, WriteError, write_atomic};
 
 use crate::{RecordError, RecordOptions, RecordingContent, stream};
 

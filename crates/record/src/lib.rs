@@ -1,7 +1,7 @@
 //! `ridecheck_record`: traces and reports to Rerun `.rrd` files (the only crate that uses rerun).
 //!
 //! [`write_recording`] turns one scenario's [`RecordingContent`] (the runs of each model, each a
-//! [`ModelRun`] with its typed [`Series`](ridecheck_machine::Series) and the run it is measured
+//! [`ModelRun`] with its typed [`Series`](crate::Series) and the run it is measured
 //! against, the twin's [`Scene`](ridecheck_machine::Scene) and
 //! [`HeightGrid`](ridecheck_machine::HeightGrid), the report, bars, sweeps, [`Spectrum`]s and [`Signal`]s) into a file that
 //! opens in the Rerun viewer (`rerun recordings/<scenario>.rrd`) on a layout of its own. Entities
@@ -30,6 +30,10 @@
 //!   [`legend`] puts each plot's legend in a corner its data leave free, [`blueprint`] sends it;
 //!   colours come from [`style`], one per model, in a multi-case scenario a hue per case.
 //!
+//! The report vocabulary is defined here, where reports are made: [`Quantity`] (what a scenario
+//! reports, its name and SI unit), [`Focus`], [`SweepParameter`], [`Model`] and [`Series`] (which
+//! model made a trace); `ridecheck_validate` uses the same types, and no other crate needs them.
+//!
 //! A file is written under a temporary name and renamed once finished ([`file`]), so an
 //! interrupted run never leaves a truncated file under the final name. [`readback`] decodes a file
 //! with rerun's own decoder, for the tests.
@@ -47,9 +51,11 @@ mod error;
 pub mod file;
 pub mod layout;
 pub mod legend;
+mod quantity;
 pub mod readback;
 pub mod resample;
 pub mod scene;
+mod series;
 pub mod signals;
 pub mod spectra;
 pub mod stream;
@@ -63,3 +69,5 @@ pub use content::{
 };
 pub use error::RecordError;
 pub use file::{RecordStats, check_output_dir, write_recording};
+pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
+pub use series::{Model, Series};

@@ -3,8 +3,8 @@
 //! report name, its SI unit, its coordinate); strings appear only at the edges (scenario files, the
 //! terminal, JSON, entity paths), converted with `name()` / `from_name()`.
 
-use crate::machine::Coord;
-use crate::suspension::HopPattern;
+use ridecheck_machine::Coord;
+use ridecheck_machine::HopPattern;
 
 /// Which family a quantity belongs to, i.e. which run produces it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

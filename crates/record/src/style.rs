@@ -1,7 +1,7 @@
 //! Colours shared by every view, so that a series has one colour everywhere in a recording.
 
+use crate::{Model, Series};
 use rerun::Color;
-use ridecheck_machine::{Model, Series};
 
 use crate::RecordingContent;
 

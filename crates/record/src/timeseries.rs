@@ -7,8 +7,9 @@
 //! (`suspension/<wheel>/force/static_load[_<case>]`) and, where the axle has a bump stop, by the
 //! stop (`suspension/<wheel>/travel/bump_stop[_<case>]`).
 
+use crate::Focus;
 use rerun::{Color, RecordingStream, Scalars, SeriesLines, TimeColumn};
-use ridecheck_machine::{Focus, Machine, Trace, Wheel, WheelSample};
+use ridecheck_machine::{Machine, Trace, Wheel, WheelSample};
 
 use crate::style::{self, Palette};
 use crate::{ModelRun, RecordError};

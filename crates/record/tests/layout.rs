@@ -3,11 +3,12 @@
 //! a tab and a hue per case; the per-tire focus shows the load of each tire with the static load;
 //! bar charts name their categories; legends sit in a corner their data leave free.
 
-use ridecheck_machine::{Focus, Model, Series, Wheel};
+use ridecheck_machine::Wheel;
 use ridecheck_record::layout::{Contents, Legend, Node, layout};
 use ridecheck_record::legend::{box_share, legend_region, view_sizes};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::style::Palette;
+use ridecheck_record::{Focus, Model, Series};
 use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, write_recording};
 
 mod common;

@@ -7,10 +7,11 @@
 
 use std::process::Command;
 
-use ridecheck_machine::{BodyPose, HeightGrid, Model, Series, Wheel};
+use ridecheck_machine::{BodyPose, HeightGrid, Wheel};
 use ridecheck_record::readback::read_recording;
 use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
 use ridecheck_record::terrain::{MAX_TERRAIN_VERTICES, terrain_stride};
+use ridecheck_record::{Model, Series};
 use ridecheck_record::{ModelRun, RecordError, RecordOptions, check_output_dir, resample, write_recording};
 
 mod common;

@@ -4,12 +4,12 @@
 //! a row per axis; signals that cannot be written are refused before any file exists; the weighted
 //! PSDs get the row right below the unweighted ones.
 
-use ridecheck_machine::{Model, Series};
 use ridecheck_record::layout::{COMFORT_TAB, Contents, Node, SPECTRA_TAB, TIME_HISTORIES_TAB, layout};
 use ridecheck_record::legend::view_sizes;
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::signals::signal_series_path;
 use ridecheck_record::style::Palette;
+use ridecheck_record::{Model, Series};
 use ridecheck_record::{RecordError, RecordOptions, RecordingContent, Signal, Spectrum, resample, write_recording};
 
 mod common;

@@ -3,12 +3,12 @@
 //! into the view, tick and axis labels, a legend where no curve is; in a tab "Spectra" beside the
 //! unchanged time histories. Spectra that cannot be plotted are refused before any file exists.
 
-use ridecheck_machine::{Model, Series};
 use ridecheck_record::layout::{Contents, Node, SPECTRA_TAB, TIME_HISTORIES_TAB, layout, spectrum_scenes};
 use ridecheck_record::legend::view_sizes;
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::spectra::{FREQUENCY_AXIS_TITLE, LegendPlace, SpectrumPlot, spectrum_series_path};
 use ridecheck_record::style::Palette;
+use ridecheck_record::{Model, Series};
 use ridecheck_record::{RecordError, RecordOptions, RecordingContent, Spectrum, write_recording};
 
 mod common;

@@ -9,7 +9,8 @@
 use std::path::Path;
 use std::time::Instant;
 
-use ridecheck_machine::{ActuatorChannel, Machine, Skyhook, TerrainSpec, Track};
+use ridecheck_control::{ActuatorChannel, Skyhook};
+use ridecheck_machine::{Machine, TerrainSpec, Track};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof, simulate_seven_dof_closed_loop};
 
 /// Length of the benchmarked run, s.

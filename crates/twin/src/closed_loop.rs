@@ -1,8 +1,7 @@
 //! One closed-loop entry point for both machines: [`simulate_closed_loop`].
 
-use ridecheck_machine::{
-    ActuatorTrace, Controller, InitialState, Machine, Sensed, Terrain, Trace, Wheel, control_every,
-};
+use ridecheck_control::{ActuatorTrace, Controller, Sensed, control_every};
+use ridecheck_machine::{InitialState, Machine, Terrain, Trace, Wheel};
 
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
@@ -21,7 +20,7 @@ struct Looped<'a> {
     rows: [[f64; 3]; 4],
     held: [f64; 4],
     actuators: ActuatorTrace,
-    sensor: ridecheck_machine::AccelerationSensor,
+    sensor: ridecheck_control::AccelerationSensor,
 }
 
 impl SteppedWorld for Looped<'_> {
@@ -140,7 +139,7 @@ pub fn simulate_closed_loop(
         rows,
         held,
         actuators: ActuatorTrace::with_capacity(samples),
-        sensor: ridecheck_machine::AccelerationSensor::new(every, config.dt_s),
+        sensor: ridecheck_control::AccelerationSensor::new(every, config.dt_s),
     };
     let run = collect(&mut world, machine, config)?;
     Ok((run, world.actuators))

@@ -29,8 +29,9 @@
 //! distort the upper band edge.
 
 use ridecheck_assumptions::{Assumption, AssumptionKind, ContactPoint, Thresholds};
-use ridecheck_machine::{Model, Terrain, TerrainSpec, Trace};
+use ridecheck_machine::{Terrain, TerrainSpec, Trace};
 use ridecheck_model::Modes;
+use ridecheck_record::Model;
 use ridecheck_signal::{SeatComfort, Weighting, WeightingMethod, seat_comfort_from_rest};
 
 use crate::scenario::Case;

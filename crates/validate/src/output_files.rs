@@ -27,17 +27,18 @@
 //! in any way, killed included, so no stale lock can ever block a later run.
 //!
 //! Then the temporary files of writes that ended processes left in the output folders are removed
-//! ([`ridecheck_machine::remove_stale_temporaries`]); in the locked output folder, those of the
-//! report and the recordings whatever their pid ([`ridecheck_machine::remove_temporaries_under_lock`]).
+//! ([`ridecheck_files::remove_stale_temporaries`]); in the locked output folder, those of the
+//! report and the recordings whatever their pid ([`ridecheck_files::remove_temporaries_under_lock`]).
 
 use std::fs::{File, TryLockError};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use ridecheck_machine::{
-    TerrainSpec, WriteError, check_writable, final_target, remove_stale_temporaries, remove_temporaries_under_lock,
-    special_kind, write_atomic,
+use ridecheck_files::{
+    WriteError, check_writable, final_target, remove_stale_temporaries, remove_temporaries_under_lock, special_kind,
+    write_atomic,
 };
+use ridecheck_machine::TerrainSpec;
 use ridecheck_record::{RecordError, check_output_dir};
 
 use crate::scenario::{self, Scenario};

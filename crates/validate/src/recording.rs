@@ -2,8 +2,9 @@
 //! its typed [`Series`] and, for a compared run, the analytic run of its case as its reference; the
 //! sweep curves built from the report's typed rows.
 
-use ridecheck_machine::{Coord, Model, Quantity, QuantityGroup, Series};
+use ridecheck_machine::Coord;
 use ridecheck_record::{ActuatorRun, Bars, ControlContent, ModelRun, RecordingContent, Signal, Spectrum, Sweep};
+use ridecheck_record::{Model, Quantity, QuantityGroup, Series};
 
 use crate::ScenarioReport;
 use crate::control::ControlModel;

@@ -30,10 +30,10 @@ pub const HEADER: [&str; 3] = ["x_m", "left_m", "right_m"];
 pub const SPACING_TOLERANCE: f64 = 1e-6;
 
 /// Reads a profile file. Errors name the file, the line and the column.
-/// Only a regular file of at most [`MAX_PROFILE_BYTES`](crate::input_file::MAX_PROFILE_BYTES) is
-/// read ([`crate::input_file::read_text`]).
+/// Only a regular file of at most [`MAX_PROFILE_BYTES`](ridecheck_files::MAX_PROFILE_BYTES) is
+/// read ([`ridecheck_files::read_text`]).
 pub fn read_profile(path: &Path) -> Result<RoadProfile, LoadError> {
-    let text = crate::input_file::read_text(path, crate::input_file::MAX_PROFILE_BYTES)?;
+    let text = ridecheck_files::read_text(path, ridecheck_files::MAX_PROFILE_BYTES)?;
     parse_profile(path, &text)
 }
 

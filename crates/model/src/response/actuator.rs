@@ -2,7 +2,8 @@
 //! matrix and the closed loop (the actuator in parallel with each tire, the massless-wheel limit).
 
 use nalgebra::{SMatrix, Vector3, Vector4};
-use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace};
+use ridecheck_control::{ActuatorTrace, Controller, Sensed};
+use ridecheck_machine::{InitialState, Machine, Trace};
 
 use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
 use crate::matrices::Matrices;
@@ -15,7 +16,7 @@ impl ExactStepper {
     /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
     /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
     /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
+    /// see [`ridecheck_control::control_every`]). The trace is the one `run_every` writes, its q''
     /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
     /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
     /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
@@ -40,7 +41,7 @@ impl ExactStepper {
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
         let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
         let mut held = [0.0; 4];
-        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
+        let mut sensor = ridecheck_control::AccelerationSensor::new(control_every, self.dt_s);
         let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
             if sensor.wants(n) {
                 let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];

@@ -2,7 +2,8 @@
 //! first-order hold on the road inputs.
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
-use ridecheck_machine::{ActuatorTrace, InitialState, Machine, Seat, Terrain, Trace, Wheel};
+use ridecheck_control::ActuatorTrace;
+use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::matrices::{Matrices, Variant};

@@ -2,9 +2,8 @@
 //! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
 
 use nalgebra::{SMatrix, SVector, Vector4};
-use ridecheck_machine::{
-    ActuatorTrace, Controller, InitialState, Machine, Sensed, SevenDofTrace, Terrain, Trace, WheelSample,
-};
+use ridecheck_control::{ActuatorTrace, Controller, Sensed};
+use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, Trace, WheelSample};
 
 use crate::bounds::{ModelError, check_exponential};
 use crate::response::{RoadInputs, output_steps, road_inputs};
@@ -274,7 +273,7 @@ impl SevenDofStepper {
     ) -> impl FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a {
         let mut step = 0usize;
         let mut held = [0.0; 4];
-        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
+        let mut sensor = ridecheck_control::AccelerationSensor::new(control_every, self.dt_s);
         move |t: f64, x: &Vector14, z: &Vector4<f64>| {
             if sensor.wants(step) {
                 let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
@@ -349,7 +348,7 @@ impl SevenDofStepper {
     /// The closed loop: runs `n_steps` steps from `initial` as [`SevenDofStepper::run`] does, with
     /// the forces `controller.force_n(sensed)` computed from the model's own state at the start of
     /// every `control_every`-th step and held until the next (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_machine::control_every`]). `corner_rows` are the rows b_i of eq. (2)
+    /// see [`ridecheck_control::control_every`]). `corner_rows` are the rows b_i of eq. (2)
     /// ([`Machine::corner_row`]) the sensed corner velocities are formed with.
     ///
     /// # Panics
@@ -514,7 +513,7 @@ pub fn seven_dof_response(
 
 /// The closed-loop 7-DOF response: as [`seven_dof_response`], with the actuator forces
 /// `controller.force_n(sensed)` from the model's own state every `control_dt_s` (a whole number of
-/// steps `dt_s`, [`ridecheck_machine::control_every`]), held in between
+/// steps `dt_s`, [`ridecheck_control::control_every`]), held in between
 /// ([`SevenDofStepper::run_closed_loop`]). A control period that is not a whole number (>= 1) of
 /// steps is refused as [`ModelError::Invalid`] naming `control_dt_s`.
 #[allow(clippy::too_many_arguments)]
@@ -528,7 +527,7 @@ pub fn seven_dof_closed_loop_response(
     duration_s: f64,
     dt_s: f64,
 ) -> Result<SevenDofTrace, ModelError> {
-    let every = ridecheck_machine::control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
+    let every = ridecheck_control::control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
         key: "control_dt_s",
         reason,
     })?;

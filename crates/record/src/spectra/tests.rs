@@ -1,6 +1,6 @@
 //! Unit tests of the spectrum plots' layout and tick labels.
 
-use ridecheck_machine::{Model, Series};
+use crate::{Model, Series};
 
 use super::*;
 

@@ -30,7 +30,7 @@ const ORDER_TEXT: f32 = 30.0;
 
 /// [`Palette`] shades and widths of a series: the reference (analytic) wider, beneath the others,
 /// as in the time series.
-fn curve_style(series: &ridecheck_machine::Series) -> (f32, f32) {
+fn curve_style(series: &crate::Series) -> (f32, f32) {
     if series.model.is_reference() {
         (REFERENCE_LINE_WIDTH, ORDER_REFERENCE)
     } else {

@@ -6,11 +6,10 @@
 
 use std::path::{Path, PathBuf};
 
-use ridecheck_machine::{
-    BodyPose, Focus, HeightGrid, Machine, Model, Quantity, Scene, Series, SweepParameter, Trace, Wheel,
-};
+use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::{Bars, ModelRun, RecordOptions, RecordingContent, Spectrum, Sweep, resample, write_recording};
+use ridecheck_record::{Focus, Model, Quantity, Series, SweepParameter};
 
 /// Sim time duration of the synthetic runs, s.
 pub const DURATION_S: f64 = 1.0;

@@ -2,7 +2,8 @@
 //! [`simulate`](crate::simulate) (`collect`), and [`simulate_seven_dof`] gives the same run as a
 //! [`SevenDofTrace`].
 
-use ridecheck_machine::{Controller, Machine, Sensed, SevenDofTrace, Terrain, Wheel, control_every};
+use ridecheck_control::{Controller, Sensed, control_every};
+use ridecheck_machine::{Machine, SevenDofTrace, Terrain, Wheel};
 
 use super::world::SevenDofTwin;
 use super::{Actuator, SevenDofInitial};
@@ -23,7 +24,7 @@ enum Law<'a> {
         rows: [[f64; 3]; 4],
         held: [f64; 4],
         /// Boxed: the open-loop variant is small.
-        sensor: Box<ridecheck_machine::AccelerationSensor>,
+        sensor: Box<ridecheck_control::AccelerationSensor>,
     },
 }
 
@@ -118,7 +119,7 @@ pub(crate) fn run_seven_dof(
 /// [`SevenDofTwin::sample`] reads them: what sensors on the machine give, never the analytic
 /// model's state) at the start of every control period `control_dt_s` and held over it (zero-order
 /// hold). The period must be a whole number (>= 1) of steps `config.dt_s`
-/// ([`ridecheck_machine::control_every`]); else the run is refused naming `control_dt_s`.
+/// ([`ridecheck_control::control_every`]); else the run is refused naming `control_dt_s`.
 pub fn simulate_seven_dof_closed_loop(
     machine: &Machine,
     terrain: &Terrain,
@@ -157,7 +158,7 @@ pub(crate) fn run_seven_dof_closed_loop(
             every,
             rows,
             held,
-            sensor: Box::new(ridecheck_machine::AccelerationSensor::new(every, config.dt_s)),
+            sensor: Box::new(ridecheck_control::AccelerationSensor::new(every, config.dt_s)),
         },
     };
     collect(&mut world, machine, config)

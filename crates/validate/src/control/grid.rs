@@ -2,7 +2,8 @@
 //! the twin's estimator of q'', the runs cut to their common samples, and the error of the body's
 //! motion between two of them.
 
-use ridecheck_machine::{ActuatorTrace, Machine, Trace};
+use ridecheck_control::ActuatorTrace;
+use ridecheck_machine::{Machine, Trace};
 
 use super::ControlRun;
 

@@ -41,8 +41,9 @@ pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
 pub use poles::{PoleCheck, identified_poles};
 pub use study::{ControlMetrics, ControlStudy, LawResult};
 
+use ridecheck_control::{ActuatorTrace, Controller, Groundhook, Passive, Skyhook};
 use ridecheck_machine::toml_table::TomlTable;
-use ridecheck_machine::{ActuatorTrace, Controller, Groundhook, LoadError, Machine, Passive, Skyhook, Trace};
+use ridecheck_machine::{LoadError, Machine, Trace};
 use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 
 /// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
@@ -144,7 +145,7 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
         .opt_string_list("compare")?
         .ok_or_else(|| c.error("compare", "missing (a list of controllers is required)"))?;
     let control_dt_s = c.opt_f64("control_dt_s")?.unwrap_or(DEFAULT_CONTROL_DT_S);
-    ridecheck_machine::control_every(control_dt_s, dt_s)
+    ridecheck_control::control_every(control_dt_s, dt_s)
         .map_err(|reason| c.error("control_dt_s", format!("{reason} (the twin's step here)")))?;
     let force_limit_n = match c.opt_f64("force_limit_n")? {
         Some(f) if f.is_nan() || f <= 0.0 => {

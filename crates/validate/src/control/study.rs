@@ -1,7 +1,8 @@
 //! A comparison of controllers from its runs: the metrics of each run over the analysis window,
 //! each law's improvements over passive and its errors, the comparison table and its JSON.
 
-use ridecheck_machine::{ActuatorPower, Machine};
+use ridecheck_control::ActuatorPower;
+use ridecheck_machine::Machine;
 
 use super::{ControlModel, ControlRun, ControlSpec, PoleCheck, RUNAWAY_TRAVEL_RATIO, body_error_over_peak};
 

@@ -3,7 +3,8 @@
 //! and a summary. Names are those of the files (`Quantity::name`, the machine keys).
 
 use ridecheck_assumptions::Assumption;
-use ridecheck_machine::{Machine, NUMERIC_KEYS, SweepParameter};
+use ridecheck_machine::{Machine, NUMERIC_KEYS};
+use ridecheck_record::SweepParameter;
 use serde_json::{Map, Value, json};
 
 use super::paper::paper_findings;

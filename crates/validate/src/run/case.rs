@@ -2,10 +2,11 @@
 //! analytic trace aligned with the twin's, the twin's modes identified, the assumption checks.
 
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
-use ridecheck_machine::{Model, QuantityGroup, Trace};
+use ridecheck_machine::Trace;
 use ridecheck_model::{
     Matrices, ModelError, Modes, SevenDofModes, Variant, try_machine_modes, try_modes, try_response_every,
 };
+use ridecheck_record::{Model, QuantityGroup};
 use ridecheck_twin::{TwinRun, simulate};
 
 use crate::control::{ControlModel, ControlRun, ControlSpec, ControlStudy};
@@ -134,7 +135,7 @@ fn run_closed_loop(
         .build(m)
         .map_err(|e| input(&format!("controller.{}", law_spec.name()), e.to_string()))?;
     let mut channel =
-        ridecheck_machine::ActuatorChannel::new(controller, spec.force_limit_n, spec.lag_s, spec.control_dt_s)
+        ridecheck_control::ActuatorChannel::new(controller, spec.force_limit_n, spec.lag_s, spec.control_dt_s)
             .map_err(|(key, reason)| input(&format!("controller.{key}"), reason))?;
     match model {
         ControlModel::Linear => {
@@ -255,7 +256,7 @@ fn assemble_control(
         .iter()
         .position(|l| matches!(l, crate::control::LawSpec::Lqr(_)))
     {
-        Some(k) if scenario.wants(ridecheck_machine::Quantity::LqrPoleError) => {
+        Some(k) if scenario.wants(ridecheck_record::Quantity::LqrPoleError) => {
             let crate::control::LawSpec::Lqr(w) = &spec.laws[k] else {
                 unreachable!("the position of an LQR")
             };

@@ -114,7 +114,7 @@ pub fn check_plan(scenarios: &[Scenario], options: &RunOptions) -> Result<Budget
 /// Check 4: a scenario with frequency-domain outputs leaves two Welch segments in its analysis
 /// window ([`crate::spectral::window_start_s`]): refused before any run, naming `duration_s`.
 fn check_spectral_window(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result<(), RunError> {
-    use ridecheck_machine::QuantityGroup;
+    use ridecheck_record::QuantityGroup;
     let wants = scenario
         .outputs
         .iter()
@@ -212,7 +212,7 @@ fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions)
     // A `[controller]`'s period must stay a whole number of the step the run takes (the file's was
     // checked on loading; `--dt` may change the step).
     if let Some(control) = &scenario.control
-        && let Err(reason) = ridecheck_machine::control_every(control.control_dt_s, config.dt_s)
+        && let Err(reason) = ridecheck_control::control_every(control.control_dt_s, config.dt_s)
     {
         return Err(RunError::Input {
             scenario: scenario.name.clone(),

@@ -6,8 +6,8 @@ use std::path::Path;
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{InitialState, LoadError, Machine, RoadClass, Terrain, TerrainSpec};
 
-use super::pipeline::Road;
-use super::pipeline::load_depth;
+use super::load::Road;
+use super::load::load_depth;
 use super::{Case, RoadPoint, RoadSweep, Sweep};
 
 /// The road placed for `machine` and a run of `duration_s`; an error on `terrain.<key>` when a key of

@@ -1,7 +1,8 @@
 //! `[[check]]`: a tolerance on one quantity of `outputs`, with its reason.
 
 use ridecheck_machine::toml_table::TomlTable;
-use ridecheck_machine::{Coord, LoadError, Quantity};
+use ridecheck_machine::{Coord, LoadError};
+use ridecheck_record::Quantity;
 
 use super::outputs::{names, quantity};
 use super::{CheckSpec, ErrorKind, STATISTICAL_Z_LIMIT, is_statistical};

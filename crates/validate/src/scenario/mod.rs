@@ -55,7 +55,7 @@
 //! into [`Quantity`], [`Focus`] and [`SweepParameter`] at once: a misspelled name is a [`LoadError`]
 //! listing the known names, never a silent default.
 //!
-//! Loading runs in stages, one module each: `pipeline` reads the top-level keys, the timing, the
+//! Loading runs in stages, one module each: `load` reads the top-level keys, the timing, the
 //! machine and its overrides, the initial state and the road, and calls the others in the order of
 //! the format; `outputs` reads the quantities, the focus and the `[reference]` values and checks that
 //! the runs can produce them; `sweep` reads the `[sweep]` table; `readings` the `readings` list (and
@@ -69,8 +69,8 @@
 mod cases;
 mod checks;
 pub mod coverage;
+mod load;
 mod outputs;
-mod pipeline;
 mod readings;
 mod sweep;
 pub use sweep::MAX_SWEEP_POINTS;
@@ -81,10 +81,8 @@ use std::path::{Path, PathBuf};
 
 pub use self::readings::{PaperReading, ReadingTables, Readings};
 
-use ridecheck_machine::{
-    Coord, Focus, InitialState, LoadError, Machine, Quantity, QuantityGroup, RoadClass, SweepParameter, Terrain,
-    TerrainSpec,
-};
+use ridecheck_machine::{Coord, InitialState, LoadError, Machine, RoadClass, Terrain, TerrainSpec};
+use ridecheck_record::{Focus, Quantity, QuantityGroup, SweepParameter};
 
 /// Default sample step of the traces that are compared, s: fine enough for the 200 rad/s pitch mode
 /// (31 samples per period), coarse enough to keep 10 s runs small. Held to the same rule as one
@@ -312,7 +310,7 @@ pub fn split_by_machine_kind(files: &[PathBuf], machine: &Machine) -> Result<(Ve
     let mut same = Vec::new();
     let mut other = Vec::new();
     for f in files {
-        if pipeline::names_suspended_machine(f)? == machine.suspension.is_some() {
+        if load::names_suspended_machine(f)? == machine.suspension.is_some() {
             same.push(f.clone());
         } else {
             other.push(f.clone());
@@ -323,5 +321,5 @@ pub fn split_by_machine_kind(files: &[PathBuf], machine: &Machine) -> Result<(Ve
 
 /// Loads a scenario file. `machine_override` replaces the machine file the scenario names.
 pub fn load(path: &Path, machine_override: Option<&Path>) -> Result<Scenario, LoadError> {
-    pipeline::load_depth(path, machine_override, 0)
+    load::load_depth(path, machine_override, 0)
 }

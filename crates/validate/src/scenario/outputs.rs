@@ -4,7 +4,8 @@
 //! stiffness sweep).
 
 use ridecheck_machine::toml_table::{self, TomlTable};
-use ridecheck_machine::{Focus, LoadError, Quantity, QuantityGroup, SweepParameter, Terrain};
+use ridecheck_machine::{LoadError, Terrain};
+use ridecheck_record::{Focus, Quantity, QuantityGroup, SweepParameter};
 
 use super::{Case, Sweep, wants_group};
 

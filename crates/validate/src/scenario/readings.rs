@@ -12,8 +12,9 @@
 use std::sync::OnceLock;
 
 use ridecheck_machine::toml_table::TomlTable;
-use ridecheck_machine::{LoadError, Machine, SweepParameter};
+use ridecheck_machine::{LoadError, Machine};
 use ridecheck_model::{DampingReading, FIG3_CENTRE_K_N_M, Section4Response, damping_readings, section4_readings};
+use ridecheck_record::SweepParameter;
 
 use super::Sweep;
 

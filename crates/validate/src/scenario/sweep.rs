@@ -2,7 +2,8 @@
 //! damping), with the twin at every value or at the listed ones.
 
 use ridecheck_machine::toml_table::TomlTable;
-use ridecheck_machine::{LoadError, MachineKey, SweepParameter};
+use ridecheck_machine::{LoadError, MachineKey};
+use ridecheck_record::SweepParameter;
 
 use super::Sweep;
 

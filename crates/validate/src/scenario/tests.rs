@@ -3,10 +3,11 @@
 
 use std::path::{Path, PathBuf};
 
-use ridecheck_machine::{Coord, Focus, Quantity, SweepParameter};
+use ridecheck_machine::Coord;
+use ridecheck_record::{Focus, Quantity, SweepParameter};
 
 use super::load;
-use super::pipeline::lexically_normal;
+use super::load::lexically_normal;
 
 const MACHINE: &str = r#"
 name = "t"
