@@ -19,7 +19,9 @@
 //! - `decoupling`: roll stays zero for left/right-symmetric inputs (paper, conclusion); heave-pitch
 //!   coupling of the modes when l1 != l2;
 //! - `numerics`: the engine's own damping k h (implicit joint motors) and the step's p_max h;
-//! - `paper`: the paper's coefficients, printed eq. (7) against the derivation from eq. (2)-(5).
+//! - `paper`: the paper's coefficients, printed eq. (7) against the derivation from eq. (2)-(5);
+//! - `closed_loop`: a controller's verdict on the linear model against the twins' ([`check_closed_loop`]:
+//!   `control_prediction`, `closed_loop_bounded`, `actuator_saturation`).
 //!
 //! Scenario-level checks are in [`check_scenario`], machine-level ones in [`check_machine`];
 //! `peaks` holds the peak and corner-excursion helpers the unilateral and linearity checks share.
@@ -27,6 +29,7 @@
 #![deny(missing_docs)]
 
 mod assumption;
+mod closed_loop;
 mod decoupling;
 mod lift_off;
 mod linearity;
@@ -42,6 +45,7 @@ mod travel;
 mod unilateral;
 
 pub use assumption::{Assumption, AssumptionKind, Bound};
+pub use closed_loop::{ClosedLoopLaw, check_closed_loop, prediction_error, prediction_flips_sign};
 pub use lift_off::{LiftOff, lift_off};
 pub use linearity::LINEARITY_SCALE;
 pub use machine::check_machine;

@@ -157,38 +157,6 @@ pub struct LawResult {
     pub poles: Option<PoleCheck>,
 }
 
-impl LawResult {
-    /// The `control_prediction` value: how far the unilateral twin's a_w improvement lies from the
-    /// one the linear model predicts, relative to the prediction, |I_lin - I_uni| / |I_lin|. A law
-    /// the linear model says helps and the twin says hurts (or the reverse) is more than 1 whatever
-    /// the sizes, since |I_lin - I_uni| = |I_lin| + |I_uni| for opposite signs; a prediction of
-    /// exactly no change is 0 when the twin agrees, infinite when it does not.
-    pub fn prediction_error(&self) -> f64 {
-        let (lin, uni) = (
-            self.aw_improvement[0],
-            self.aw_improvement[ControlModel::Unilateral as usize],
-        );
-        let diff = (lin - uni).abs();
-        if diff == 0.0 {
-            0.0
-        } else if lin == 0.0 {
-            f64::INFINITY
-        } else {
-            diff / lin.abs()
-        }
-    }
-
-    /// Whether the linear model and the unilateral twin disagree on the sign of the law's a_w
-    /// improvement: one says it helps, the other that it hurts.
-    pub fn prediction_flips_sign(&self) -> bool {
-        let (lin, uni) = (
-            self.aw_improvement[0],
-            self.aw_improvement[ControlModel::Unilateral as usize],
-        );
-        lin * uni < 0.0
-    }
-}
-
 /// The controllers of a case compared.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ControlStudy {

@@ -280,58 +280,15 @@ fn assemble_control(
     };
     let mut assumptions = Vec::new();
     if let Some(th) = &options.assumptions {
-        use ridecheck_assumptions::{Assumption, AssumptionKind};
+        let u = ControlModel::Unilateral as usize;
         for law in study.laws.iter().skip(1) {
-            let u = ControlModel::Unilateral as usize;
-            for (kind, value, detail) in [
-                (
-                    AssumptionKind::ControlPrediction,
-                    law.prediction_error(),
-                    format!(
-                        "{}: seat a_w improvement over passive {:+.1} % on the linear model, {:+.1} % on the twin, {:+.1} % on the unilateral twin; the unilateral twin's differs from the prediction by {:.3} of it{}",
-                        law.name,
-                        100.0 * law.aw_improvement[0],
-                        100.0 * law.aw_improvement[1],
-                        100.0 * law.aw_improvement[u],
-                        law.prediction_error(),
-                        if law.prediction_flips_sign() {
-                            if law.aw_improvement[0] > 0.0 {
-                                " (SIGN FLIP: the linear model says the law helps, the unilateral twin that it hurts)"
-                            } else {
-                                " (SIGN FLIP: the linear model says the law hurts, the unilateral twin that it helps)"
-                            }
-                        } else {
-                            ""
-                        }
-                    ),
-                ),
-                (
-                    AssumptionKind::ClosedLoopBounded,
-                    law.travel_ratio[1].max(law.travel_ratio[u]),
-                    format!(
-                        "{}: largest travel x{:.2} of the passive machine's on the twin, x{:.2} on the unilateral twin",
-                        law.name, law.travel_ratio[1], law.travel_ratio[u]
-                    ),
-                ),
-                (
-                    AssumptionKind::ActuatorSaturation,
-                    law.metrics[u].saturated_share,
-                    format!(
-                        "{}: {:.1} % of the control periods at the force limit on the unilateral twin",
-                        law.name,
-                        100.0 * law.metrics[u].saturated_share
-                    ),
-                ),
-            ] {
-                let threshold = th.limit(kind);
-                assumptions.push(Assumption::judge(
-                    format!("{label} {}", law.name),
-                    kind,
-                    value,
-                    threshold,
-                    detail,
-                ));
-            }
+            let measured = ridecheck_assumptions::ClosedLoopLaw {
+                name: law.name,
+                aw_improvement: law.aw_improvement,
+                travel_ratio: law.travel_ratio,
+                saturated_share_unilateral: law.metrics[u].saturated_share,
+            };
+            assumptions.extend(ridecheck_assumptions::check_closed_loop(&label, &measured, th));
         }
     }
     Ok((study, laws, assumptions))
