@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use rerun::blueprint::components::{ContainerKind, Corner2D};
 
-use crate::layout::{Contents, Legend, Node};
+use crate::view_tree::{Contents, Legend, Node};
 
 /// The window legends are placed for, logical pixels (the default of `scripts/screenshot.sh`); a
 /// larger window leaves the boxes more room.

@@ -62,6 +62,7 @@ pub mod stream;
 pub mod style;
 pub mod terrain;
 pub mod timeseries;
+mod view_tree;
 
 pub use content::{
     ActuatorRun, Bars, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Signal, Spectrum,

@@ -6,9 +6,15 @@ use std::path::Path;
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{InitialState, LoadError, Machine, RoadClass, Terrain, TerrainSpec};
 
-use super::load::Road;
-use super::load::load_depth;
-use super::{Case, RoadPoint, RoadSweep, Sweep};
+use super::{Case, RoadPoint, RoadSweep, Scenario, Sweep};
+
+/// Where the runs of a scenario drive: its own `[terrain]`, or the cases of sibling scenarios.
+pub(super) enum Road {
+    /// `[terrain]`.
+    Own(TerrainSpec),
+    /// `over = [...]`: the names of sibling scenario files.
+    Over(Vec<String>),
+}
 
 /// The road placed for `machine` and a run of `duration_s`; an error on `terrain.<key>` when a key of
 /// the road is at fault (a sampled road too short), on `duration_s` when the run is, else on
@@ -75,12 +81,13 @@ pub(super) fn own_cases(
 }
 
 /// The cases of `over = [names]`: the single run of each sibling scenario file (found beside this
-/// one), with this scenario's machine overrides applied on top of the sibling's machine.
+/// one and read by `load`, the loader of a sibling file), with this scenario's machine overrides
+/// applied on top of the sibling's machine.
 pub(super) fn over_cases(
     t: &TomlTable,
     dir: &Path,
     names: &[String],
-    machine_override: Option<&Path>,
+    load: &dyn Fn(&Path) -> Result<Scenario, LoadError>,
     depth: usize,
     machine_overrides: &[(String, f64)],
     sweep: Option<&Sweep>,
@@ -110,7 +117,7 @@ pub(super) fn over_cases(
         if !file.exists() {
             return Err(t.error("over", format!("no scenario file {}", file.display())));
         }
-        let other = load_depth(&file, machine_override, depth + 1)?;
+        let other = load(&file)?;
         if other.cases.len() != 1 || other.sweep.is_some() {
             return Err(t.error("over", format!("`{n}` must be a single-run scenario")));
         }

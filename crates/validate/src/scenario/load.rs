@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use ridecheck_machine::toml_table::{self, TomlTable};
 use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
 
+use super::cases::Road;
 use super::{DEFAULT_OUTPUT_DT_S, MIN_SAMPLES_PER_RUN, Scenario, cases, checks, coverage, outputs, readings, sweep};
 
 /// Every top-level key of a scenario file (the format of the module docs).
@@ -109,7 +110,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
             &t,
             dir,
             &names,
-            machine_override,
+            &|file| load_depth(file, machine_override, depth + 1),
             depth,
             &machine_overrides,
             sweep.as_ref(),
@@ -323,14 +324,6 @@ fn read_initial(t: &mut TomlTable) -> Result<InitialState, LoadError> {
     };
     i.finish()?;
     Ok(state)
-}
-
-/// Where the runs of a scenario drive: its own `[terrain]`, or the cases of sibling scenarios.
-pub(super) enum Road {
-    /// `[terrain]`.
-    Own(TerrainSpec),
-    /// `over = [...]`: the names of sibling scenario files.
-    Over(Vec<String>),
 }
 
 /// `over` or `[terrain]`, exactly one of them.
