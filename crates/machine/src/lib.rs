@@ -31,8 +31,10 @@
 #![deny(missing_docs)]
 
 mod crest;
+mod frame;
 mod keys;
 mod machine;
+mod machine_file;
 pub mod road;
 mod scene;
 mod seat;
@@ -43,10 +45,11 @@ mod trace;
 mod trace7;
 
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
+pub use frame::{Coord, RIDE_HEIGHT_M, Wheel};
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
-pub use machine::{Coord, Machine, Wheel};
+pub use machine::Machine;
 pub use road::{RandomRoad, RoadClass, RoadProfile, TrackRelation};
-pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
+pub use scene::{BodyPose, HeightGrid, Scene};
 pub use seat::{SEAT_KEYS, Seat};
 pub use suspension::{
     AXLE_MATRIX_VALUES, AxleSuspension, HopPattern, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS,

@@ -1,12 +1,8 @@
 //! Plain data for 3-D views: body poses and the height grid of the road, in the world frame
 //! (x forward, y left, z up). Shared so that the recorder needs neither model.
 
-use crate::machine::{Machine, Wheel};
-
-/// Height of the centre of mass above the road at static equilibrium, m. The paper's model has no
-/// such height (its corners are in the plane of the centre of mass); the twin and the 3-D views put
-/// the chassis this high so that the tires can be drawn.
-pub const RIDE_HEIGHT_M: f64 = 1.0;
+use crate::frame::{RIDE_HEIGHT_M, Wheel};
+use crate::machine::Machine;
 
 /// A rigid-body pose in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use crate::machine::{Machine, Wheel};
+use crate::frame::Wheel;
+use crate::machine::Machine;
 use crate::road::iso8608::DEFAULT_DX_M;
 use crate::road::{RandomRoad, RoadProfile};
 use crate::toml_table::{LoadError, TomlTable, show};

@@ -18,7 +18,7 @@ mod cases;
 mod comfort_tab;
 mod spectra_tab;
 
-use rerun::blueprint::components::{ContainerKind, Corner2D};
+use rerun::blueprint::components::ContainerKind;
 
 use self::cases::CaseRuns;
 use self::comfort_tab::comfort_container;
