@@ -16,8 +16,8 @@ use rerun::external::re_sdk_types::blueprint::archetypes::{
 };
 use rerun::external::re_sdk_types::blueprint::components as bpc;
 
-use crate::layout::{Contents, Legend, Node, layout};
-use crate::{RecordError, RecordingContent};
+use crate::RecordError;
+use crate::view_tree::{Contents, Legend, Node};
 
 /// Ids of containers and views: UUID-shaped (the viewer reads `/view/<uuid>`), derived from the
 /// scenario name and a counter so that a file is reproducible.
@@ -161,17 +161,11 @@ fn log_node(bp: &RecordingStream, node: &Node, ids: &mut Ids) -> Result<String, 
     }
 }
 
-/// Sends the layout of `content` through `rec` and activates it.
+/// Sends the layout `root` (of the scenario `scenario`, opening on `timeline`) through `rec` and
+/// activates it.
 ///
 /// The side panels (sources, blueprint tree, selection) are collapsed so that the views get the
 /// window; the time panel stays as its compact bar with the play controls and the time cursor.
-pub fn send_blueprint(rec: &RecordingStream, content: &RecordingContent) -> Result<(), RecordError> {
-    let (root, timeline) = layout(content);
-    send_layout(rec, content.scenario, &root, &timeline)
-}
-
-/// Sends the layout `root` (of the scenario `scenario`, opening on `timeline`) through `rec` and
-/// activates it, as [`send_blueprint`] does with the layout it works out.
 pub fn send_layout(rec: &RecordingStream, scenario: &str, root: &Node, timeline: &str) -> Result<(), RecordError> {
     let app_id = rec
         .store_info()

@@ -41,14 +41,14 @@
 #![deny(missing_docs)]
 
 pub mod actuator;
-pub mod blueprint;
+mod blueprint;
 mod camera;
 pub mod charts;
 mod content;
 pub mod difference;
-pub mod documents;
+mod documents;
 mod error;
-pub mod file;
+mod file;
 pub mod layout;
 pub mod legend;
 mod quantity;
@@ -58,7 +58,7 @@ pub mod scene;
 mod series;
 pub mod signals;
 pub mod spectra;
-pub mod stream;
+mod stream;
 pub mod style;
 pub mod terrain;
 pub mod timeseries;

@@ -39,17 +39,8 @@ pub(crate) fn encode_stream(content: &RecordingContent, options: &RecordOptions)
 }
 
 /// Logs everything of `content`: documents, time series, errors against the references, the 3-D
-/// scene, bars, sweeps, spectra (drawn for the views of its layout) and signals.
-pub fn log_content(
-    rec: &RecordingStream,
-    content: &RecordingContent,
-    options: &RecordOptions,
-) -> Result<(), RecordError> {
-    log_content_in(rec, content, options, &layout::layout(content).0)
-}
-
-/// [`log_content`] with the layout `root` the file opens on, whose 2-D views set the size each
-/// spectrum is drawn for.
+/// scene, bars, sweeps, spectra (drawn for the views of the layout `root` the file opens on, whose
+/// 2-D views set the size each spectrum is drawn for) and signals.
 pub fn log_content_in(
     rec: &RecordingStream,
     content: &RecordingContent,

@@ -21,23 +21,6 @@ pub fn peak(t_s: &[f64], x: &[f64]) -> Peak {
     best
 }
 
-/// The extreme of `x` on the side of `reference`'s sign: its largest value when the reference peak
-/// is positive, its smallest when negative. Peaks of two models are compared this way, so that a
-/// symmetric oscillation whose + and - extremes are equal to round-off is not compared across signs
-/// (one model's +0.0025 against the other's -0.0025).
-pub fn peak_like(reference: Peak, t_s: &[f64], x: &[f64]) -> Peak {
-    if reference.value >= 0.0 {
-        max(t_s, x)
-    } else {
-        let neg: Vec<f64> = x.iter().map(|v| -v).collect();
-        let p = max(t_s, &neg);
-        Peak {
-            value: -p.value,
-            t_s: p.t_s,
-        }
-    }
-}
-
 /// Largest value (signed maximum, not magnitude) and its time.
 pub fn max(t_s: &[f64], x: &[f64]) -> Peak {
     let mut best = Peak {
@@ -158,25 +141,6 @@ mod tests {
     fn peak_keeps_sign_and_time() {
         let p = peak(&[0.0, 1.0, 2.0], &[0.5, -2.0, 1.0]);
         assert_eq!(p, Peak { value: -2.0, t_s: 1.0 });
-    }
-
-    #[test]
-    fn peak_like_stays_on_the_reference_side() {
-        let t = [0.0, 1.0, 2.0];
-        let reference = peak(&t, &[0.0, 2.5, -2.4999]);
-        let other = peak_like(reference, &t, &[0.0, 2.4999, -2.5]);
-        assert_eq!(
-            other,
-            Peak {
-                value: 2.4999,
-                t_s: 1.0
-            }
-        );
-        let reference = peak(&t, &[0.0, -3.0, 1.0]);
-        assert_eq!(
-            peak_like(reference, &t, &[0.0, -2.9, 2.95]),
-            Peak { value: -2.9, t_s: 1.0 }
-        );
     }
 
     #[test]

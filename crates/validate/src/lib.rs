@@ -4,10 +4,10 @@
 //! - [`run`]: the plan of each scenario ([`run::plan`]: analytic model, twin, and the extra twin runs of
 //!   the assumption checks, [`ridecheck_assumptions`]), run as jobs of a work queue of threads
 //!   ([`run::run_all`]); the twin's modes identified from its own free response as a black box
-//!   ([`identify`], the matrix pencil).
-//! - [`compare`] and [`mod@evaluate`]: time-history errors, peaks, DLC (eq. 9), sensitivities, the checks
-//!   of the scenario file ([`evaluate::Row`]).
-//! - [`spectral`]: the frequency domain over ISO 8608 roads: the analytic model's exact frequency
+//!   (`identify`, the matrix pencil).
+//! - `compare` and `evaluate`: time-history errors, peaks, DLC (eq. 9), sensitivities, the checks
+//!   of the scenario file (the rows of a [`ScenarioReport`]).
+//! - `spectral`: the frequency domain over ISO 8608 roads: the analytic model's exact frequency
 //!   responses and PSDs against the twin's Welch estimates, and the road's own PSD self-check.
 //! - [`report`]: the terminal tables, `report.md` and the JSON document; the paper section (printed
 //!   eq. 7 against the derivation).
@@ -16,7 +16,7 @@
 //!   scenarios are evaluated side by side ([`parallel::par_map`]).
 //! - [`output_files`]: the files a run writes ([`OutputPlan`]), checked before any run: distinct
 //!   scenario names, no output that is an input or another output, one run per output folder.
-//! - [`outcome`]: a whole run ([`Outcome`]): counts, failed checks, violated assumptions, the texts
+//! - `outcome`: a whole run ([`Outcome`]): counts, failed checks, violated assumptions, the texts
 //!   and the exit code ([`Outcome::exit_code`]) the command line returns.
 //!
 //! ```no_run
@@ -26,15 +26,18 @@
 //! let reports = validate(&files, None, &RunOptions::default(), &|_, _, _| {}).unwrap();
 //! assert!(reports.iter().all(|r| r.failed_count() == 0));
 //! ```
+//!
+//! The modules named in code above are the crate's own (`control` too: a scenario's `[controller]`);
+//! what a caller needs of them is re-exported here or reached through the public modules.
 
 #![deny(missing_docs)]
 
 pub mod comfort;
-pub mod compare;
-pub mod control;
-pub mod evaluate;
-pub mod identify;
-pub mod outcome;
+mod compare;
+mod control;
+mod evaluate;
+mod identify;
+mod outcome;
 pub mod output_files;
 pub mod parallel;
 mod pipeline;
@@ -42,7 +45,7 @@ pub mod recording;
 pub mod report;
 pub mod run;
 pub mod scenario;
-pub mod spectral;
+mod spectral;
 
 pub use outcome::{EXIT_BAD_INPUT, EXIT_FAIL, EXIT_PASS, FailedCheck, Outcome};
 pub use output_files::{OutputError, OutputPlan};

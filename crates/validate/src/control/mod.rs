@@ -38,8 +38,8 @@ mod poles;
 mod study;
 
 pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
-pub use poles::{PoleCheck, identified_poles};
-pub use study::{ControlMetrics, ControlStudy, LawResult};
+pub use poles::PoleCheck;
+pub use study::ControlStudy;
 
 use ridecheck_control::{ActuatorTrace, Controller, Groundhook, Passive, Skyhook};
 use ridecheck_machine::toml_table::TomlTable;

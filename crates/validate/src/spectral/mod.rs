@@ -27,8 +27,8 @@ use ridecheck_signal::{Welch, peak_near, welch_cross, welch_psd};
 
 mod road_check;
 
+pub use self::road_check::RoadCheck;
 pub(crate) use self::road_check::road_check;
-pub use self::road_check::{RoadCheck, TrackCheck};
 
 /// Time constants 1 / (zeta p) of the slowest decaying mode waited after the road's fade-in before
 /// the analysis window opens: e^-2 = 14% of a start transient that is itself small (the fade-in is
