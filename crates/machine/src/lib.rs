@@ -1,4 +1,6 @@
-//! `ridecheck_machine`: what both models share and nothing that does physics.
+//! `ridecheck_machine`: the machine and the road, what both models share; nothing that does physics,
+//! no report vocabulary (in `ridecheck-record`), no control law (in `ridecheck-control`), no output
+//! file (in `ridecheck-files`).
 //!
 //! - [`Machine`]: the paper's rigid body on four tires (section 3 of the paper), loaded from a TOML
 //!   file whose keys carry their SI unit ([`Machine::load`]).
@@ -16,6 +18,14 @@
 //! - [`NUMERIC_KEYS`]: the one table of machine keys (unit, rule, meaning).
 //! - [`Crest`], [`CrestTracker`], [`TraceCrests`]: extremes of sampled signals, refined between
 //!   samples by a parabola (the twin tracks them on every step, where its trace keeps every n-th).
+//!   They stay here beside [`Trace`], the samples they are taken of, because both models fill them
+//!   and neither may depend on the other.
+//! - [`RandomRoad`]: an ISO 8608 road synthesised by inverse FFT. The synthesis is a road fact, not
+//!   signal processing the models do: the road a run drives must be the same profile for the model,
+//!   the twin and the recording, so it is made where the terrain is resolved. Its FFT length is
+//!   `ridecheck_signal::fft_length` (the smallest even 5-smooth length, which the spectra use too),
+//!   the one function taken from `ridecheck-signal`, a leaf crate with no workspace dependency:
+//!   one rule for every FFT length rather than a copy of it here.
 //! - [`toml_table`]: a strict TOML table reader whose errors name the file, the key and the reason.
 //!   Input files are read by `ridecheck_files::read_text` (regular files only, up to a cap).
 //!
