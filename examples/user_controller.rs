@@ -11,11 +11,21 @@
 //! actuator limited to 10 kN with a 5 ms lag at 1 kHz, on the linear model and on the twin with
 //! unilateral tires, and prints the seat's vertical RMS acceleration, the tires' dynamic load and
 //! the actuators' mean power beside the passive machine's.
+//!
+//! The scenario (machine, road, run, checks) is built in Rust and validated first through the
+//! library's entry point (`ridecheck_validate::entry::run`): the passive machine's twin against its
+//! linear model on this road, as `validate` would run a scenario file. Its placed road is the one
+//! the closed loops then drive over.
 
 use std::path::Path;
 
-use ridecheck_machine::{ActuatorChannel, Controller, InitialState, Machine, Passive, Sensed, TerrainSpec, Trace};
+use ridecheck_machine::{
+    ActuatorChannel, Controller, Focus, InitialState, Machine, Passive, Quantity, RandomRoad, RoadClass, Sensed,
+    TerrainSpec, Trace,
+};
 use ridecheck_twin::{TireModel, TwinConfig};
+use ridecheck_validate::entry::{self, Assumptions, Request, Scenarios};
+use ridecheck_validate::scenario::ScenarioBuilder;
 
 /// The hybrid law (module docs).
 struct Hybrid {
@@ -54,13 +64,49 @@ fn summary(trace: &Trace, force_n: &[[f64; 4]], rate_m_s: &[[f64; 4]], i0: usize
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let machine = Machine::load(&root.join("validation/machines/mmt45-axle-suspension.toml")).expect("machine file");
-    let road =
-        "kind = \"iso8608\"\nclass = \"C\"\nn_max_cycles_m = 8.0\nlength_m = 2000.0\nseed = 1\ntracks = \"isotropic\"";
-    let mut table = ridecheck_machine::toml_table::parse(Path::new("(example road)"), road).expect("a table");
-    let spec = TerrainSpec::from_table(&mut table).expect("a class C road");
+    let machine_file = root.join("validation/machines/mmt45-axle-suspension.toml");
+    let machine = Machine::load(&machine_file).expect("machine file");
     let (duration_s, dt_s, control_dt_s) = (20.0, 1e-3, 1e-3);
-    let terrain = spec.resolve_run(&machine, duration_s).expect("the road");
+    // An ISO 8608 class C road, 2 km, its band cut at 8 cycles/m (the default seed and tracks).
+    let road = RandomRoad {
+        band_cycles_m: (RandomRoad::of_class(RoadClass::C).band_cycles_m.0, 8.0),
+        length_m: Some(2000.0),
+        ..RandomRoad::of_class(RoadClass::C)
+    };
+    let scenario = ScenarioBuilder::new("user-controller-road", machine.clone())
+        .machine_file(&machine_file)
+        .describe(
+            "axle suspension, passive, on a class C road at 20 km/h",
+            "ISO 8608; eq. (6)",
+        )
+        .road(TerrainSpec::Random(road))
+        .duration_s(duration_s)
+        .dt_s(dt_s)
+        .output_dt_s(4.0 * dt_s)
+        .focus(Focus::Accel)
+        .outputs([Quantity::RmsAccel])
+        .relative(
+            Quantity::MaxErrorOverPeak,
+            0.02,
+            "as axle-road-class-c.toml: both models over the same sampled road",
+        )
+        .relative(Quantity::NrmsError, 0.05, "as axle-road-class-c.toml")
+        .build()
+        .expect("a scenario the loader's rules accept");
+    let terrain = scenario.cases[0].terrain.clone();
+    let out_dir = std::env::temp_dir().join(format!("ridecheck-user-controller-{}", std::process::id()));
+    let request = Request {
+        assumptions: Assumptions::Skip,
+        out_dir: out_dir.clone(),
+        record: false,
+        ..Request::new(Scenarios::Built(vec![scenario]))
+    };
+    let finished = entry::run(&request, &|_, _, _| {}, &|note| eprintln!("{note}")).expect("the validation runs");
+    let _ = std::fs::remove_dir_all(&out_dir);
+    println!(
+        "passive twin against the linear model: {}\n",
+        finished.outcome.verdict(false)
+    );
     let config = TwinConfig {
         dt_s,
         sample_every: 4,

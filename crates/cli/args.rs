@@ -2,11 +2,10 @@
 
 use std::path::PathBuf;
 
+use anyhow::bail;
 use clap::{Parser, Subcommand};
-use ridecheck_validate::run::{Limits, TwinPerturbation};
-
-/// The scenarios folder when `--scenarios` is not given, relative to the working directory.
-pub const DEFAULT_SCENARIOS_DIR: &str = "validation/scenarios";
+use ridecheck_validate::entry::{Assumptions, DEFAULT_SCENARIOS_DIR, Request, Scenarios};
+use ridecheck_validate::run::{Limits, RunOptions, TwinPerturbation};
 
 /// Validate the paper's analytic 3-DOF wheel-loader model against its rapier twin.
 ///
@@ -141,19 +140,72 @@ pub struct Options {
     pub max_memory_mb: Option<f64>,
 }
 
+impl Args {
+    /// The request of the command line, its options checked; the budget limits are left at their
+    /// defaults ([`Options::limits`], read only for a run: `--list` runs nothing).
+    pub fn request(&self) -> anyhow::Result<Request> {
+        let o = &self.options;
+        if let Some(dt) = o.dt
+            && !(dt.is_finite() && dt > 0.0)
+        {
+            bail!("--dt: must be a finite number > 0, found {dt}");
+        }
+        if o.jobs == Some(0) {
+            bail!("--jobs: must be >= 1");
+        }
+        let twin_perturbation = o.twin_perturbation()?;
+        let assumptions_only = matches!(self.command, Some(Command::Assumptions));
+        if assumptions_only && o.no_assumptions {
+            bail!("`validate assumptions` and --no-assumptions contradict each other");
+        }
+        // `--list` and `validate assumptions` read the whole folder, as `--all` does.
+        let scenarios = if self.all || self.list || self.command.is_some() {
+            Scenarios::Folder(o.scenarios_dir.clone())
+        } else {
+            Scenarios::Named {
+                dir: o.scenarios_dir.clone(),
+                names: self.scenarios.clone(),
+            }
+        };
+        let assumptions = match (&o.assumptions, o.no_assumptions) {
+            (_, true) => Assumptions::Skip,
+            (Some(p), false) => Assumptions::File(p.clone()),
+            (None, false) => Assumptions::Beside,
+        };
+        Ok(Request {
+            scenarios,
+            machine: o.machine.clone(),
+            assumptions,
+            strict: o.strict_assumptions,
+            assumptions_only,
+            out_dir: o.out.clone(),
+            json: o.json.clone(),
+            record: !o.no_record,
+            options: RunOptions {
+                dt_s: o.dt,
+                compensate_damping: !o.uncompensated,
+                workers: o.jobs.unwrap_or(RunOptions::default().workers),
+                assumptions: None,
+                limits: Limits::default(),
+                twin_perturbation,
+            },
+        })
+    }
+}
+
 impl Options {
     /// The budget limits of `--max-steps` and `--max-memory-mb` (the defaults where not given).
     pub fn limits(&self) -> anyhow::Result<Limits> {
         let mut limits = Limits::default();
         if let Some(n) = self.max_steps {
             if !(n.is_finite() && n >= 1.0) {
-                anyhow::bail!("--max-steps: must be a finite number >= 1, found {n}");
+                bail!("--max-steps: must be a finite number >= 1, found {n}");
             }
             limits.max_steps = n.min(u64::MAX as f64) as u64;
         }
         if let Some(mb) = self.max_memory_mb {
             if !(mb.is_finite() && mb > 0.0) {
-                anyhow::bail!("--max-memory-mb: must be a finite number > 0, found {mb}");
+                bail!("--max-memory-mb: must be a finite number > 0, found {mb}");
             }
             limits.max_memory_bytes = (mb * 1e6).min(u64::MAX as f64) as u64;
         }
@@ -166,7 +218,7 @@ impl Options {
             match v {
                 None => Ok(1.0),
                 Some(f) if f.is_finite() && f > 0.0 => Ok(f),
-                Some(f) => anyhow::bail!("--{name}: must be a finite number > 0, found {f}"),
+                Some(f) => bail!("--{name}: must be a finite number > 0, found {f}"),
             }
         };
         Ok(TwinPerturbation {

@@ -14,7 +14,7 @@ pub const MAX_RELATIVE_TOLERANCE: f64 = 1.0;
 
 /// Whether `q` is an error already (the check uses its value as the error, whatever `error`
 /// says): each is a relative measure, 1 for a twin or an estimate of nothing.
-fn is_error_metric(q: Quantity) -> bool {
+pub(super) fn is_error_metric(q: Quantity) -> bool {
     matches!(
         q,
         Quantity::MaxErrorOverPeak

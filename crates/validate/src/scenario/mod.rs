@@ -66,6 +66,7 @@
 //! Every output step obeys `output_dt_s <= duration_s / 10`, the default one
 //! ([`DEFAULT_OUTPUT_DT_S`]) as well as one written in the file: ten samples at least.
 
+mod build;
 mod cases;
 mod checks;
 pub mod coverage;
@@ -73,6 +74,7 @@ mod outputs;
 mod pipeline;
 mod readings;
 mod sweep;
+pub use build::ScenarioBuilder;
 pub use sweep::MAX_SWEEP_POINTS;
 #[cfg(test)]
 mod tests;
