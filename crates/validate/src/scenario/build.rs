@@ -255,3 +255,74 @@ fn check_rule(t: &toml_table::TomlTable, c: &CheckSpec) -> Result<(), LoadError>
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The repository's file of `name`.
+    fn repo_file(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../validation")
+            .join(name)
+    }
+
+    #[test]
+    fn a_built_scenario_runs_what_its_file_runs() {
+        let file = super::super::load(&repo_file("scenarios/free-damped.toml"), None).expect("the file loads");
+        let mut machine = Machine::load(&file.machine_file).expect("its machine file");
+        machine.set_key("c_n_s_m", 800.0).expect("a damping");
+        let built = ScenarioBuilder::new("free-damped", machine)
+            .initial(InitialState {
+                qd: [0.1; 3],
+                ..InitialState::REST
+            })
+            .duration_s(2.0)
+            .outputs(file.outputs.iter().copied())
+            .build()
+            .expect("a scenario the loader's rules accept");
+        assert_eq!(built.outputs, file.outputs);
+        assert_eq!(built.output_dt_s, file.output_dt_s);
+        assert_eq!(built.cases.len(), 1);
+        let (b, f) = (&built.cases[0], &file.cases[0]);
+        assert_eq!(
+            (&b.machine, &b.terrain, &b.initial, b.duration_s, b.twin),
+            (&f.machine, &f.terrain, &f.initial, f.duration_s, f.twin)
+        );
+    }
+
+    #[test]
+    fn a_built_scenario_is_held_to_the_rules_of_a_file() {
+        let free = || {
+            ScenarioBuilder::new("free", Machine::paper_mmt45())
+                .initial(InitialState {
+                    qd: [0.1; 3],
+                    ..InitialState::REST
+                })
+                .duration_s(1.0)
+        };
+        let refused = |b: ScenarioBuilder, key: &str| {
+            let e = b.build().expect_err("refused");
+            assert_eq!(e.key(), Some(key), "{e}");
+            assert!(e.to_string().contains("free (built in Rust)"), "{e}");
+        };
+        free()
+            .relative(Quantity::PeakZ, 2e-4, "why")
+            .build()
+            .expect("a valid scenario");
+        refused(free(), "outputs");
+        refused(free().relative(Quantity::PeakZ, 1.0, "why"), "check.tolerance");
+        refused(free().relative(Quantity::PeakZ, 2e-4, " "), "check.why");
+        refused(
+            free().relative(Quantity::PeakZ, 2e-4, "why").output_dt_s(0.2),
+            "output_dt_s",
+        );
+        refused(
+            free()
+                .relative(Quantity::PeakZ, 2e-4, "why")
+                .initial(InitialState::REST),
+            "initial",
+        );
+        refused(free().relative(Quantity::PeakTravel, 0.1, "why"), "outputs");
+    }
+}
