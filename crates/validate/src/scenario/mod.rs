@@ -63,6 +63,9 @@
 //! it into the runs ([`Case`]); [`coverage`] refuses runs that would measure nothing (no sample
 //! after the road input begins, a free run from rest).
 //!
+//! A scenario built in Rust ([`ScenarioBuilder`], `build`) goes through the same stages that check
+//! the runs (`cases`, `outputs`, [`coverage`]), without a file.
+//!
 //! Every output step obeys `output_dt_s <= duration_s / 10`, the default one
 //! ([`DEFAULT_OUTPUT_DT_S`]) as well as one written in the file: ten samples at least.
 
