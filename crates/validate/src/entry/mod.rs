@@ -63,7 +63,7 @@ pub enum Assumptions {
     /// the built-in thresholds (refused with [`Request::strict`]).
     Beside,
     /// Thresholds given in Rust.
-    Given(Thresholds),
+    Given(Arc<Thresholds>),
 }
 
 /// Everything a validation run is asked to do.
@@ -309,7 +309,7 @@ pub fn run(request: &Request, progress: Progress, note: &dyn Fn(&str)) -> Result
     }
 
     let options = RunOptions {
-        assumptions: thresholds.as_ref().map(|t| Arc::new(t.thresholds.clone())),
+        assumptions: thresholds.as_ref().map(|t| Arc::clone(&t.thresholds)),
         ..request.options.clone()
     };
     let outcome = Outcome::run(scenarios, machine, &options, progress)?;

@@ -3,6 +3,7 @@
 //! thresholds file found beside them.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use ridecheck_assumptions::{BUILT_IN_THRESHOLDS, Thresholds};
 use ridecheck_machine::Machine;
@@ -150,7 +151,7 @@ impl std::fmt::Display for MissingFolder {
 #[derive(Debug, Clone)]
 pub struct FoundThresholds {
     /// The thresholds.
-    pub thresholds: Thresholds,
+    pub thresholds: Arc<Thresholds>,
     /// The file read (an input of the run), `None` for thresholds given in Rust or built in.
     pub file: Option<PathBuf>,
     /// Where they came from, in words (for the report).
@@ -169,10 +170,22 @@ pub(super) fn thresholds(
     files: &[PathBuf],
     dir: Option<&Path>,
 ) -> Result<Option<FoundThresholds>, EntryError> {
-    let found = |thresholds, file, said| Ok(Some(FoundThresholds { thresholds, file, said }));
+    let found = |thresholds: Thresholds, file, said| {
+        Ok(Some(FoundThresholds {
+            thresholds: Arc::new(thresholds),
+            file,
+            said,
+        }))
+    };
     match assumptions {
         Assumptions::Skip => return Ok(None),
-        Assumptions::Given(t) => return found(t.clone(), None, "given by the caller".to_string()),
+        Assumptions::Given(t) => {
+            return Ok(Some(FoundThresholds {
+                thresholds: Arc::clone(t),
+                file: None,
+                said: "given by the caller".to_string(),
+            }));
+        }
         Assumptions::File(p) => {
             return found(
                 Thresholds::load(p)?,
