@@ -63,9 +63,13 @@
 //! it into the runs ([`Case`]); [`coverage`] refuses runs that would measure nothing (no sample
 //! after the road input begins, a free run from rest).
 //!
+//! A scenario built in Rust ([`ScenarioBuilder`], `build`) goes through the same stages that check
+//! the runs (`cases`, `outputs`, [`coverage`]), without a file.
+//!
 //! Every output step obeys `output_dt_s <= duration_s / 10`, the default one
 //! ([`DEFAULT_OUTPUT_DT_S`]) as well as one written in the file: ten samples at least.
 
+mod build;
 mod cases;
 mod checks;
 pub mod coverage;
@@ -73,6 +77,7 @@ mod load;
 mod outputs;
 mod readings;
 mod sweep;
+pub use build::ScenarioBuilder;
 pub use sweep::MAX_SWEEP_POINTS;
 #[cfg(test)]
 mod tests;
