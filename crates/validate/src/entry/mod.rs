@@ -12,7 +12,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use ridecheck_assumptions::Thresholds;
-use ridecheck_machine::{LoadError, Machine, WriteError, write_atomic};
+use ridecheck_files::{WriteError, write_atomic};
+use ridecheck_machine::{LoadError, Machine};
 use ridecheck_record::{RecordError, RecordOptions, write_recording};
 
 use crate::output_files::{self, JsonSink, OutputError, OutputPlan};

@@ -5,7 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use ridecheck_machine::toml_table;
-use ridecheck_machine::{Focus, InitialState, LoadError, Machine, Quantity, TerrainSpec};
+use ridecheck_machine::{InitialState, LoadError, Machine, TerrainSpec};
+use ridecheck_record::{Focus, Quantity};
 
 use super::checks::{MAX_RELATIVE_TOLERANCE, is_error_metric};
 use super::{
