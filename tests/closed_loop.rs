@@ -13,7 +13,7 @@ use ridecheck_machine::{
     SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
 };
 use ridecheck_model::{
-    ModelError, SevenDofState, Variant, seven_dof_closed_loop_response, seven_dof_response,
+    ModelError, WheeledState, Variant, seven_dof_closed_loop_response, seven_dof_response,
     try_closed_loop_response_every, try_response_every,
 };
 use ridecheck_twin::{
@@ -76,7 +76,7 @@ fn closed_loops_from(
         terrain,
         controller().as_mut(),
         CONTROL_DT_S,
-        SevenDofState {
+        WheeledState {
             q: initial.q,
             qd: initial.qd,
         },
@@ -125,7 +125,7 @@ fn the_passive_controller_is_the_passive_run_to_the_bit() {
         m.suspension.as_ref().unwrap(),
         &terrain,
         None,
-        SevenDofState {
+        WheeledState {
             q: [0.0; 7],
             qd: [0.0; 7],
         },
@@ -287,7 +287,7 @@ fn a_control_rate_above_the_step_rate_is_refused_by_both_models() {
         &Terrain::Flat,
         &mut Passive,
         1.5e-4,
-        SevenDofState {
+        WheeledState {
             q: [0.0; 7],
             qd: [0.0; 7],
         },

@@ -10,7 +10,7 @@
 //! rotation and so no geometric part (`suspension_joint_converges_with_compensation`).
 
 use ridecheck_machine::{Machine, SevenDofTrace, Terrain, TerrainSpec, Track};
-use ridecheck_model::{SevenDofState, seven_dof_response};
+use ridecheck_model::{WheeledState, seven_dof_response};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof};
 
 use crate::util::root;
@@ -100,7 +100,7 @@ fn runs(
         m.suspension.as_ref().expect("a suspension"),
         terrain,
         actuator,
-        SevenDofState {
+        WheeledState {
             q: initial.q,
             qd: initial.qd,
         },

@@ -7,7 +7,7 @@
 //! would go below it (c = 0). `value <= threshold` is the verdict.
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{Matrices, SevenDofMatrices, Variant, modes, seven_dof_undamped_modes};
+use ridecheck_model::{Matrices, WheeledMatrices, Variant, modes, wheeled_undamped_modes};
 use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m, suspension_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};
@@ -34,7 +34,7 @@ pub(crate) fn numerics(scenario: &str, m: &Machine, config: &TwinConfig, th: &Th
     };
     let p_max = match &m.suspension {
         Some(s) => {
-            let (body, hop) = seven_dof_undamped_modes(&SevenDofMatrices::new(m, s));
+            let (body, hop) = wheeled_undamped_modes(&WheeledMatrices::new(m, s));
             body.iter().chain(&hop).map(|md| md.p_rad_s).fold(0.0, f64::max)
         }
         None => modes(&Matrices::new(m, Variant::Derived))

@@ -24,8 +24,8 @@ use std::time::Instant;
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Trace, WheelSample};
 use ridecheck_model::{
-    RoadInputs, SevenDofDampedMode, SevenDofLabel, SevenDofMatrices, SevenDofMode, SevenDofState, SevenDofStepper,
-    SevenDofTrace, Variant, seven_dof_modes, try_response_with_inputs_every,
+    RoadInputs, WheeledDampedMode, ModeLabel, WheeledMatrices, WheeledMode, WheeledState, WheeledStepper,
+    SevenDofTrace, Variant, wheeled_modes, try_response_with_inputs_every,
 };
 
 /// Timed runs per case; the median is reported.
@@ -51,14 +51,14 @@ fn median_ms(mut f: impl FnMut() -> f64) -> (f64, f64) {
     (times[RUNS / 2], times[0])
 }
 
-fn label(l: SevenDofLabel) -> String {
+fn label(l: ModeLabel) -> String {
     match l {
-        SevenDofLabel::Body(c) => format!("body {}", c.name()),
-        SevenDofLabel::Hop(p) => format!("hop {}", p.name()),
+        ModeLabel::Body(c) => format!("body {}", c.name()),
+        ModeLabel::Hop(p) => format!("hop {}", p.name()),
     }
 }
 
-fn row(u: &SevenDofMode, d: &SevenDofDampedMode) {
+fn row(u: &WheeledMode, d: &WheeledDampedMode) {
     let shape: Vec<String> = u.shape.iter().map(|x| format!("{x:+.2e}")).collect();
     println!(
         "  {:<12} {:7.3} Hz  {:7.3} Hz  zeta {:.3}  body KE {:.3}  phi = [{}]",
@@ -83,8 +83,8 @@ fn main() {
         front: axle,
         rear: axle,
     };
-    let matrices = SevenDofMatrices::new(&machine, &suspension);
-    let modes = seven_dof_modes(&matrices).expect("the test suspension oscillates");
+    let matrices = WheeledMatrices::new(&machine, &suspension);
+    let modes = wheeled_modes(&matrices).expect("the test suspension oscillates");
     println!(
         "7-DOF modes of {} (m_u 150 kg, k_s 1.5e5 N/m, c_s 8e3 N s/m):",
         machine.name
@@ -112,14 +112,14 @@ fn main() {
     let steps = SAMPLES - 1;
     println!("\n{SAMPLES} samples at {DT_S} s, {RUNS} runs: median (fastest) ms; goal < {GOAL_MS} ms");
     let (median, fastest) = median_ms(|| {
-        SevenDofStepper::try_new(&machine, &matrices, DT_S)
+        WheeledStepper::try_new(&machine, &matrices, DT_S)
             .expect("the step's exponential is in range")
             .dt_s
     });
     println!("  discretization (26x26 exp)  {median:8.3} ({fastest:8.3}) ms");
-    let stepper = SevenDofStepper::try_new(&machine, &matrices, DT_S).expect("in range");
+    let stepper = WheeledStepper::try_new(&machine, &matrices, DT_S).expect("in range");
     let (median, fastest) = median_ms(|| {
-        let trace = stepper.run(&road, None, SevenDofState::REST, steps);
+        let trace = stepper.run(&road, None, WheeledState::REST, steps);
         trace.q[steps][0]
     });
     let verdict = |m: f64| if m < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
@@ -130,7 +130,7 @@ fn main() {
     );
     let mut trace = SevenDofTrace::default();
     let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &road, None, SevenDofState::REST, steps);
+        stepper.run_into(&mut trace, &road, None, WheeledState::REST, steps);
         trace.q[steps][0]
     });
     println!(
@@ -142,7 +142,7 @@ fn main() {
     let table: Vec<RoadInputs> = (0..SAMPLES).map(|n| road(n as f64 * DT_S)).collect();
     let precomputed = |t: f64| table[(t / DT_S).round() as usize];
     let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &precomputed, None, SevenDofState::REST, steps);
+        stepper.run_into(&mut trace, &precomputed, None, WheeledState::REST, steps);
         trace.q[steps][0]
     });
     println!(
@@ -167,7 +167,7 @@ fn main() {
     });
     println!("  fresh trace memory alone    {median:8.3} ({fastest:8.3}) ms  (allocate, fill, drop)");
     let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &road, Some(&actuator), SevenDofState::REST, steps);
+        stepper.run_into(&mut trace, &road, Some(&actuator), WheeledState::REST, steps);
         trace.q[steps][0]
     });
     println!(
@@ -202,7 +202,7 @@ fn main() {
     }
     let mut general = Trace::default();
     let (median, fastest) = median_ms(|| {
-        stepper.run_trace_into(&mut general, &suspended, &road, None, SevenDofState::REST, steps, 1);
+        stepper.run_trace_into(&mut general, &suspended, &road, None, WheeledState::REST, steps, 1);
         general.q[steps][0]
     });
     println!(
@@ -233,6 +233,6 @@ fn main() {
         trace.q[steps][0]
     });
     println!("  fresh general Trace memory  {median:8.3} ({fastest:8.3}) ms  (allocate, fill, drop)");
-    let (median, fastest) = median_ms(|| seven_dof_modes(&matrices).expect("oscillates").body[0].p_rad_s);
+    let (median, fastest) = median_ms(|| wheeled_modes(&matrices).expect("oscillates").body[0].p_rad_s);
     println!("  modes (undamped + damped)   {median:8.3} ({fastest:8.3}) ms");
 }

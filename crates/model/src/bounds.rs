@@ -12,7 +12,7 @@
 use nalgebra::{Matrix3, SMatrix};
 use ridecheck_machine::show;
 
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
 
 /// Largest magnitude of an entry of M^-1 K (s^-2), M^-1 C (s^-1), M^-1 Kr and M^-1 Cr. The eigen
 /// solvers of the modes (the symmetric one of eq. 8, the Schur form of the 6x6 state matrix and the
@@ -73,7 +73,7 @@ pub enum ModelError {
     #[error(
         "the printed matrices of eq. (7) are the paper's 3-DOF system: a machine with an axle suspension (7-DOF) has no printed variant"
     )]
-    PrintedSevenDof,
+    PrintedWheeled,
     /// A run's setting is impossible (e.g. a control period that is not a whole number of steps).
     #[error("key `{key}`: {reason}")]
     Invalid {
@@ -161,7 +161,7 @@ pub fn check_exponential<const N: usize>(argument: &SMatrix<f64, N, N>, dt_s: f6
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::matrices::Variant;
+    use crate::plant::Variant;
     use ridecheck_machine::Machine;
 
     #[test]

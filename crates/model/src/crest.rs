@@ -10,9 +10,8 @@
 use ridecheck_machine::{Coord, Crest, InitialState, Machine, Side, Trace, Wheel, parabola_vertex};
 
 use crate::bounds::ModelError;
-use crate::matrices::{Matrices, Variant};
-use crate::response::{ExactStepper, RoadInputs};
-use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
+use crate::plant::{Plant, Variant};
+use crate::response::{RoadInputs, Stepper};
 
 /// Dense steps per output step around a candidate crest. On the dense grid h' = h / 10 (0.1 ms for
 /// the 1 ms output) the parabola through the three samples around the extreme is off the crest by
@@ -57,17 +56,9 @@ impl Signal {
 #[derive(Debug, Clone)]
 pub struct CrestFinder {
     machine: Machine,
-    dense: Dense,
-}
-
-/// The dense stepper of the machine's own model (as [`crate::try_response_every`] chooses it).
-#[derive(Debug, Clone)]
-enum Dense {
-    /// The paper's 3-DOF model.
-    Three(Box<ExactStepper>),
-    /// The 7-DOF model of a machine with an axle suspension, restarted from a sample's body state
-    /// and its wheels ([`Trace::wheels`]).
-    Seven(Box<SevenDofStepper>),
+    /// The dense stepper of the machine's own plant (as [`crate::try_response_every`] chooses it);
+    /// with wheel coordinates restarted from a sample's body state and its wheels ([`Trace::wheels`]).
+    dense: Stepper,
 }
 
 impl CrestFinder {
@@ -82,27 +73,11 @@ impl CrestFinder {
     }
 
     /// [`CrestFinder::new`], with an error where the dense stepper cannot be built (the checks of
-    /// [`ExactStepper::try_new`] or [`SevenDofStepper::try_new`]; [`ModelError::PrintedSevenDof`]
+    /// [`ExactStepper::try_new`] or [`WheeledStepper::try_new`]; [`ModelError::PrintedWheeled`]
     /// for the printed variant on a machine with an axle suspension).
     pub fn try_new(machine: &Machine, variant: Variant, sample_dt_s: f64) -> Result<CrestFinder, ModelError> {
         let dense_dt_s = sample_dt_s / DENSE_SUBDIVISIONS as f64;
-        let dense = match &machine.suspension {
-            None => Dense::Three(Box::new(ExactStepper::try_new(
-                machine,
-                &Matrices::new(machine, variant),
-                dense_dt_s,
-            )?)),
-            Some(suspension) => {
-                if variant != Variant::Derived {
-                    return Err(ModelError::PrintedSevenDof);
-                }
-                Dense::Seven(Box::new(SevenDofStepper::try_new(
-                    machine,
-                    &SevenDofMatrices::new(machine, suspension),
-                    dense_dt_s,
-                )?))
-            }
-        };
+        let dense = Stepper::try_new(machine, &Plant::new(machine, variant)?, dense_dt_s)?;
         Ok(CrestFinder {
             machine: machine.clone(),
             dense,
@@ -184,30 +159,23 @@ impl CrestFinder {
         let first = i.saturating_sub(1);
         let last = (i + 1).min(trace.len() - 1);
         let t0 = trace.t_s[first];
-        let start = InitialState {
+        let mut start = InitialState {
             q: trace.q[first],
             qd: trace.qd[first],
             ..InitialState::REST
         };
-        let h = match &self.dense {
-            Dense::Three(stepper) => stepper.dt_s,
-            Dense::Seven(stepper) => stepper.dt_s,
-        };
+        if let Stepper::Wheeled(_) = &self.dense {
+            let wheel = trace
+                .wheels
+                .get(first)
+                .expect("a trace of a machine with an axle suspension has its wheels");
+            start.wheel_q_m = wheel.z_m;
+            start.wheel_qd_m_s = wheel.zd_m_s;
+        }
+        let h = self.dense.dt_s();
         let steps = (((trace.t_s[last] - t0) / h).round() as usize).max(1);
         let shifted = |t: f64| inputs(t0 + t);
-        let dense = match &self.dense {
-            Dense::Three(stepper) => stepper.run(&self.machine, &shifted, start, steps),
-            Dense::Seven(stepper) => {
-                let wheel = trace
-                    .wheels
-                    .get(first)
-                    .expect("a trace of a machine with an axle suspension has its wheels");
-                let mut state = SevenDofState::from_body(start);
-                state.q[3..].copy_from_slice(&wheel.z_m);
-                state.qd[3..].copy_from_slice(&wheel.zd_m_s);
-                stepper.run_trace_every(&self.machine, &shifted, None, state, steps, 1)
-            }
-        };
+        let dense = self.dense.run_every(&self.machine, &shifted, start, steps, 1);
         let y = |j: usize| s * signal(&dense, j);
         let (mut j_best, mut y_best) = (0, y(0));
         for j in 1..=steps {

@@ -43,18 +43,18 @@
 //!   [`wheelbase_notches`], the output PSDs S_y = H S_in H^* of a [`RoadSpectrum`] (Gd(n) and the
 //!   coherence of the tracks, S(f) = Gd(f/v)/v) and their RMS over a band on a grid clustered at the
 //!   damped peaks ([`SpectralModel::band_rms`]).
-//! - The full-vehicle 7-DOF model of a machine with an axle suspension: [`SevenDofMatrices`] (the
+//! - The full-vehicle 7-DOF model of a machine with an axle suspension: [`WheeledMatrices`] (the
 //!   body of eq. 2-5 on four unsprung masses, each on a suspension spring and damper, the tire
-//!   between wheel and road; road and actuator input matrices), [`seven_dof_modes`] (three body and
-//!   four wheel-hop modes, undamped and damped), [`SevenDofStepper`] (exact response to
+//!   between wheel and road; road and actuator input matrices), [`wheeled_modes`] (three body and
+//!   four wheel-hop modes, undamped and damped), [`WheeledStepper`] (exact response to
 //!   piecewise-linear roads and held actuator forces, as a [`SevenDofTrace`]) and
-//!   [`seven_dof_frequency_response`]. It reduces to the derived 3-DOF model as k_s -> infinity and
+//!   [`wheeled_frequency_response`]. It reduces to the derived 3-DOF model as k_s -> infinity and
 //!   m_u -> 0 ([`rigid_limit`]). The ordinary API gives it whenever `machine.suspension` is set:
 //!   [`try_response_every`] and [`response`] (the exact 7-DOF response as a [`Trace`] with its
 //!   `wheels`; the wheels start from `InitialState::wheel_q_m`, `wheel_qd_m_s`; no printed variant,
-//!   [`ModelError::PrintedSevenDof`]), [`try_machine_modes`] (the body modes as [`Modes`],
-//!   [`Modes::from_seven_dof`], and every 7-DOF mode) and [`SpectralModel::new`]
-//!   ([`seven_dof_wheel_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the
+//!   [`ModelError::PrintedWheeled`]), [`try_machine_modes`] (the body modes as [`Modes`],
+//!   [`Modes::from_wheeled`], and every 7-DOF mode) and [`SpectralModel::new`]
+//!   ([`wheeled_transfer`], the wheel-hop poles in the grids); [`CrestFinder`] re-runs the
 //!   7-DOF model between samples, and [`check_machine_step`] checks the step the response will take.
 //! - [`try_closed_loop_response_every`]: the closed loop on either machine, a
 //!   [`ridecheck_machine::Controller`] on the model's own state every control period, its forces
@@ -107,57 +107,48 @@
 #![deny(missing_docs)]
 
 mod bounds;
-mod closed_loop;
+pub mod control;
 mod crest;
-mod frequency;
-mod lqr;
-mod matrices;
-mod modes;
-mod pairing;
-mod response;
-mod riccati;
-mod section4;
-mod seven_dof;
-mod spectral;
+pub mod frequency;
+mod load_coefficient;
+pub mod modes;
+pub mod plant;
+pub mod response;
+pub mod spectral;
 
 pub use bounds::{MAX_EXPONENTIAL_NORM_1, MAX_RATE_MATRIX_ENTRY, ModelError, check_exponential, check_matrices};
-pub use closed_loop::try_closed_loop_response_every;
-pub use crest::{CrestFinder, DENSE_SUBDIVISIONS, Signal};
-pub use frequency::{SteadyState, frequency_response, steady_state, try_frequency_response};
-pub use lqr::{
+pub use control::{
     DEFAULT_ROAD_CUTOFF_CYCLES_M, LoopMode, Lqr, LqrDesign, LqrError, LqrWeights, REFERENCE_WEIGHTS, design_lqr,
 };
-pub use matrices::{
-    Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix,
-};
-pub use modes::{
-    DampedMode, MachineModes, ModalRow, Mode, Modes, damped_modes, modal_table, modes, state_matrix, try_machine_modes,
-    try_modes, undamped_modes,
-};
-pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
-pub use response::{
-    ExactStepper, RoadInputs, check_machine_step, check_step, output_steps, response, response_with_inputs,
-    road_inputs, try_response_every, try_response_with_inputs_every,
-};
-pub use riccati::{
+pub use control::{
     Care, MAX_RELATIVE_RESIDUAL, MAX_SIGN_ITERATIONS, MIN_R_CONDITION, RiccatiError, SIGN_TOLERANCE, solve_care,
 };
-pub use section4::{
+pub use crest::{CrestFinder, DENSE_SUBDIVISIONS, Signal};
+pub use frequency::{SteadyState, WheeledFrf, frequency_response, steady_state, try_frequency_response, wheeled_frequency_response};
+pub use load_coefficient::{
     Amplitude, DampingReading, FIG3_CENTRE_K_N_M, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, Regime,
     RoadReading, SECTION4_AMPLITUDE_M, SECTION4_OMEGA_RAD_S, START_RUN_DT_S, START_RUN_S, START_RUN_SAMPLE_S,
     Section4Response, damping_readings, section4_readings, section4_response,
 };
-pub use seven_dof::{
-    ActuatorInputs, HopPattern, Matrix7, Matrix7x4, Matrix14, SEVEN_DOF, SevenDofDampedMode, SevenDofFrf,
-    SevenDofLabel, SevenDofMatrices, SevenDofMode, SevenDofModes, SevenDofState, SevenDofStepper, SevenDofTrace,
-    Vector7, WHEEL_OFFSET, rigid_limit, seven_dof_closed_loop_response, seven_dof_damped_modes,
-    seven_dof_frequency_response, seven_dof_modes, seven_dof_response, seven_dof_state_matrix,
-    seven_dof_undamped_modes,
+pub use modes::{
+    DampedMode, HopPattern, MachineModes, Matrix14, ModalRow, Mode, ModeLabel, Modes, WheeledDampedMode, WheeledMode,
+    WheeledModes, assign_labels, damped_modes, energy_shares, modal_table, modes, nearest_pulsation, state_matrix,
+    try_machine_modes, try_modes, undamped_modes, wheeled_damped_modes, wheeled_modes, wheeled_state_matrix,
+    wheeled_undamped_modes,
+};
+pub use plant::{
+    Departure, Matrices, Matrix7, Matrix7x4, Plant, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, Vector7, WHEEL_OFFSET,
+    WHEELED_DOF, WheeledMatrices, printed_eq7_departures, rigid_limit, wheel_matrix,
+};
+pub use response::{
+    ActuatorInputs, ExactStepper, RoadInputs, Stepper, WheeledState, WheeledStepper, check_machine_step, check_step,
+    output_steps, response, response_with_inputs, road_inputs, try_closed_loop_response_every, try_response_every,
+    try_response_with_inputs_every,
 };
 pub use spectral::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputMatrix,
     OutputPsd, POLE_CELL_FRACTION, PowerLawRoad, RoadSpectrum, SeatAxis, SpectralError, SpectralModel, TrackTransfer,
-    WheelTransfer, WheelbaseNotches, seven_dof_wheel_transfer, trapezoid_integral, wheel_transfer, wheelbase_notches,
+    WheelTransfer, WheelbaseNotches, trapezoid_integral, wheel_transfer, wheelbase_notches, wheeled_transfer,
 };
 
 #[doc(no_inline)]

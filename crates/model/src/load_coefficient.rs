@@ -19,7 +19,7 @@ use ridecheck_machine::{Coord, InitialState, Machine, Side, Trace, Wheel};
 
 use crate::crest::{CrestFinder, Signal};
 use crate::frequency::steady_state;
-use crate::matrices::{Matrices, Variant};
+use crate::plant::{Matrices, Variant};
 use crate::response::{ExactStepper, RoadInputs, output_steps};
 
 /// Section 4: the road amplitude of z_i = 0.2 sin(5,5 t), m.

@@ -7,9 +7,9 @@ use std::f64::consts::TAU;
 use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, Seat, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
-    ExactStepper, Matrices, ModelError, Modes, Output, PowerLawRoad, RoadInputs, SevenDofMatrices, SevenDofState,
+    ExactStepper, Matrices, ModelError, Modes, Output, PowerLawRoad, RoadInputs, WheeledMatrices, WheeledState,
     SpectralError, SpectralModel, Variant, check_machine_step, response_with_inputs, road_inputs,
-    seven_dof_frequency_response, seven_dof_modes, seven_dof_response, try_machine_modes, try_modes,
+    wheeled_frequency_response, wheeled_modes, seven_dof_response, try_machine_modes, try_modes,
     try_response_every, wheelbase_notches,
 };
 
@@ -68,7 +68,7 @@ fn ordinary_response_of_a_suspended_machine_is_the_seven_dof_response() {
     let initial = InitialState::PAPER_FIG2;
     let (duration, dt) = (2.0, 1e-4);
     let trace = try_response_every(&machine, Variant::Derived, &bump(), initial, duration, dt, 1).unwrap();
-    let state = SevenDofState::from_body(initial);
+    let state = WheeledState::from_body(initial);
     assert_eq!(state.q, [0.0; 7]);
     assert_eq!(state.qd, [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0]);
     let seven = seven_dof_response(&machine, &suspension, &bump(), None, state, duration, dt).unwrap();
@@ -121,7 +121,7 @@ fn the_seven_dof_model_has_no_printed_variant() {
     let machine = suspended();
     assert_eq!(
         check_machine_step(&machine, Variant::PrintedEq7, 1e-3),
-        Err(ModelError::PrintedSevenDof)
+        Err(ModelError::PrintedWheeled)
     );
     assert_eq!(check_machine_step(&machine, Variant::Derived, 1e-3), Ok(()));
     // A step too long for the wheel hop's exponential: refused before any run.
@@ -130,10 +130,10 @@ fn the_seven_dof_model_has_no_printed_variant() {
         Err(ModelError::Exponential { .. })
     ));
     let run = try_response_every(&machine, Variant::PrintedEq7, &bump(), InitialState::REST, 0.1, 1e-3, 1);
-    assert_eq!(run, Err(ModelError::PrintedSevenDof));
+    assert_eq!(run, Err(ModelError::PrintedWheeled));
     assert_eq!(
         SpectralModel::new(&machine, Variant::PrintedEq7),
-        Err(SpectralError::from(ModelError::PrintedSevenDof))
+        Err(SpectralError::from(ModelError::PrintedWheeled))
     );
 }
 
@@ -169,11 +169,11 @@ fn machine_modes_dispatch_and_carry_the_body_modes_in_the_three_dof_type() {
     assert!(modes.seven_dof.is_none());
 
     let machine = uneven();
-    let matrices = SevenDofMatrices::new(&machine, machine.suspension.as_ref().unwrap());
-    let seven = seven_dof_modes(&matrices).unwrap();
+    let matrices = WheeledMatrices::new(&machine, machine.suspension.as_ref().unwrap());
+    let seven = wheeled_modes(&matrices).unwrap();
     let modes = try_machine_modes(&machine).unwrap();
     assert_eq!(modes.seven_dof.as_ref(), Some(&seven));
-    assert_eq!(modes.body, Modes::from_seven_dof(&seven));
+    assert_eq!(modes.body, Modes::from_wheeled(&seven));
     let md = matrices.mass_diagonal();
     for c in Coord::ALL {
         let (mode, source) = (modes.body.undamped_of(c), &seven.body[c.index()]);
@@ -220,12 +220,12 @@ const SAME_ARITHMETIC_REL_TOL: f64 = 1e-12;
 fn seven_dof_spectral_transfer_is_the_steady_state_of_the_ordinary_response() {
     let machine = uneven();
     let model = SpectralModel::new(&machine, Variant::Derived).unwrap();
-    let matrices = SevenDofMatrices::new(&machine, machine.suspension.as_ref().unwrap());
+    let matrices = WheeledMatrices::new(&machine, machine.suspension.as_ref().unwrap());
     // The body's heave, near the pitch-hop region, and at the wheel hop.
     for freq_hz in [1.5, 6.0, 20.0] {
         let omega = TAU * freq_hz;
         let h = model.wheel_transfer(omega).unwrap();
-        let frf = seven_dof_frequency_response(&matrices, omega).unwrap();
+        let frf = wheeled_frequency_response(&matrices, omega).unwrap();
         for j in 0..4 {
             for c in 0..3 {
                 assert_eq!(h.h[(c, j)], frf.q[(c, j)]);

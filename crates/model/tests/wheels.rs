@@ -7,8 +7,8 @@ use std::f64::consts::TAU;
 use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, Machine, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
-    HopPattern, RoadInputs, SevenDofLabel, SevenDofMatrices, SevenDofState, SevenDofStepper, Variant, WHEEL_OFFSET,
-    modes, rigid_limit, seven_dof_frequency_response, seven_dof_modes, seven_dof_response, seven_dof_undamped_modes,
+    HopPattern, RoadInputs, ModeLabel, WheeledMatrices, WheeledState, WheeledStepper, Variant, WHEEL_OFFSET,
+    modes, rigid_limit, wheeled_frequency_response, wheeled_modes, seven_dof_response, wheeled_undamped_modes,
 };
 
 /// A plausible test suspension: m_u 150 kg, k_s 1.5e5 N/m, c_s 8e3 N s/m per wheel.
@@ -48,8 +48,8 @@ fn uneven() -> (Machine, Suspension) {
 }
 
 /// Relative error of each body mode's undamped pulsation against the 3-DOF mode of the same label.
-fn body_errors(seven: &SevenDofMatrices, three: &ridecheck_model::Matrices) -> [f64; 3] {
-    let (body, _) = seven_dof_undamped_modes(seven);
+fn body_errors(seven: &WheeledMatrices, three: &ridecheck_model::Matrices) -> [f64; 3] {
+    let (body, _) = wheeled_undamped_modes(seven);
     let reference = modes(three);
     Coord::ALL.map(|c| {
         let p3 = reference.undamped_of(c).p_rad_s;
@@ -82,7 +82,7 @@ fn body_modes_tend_to_the_3dof_modes_like_1_over_k_s() {
                 c_s_n_s_m: 0.0,
                 travel_m: None,
             };
-            body_errors(&SevenDofMatrices::new(&machine, &both(axle)), &three)
+            body_errors(&WheeledMatrices::new(&machine, &both(axle)), &three)
         })
         .collect();
     for (k_s, e) in k_s_values.iter().zip(&errors) {
@@ -125,7 +125,7 @@ fn body_modes_tend_to_the_3dof_modes_like_m_u() {
                 c_s_n_s_m: 0.0,
                 travel_m: None,
             };
-            body_errors(&SevenDofMatrices::new(&machine, &both(axle)), &three)
+            body_errors(&WheeledMatrices::new(&machine, &both(axle)), &three)
         })
         .collect();
     for (r, e) in ratios.iter().zip(&errors) {
@@ -151,15 +151,15 @@ const SHARE_SPLIT: f64 = 0.9;
 fn test_suspension_has_three_body_and_four_hop_modes() {
     let machine = Machine::paper_mmt45();
     let axle = test_axle();
-    let m = SevenDofMatrices::new(&machine, &both(axle));
-    let modes = seven_dof_modes(&m).unwrap();
+    let m = WheeledMatrices::new(&machine, &both(axle));
+    let modes = wheeled_modes(&m).unwrap();
     for (c, mode) in Coord::ALL.iter().zip(&modes.body) {
-        assert_eq!(mode.label, SevenDofLabel::Body(*c));
+        assert_eq!(mode.label, ModeLabel::Body(*c));
         assert!(mode.body_share > SHARE_SPLIT, "{mode:?}");
         assert!(mode.shape[c.index()] > 0.0);
     }
     for (p, mode) in HopPattern::ALL.iter().zip(&modes.hop) {
-        assert_eq!(mode.label, SevenDofLabel::Hop(*p));
+        assert_eq!(mode.label, ModeLabel::Hop(*p));
         assert!(mode.body_share < 1.0 - SHARE_SPLIT, "{mode:?}");
         // The wheel part follows its pattern.
         let signs = p.signs();
@@ -200,7 +200,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         &suspension,
         &bump(Track::Both),
         None,
-        SevenDofState::REST,
+        WheeledState::REST,
         2.0,
         1e-3,
     )
@@ -226,7 +226,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         &suspension,
         &bump(Track::Left),
         None,
-        SevenDofState::REST,
+        WheeledState::REST,
         2.0,
         1e-3,
     )
@@ -239,7 +239,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         &suspension,
         &Terrain::Flat,
         None,
-        SevenDofState::REST,
+        WheeledState::REST,
         1.0,
         1e-3,
     )
@@ -271,7 +271,7 @@ const STEADY_REL_TOL: f64 = 5e-5;
 #[test]
 fn exact_response_matches_the_steady_state_of_the_frequency_response() {
     let (machine, suspension) = uneven();
-    let m = SevenDofMatrices::new(&machine, &suspension);
+    let m = WheeledMatrices::new(&machine, &suspension);
     let omega = TAU * 2.0;
     // One complex amplitude per wheel: two tracks of different phase, the rear delayed.
     let amplitude = [0.02, 0.015, 0.02, 0.015];
@@ -283,9 +283,9 @@ fn exact_response_matches_the_steady_state_of_the_frequency_response() {
         )
     };
     let dt = 1e-4;
-    let stepper = SevenDofStepper::try_new(&machine, &m, dt).unwrap();
-    let trace = stepper.run(&road, None, SevenDofState::REST, 130_000);
-    let frf = seven_dof_frequency_response(&m, omega).unwrap();
+    let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
+    let trace = stepper.run(&road, None, WheeledState::REST, 130_000);
+    let frf = wheeled_frequency_response(&m, omega).unwrap();
     let z: [Complex<f64>; 4] = std::array::from_fn(|w| Complex::from_polar(amplitude[w], phase[w]));
     let steady = |h: &dyn Fn(usize) -> Complex<f64>| (0..4).map(|j| h(j) * z[j]).sum::<Complex<f64>>();
     let body = machine.static_loads_n();
@@ -334,8 +334,8 @@ const STATIC_REL_TOL: f64 = 1e-9;
 #[test]
 fn frequency_response_at_zero_is_static() {
     let (machine, suspension) = uneven();
-    let m = SevenDofMatrices::new(&machine, &suspension);
-    let frf = seven_dof_frequency_response(&m, 0.0).unwrap();
+    let m = WheeledMatrices::new(&machine, &suspension);
+    let frf = wheeled_frequency_response(&m, 0.0).unwrap();
     let near = |a: f64, b: f64| (a - b).abs() < STATIC_REL_TOL;
     // A road raised everywhere by 1 m: body and wheels rise by 1 m, no pitch, no roll, no force.
     // A road tilted (h_w = x_w, pitch 1 rad; h_w = s_w l, roll 1 rad): the body follows rigidly.
@@ -376,9 +376,9 @@ fn frequency_response_at_zero_is_static() {
     // A constant actuator force held (zero-order hold is exact for it): the response settles on the
     // static solve.
     let u = [1000.0, -400.0, 250.0, 0.0];
-    let stepper = SevenDofStepper::try_new(&machine, &m, 1e-3).unwrap();
+    let stepper = WheeledStepper::try_new(&machine, &m, 1e-3).unwrap();
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
-    let trace = stepper.run(&flat, Some(&|_t| u), SevenDofState::REST, 20_000);
+    let trace = stepper.run(&flat, Some(&|_t| u), WheeledState::REST, 20_000);
     let expect = m.static_response([0.0; 4], u);
     let last = trace.q.last().unwrap();
     let scale = expect.iter().fold(0.0f64, |a, x| a.max(x.abs()));
@@ -438,11 +438,11 @@ fn exact_response_matches_rk4_of_the_corner_equations() {
             -300.0,
         ]
     };
-    let m = SevenDofMatrices::new(&machine, &suspension);
+    let m = WheeledMatrices::new(&machine, &suspension);
     let trace =
-        SevenDofStepper::try_new(&machine, &m, dt)
+        WheeledStepper::try_new(&machine, &m, dt)
             .unwrap()
-            .run(&road, Some(&actuator), SevenDofState::REST, steps);
+            .run(&road, Some(&actuator), WheeledState::REST, steps);
 
     // The equations of motion per corner: s_w = z + x_w th1 + s_w l th2 - z_w (suspension
     // extension), P_w = -k_s s_w - c_s s_w' + u_w (upwards on the corner, downwards on the wheel),
@@ -508,7 +508,7 @@ const ZOH_REL_TOL: f64 = 1e-6;
 #[test]
 fn held_actuator_forces_match_the_frequency_response() {
     let (machine, suspension) = uneven();
-    let m = SevenDofMatrices::new(&machine, &suspension);
+    let m = WheeledMatrices::new(&machine, &suspension);
     let omega = TAU * 3.0;
     let amplitude = [900.0, -400.0, 0.0, 650.0];
     let phase = [0.0, 0.7, 0.0, -1.3];
@@ -516,10 +516,10 @@ fn held_actuator_forces_match_the_frequency_response() {
     let dt = 1e-4;
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
     let trace =
-        SevenDofStepper::try_new(&machine, &m, dt)
+        WheeledStepper::try_new(&machine, &m, dt)
             .unwrap()
-            .run(&flat, Some(&actuator), SevenDofState::REST, 130_000);
-    let frf = seven_dof_frequency_response(&m, omega).unwrap();
+            .run(&flat, Some(&actuator), WheeledState::REST, 130_000);
+    let frf = wheeled_frequency_response(&m, omega).unwrap();
     let hold = (0.5 * omega * dt).sin() / (0.5 * omega * dt) * Complex::from_polar(1.0, -0.5 * omega * dt);
     let mut worst = 0.0f64;
     for i in 0..7 {

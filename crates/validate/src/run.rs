@@ -26,7 +26,7 @@ use std::sync::Arc;
 
 use ridecheck_assumptions::{Assumption, ScenarioError, Thresholds};
 use ridecheck_machine::Trace;
-use ridecheck_model::{ModelError, Modes, SevenDofModes};
+use ridecheck_model::{ModelError, Modes, WheeledModes};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun};
 
 use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil, pencil_eigenvalues};
@@ -167,7 +167,7 @@ pub struct CaseResult {
     pub identified: Option<Result<[IdentifiedMode; 3], IdentifyError>>,
     /// The full modes of a machine with an axle suspension (body and wheel-hop, `docs/seven-dof.md`);
     /// `modes` then holds its body modes.
-    pub seven_dof: Option<SevenDofModes>,
+    pub seven_dof: Option<WheeledModes>,
     /// The twin's wheel-hop modes identified with its body modes, in
     /// [`ridecheck_machine::HopPattern::ALL`] order (a machine with an axle suspension).
     pub identified_hop: Option<[IdentifiedMode; 4]>,
@@ -266,7 +266,7 @@ pub fn seven_dof_channels(trace: &Trace) -> Vec<Vec<f64>> {
 pub fn identify_twin_seven_dof(
     trace: &Trace,
     dt_s: f64,
-    reference: &SevenDofModes,
+    reference: &WheeledModes,
 ) -> Result<([IdentifiedMode; 3], [IdentifiedMode; 4]), IdentifyError> {
     let channels = seven_dof_channels(trace);
     let decimate = ((IDENTIFY_DT_S / dt_s).round() as usize).max(1);
@@ -386,7 +386,7 @@ mod tests {
         };
         let dt = 1e-3;
         let trace = response(&m, Variant::Derived, &Terrain::Flat, initial, 3.0, dt);
-        let reference = ridecheck_model::try_machine_modes(&m).unwrap().seven_dof.unwrap();
+        let reference = ridecheck_model::try_machine_modes(&m).unwrap().wheeled.unwrap();
         assert!(
             reference.damped_body.iter().any(|d| d.omega_d_rad_s == 0.0),
             "the file's pitch is overdamped: the test covers that path"

@@ -41,8 +41,8 @@
 use nalgebra::{Complex, DMatrix};
 use ridecheck_machine::{Controller, Machine, Sensed, Wheel, show};
 
-use crate::riccati::{Care, RiccatiError, solve_care};
-use crate::{Matrices, SevenDofMatrices, Variant};
+use crate::control::riccati::{Care, RiccatiError, solve_care};
+use crate::{Matrices, WheeledMatrices, Variant};
 
 /// The lowest spatial frequency of ISO 8608's band, cycles/m (wavelength 91 m): the default road
 /// cut-off n0 of the disturbance model.
@@ -131,7 +131,7 @@ impl Plant {
         // M (diagonal), C, K, Kr, Cr and the actuator's F, as dense matrices of n_dof rows.
         let (n_dof, md, c, k, kr, cr, f) = match &machine.suspension {
             Some(s) => {
-                let m = SevenDofMatrices::new(machine, s);
+                let m = WheeledMatrices::new(machine, s);
                 let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, x);
                 (
                     7,

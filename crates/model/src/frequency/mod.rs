@@ -11,7 +11,11 @@
 use nalgebra::{Complex, Matrix3, SMatrix, Vector3, Vector4};
 use ridecheck_machine::Machine;
 
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
+
+mod wheels;
+
+pub use wheels::{WheeledFrf, wheeled_frequency_response};
 
 /// Complex amplitudes of a steady sinusoidal response at pulsation `omega_rad_s`.
 #[derive(Debug, Clone, Copy, PartialEq)]

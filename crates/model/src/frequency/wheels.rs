@@ -7,7 +7,7 @@
 
 use nalgebra::{Complex, SMatrix};
 
-use super::matrices::{SevenDofMatrices, WHEEL_OFFSET};
+use crate::plant::{WheeledMatrices, WHEEL_OFFSET};
 
 /// Complex 7x8 transfer matrix: rows q, columns the 4 road inputs then the 4 actuators.
 type Transfer7 = SMatrix<Complex<f64>, 7, 8>;
@@ -17,7 +17,7 @@ type Transfer4 = SMatrix<Complex<f64>, 4, 8>;
 /// H(i w) of the 7-DOF model at one pulsation. Columns 0..4: a unit road height (m) under wheel
 /// fd, fs, sd, ss; columns 4..8: a unit actuator force (N) at wheel fd, fs, sd, ss.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SevenDofFrf {
+pub struct WheeledFrf {
     /// w, rad/s.
     pub omega_rad_s: f64,
     /// Q per unit input (7x8).
@@ -33,9 +33,9 @@ pub struct SevenDofFrf {
     pub suspension_force_n: Transfer4,
 }
 
-/// H(i w) of the 7-DOF model ([`SevenDofFrf`]), or `None` where K - w^2 M + i w C is singular
+/// H(i w) of the 7-DOF model ([`WheeledFrf`]), or `None` where K - w^2 M + i w C is singular
 /// (undamped at a natural pulsation).
-pub fn seven_dof_frequency_response(matrices: &SevenDofMatrices, omega_rad_s: f64) -> Option<SevenDofFrf> {
+pub fn wheeled_frequency_response(matrices: &WheeledMatrices, omega_rad_s: f64) -> Option<WheeledFrf> {
     let w = omega_rad_s;
     let dynamic = SMatrix::<Complex<f64>, 7, 7>::from_fn(|i, j| {
         Complex::new(
@@ -69,7 +69,7 @@ pub fn seven_dof_frequency_response(matrices: &SevenDofMatrices, omega_rad_s: f6
         let actuator = if j == 4 + i { 1.0 } else { 0.0 };
         -spring * travel[(i, j)] + actuator
     });
-    Some(SevenDofFrf {
+    Some(WheeledFrf {
         omega_rad_s,
         q,
         qdd,

@@ -4,9 +4,17 @@ use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
 use ridecheck_machine::Coord;
 
 use crate::bounds::{ModelError, check_matrices};
-use crate::matrices::{Matrices, Variant};
-use crate::pairing::{assign_labels, energy_shares};
-use crate::seven_dof::{SevenDofLabel, SevenDofMatrices, SevenDofModes, seven_dof_modes};
+use crate::plant::{Matrices, Plant, Variant};
+
+pub(crate) mod pairing;
+mod wheels;
+
+pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
+pub(crate) use wheels::check_rates;
+pub use wheels::{
+    HopPattern, Matrix14, ModeLabel, WheeledDampedMode, WheeledMode, WheeledModes, wheeled_damped_modes, wheeled_modes,
+    wheeled_state_matrix, wheeled_undamped_modes,
+};
 
 /// An undamped mode (eq. 8).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,12 +74,12 @@ impl Modes {
     /// `shape` the body part (z, th1, th2) of the 7-DOF shape, renormalised so that
     /// phi_b^T diag(m, J1, J2) phi_b = 1 (the invariant of [`Mode::shape`]; the 7-DOF shape is
     /// normalised over all seven coordinates, its body part to the mode's body share of kinetic
-    /// energy, [`crate::SevenDofMode::body_share`]) with its labelled component positive. The wheel
+    /// energy, [`crate::WheeledMode::body_share`]) with its labelled component positive. The wheel
     /// parts, the hop modes and the complex damped shapes stay in `seven`.
-    pub fn from_seven_dof(seven: &SevenDofModes) -> Modes {
-        let coord = |label: SevenDofLabel| match label {
-            SevenDofLabel::Body(c) => c,
-            SevenDofLabel::Hop(p) => {
+    pub fn from_wheeled(seven: &WheeledModes) -> Modes {
+        let coord = |label: ModeLabel| match label {
+            ModeLabel::Body(c) => c,
+            ModeLabel::Hop(p) => {
                 unreachable!("a body mode is labelled by a body coordinate, found hop {}", p.name())
             }
         };
@@ -104,28 +112,28 @@ impl Modes {
 pub struct MachineModes {
     /// The three body modes (heave, pitch, roll) in the 3-DOF type: those of the derived matrices
     /// (eq. 2-5, 8), or on a machine with an axle suspension the 7-DOF body modes
-    /// ([`Modes::from_seven_dof`]).
+    /// ([`Modes::from_wheeled`]).
     pub body: Modes,
     /// Every mode of the 7-DOF model (body and wheel-hop, undamped and damped, with their shapes and
     /// damping ratios); `None` on the paper's machine.
-    pub seven_dof: Option<SevenDofModes>,
+    pub wheeled: Option<WheeledModes>,
 }
 
 /// The modes of `machine`'s own model, derived matrices: [`try_modes`] of the 3-DOF matrices for
-/// the paper's machine, or [`seven_dof_modes`] for a machine with `suspension` (its body modes also
+/// the paper's machine, or [`wheeled_modes`] for a machine with `suspension` (its body modes also
 /// in the 3-DOF type). Errors as those functions. The printed variant of eq. (7) stays a 3-DOF
 /// matter: `try_modes(&Matrices::new(machine, Variant::PrintedEq7))` on any machine's body.
 pub fn try_machine_modes(machine: &ridecheck_machine::Machine) -> Result<MachineModes, ModelError> {
-    match &machine.suspension {
-        None => Ok(MachineModes {
-            body: try_modes(&Matrices::new(machine, Variant::Derived))?,
-            seven_dof: None,
+    match Plant::new(machine, Variant::Derived)? {
+        Plant::Body(matrices) => Ok(MachineModes {
+            body: try_modes(&matrices)?,
+            wheeled: None,
         }),
-        Some(suspension) => {
-            let seven = seven_dof_modes(&SevenDofMatrices::new(machine, suspension))?;
+        Plant::Wheeled(matrices) => {
+            let modes = wheeled_modes(&matrices)?;
             Ok(MachineModes {
-                body: Modes::from_seven_dof(&seven),
-                seven_dof: Some(seven),
+                body: Modes::from_wheeled(&modes),
+                wheeled: Some(modes),
             })
         }
     }
@@ -262,7 +270,7 @@ fn try_damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> Result<[Damped
         });
     }
     let shares: Vec<[f64; 3]> = reals.iter().map(|r| r.1).collect();
-    for (la, lb) in crate::pairing::pair_by_shares(&shares) {
+    for (la, lb) in crate::modes::pairing::pair_by_shares(&shares) {
         let (la, sa) = reals[la];
         let (lb, sb) = reals[lb];
         let omega_n = (la * lb).sqrt();

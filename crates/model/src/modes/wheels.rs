@@ -6,9 +6,9 @@ use nalgebra::{Complex, SMatrix, SymmetricEigen};
 use ridecheck_machine::Coord;
 
 use crate::bounds::ModelError;
-use crate::pairing::{assign_labels, energy_shares};
+use crate::modes::pairing::{assign_labels, energy_shares};
 
-use super::matrices::{Matrix7, SEVEN_DOF, SevenDofMatrices, WHEEL_OFFSET};
+use crate::plant::{Matrix7, WHEELED_DOF, WheeledMatrices, WHEEL_OFFSET};
 
 /// The 14x14 state matrix of x = (q, q').
 pub type Matrix14 = SMatrix<f64, 14, 14>;
@@ -17,7 +17,7 @@ pub use ridecheck_machine::HopPattern;
 
 /// What a mode of the 7-DOF model is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SevenDofLabel {
+pub enum ModeLabel {
     /// A body mode, labelled by its dominant body coordinate.
     Body(Coord),
     /// A wheel-hop mode, labelled by its wheel pattern.
@@ -26,9 +26,9 @@ pub enum SevenDofLabel {
 
 /// An undamped mode of the 7-DOF model.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SevenDofMode {
+pub struct WheeledMode {
     /// Body or wheel-hop, and which.
-    pub label: SevenDofLabel,
+    pub label: ModeLabel,
     /// Undamped pulsation p, rad/s.
     pub p_rad_s: f64,
     /// Mass-normalized shape (phi^T M phi = 1), q order, dominant component positive.
@@ -38,7 +38,7 @@ pub struct SevenDofMode {
     pub body_share: f64,
 }
 
-impl SevenDofMode {
+impl WheeledMode {
     /// p / (2 pi), Hz.
     pub fn frequency_hz(&self) -> f64 {
         self.p_rad_s / std::f64::consts::TAU
@@ -48,14 +48,14 @@ impl SevenDofMode {
 /// A damped mode of the 7-DOF model: one conjugate pair of eigenvalues lambda of the state matrix,
 /// or a pair of real ones (an overdamped mode, omega_d = 0, zeta > 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SevenDofDampedMode {
+pub struct WheeledDampedMode {
     /// Body or wheel-hop, and which.
-    pub label: SevenDofLabel,
+    pub label: ModeLabel,
     /// |lambda|, rad/s.
     pub omega_n_rad_s: f64,
     /// Im(lambda), rad/s (0 for an overdamped mode).
     pub omega_d_rad_s: f64,
-    /// Damping ratio -Re(lambda) / |lambda| (see [`seven_dof_damped_modes`] for an overdamped mode).
+    /// Damping ratio -Re(lambda) / |lambda| (see [`wheeled_damped_modes`] for an overdamped mode).
     pub zeta: f64,
     /// The position part of the eigenvector (q order), scaled to unit kinetic-energy norm
     /// (sum m_i |v_i|^2 = 1) with its dominant component real and positive.
@@ -64,7 +64,7 @@ pub struct SevenDofDampedMode {
     pub body_share: f64,
 }
 
-impl SevenDofDampedMode {
+impl WheeledDampedMode {
     /// omega_n / (2 pi), Hz.
     pub fn frequency_hz(&self) -> f64 {
         self.omega_n_rad_s / std::f64::consts::TAU
@@ -73,15 +73,15 @@ impl SevenDofDampedMode {
 
 /// The modes of the 7-DOF model, classified.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SevenDofModes {
+pub struct WheeledModes {
     /// Undamped body modes, ordered heave, pitch, roll by label.
-    pub body: [SevenDofMode; 3],
+    pub body: [WheeledMode; 3],
     /// Undamped wheel-hop modes, ordered as [`HopPattern::ALL`].
-    pub hop: [SevenDofMode; 4],
+    pub hop: [WheeledMode; 4],
     /// Damped body modes, ordered heave, pitch, roll.
-    pub damped_body: [SevenDofDampedMode; 3],
+    pub damped_body: [WheeledDampedMode; 3],
     /// Damped wheel-hop modes, ordered as [`HopPattern::ALL`].
-    pub damped_hop: [SevenDofDampedMode; 4],
+    pub damped_hop: [WheeledDampedMode; 4],
 }
 
 /// Classifies seven modes from their kinetic energies per coordinate (m_i |v_i|^2) and their wheel
@@ -139,8 +139,8 @@ fn projections(abs2_of_sum: impl Fn(&[f64; 4]) -> f64) -> [f64; 4] {
 }
 
 /// The undamped modes: K phi = p^2 M phi solved as the symmetric eigenproblem of M^-1/2 K M^-1/2,
-/// phi = M^-1/2 y, mass-normalized; classified by [`SevenDofModes`]'s rules. Returns (body, hop).
-pub fn seven_dof_undamped_modes(matrices: &SevenDofMatrices) -> ([SevenDofMode; 3], [SevenDofMode; 4]) {
+/// phi = M^-1/2 y, mass-normalized; classified by [`WheeledModes`]'s rules. Returns (body, hop).
+pub fn wheeled_undamped_modes(matrices: &WheeledMatrices) -> ([WheeledMode; 3], [WheeledMode; 4]) {
     let md = matrices.mass_diagonal();
     let s = md.map(|m| 1.0 / m.sqrt());
     let a = Matrix7::from_fn(|i, j| s[i] * matrices.stiffness[(i, j)] * s[j]);
@@ -149,8 +149,8 @@ pub fn seven_dof_undamped_modes(matrices: &SevenDofMatrices) -> ([SevenDofMode; 
     let modes: [(f64, [f64; 7]); 7] = std::array::from_fn(|j| {
         let y = eig.eigenvectors.column(j);
         let mut shape: [f64; 7] = std::array::from_fn(|i| s[i] * y[i]);
-        let norm2: f64 = (0..SEVEN_DOF).map(|i| md[i] * shape[i] * shape[i]).sum();
-        let dominant = (0..SEVEN_DOF)
+        let norm2: f64 = (0..WHEELED_DOF).map(|i| md[i] * shape[i] * shape[i]).sum();
+        let dominant = (0..WHEELED_DOF)
             .max_by(|&a, &b| (md[a] * shape[a] * shape[a]).total_cmp(&(md[b] * shape[b] * shape[b])))
             .expect("seven coordinates");
         let sign = shape[dominant].signum() / norm2.sqrt();
@@ -161,27 +161,27 @@ pub fn seven_dof_undamped_modes(matrices: &SevenDofMatrices) -> ([SevenDofMode; 
     let proj = modes
         .map(|(_, shape)| projections(|signs| (0..4).map(|w| signs[w] * shape[WHEEL_OFFSET + w]).sum::<f64>().powi(2)));
     let (body, hop) = classify(&energies, &proj);
-    let make = |m: usize, label| SevenDofMode {
+    let make = |m: usize, label| WheeledMode {
         label,
         p_rad_s: modes[m].0,
         shape: modes[m].1,
         body_share: energies[m][..3].iter().sum::<f64>() / energies[m].iter().sum::<f64>(),
     };
     (
-        std::array::from_fn(|k| make(body[k], SevenDofLabel::Body(Coord::ALL[k]))),
-        std::array::from_fn(|k| make(hop[k], SevenDofLabel::Hop(HopPattern::ALL[k]))),
+        std::array::from_fn(|k| make(body[k], ModeLabel::Body(Coord::ALL[k]))),
+        std::array::from_fn(|k| make(hop[k], ModeLabel::Hop(HopPattern::ALL[k]))),
     )
 }
 
 /// The 14x14 state matrix of x = (q, q'): [[0, I], [-M^-1 K, -M^-1 C]].
-pub fn seven_dof_state_matrix(matrices: &SevenDofMatrices) -> Matrix14 {
+pub fn wheeled_state_matrix(matrices: &WheeledMatrices) -> Matrix14 {
     let md = matrices.mass_diagonal();
     let mut a = Matrix14::zeros();
-    for i in 0..SEVEN_DOF {
-        a[(i, SEVEN_DOF + i)] = 1.0;
-        for j in 0..SEVEN_DOF {
-            a[(SEVEN_DOF + i, j)] = -matrices.stiffness[(i, j)] / md[i];
-            a[(SEVEN_DOF + i, SEVEN_DOF + j)] = -matrices.damping[(i, j)] / md[i];
+    for i in 0..WHEELED_DOF {
+        a[(i, WHEELED_DOF + i)] = 1.0;
+        for j in 0..WHEELED_DOF {
+            a[(WHEELED_DOF + i, j)] = -matrices.stiffness[(i, j)] / md[i];
+            a[(WHEELED_DOF + i, WHEELED_DOF + j)] = -matrices.damping[(i, j)] / md[i];
         }
     }
     a
@@ -216,8 +216,8 @@ struct Candidate {
 fn position_shape(a: &Matrix14, md: &[f64; 7], lambda: Complex<f64>) -> ([Complex<f64>; 7], [f64; 7]) {
     let v = eigenvector(a, lambda);
     let shape: [Complex<f64>; 7] = std::array::from_fn(|i| v[i]);
-    let norm2: f64 = (0..SEVEN_DOF).map(|i| md[i] * shape[i].norm_sqr()).sum();
-    let dominant = (0..SEVEN_DOF)
+    let norm2: f64 = (0..WHEELED_DOF).map(|i| md[i] * shape[i].norm_sqr()).sum();
+    let dominant = (0..WHEELED_DOF)
         .max_by(|&a, &b| (md[a] * shape[a].norm_sqr()).total_cmp(&(md[b] * shape[b].norm_sqr())))
         .expect("seven coordinates");
     let phase = shape[dominant].conj() / shape[dominant].norm() / norm2.sqrt();
@@ -225,7 +225,7 @@ fn position_shape(a: &Matrix14, md: &[f64; 7], lambda: Complex<f64>) -> ([Comple
     (shape, std::array::from_fn(|i| md[i] * shape[i].norm_sqr()))
 }
 
-/// The damped modes from the eigenvalues lambda of [`seven_dof_state_matrix`], as the 3-DOF
+/// The damped modes from the eigenvalues lambda of [`wheeled_state_matrix`], as the 3-DOF
 /// [`crate::damped_modes`] does:
 /// - an oscillating mode is a conjugate pair: omega_n = |lambda|, omega_d = Im(lambda),
 ///   zeta = -Re(lambda) / |lambda|, its shape the position part of the eigenvector;
@@ -237,13 +237,13 @@ fn position_shape(a: &Matrix14, md: &[f64; 7], lambda: Complex<f64>) -> ([Comple
 /// Classified by the same rules as the undamped modes (on the pair's mean shares for an overdamped
 /// mode). Returns (body, hop), or [`ModelError::Modes`] when the eigenvalues are not finite or do
 /// not form seven modes.
-pub fn seven_dof_damped_modes(
-    matrices: &SevenDofMatrices,
-) -> Result<([SevenDofDampedMode; 3], [SevenDofDampedMode; 4]), ModelError> {
+pub fn wheeled_damped_modes(
+    matrices: &WheeledMatrices,
+) -> Result<([WheeledDampedMode; 3], [WheeledDampedMode; 4]), ModelError> {
     let md = matrices.mass_diagonal();
-    let a = seven_dof_state_matrix(matrices);
+    let a = wheeled_state_matrix(matrices);
     let eigenvalues = a.complex_eigenvalues();
-    let mut candidates: Vec<Candidate> = Vec::with_capacity(SEVEN_DOF);
+    let mut candidates: Vec<Candidate> = Vec::with_capacity(WHEELED_DOF);
     let mut reals: Vec<(f64, [Complex<f64>; 7], [f64; 7])> = Vec::new();
     // The real Schur form gives real eigenvalues with Im exactly 0 and complex ones as conjugates.
     for &lambda in eigenvalues.iter() {
@@ -263,7 +263,7 @@ pub fn seven_dof_damped_modes(
         }
     }
     if eigenvalues.iter().any(|l| !(l.re.is_finite() && l.im.is_finite()))
-        || !(reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == SEVEN_DOF)
+        || !(reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == WHEELED_DOF)
     {
         return Err(ModelError::Modes {
             reason: format!("the 7-DOF state matrix's eigenvalues do not form seven modes: {eigenvalues:?}"),
@@ -276,7 +276,7 @@ pub fn seven_dof_damped_modes(
             e.map(|x| x / total)
         })
         .collect();
-    for (i, j) in crate::pairing::pair_by_shares(&shares) {
+    for (i, j) in crate::modes::pairing::pair_by_shares(&shares) {
         let (la, sa, ea) = reals[i];
         let (lb, sb, eb) = reals[j];
         let omega_n = (la * lb).sqrt();
@@ -300,7 +300,7 @@ pub fn seven_dof_damped_modes(
     let (body, hop) = classify(&energies, &proj);
     let make = |m: usize, label| {
         let c = &candidates[m];
-        SevenDofDampedMode {
+        WheeledDampedMode {
             label,
             omega_n_rad_s: c.omega_n,
             omega_d_rad_s: c.omega_d,
@@ -310,19 +310,19 @@ pub fn seven_dof_damped_modes(
         }
     };
     Ok((
-        std::array::from_fn(|k| make(body[k], SevenDofLabel::Body(Coord::ALL[k]))),
-        std::array::from_fn(|k| make(hop[k], SevenDofLabel::Hop(HopPattern::ALL[k]))),
+        std::array::from_fn(|k| make(body[k], ModeLabel::Body(Coord::ALL[k]))),
+        std::array::from_fn(|k| make(hop[k], ModeLabel::Hop(HopPattern::ALL[k]))),
     ))
 }
 
-/// Both modal analyses of the 7-DOF model ([`seven_dof_undamped_modes`],
-/// [`seven_dof_damped_modes`]), after checking that every entry of M^-1 K and M^-1 C is finite and
+/// Both modal analyses of the 7-DOF model ([`wheeled_undamped_modes`],
+/// [`wheeled_damped_modes`]), after checking that every entry of M^-1 K and M^-1 C is finite and
 /// within [`crate::MAX_RATE_MATRIX_ENTRY`] (as [`crate::check_matrices`] does for the 3-DOF model).
-pub fn seven_dof_modes(matrices: &SevenDofMatrices) -> Result<SevenDofModes, ModelError> {
+pub fn wheeled_modes(matrices: &WheeledMatrices) -> Result<WheeledModes, ModelError> {
     check_rates(matrices)?;
-    let (body, hop) = seven_dof_undamped_modes(matrices);
-    let (damped_body, damped_hop) = seven_dof_damped_modes(matrices)?;
-    Ok(SevenDofModes {
+    let (body, hop) = wheeled_undamped_modes(matrices);
+    let (damped_body, damped_hop) = wheeled_damped_modes(matrices)?;
+    Ok(WheeledModes {
         body,
         hop,
         damped_body,
@@ -331,14 +331,14 @@ pub fn seven_dof_modes(matrices: &SevenDofMatrices) -> Result<SevenDofModes, Mod
 }
 
 /// Every entry of M^-1 K and M^-1 C finite and within [`crate::MAX_RATE_MATRIX_ENTRY`].
-pub(crate) fn check_rates(matrices: &SevenDofMatrices) -> Result<(), ModelError> {
+pub(crate) fn check_rates(matrices: &WheeledMatrices) -> Result<(), ModelError> {
     let md = matrices.mass_diagonal();
     for (name, mat) in [
         ("M^-1 K (7-DOF)", &matrices.stiffness),
         ("M^-1 C (7-DOF)", &matrices.damping),
     ] {
-        for i in 0..SEVEN_DOF {
-            for j in 0..SEVEN_DOF {
+        for i in 0..WHEELED_DOF {
+            for j in 0..WHEELED_DOF {
                 let value = mat[(i, j)] / md[i];
                 if !value.is_finite() || value.abs() > crate::MAX_RATE_MATRIX_ENTRY {
                     return Err(ModelError::Overflow {

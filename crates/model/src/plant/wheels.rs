@@ -4,7 +4,7 @@
 use nalgebra::{SMatrix, SVector};
 use ridecheck_machine::{Machine, Suspension, Wheel};
 
-use crate::matrices::wheel_matrix;
+use crate::plant::wheel_matrix;
 
 /// 7x7 matrices of the 7-DOF model.
 pub type Matrix7 = SMatrix<f64, 7, 7>;
@@ -14,7 +14,7 @@ pub type Matrix7x4 = SMatrix<f64, 7, 4>;
 pub type Vector7 = SVector<f64, 7>;
 
 /// Number of coordinates of the 7-DOF model.
-pub const SEVEN_DOF: usize = 7;
+pub const WHEELED_DOF: usize = 7;
 
 /// Index of the first wheel coordinate in q (z_fd); wheel w is at `WHEEL_OFFSET + w.index()`.
 pub const WHEEL_OFFSET: usize = 3;
@@ -60,7 +60,7 @@ pub const WHEEL_OFFSET: usize = 3;
 ///
 /// m here is the sprung mass (the machine's `mass_kg`); the total mass is m + sum m_u.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SevenDofMatrices {
+pub struct WheeledMatrices {
     /// M (7x7, diagonal).
     pub mass: Matrix7,
     /// C (7x7, symmetric).
@@ -85,10 +85,10 @@ pub struct SevenDofMatrices {
     pub c_n_s_m: f64,
 }
 
-impl SevenDofMatrices {
+impl WheeledMatrices {
     /// Builds the 7-DOF matrices of `machine` (body m, J1, J2, l1, l2, l; tire k, c) on
-    /// `suspension` (per axle m_u, k_s, c_s); see [`SevenDofMatrices`] for the model.
-    pub fn new(machine: &Machine, suspension: &Suspension) -> SevenDofMatrices {
+    /// `suspension` (per axle m_u, k_s, c_s); see [`WheeledMatrices`] for the model.
+    pub fn new(machine: &Machine, suspension: &Suspension) -> WheeledMatrices {
         let wheel = wheel_matrix(machine);
         let per_wheel = |f: fn(&ridecheck_machine::AxleSuspension) -> f64| Wheel::ALL.map(|w| f(suspension.of(w)));
         let m_u = per_wheel(|a| a.m_u_kg);
@@ -128,7 +128,7 @@ impl SevenDofMatrices {
         for i in 0..4 {
             actuator[(WHEEL_OFFSET + i, i)] = -1.0;
         }
-        SevenDofMatrices {
+        WheeledMatrices {
             mass,
             damping: coupled(c_s, c),
             stiffness: coupled(k_s, k),
@@ -208,7 +208,7 @@ mod tests {
             l2_m: 2.5,
             ..Machine::paper_mmt45()
         };
-        let m = SevenDofMatrices::new(&machine, &suspension());
+        let m = WheeledMatrices::new(&machine, &suspension());
         for body in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
             let corners = m.wheel * nalgebra::Vector3::from(body);
             let q = Vector7::from_fn(|i, _| if i < 3 { body[i] } else { corners[i - 3] });
@@ -226,7 +226,7 @@ mod tests {
     #[test]
     fn actuator_forces_are_internal() {
         // Equal and opposite forces: no net vertical force (heave row + wheel rows sum to 0).
-        let m = SevenDofMatrices::new(&Machine::paper_mmt45(), &suspension());
+        let m = WheeledMatrices::new(&Machine::paper_mmt45(), &suspension());
         for j in 0..4 {
             let net = m.actuator[(0, j)] + (0..4).map(|i| m.actuator[(WHEEL_OFFSET + i, j)]).sum::<f64>();
             assert_eq!(net, 0.0);

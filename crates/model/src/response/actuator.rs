@@ -5,7 +5,7 @@ use nalgebra::{SMatrix, Vector3, Vector4};
 use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace};
 
 use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
 
 impl ExactStepper {
     /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as

@@ -3,9 +3,8 @@
 use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Terrain, Trace, Wheel, control_every};
 
 use crate::bounds::ModelError;
-use crate::matrices::{Matrices, Variant};
-use crate::response::{ExactStepper, output_steps, road_inputs};
-use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
+use crate::plant::{Plant, Variant};
+use crate::response::{Stepper, output_steps, road_inputs};
 
 /// The exact closed-loop response of `machine` on `terrain` from `initial`, stepped at `dt_s` for
 /// round(duration / dt) steps and kept every `every`-th sample (0 is taken as 1), with the actuator
@@ -13,9 +12,9 @@ use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
 /// control period `control_dt_s` (a whole number >= 1 of steps, [`control_every`]) and held until
 /// the next (zero-order hold), for either kind of machine:
 /// - a machine with an axle suspension (`machine.suspension`): the 7-DOF model, the actuator
-///   between body corner i and wheel i ([`SevenDofStepper::run_closed_loop_trace_every`]; initial
-///   state [`SevenDofState::from_body`], sensed by [`ridecheck_machine::Sensed::from_state`]); the
-///   trace as [`SevenDofStepper::run_trace_every`] writes it;
+///   between body corner i and wheel i ([`WheeledStepper::run_closed_loop_trace_every`]; initial
+///   state [`WheeledState::from_body`], sensed by [`ridecheck_machine::Sensed::from_state`]); the
+///   trace as [`WheeledStepper::run_trace_every`] writes it;
 /// - the paper's machine (no suspension): the derived 3-DOF model, the actuator in parallel with
 ///   tire i between the body corner and the road (the limit of a massless wheel; generalized force
 ///   B^T u with B's rows the corner rows of eq. 2, [`ExactStepper::run_closed_loop_every`]; sensed
@@ -49,23 +48,6 @@ pub fn try_closed_loop_response_every(
     let steps = output_steps(duration_s, dt_s);
     let inputs = road_inputs(machine, terrain);
     let rows = Wheel::ALL.map(|w| machine.corner_row(w));
-    match &machine.suspension {
-        None => {
-            let stepper = ExactStepper::try_new(machine, &Matrices::new(machine, Variant::Derived), dt_s)?;
-            Ok(stepper.run_closed_loop_every(machine, &inputs, controller, control, &rows, initial, steps, every))
-        }
-        Some(suspension) => {
-            let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
-            Ok(stepper.run_closed_loop_trace_every(
-                machine,
-                &inputs,
-                controller,
-                control,
-                &rows,
-                SevenDofState::from_body(initial),
-                steps,
-                every,
-            ))
-        }
-    }
+    let stepper = Stepper::try_new(machine, &Plant::new(machine, Variant::Derived)?, dt_s)?;
+    Ok(stepper.run_closed_loop_every(machine, &inputs, controller, control, &rows, initial, steps, every))
 }

@@ -5,12 +5,10 @@ use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
 use ridecheck_machine::{ActuatorTrace, InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
-use crate::matrices::{Matrices, Variant};
-use crate::seven_dof::{SevenDofMatrices, SevenDofState, SevenDofStepper};
+use crate::plant::{Matrices, Plant, Variant};
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
 type Matrix3x4 = SMatrix<f64, 3, 4>;
-type Vector6 = SMatrix<f64, 6, 1>;
 
 /// The road inputs at one time: (heights z_r in m, rates z_r' in m/s), in wheel order.
 pub type RoadInputs = ([f64; 4], [f64; 4]);
@@ -198,7 +196,7 @@ impl ExactStepper {
         trace: &mut Trace,
         mut actuators: Option<&mut ActuatorTrace>,
         inputs: &dyn Fn(f64) -> RoadInputs,
-        mut law: Option<&mut Law<'_>>,
+        law: Option<&mut Law<'_>>,
         initial: InitialState,
         n_steps: usize,
         every: usize,
@@ -221,53 +219,41 @@ impl ExactStepper {
         trace.tire_force_n.reserve(samples);
         trace.seat_accel_m_s2.reserve(samples);
         trace.static_load_n = self.static_load_n;
-        let gamma_now = self.gamma1 - self.gamma2;
-        let (z0, mut zd) = inputs(0.0);
-        let mut z = Vector4::from(z0);
-        let q0 = Vector3::from(initial.q);
-        let w0 = Vector3::from(initial.qd) - self.g * z;
-        let mut x = Vector6::new(q0[0], q0[1], q0[2], w0[0], w0[1], w0[2]);
-        for n in 0..=n_steps {
-            let t = n as f64 * self.dt_s;
-            // The forces of this step, from the state at its start; `None` when zero (or passive).
-            let u = law.as_mut().and_then(|f| {
-                let q = Vector3::new(x[0], x[1], x[2]);
-                let qd = Vector3::new(x[3], x[4], x[5]) + self.g * z;
-                let u = Vector4::from(f(n, t, &q, &qd, &z, &Vector4::from(zd)));
-                if let Some(a) = actuators.as_mut().filter(|_| n % every == 0) {
-                    a.push(u.into(), (self.wheel * qd - Vector4::from(zd)).into());
-                }
-                (u != Vector4::zeros()).then_some(u)
-            });
-            if n % every == 0 {
-                self.push_sample(trace, t, &x, &z, &Vector4::from(zd), u.as_ref());
+        let hold = hold::Hold {
+            dt_s: self.dt_s,
+            phi: &self.phi,
+            gamma1: &self.gamma1,
+            gamma2: &self.gamma2,
+            gamma_u: &self.gamma_u,
+            g: &self.g,
+        };
+        let mut sink = |t: f64,
+                        q: &Vector3<f64>,
+                        qd: &Vector3<f64>,
+                        z: &Vector4<f64>,
+                        zd: &Vector4<f64>,
+                        u: Option<&Vector4<f64>>| {
+            if let (Some(a), Some(u)) = (actuators.as_mut(), u) {
+                a.push((*u).into(), (self.wheel * qd - zd).into());
             }
-            if n == n_steps {
-                break;
-            }
-            let (z_next, zd_next) = inputs((n + 1) as f64 * self.dt_s);
-            let z_next = Vector4::from(z_next);
-            x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
-            if let Some(u) = u {
-                x += self.gamma_u * u;
-            }
-            z = z_next;
-            zd = zd_next;
-        }
+            // A force of exactly zero adds nothing (the passive controller gives the open loop).
+            self.push_sample(trace, t, q, qd, z, zd, u.filter(|u| **u != Vector4::zeros()));
+        };
+        hold.run(inputs, &initial.q, &initial.qd, law, n_steps, every, &mut sink);
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn push_sample(
         &self,
         trace: &mut Trace,
         t_s: f64,
-        x: &Vector6,
+        q: &Vector3<f64>,
+        qd: &Vector3<f64>,
         z: &Vector4<f64>,
         zd: &Vector4<f64>,
         u: Option<&Vector4<f64>>,
     ) {
         // Structured small products: measured ~3x faster here than one dense 14x14 output matrix.
-        let q = Vector3::new(x[0], x[1], x[2]);
-        let qd = Vector3::new(x[3], x[4], x[5]) + self.g * z;
         // Eq. (6): q'' = M^-1 (-K q - C q' + Kr z_r + Cr z_r').
         let mut qdd = self.minv_kr * z + self.minv_cr * zd - self.minv_k * q - self.minv_c * qd;
         // The actuator in parallel with the tires: + M^-1 B^T u.
@@ -278,8 +264,8 @@ impl ExactStepper {
         let delta = self.wheel * q - z;
         let delta_d = self.wheel * qd - zd;
         trace.t_s.push(t_s);
-        trace.q.push(q.into());
-        trace.qd.push(qd.into());
+        trace.q.push((*q).into());
+        trace.qd.push((*qd).into());
         trace.qdd.push(qdd.into());
         // The seat: the linearised kinematics of eq. (2).
         trace.seat_accel_m_s2.push(self.seat.linear_accel_m_s2(qdd.into()));
@@ -292,7 +278,7 @@ impl ExactStepper {
 }
 
 /// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.
-type Law<'a> = dyn FnMut(usize, f64, &Vector3<f64>, &Vector3<f64>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
+type Law<'a> = hold::Law<'a, 3>;
 
 /// The products of M^-1 that the stepper keeps.
 struct Parts {
@@ -353,17 +339,11 @@ pub fn check_step(matrices: &Matrices, dt_s: f64) -> Result<(), ModelError> {
 
 /// Checks whether `machine`'s own model of `variant` can be stepped exactly at `dt_s`, as
 /// [`try_response_every`] will step it: [`check_step`] on the 3-DOF matrices of the paper's
-/// machine; on a machine with an axle suspension the 7-DOF step ([`SevenDofStepper::try_new`],
-/// whose 26x26 exponential takes ~0.05 ms) and [`ModelError::PrintedSevenDof`] for the printed
+/// machine; on a machine with an axle suspension the 7-DOF step ([`WheeledStepper::try_new`],
+/// whose 26x26 exponential takes ~0.05 ms) and [`ModelError::PrintedWheeled`] for the printed
 /// variant.
 pub fn check_machine_step(machine: &Machine, variant: Variant, dt_s: f64) -> Result<(), ModelError> {
-    match &machine.suspension {
-        None => check_step(&Matrices::new(machine, variant), dt_s),
-        Some(_) if variant != Variant::Derived => Err(ModelError::PrintedSevenDof),
-        Some(suspension) => {
-            SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s).map(|_| ())
-        }
-    }
+    Stepper::check(machine, &Plant::new(machine, variant)?, dt_s)
 }
 
 /// Number of output steps for `duration_s` at `dt_s`: round(duration / dt), so the samples are
@@ -407,12 +387,12 @@ pub fn response_with_inputs(
 /// keeping every `every`-th sample (0 is taken as 1), for either kind of machine:
 /// - the paper's machine (no `suspension`): the 3-DOF model of `variant` ([`ExactStepper`]);
 /// - a machine with an axle suspension: the exact 7-DOF response
-///   ([`SevenDofStepper::run_trace_every`], passive: no actuator force) as the same [`Trace`], its
+///   ([`WheeledStepper::run_trace_every`], passive: no actuator force) as the same [`Trace`], its
 ///   `wheels` filled. The initial state is the body's q(0), q'(0) and the wheels' z_w(0), z_w'(0)
-///   from `initial` (zero: at rest at their static position; [`SevenDofState::from_body`]), the road at its
+///   from `initial` (zero: at rest at their static position; [`WheeledState::from_body`]), the road at its
 ///   t = 0 height (the twin's convention too). `variant` must be [`Variant::Derived`]: the
 ///   paper prints only its 3-DOF system, and reading its printed coefficients into the 7-DOF
-///   model's tire rows would be a model the paper never wrote ([`ModelError::PrintedSevenDof`]).
+///   model's tire rows would be a model the paper never wrote ([`ModelError::PrintedWheeled`]).
 pub fn try_response_with_inputs_every(
     machine: &Machine,
     variant: Variant,
@@ -423,20 +403,8 @@ pub fn try_response_with_inputs_every(
     every: usize,
 ) -> Result<Trace, ModelError> {
     let every = every.max(1);
-    match &machine.suspension {
-        None => {
-            let stepper = ExactStepper::try_new(machine, &Matrices::new(machine, variant), dt_s)?;
-            Ok(stepper.run_every(machine, inputs, initial, n_steps, every))
-        }
-        Some(suspension) => {
-            if variant != Variant::Derived {
-                return Err(ModelError::PrintedSevenDof);
-            }
-            let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
-            let state = SevenDofState::from_body(initial);
-            Ok(stepper.run_trace_every(machine, inputs, None, state, n_steps, every))
-        }
-    }
+    let plant = Plant::new(machine, variant)?;
+    Ok(Stepper::try_new(machine, &plant, dt_s)?.run_every(machine, inputs, initial, n_steps, every))
 }
 
 /// Exact response of `variant` for `machine` on `terrain` from `initial`, sampled every
@@ -525,5 +493,13 @@ pub fn road_inputs<'a>(machine: &Machine, terrain: &'a Terrain) -> impl Fn(f64) 
 }
 
 mod actuator;
+mod closed_loop;
+mod hold;
+mod stepper;
 #[cfg(test)]
 mod tests;
+mod wheels;
+
+pub use closed_loop::try_closed_loop_response_every;
+pub use stepper::Stepper;
+pub use wheels::{ActuatorInputs, WheeledState, WheeledStepper};

@@ -1,5 +1,5 @@
 use super::*;
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
 use ridecheck_machine::Track;
 
 /// exp of the 14x14 augmented matrix vs the closed form of a damped oscillator: the Padé

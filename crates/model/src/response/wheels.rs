@@ -1,20 +1,20 @@
 //! The exact response of the 7-DOF model to road inputs (first-order hold on the heights, as
-//! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as a [`SevenDofTrace`].
+//! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as the general [`Trace`] with its `wheels`.
 
-use nalgebra::{SMatrix, SVector, Vector4};
+use nalgebra::{SMatrix, Vector4};
 use ridecheck_machine::{
-    ActuatorTrace, Controller, InitialState, Machine, Sensed, SevenDofTrace, Terrain, Trace, WheelSample,
+    ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace, WheelSample,
 };
 
 use crate::bounds::{ModelError, check_exponential};
-use crate::response::{RoadInputs, output_steps, road_inputs};
+use super::RoadInputs;
+use super::hold::Hold;
 
-use super::matrices::{Matrix7, Matrix7x4, SEVEN_DOF, SevenDofMatrices, Vector7, WHEEL_OFFSET};
-use super::modes::check_rates;
+use crate::plant::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
+use crate::modes::check_rates;
 
 type Matrix14 = SMatrix<f64, 14, 14>;
 type Matrix14x4 = SMatrix<f64, 14, 4>;
-type Vector14 = SVector<f64, 14>;
 /// Size of the step's augmented exponential: 14 states, the held heights, the held actuator forces
 /// and the heights' ramp.
 const AUGMENTED: usize = 14 + 4 + 4 + 4;
@@ -23,21 +23,21 @@ const AUGMENTED: usize = 14 + 4 + 4 + 4;
 /// at the step's start.
 pub type ActuatorInputs<'a> = &'a dyn Fn(f64) -> [f64; 4];
 
-/// The forces of a step from its start: `law(t, x, h)`, x = (q, w) the state, h the road heights.
-type Law<'a> = dyn FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a;
+/// The forces of a step from its start: `law(n, t, q, q', h, h')`.
+type Law<'a> = super::hold::Law<'a, 7>;
 
 /// The initial state of the 7-DOF model, from the static equilibrium on a flat road.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SevenDofState {
+pub struct WheeledState {
     /// q(0) = (z m, th1 rad, th2 rad, four wheel displacements m).
     pub q: [f64; 7],
     /// q'(0).
     pub qd: [f64; 7],
 }
 
-impl SevenDofState {
+impl WheeledState {
     /// At rest in the static equilibrium.
-    pub const REST: SevenDofState = SevenDofState {
+    pub const REST: WheeledState = WheeledState {
         q: [0.0; 7],
         qd: [0.0; 7],
     };
@@ -45,8 +45,8 @@ impl SevenDofState {
     /// The body's q(0), q'(0) and the wheels' z_w(0), z_w'(0) from `initial` (the wheels at rest at
     /// their static position unless it says otherwise): the initial state of the ordinary response
     /// of a machine with an axle suspension ([`crate::try_response_every`]), and of the twin's.
-    pub fn from_body(initial: InitialState) -> SevenDofState {
-        let mut state = SevenDofState::REST;
+    pub fn from_body(initial: InitialState) -> WheeledState {
+        let mut state = WheeledState::REST;
         state.q[..3].copy_from_slice(&initial.q);
         state.qd[..3].copy_from_slice(&initial.qd);
         state.q[3..].copy_from_slice(&initial.wheel_q_m);
@@ -74,7 +74,7 @@ impl SevenDofState {
 /// (blocks 14, 4, 4, 4: Van Loan 1978; the 26x26 exponential by nalgebra's scaling and squaring,
 /// Al-Mohy & Higham 2009). Each sample then costs a 14x14 and three 14x4 matrix-vector products.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SevenDofStepper {
+pub struct WheeledStepper {
     /// The output step h, s.
     pub dt_s: f64,
     /// Phi = exp(A h).
@@ -98,10 +98,10 @@ pub struct SevenDofStepper {
     tire_load_n: [f64; 4],
 }
 
-impl SevenDofStepper {
+impl WheeledStepper {
     /// Discretizes `matrices` (built for `machine`) at the step `dt_s`, after checking the step,
     /// M^-1 K and M^-1 C, and the exponential's argument ([`check_exponential`]).
-    pub fn try_new(machine: &Machine, matrices: &SevenDofMatrices, dt_s: f64) -> Result<SevenDofStepper, ModelError> {
+    pub fn try_new(machine: &Machine, matrices: &WheeledMatrices, dt_s: f64) -> Result<WheeledStepper, ModelError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(ModelError::Step { dt_s });
         }
@@ -128,7 +128,7 @@ impl SevenDofStepper {
         let e = aug.exp();
         let body_load_n = machine.static_loads_n();
         let tire_load_n = std::array::from_fn(|i| body_load_n[i] + md[WHEEL_OFFSET + i] * machine.g_m_s2);
-        Ok(SevenDofStepper {
+        Ok(WheeledStepper {
             dt_s,
             phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
             gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
@@ -147,35 +147,6 @@ impl SevenDofStepper {
         })
     }
 
-    /// Runs `n_steps` steps from `initial` (at t = 0, the road at `road(0)`), returning n_steps + 1
-    /// samples at t = n h. `road(t)` gives the heights and rates under the wheels (the heights drive
-    /// the state, the rates only q', q'' and the forces), `actuator(t)` the forces, held over each
-    /// step at their value at its start (none: zero).
-    pub fn run(
-        &self,
-        road: &dyn Fn(f64) -> RoadInputs,
-        actuator: Option<ActuatorInputs<'_>>,
-        initial: SevenDofState,
-        n_steps: usize,
-    ) -> SevenDofTrace {
-        let mut trace = SevenDofTrace::default();
-        self.run_into(&mut trace, road, actuator, initial, n_steps);
-        trace
-    }
-
-    /// As [`SevenDofStepper::run`], into `trace`, whose buffers are cleared and reused.
-    pub fn run_into(
-        &self,
-        trace: &mut SevenDofTrace,
-        road: &dyn Fn(f64) -> RoadInputs,
-        actuator: Option<ActuatorInputs<'_>>,
-        initial: SevenDofState,
-        n_steps: usize,
-    ) {
-        trace.clear_and_reserve(n_steps + 1);
-        self.for_each_open_loop_sample(road, actuator, initial, n_steps, 1, |s| s.push_into(trace));
-    }
-
     /// The 7-DOF response as the workspace's general [`Trace`] of `machine` (the machine these
     /// matrices were built for), keeping every `every`-th sample (from the first; the road is still
     /// interpolated every step h), n_steps / every + 1 samples:
@@ -188,7 +159,7 @@ impl SevenDofStepper {
     /// - `wheels` holds one [`WheelSample`] per sample: z_w, z_w', z_w'', the suspension travel and
     ///   force, and the actuator force.
     ///
-    /// Every value is the one [`SevenDofStepper::run`] gives at that sample, to the bit (one
+    /// Every value is the one [`WheeledStepper::run`] gives at that sample, to the bit (one
     /// computation writes both).
     ///
     /// # Panics
@@ -198,7 +169,7 @@ impl SevenDofStepper {
         machine: &Machine,
         road: &dyn Fn(f64) -> RoadInputs,
         actuator: Option<ActuatorInputs<'_>>,
-        initial: SevenDofState,
+        initial: WheeledState,
         n_steps: usize,
         every: usize,
     ) -> Trace {
@@ -208,7 +179,7 @@ impl SevenDofStepper {
         trace
     }
 
-    /// As [`SevenDofStepper::run_trace_every`], into `trace`, whose buffers are cleared and reused.
+    /// As [`WheeledStepper::run_trace_every`], into `trace`, whose buffers are cleared and reused.
     ///
     /// # Panics
     /// If `every` is 0.
@@ -219,7 +190,7 @@ impl SevenDofStepper {
         machine: &Machine,
         road: &dyn Fn(f64) -> RoadInputs,
         actuator: Option<ActuatorInputs<'_>>,
-        initial: SevenDofState,
+        initial: WheeledState,
         n_steps: usize,
         every: usize,
     ) {
@@ -229,9 +200,9 @@ impl SevenDofStepper {
         self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
     }
 
-    /// The closed loop ([`SevenDofStepper::run_closed_loop`]: the forces from the model's own state
+    /// The closed loop ([`WheeledStepper::run_closed_loop`]: the forces from the model's own state
     /// every `control_every`-th step, held in between) written as the general [`Trace`] of
-    /// `machine` as [`SevenDofStepper::run_trace_every`] writes it, every `every`-th sample, with
+    /// `machine` as [`WheeledStepper::run_trace_every`] writes it, every `every`-th sample, with
     /// the [`ActuatorTrace`] of the same samples: the force held from each sample on and the
     /// suspension's extension rate s' = b_i . q_b' - z_w' (`corner_rows` the rows b_i of eq. 2).
     ///
@@ -245,7 +216,7 @@ impl SevenDofStepper {
         controller: &mut dyn Controller,
         control_every: usize,
         corner_rows: &[[f64; 3]; 4],
-        initial: SevenDofState,
+        initial: WheeledState,
         n_steps: usize,
         every: usize,
     ) -> (Trace, ActuatorTrace) {
@@ -271,40 +242,38 @@ impl SevenDofStepper {
         controller: &'a mut dyn Controller,
         control_every: usize,
         corner_rows: &'a [[f64; 3]; 4],
-    ) -> impl FnMut(f64, &Vector14, &Vector4<f64>) -> [f64; 4] + 'a {
-        let mut step = 0usize;
+    ) -> impl FnMut(usize, f64, &Vector7, &Vector7, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
         let mut held = [0.0; 4];
         let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
-        move |t: f64, x: &Vector14, z: &Vector4<f64>| {
+        move |step: usize, t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
             if sensor.wants(step) {
-                let qd: [f64; 7] = (x.fixed_rows::<7>(7) + self.g * z).into();
+                let qd: [f64; 7] = (*qd).into();
                 let qdd = sensor.observe(step, &qd);
                 if step.is_multiple_of(control_every) {
-                    let q: [f64; 7] = x.fixed_rows::<7>(0).into_owned().into();
+                    let q: [f64; 7] = (*q).into();
                     let sensed =
                         Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows).with_accelerations(qdd, corner_rows);
                     held = controller.force_n(&sensed);
                 }
             }
-            step += 1;
             held
         }
     }
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
     /// the one loop behind every writer.
-    /// [`SevenDofStepper::for_each_sample`] with the forces `actuator(t)` (none: passive).
+    /// [`WheeledStepper::for_each_sample`] with the forces `actuator(t)` (none: passive).
     fn for_each_open_loop_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
         actuator: Option<ActuatorInputs<'_>>,
-        initial: SevenDofState,
+        initial: WheeledState,
         n_steps: usize,
         every: usize,
         sink: impl FnMut(&Sample),
     ) {
         match actuator {
-            Some(f) => self.for_each_sample(road, Some(&mut |t, _, _| f(t)), initial, n_steps, every, sink),
+            Some(f) => self.for_each_sample(road, Some(&mut |_, t, _, _, _, _| f(t)), initial, n_steps, every, sink),
             None => self.for_each_sample(road, None, initial, n_steps, every, sink),
         }
     }
@@ -314,66 +283,28 @@ impl SevenDofStepper {
     fn for_each_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
-        mut law: Option<&mut Law<'_>>,
-        initial: SevenDofState,
+        law: Option<&mut Law<'_>>,
+        initial: WheeledState,
         n_steps: usize,
         every: usize,
         mut sink: impl FnMut(&Sample),
     ) {
-        let gamma_now = self.gamma1 - self.gamma2;
-        let (z0, mut zd) = road(0.0);
-        let mut z = Vector4::from(z0);
-        let w0 = Vector7::from(initial.qd) - self.g * z;
-        let mut x = Vector14::from_fn(|i, _| if i < SEVEN_DOF { initial.q[i] } else { w0[i - SEVEN_DOF] });
-        let driven = law.is_some();
-        for n in 0..=n_steps {
-            let t = n as f64 * self.dt_s;
-            let u = law.as_mut().map_or(Vector4::zeros(), |f| Vector4::from(f(t, &x, &z)));
-            if n % every == 0 {
-                sink(&self.sample(t, &x, &z, &Vector4::from(zd), &u));
-            }
-            if n == n_steps {
-                break;
-            }
-            let (z_next, zd_next) = road((n + 1) as f64 * self.dt_s);
-            let z_next = Vector4::from(z_next);
-            x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
-            if driven {
-                x += self.gamma_u * u;
-            }
-            z = z_next;
-            zd = zd_next;
-        }
+        let hold = Hold {
+            dt_s: self.dt_s,
+            phi: &self.phi,
+            gamma1: &self.gamma1,
+            gamma2: &self.gamma2,
+            gamma_u: &self.gamma_u,
+            g: &self.g,
+        };
+        let zero = Vector4::zeros();
+        let mut sink = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
+            sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
+        };
+        hold.run(road, &initial.q, &initial.qd, law, n_steps, every, &mut sink);
     }
 
-    /// The closed loop: runs `n_steps` steps from `initial` as [`SevenDofStepper::run`] does, with
-    /// the forces `controller.force_n(sensed)` computed from the model's own state at the start of
-    /// every `control_every`-th step and held until the next (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_machine::control_every`]). `corner_rows` are the rows b_i of eq. (2)
-    /// ([`Machine::corner_row`]) the sensed corner velocities are formed with.
-    ///
-    /// # Panics
-    /// If `control_every` is 0.
-    pub fn run_closed_loop(
-        &self,
-        road: &dyn Fn(f64) -> RoadInputs,
-        controller: &mut dyn Controller,
-        control_every: usize,
-        corner_rows: &[[f64; 3]; 4],
-        initial: SevenDofState,
-        n_steps: usize,
-    ) -> SevenDofTrace {
-        assert!(control_every > 0, "a control period of at least one step");
-        let mut trace = SevenDofTrace::default();
-        trace.clear_and_reserve(n_steps + 1);
-        let mut law = self.feedback(controller, control_every, corner_rows);
-        self.for_each_sample(road, Some(&mut law), initial, n_steps, 1, |s| s.push_into(&mut trace));
-        trace
-    }
-
-    fn sample(&self, t_s: f64, x: &Vector14, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
-        let q: Vector7 = x.fixed_rows::<7>(0).into_owned();
-        let qd: Vector7 = x.fixed_rows::<7>(7) + self.g * z;
+    fn sample(&self, t_s: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
         let corner = self.wheel * q.fixed_rows::<3>(0);
         let corner_d = self.wheel * qd.fixed_rows::<3>(0);
         let mut tire = [0.0; 4];
@@ -405,8 +336,8 @@ impl SevenDofStepper {
         }
         Sample {
             t_s,
-            q: q.into(),
-            qd: qd.into(),
+            q: (*q).into(),
+            qd: (*qd).into(),
             qdd,
             road_m: (*z).into(),
             actuator_n: (*u).into(),
@@ -418,8 +349,8 @@ impl SevenDofStepper {
     }
 }
 
-/// One sample of the 7-DOF response, computed once for every writer (see [`SevenDofTrace`]'s
-/// fields for the meanings).
+/// One sample of the 7-DOF response, computed once for every writer (the meanings as in [`Trace`] and
+/// [`WheelSample`]).
 struct Sample {
     t_s: f64,
     q: [f64; 7],
@@ -454,7 +385,7 @@ fn prepare_trace(trace: &mut Trace, machine: &Machine, samples: usize) {
 }
 
 impl Sample {
-    /// Appends this sample to the general [`Trace`] (see [`SevenDofStepper::run_trace_every`]),
+    /// Appends this sample to the general [`Trace`] (see [`WheeledStepper::run_trace_every`]),
     /// `seat` the machine's.
     fn push_trace(&self, trace: &mut Trace, seat: &ridecheck_machine::Seat) {
         let body = |v: &[f64; 7]| [v[0], v[1], v[2]];
@@ -480,67 +411,4 @@ impl Sample {
             actuator_n: self.actuator_n,
         });
     }
-
-    /// Appends this sample to a [`SevenDofTrace`].
-    fn push_into(&self, trace: &mut SevenDofTrace) {
-        trace.t_s.push(self.t_s);
-        trace.q.push(self.q);
-        trace.qd.push(self.qd);
-        trace.qdd.push(self.qdd);
-        trace.road_m.push(self.road_m);
-        trace.actuator_n.push(self.actuator_n);
-        trace.tire_force_n.push(self.tire_force_n);
-        trace.suspension_travel_m.push(self.travel_m);
-        trace.suspension_force_n.push(self.suspension_force_n);
-    }
-}
-
-/// The exact 7-DOF response of `machine` on `suspension` driving over `terrain` (the road inputs of
-/// [`road_inputs`]) with actuator forces `actuator` (none: passive), from `initial`, sampled every
-/// `dt_s` for round(duration / dt) steps.
-pub fn seven_dof_response(
-    machine: &Machine,
-    suspension: &ridecheck_machine::Suspension,
-    terrain: &Terrain,
-    actuator: Option<ActuatorInputs<'_>>,
-    initial: SevenDofState,
-    duration_s: f64,
-    dt_s: f64,
-) -> Result<SevenDofTrace, ModelError> {
-    let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
-    let inputs = road_inputs(machine, terrain);
-    Ok(stepper.run(&inputs, actuator, initial, output_steps(duration_s, dt_s)))
-}
-
-/// The closed-loop 7-DOF response: as [`seven_dof_response`], with the actuator forces
-/// `controller.force_n(sensed)` from the model's own state every `control_dt_s` (a whole number of
-/// steps `dt_s`, [`ridecheck_machine::control_every`]), held in between
-/// ([`SevenDofStepper::run_closed_loop`]). A control period that is not a whole number (>= 1) of
-/// steps is refused as [`ModelError::Invalid`] naming `control_dt_s`.
-#[allow(clippy::too_many_arguments)]
-pub fn seven_dof_closed_loop_response(
-    machine: &Machine,
-    suspension: &ridecheck_machine::Suspension,
-    terrain: &Terrain,
-    controller: &mut dyn Controller,
-    control_dt_s: f64,
-    initial: SevenDofState,
-    duration_s: f64,
-    dt_s: f64,
-) -> Result<SevenDofTrace, ModelError> {
-    let every = ridecheck_machine::control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
-        key: "control_dt_s",
-        reason,
-    })?;
-    let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
-    let inputs = road_inputs(machine, terrain);
-    let rows = ridecheck_machine::Wheel::ALL.map(|w| machine.corner_row(w));
-    Ok(stepper.run_closed_loop(
-        &inputs,
-        controller,
-        every,
-        &rows,
-        initial,
-        output_steps(duration_s, dt_s),
-    ))
 }

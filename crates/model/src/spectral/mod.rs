@@ -13,7 +13,7 @@
 //! ```
 //!
 //! On a machine with an axle suspension the same rows come from the 7-DOF model's frequency
-//! response ([`seven_dof_wheel_transfer`]: the body's Q and Q'', the tire forces on the wheels, the
+//! response ([`wheeled_transfer`]: the body's Q and Q'', the tire forces on the wheels, the
 //! seat's L Q''), and the integration grid counts its four wheel-hop poles with the body's three.
 //!
 //! # Track transfer functions and the wheelbase delay
@@ -100,6 +100,6 @@ pub use model::SpectralModel;
 pub use output::{OUTPUT_COUNT, Output, SeatAxis, SpectralError};
 pub use road::{InputSpectrum, OutputPsd, PowerLawRoad, RoadSpectrum};
 pub use transfer::{
-    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, seven_dof_wheel_transfer, wheel_transfer,
+    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheeled_transfer, wheel_transfer,
     wheelbase_notches,
 };

@@ -8,19 +8,17 @@ use ridecheck_machine::{Machine, Wheel};
 use super::transfer::rear_delay_s;
 use super::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputPsd,
-    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, seven_dof_wheel_transfer,
+    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheeled_transfer,
     wheel_transfer,
 };
-use crate::bounds::ModelError;
-use crate::matrices::{Matrices, Variant};
-use crate::modes::{DampedMode, try_machine_modes, try_modes};
-use crate::seven_dof::{SevenDofDampedMode, SevenDofLabel, SevenDofMatrices};
+use crate::modes::{DampedMode, ModeLabel, WheeledDampedMode, try_machine_modes, try_modes};
+use crate::plant::{Matrices, Plant, Variant, WheeledMatrices};
 
 /// The frequency-domain model of a travelling machine: its matrices, tire k and c, speed, the delay
 /// of each wheel behind the front axle and the damped modes (for the integration grids).
 ///
 /// On a machine with an axle suspension (`machine.suspension`) the transfers are the 7-DOF model's
-/// ([`seven_dof_wheel_transfer`]: the body's q and q'', the tire forces on the wheels, the seat's
+/// ([`wheeled_transfer`]: the body's q and q'', the tire forces on the wheels, the seat's
 /// accelerations) and the grids resolve the wheel-hop modes' poles as well as the body's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpectralModel {
@@ -28,7 +26,7 @@ pub struct SpectralModel {
     pub matrices: Matrices,
     /// The 7-DOF matrices of a machine with an axle suspension, which then give every transfer;
     /// `None` on the paper's machine.
-    pub seven_dof: Option<SevenDofMatrices>,
+    pub wheeled: Option<WheeledMatrices>,
     /// The machine.
     pub machine: Machine,
     /// Delay of each wheel behind the front axle, (l1 - x_w) / v, s (wheel order).
@@ -36,7 +34,7 @@ pub struct SpectralModel {
     /// The damped body modes (heave, pitch, roll) of the model.
     pub damped: [DampedMode; 3],
     /// The damped wheel-hop modes of the 7-DOF model (empty on the paper's machine).
-    pub damped_hop: Vec<SevenDofDampedMode>,
+    pub damped_hop: Vec<WheeledDampedMode>,
 }
 
 /// A pole of the PSD near the real frequency axis: (real part, distance from the axis), Hz.
@@ -46,26 +44,23 @@ impl SpectralModel {
     /// The model of `machine` with the matrices of `variant`, after checking v > 0 and the matrices
     /// and modes ([`try_modes`]). A machine with an axle suspension gets its 7-DOF model
     /// ([`try_machine_modes`]), which has no printed variant: `variant` must then be
-    /// [`Variant::Derived`] ([`ModelError::PrintedSevenDof`]).
+    /// [`Variant::Derived`] ([`ModelError::PrintedWheeled`]).
     pub fn new(machine: &Machine, variant: Variant) -> Result<SpectralModel, SpectralError> {
         rear_delay_s(machine)?;
         let matrices = Matrices::new(machine, variant);
         let l1 = machine.l1_m;
         let delay_s = Wheel::ALL.map(|w| (l1 - machine.wheel_x_m(w)) / machine.speed_m_s);
-        let (seven_dof, damped, damped_hop) = match &machine.suspension {
-            None => (None, try_modes(&matrices)?.damped, Vec::new()),
-            Some(suspension) => {
-                if variant != Variant::Derived {
-                    return Err(ModelError::PrintedSevenDof.into());
-                }
+        let (wheeled, damped, damped_hop) = match Plant::new(machine, variant)? {
+            Plant::Body(body) => (None, try_modes(&body)?.damped, Vec::new()),
+            Plant::Wheeled(wheeled) => {
                 let modes = try_machine_modes(machine)?;
-                let hop = modes.seven_dof.map_or_else(Vec::new, |m| m.damped_hop.to_vec());
-                (Some(SevenDofMatrices::new(machine, suspension)), modes.body.damped, hop)
+                let hop = modes.wheeled.map_or_else(Vec::new, |m| m.damped_hop.to_vec());
+                (Some(wheeled), modes.body.damped, hop)
             }
         };
         Ok(SpectralModel {
             matrices,
-            seven_dof,
+            wheeled,
             machine: machine.clone(),
             delay_s,
             damped,
@@ -79,11 +74,11 @@ impl SpectralModel {
     }
 
     /// The per-wheel transfer functions at `omega_rad_s` ([`wheel_transfer`], or
-    /// [`seven_dof_wheel_transfer`] on a machine with an axle suspension).
+    /// [`wheeled_transfer`] on a machine with an axle suspension).
     pub fn wheel_transfer(&self, omega_rad_s: f64) -> Result<WheelTransfer, SpectralError> {
-        match &self.seven_dof {
+        match &self.wheeled {
             None => wheel_transfer(&self.machine, &self.matrices, omega_rad_s),
-            Some(seven) => seven_dof_wheel_transfer(&self.machine, seven, omega_rad_s),
+            Some(seven) => wheeled_transfer(&self.machine, seven, omega_rad_s),
         }
     }
 
@@ -174,8 +169,8 @@ impl SpectralModel {
             .map(|m| (m.label.name(), m.omega_n_rad_s, m.omega_d_rad_s, m.zeta));
         let hop = self.damped_hop.iter().map(|m| {
             let name = match m.label {
-                SevenDofLabel::Body(c) => c.name(),
-                SevenDofLabel::Hop(p) => p.name(),
+                ModeLabel::Body(c) => c.name(),
+                ModeLabel::Hop(p) => p.name(),
             };
             (name, m.omega_n_rad_s, m.omega_d_rad_s, m.zeta)
         });

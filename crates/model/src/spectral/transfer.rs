@@ -5,8 +5,8 @@ use ridecheck_machine::{Machine, Wheel};
 
 use super::{OUTPUT_COUNT, Output, SpectralError};
 use crate::frequency::try_frequency_response;
-use crate::matrices::{Matrices, SAME_ENTRY_REL_TOL};
-use crate::seven_dof::{SevenDofMatrices, WHEEL_OFFSET, seven_dof_frequency_response};
+use crate::plant::{Matrices, SAME_ENTRY_REL_TOL};
+use crate::{WheeledMatrices, WHEEL_OFFSET, wheeled_frequency_response};
 
 /// A 13x4 complex matrix: rows are [`Output::ALL`], columns are wheels ([`Wheel::ALL`]).
 pub type OutputMatrix = SMatrix<Complex<f64>, OUTPUT_COUNT, 4>;
@@ -55,16 +55,16 @@ pub fn wheel_transfer(
 
 /// The per-wheel transfer functions of the 7-DOF model of a machine with an axle suspension
 /// (`matrices` built for `machine`) at `omega_rad_s`, from the road columns of
-/// [`seven_dof_frequency_response`]: rows [`Output::ALL`] as for [`wheel_transfer`], with q and q''
+/// [`wheeled_frequency_response`]: rows [`Output::ALL`] as for [`wheel_transfer`], with q and q''
 /// the body's (z, th1, th2), the tire forces the dynamic force of each tire on its wheel,
 /// -(k + i w c)(Z_w - Z_r), and the seat's accelerations L q''_body (the linearised kinematics of
 /// [`ridecheck_machine::Seat::kinematics`]). The wheels' own motions are not outputs.
-pub fn seven_dof_wheel_transfer(
+pub fn wheeled_transfer(
     machine: &Machine,
-    matrices: &SevenDofMatrices,
+    matrices: &WheeledMatrices,
     omega_rad_s: f64,
 ) -> Result<WheelTransfer, SpectralError> {
-    let frf = seven_dof_frequency_response(matrices, omega_rad_s).ok_or(SpectralError::Singular { omega_rad_s })?;
+    let frf = wheeled_frequency_response(matrices, omega_rad_s).ok_or(SpectralError::Singular { omega_rad_s })?;
     let l = SMatrix::<f64, 3, 3>::from_fn(|r, c| machine.seat.kinematics()[r][c]).map(|x| Complex::new(x, 0.0));
     let qdd = frf.qdd.fixed_view::<3, 4>(0, 0).into_owned();
     let mut h = OutputMatrix::zeros();

@@ -4,7 +4,7 @@
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
 use ridecheck_machine::{Model, QuantityGroup, Trace};
 use ridecheck_model::{
-    Matrices, ModelError, Modes, SevenDofModes, Variant, try_machine_modes, try_modes, try_response_every,
+    Matrices, ModelError, Modes, WheeledModes, Variant, try_machine_modes, try_modes, try_response_every,
 };
 use ridecheck_twin::{TwinRun, simulate};
 
@@ -23,7 +23,7 @@ pub(crate) struct AnalyticRun {
     printed_modes: Modes,
     /// The body and wheel-hop modes of a machine with an axle suspension (`modes` holds its body
     /// modes).
-    seven_dof: Option<SevenDofModes>,
+    seven_dof: Option<WheeledModes>,
     /// The response on the twin's output grid (before alignment).
     trace: Trace,
 }
@@ -82,7 +82,7 @@ pub(crate) fn run_job(
                 // The paper's printed eq. (7) concerns the body on its tires (the rigid limit of a
                 // machine with an axle suspension: `docs/seven-dof.md`).
                 printed_modes: try_modes(&Matrices::new(m, Variant::PrintedEq7)).map_err(model_error)?,
-                seven_dof: modes.seven_dof,
+                seven_dof: modes.wheeled,
                 trace,
             })))
         }

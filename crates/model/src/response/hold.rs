@@ -1,0 +1,83 @@
+//! The one stepping loop of the exact discrete-time plant, for N coordinates (S = 2N states):
+//! x_n+1 = Phi x_n + Gamma1 z_n + Gamma2 (z_n+1 - z_n) + Gu u_n (first-order hold on the road
+//! heights, zero-order hold on the actuator forces; derived in [`super::ExactStepper`]'s docs).
+//! [`super::ExactStepper`] (N = 3) and [`super::WheeledStepper`] (N = 7) discretize their plant and
+//! write their outputs; both step here.
+
+use nalgebra::{SMatrix, SVector, Vector4};
+
+use super::RoadInputs;
+
+/// The forces of a step from the state at its start: `law(n, t, q, q', z_r, z_r')`.
+pub(crate) type Law<'a, const N: usize> =
+    dyn FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
+
+/// A kept sample: `(t, q, q', z_r, z_r', u)`, u the forces held from it (none: passive).
+pub(crate) type Sink<'a, const N: usize> =
+    dyn FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>, Option<&Vector4<f64>>) + 'a;
+
+/// The discrete-time plant at one step h: x = (q, w), w = q' - G z_r.
+pub(crate) struct Hold<'a, const N: usize, const S: usize> {
+    /// h, s.
+    pub dt_s: f64,
+    /// Phi = exp(A h).
+    pub phi: &'a SMatrix<f64, S, S>,
+    /// Gamma1: a unit road height held over the step.
+    pub gamma1: &'a SMatrix<f64, S, 4>,
+    /// Gamma2: a unit road height ramping from 0 to 1 over the step.
+    pub gamma2: &'a SMatrix<f64, S, 4>,
+    /// Gu: a unit actuator force held over the step.
+    pub gamma_u: &'a SMatrix<f64, S, 4>,
+    /// G = M^-1 Cr: q' = w + G z_r.
+    pub g: &'a SMatrix<f64, N, 4>,
+}
+
+impl<const N: usize, const S: usize> Hold<'_, N, S> {
+    /// Steps `n_steps` from (q0, q0') at t = 0 with the road at `road(0)`, the forces of each step
+    /// `law` at its start (none: passive, no actuator term), and hands every `every`-th sample (from
+    /// the first) to `sink`. A force of exactly zero adds nothing to the state, so the passive
+    /// controller steps as the open loop does, to the bit.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run(
+        &self,
+        road: &dyn Fn(f64) -> RoadInputs,
+        q0: &[f64; N],
+        qd0: &[f64; N],
+        mut law: Option<&mut Law<'_, N>>,
+        n_steps: usize,
+        every: usize,
+        sink: &mut Sink<'_, N>,
+    ) {
+        debug_assert_eq!(S, 2 * N, "the state is (q, w)");
+        let gamma_now = self.gamma1 - self.gamma2;
+        let (z0, mut zd) = road(0.0);
+        let mut z = Vector4::from(z0);
+        let w0 = SVector::<f64, N>::from(*qd0) - self.g * z;
+        let mut x = SVector::<f64, S>::from_fn(|i, _| if i < N { q0[i] } else { w0[i - N] });
+        for n in 0..=n_steps {
+            let t = n as f64 * self.dt_s;
+            let kept = n % every == 0;
+            let mut u = None;
+            if kept || law.is_some() {
+                let q: SVector<f64, N> = x.fixed_rows::<N>(0).into_owned();
+                let qd: SVector<f64, N> = x.fixed_rows::<N>(N) + self.g * z;
+                let zd = Vector4::from(zd);
+                u = law.as_mut().map(|f| Vector4::from(f(n, t, &q, &qd, &z, &zd)));
+                if kept {
+                    sink(t, &q, &qd, &z, &zd, u.as_ref());
+                }
+            }
+            if n == n_steps {
+                break;
+            }
+            let (z_next, zd_next) = road((n + 1) as f64 * self.dt_s);
+            let z_next = Vector4::from(z_next);
+            x = self.phi * x + gamma_now * z + self.gamma2 * z_next;
+            if let Some(u) = u.filter(|u| *u != Vector4::zeros()) {
+                x += self.gamma_u * u;
+            }
+            z = z_next;
+            zd = zd_next;
+        }
+    }
+}

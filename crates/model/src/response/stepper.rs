@@ -1,0 +1,113 @@
+//! The exact stepper of a machine's own plant: [`ExactStepper`] without wheel coordinates,
+//! [`WheeledStepper`] with them, behind one type so that every caller (the response, the closed
+//! loop, the crest finder, the step check) chooses it once, from the [`Plant`].
+
+use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Trace};
+
+use super::{ExactStepper, RoadInputs, WheeledState, WheeledStepper, check_step};
+use crate::bounds::ModelError;
+use crate::plant::Plant;
+
+/// The exact discrete-time plant of one machine at one step h.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stepper {
+    /// The plant without wheel coordinates (N = 3).
+    Body(Box<ExactStepper>),
+    /// The plant with wheel coordinates (N = 7).
+    Wheeled(Box<WheeledStepper>),
+}
+
+impl Stepper {
+    /// Discretizes `plant` (built for `machine`) at `dt_s`, after the checks of
+    /// [`ExactStepper::try_new`] or [`WheeledStepper::try_new`].
+    pub fn try_new(machine: &Machine, plant: &Plant, dt_s: f64) -> Result<Stepper, ModelError> {
+        Ok(match plant {
+            Plant::Body(m) => Stepper::Body(Box::new(ExactStepper::try_new(machine, m, dt_s)?)),
+            Plant::Wheeled(m) => Stepper::Wheeled(Box::new(WheeledStepper::try_new(machine, m, dt_s)?)),
+        })
+    }
+
+    /// Checks what [`Stepper::try_new`] checks; without wheel coordinates without computing the
+    /// exponential ([`check_step`]), with them by discretizing (the 26x26 exponential takes
+    /// ~0.05 ms).
+    pub fn check(machine: &Machine, plant: &Plant, dt_s: f64) -> Result<(), ModelError> {
+        match plant {
+            Plant::Body(m) => check_step(m, dt_s),
+            Plant::Wheeled(m) => WheeledStepper::try_new(machine, m, dt_s).map(|_| ()),
+        }
+    }
+
+    /// The step h, s.
+    pub fn dt_s(&self) -> f64 {
+        match self {
+            Stepper::Body(s) => s.dt_s,
+            Stepper::Wheeled(s) => s.dt_s,
+        }
+    }
+
+    /// `n_steps` steps from `initial` (its wheel coordinates used only with wheels:
+    /// [`WheeledState::from_body`]), every `every`-th sample kept, as a [`Trace`] of `machine`
+    /// (with its `wheels` when the plant has wheel coordinates); passive, no actuator force.
+    ///
+    /// # Panics
+    /// If `every` is 0.
+    pub fn run_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> Trace {
+        match self {
+            Stepper::Body(s) => s.run_every(machine, inputs, initial, n_steps, every),
+            Stepper::Wheeled(s) => {
+                s.run_trace_every(machine, inputs, None, WheeledState::from_body(initial), n_steps, every)
+            }
+        }
+    }
+
+    /// The closed loop: as [`Stepper::run_every`], the actuator forces `controller.force_n(sensed)`
+    /// from the model's own state at the start of every `control_every`-th step, held until the
+    /// next ([`ExactStepper::run_closed_loop_every`]: in parallel with each tire;
+    /// [`WheeledStepper::run_closed_loop_trace_every`]: between corner and wheel), with the
+    /// [`ActuatorTrace`] of the same samples. `corner_rows` are the rows b_i of eq. (2).
+    ///
+    /// # Panics
+    /// If `every` or `control_every` is 0.
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_closed_loop_every(
+        &self,
+        machine: &Machine,
+        inputs: &dyn Fn(f64) -> RoadInputs,
+        controller: &mut dyn Controller,
+        control_every: usize,
+        corner_rows: &[[f64; 3]; 4],
+        initial: InitialState,
+        n_steps: usize,
+        every: usize,
+    ) -> (Trace, ActuatorTrace) {
+        match self {
+            Stepper::Body(s) => s.run_closed_loop_every(
+                machine,
+                inputs,
+                controller,
+                control_every,
+                corner_rows,
+                initial,
+                n_steps,
+                every,
+            ),
+            Stepper::Wheeled(s) => s.run_closed_loop_trace_every(
+                machine,
+                inputs,
+                controller,
+                control_every,
+                corner_rows,
+                WheeledState::from_body(initial),
+                n_steps,
+                every,
+            ),
+        }
+    }
+}
