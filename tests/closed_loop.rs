@@ -1,5 +1,5 @@
 //! The actuator channel in feedback: a controller (`ridecheck_machine::Controller`) closes the loop
-//! on each model's own sensed state, the 7-DOF model (`seven_dof_closed_loop_response`) and its
+//! on each model's own sensed state, the 7-DOF model (`try_closed_loop_response_every`) and its
 //! twin (`simulate_seven_dof_closed_loop`), on the axle-suspension machine: the passive controller
 //! is the open-loop passive run to the bit, the two closed loops agree as the open loops do, the
 //! classical laws do what they are for, and an impossible control period is refused in both.
@@ -13,8 +13,7 @@ use ridecheck_machine::{
     SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
 };
 use ridecheck_model::{
-    ModelError, WheeledState, Variant, seven_dof_closed_loop_response, seven_dof_response,
-    try_closed_loop_response_every, try_response_every,
+    ModelError, Variant, try_closed_loop_response_every, try_response_every,
 };
 use ridecheck_twin::{
     SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop, simulate_seven_dof,
@@ -70,21 +69,49 @@ fn closed_loops_from(
     let config = TwinConfig::default();
     let twin =
         simulate_seven_dof_closed_loop(m, terrain, initial, 1.0, &config, controller().as_mut(), CONTROL_DT_S).unwrap();
-    let model = seven_dof_closed_loop_response(
+    let (model, _) = try_closed_loop_response_every(
         m,
-        m.suspension.as_ref().unwrap(),
         terrain,
         controller().as_mut(),
         CONTROL_DT_S,
-        WheeledState {
-            q: initial.q,
-            qd: initial.qd,
-        },
+        initial_state(&initial),
         1.0,
         config.dt_s,
+        1,
     )
     .unwrap();
-    (twin, model)
+    (twin, seven(&model))
+}
+
+/// The twin's initial state as the model's: the body's q(0), q'(0) and the wheels'.
+pub(crate) fn initial_state(initial: &SevenDofInitial) -> InitialState {
+    let (q, qd) = (initial.q, initial.qd);
+    InitialState {
+        q: [q[0], q[1], q[2]],
+        qd: [qd[0], qd[1], qd[2]],
+        wheel_q_m: [q[3], q[4], q[5], q[6]],
+        wheel_qd_m_s: [qd[3], qd[4], qd[5], qd[6]],
+    }
+}
+
+/// The model's trace (the body's q and its `wheels`) with the seven coordinates per sample side by
+/// side, as the 7-DOF twin writes them.
+pub(crate) fn seven(trace: &Trace) -> SevenDofTrace {
+    let join = |b: &[f64; 3], w: &[f64; 4]| [b[0], b[1], b[2], w[0], w[1], w[2], w[3]];
+    let w = &trace.wheels;
+    assert_eq!(w.len(), trace.len(), "a 7-DOF trace has its wheels");
+    let n = trace.len();
+    SevenDofTrace {
+        t_s: trace.t_s.clone(),
+        q: (0..n).map(|i| join(&trace.q[i], &w[i].z_m)).collect(),
+        qd: (0..n).map(|i| join(&trace.qd[i], &w[i].zd_m_s)).collect(),
+        qdd: (0..n).map(|i| join(&trace.qdd[i], &w[i].zdd_m_s2)).collect(),
+        road_m: trace.road_m.clone(),
+        actuator_n: w.iter().map(|s| s.actuator_n).collect(),
+        tire_force_n: trace.tire_force_n.clone(),
+        suspension_travel_m: w.iter().map(|s| s.travel_m).collect(),
+        suspension_force_n: w.iter().map(|s| s.suspension_force_n).collect(),
+    }
 }
 
 fn error_over_peak(twin: &SevenDofTrace, model: &SevenDofTrace) -> f64 {
@@ -120,19 +147,7 @@ fn the_passive_controller_is_the_passive_run_to_the_bit() {
     let (twin, model) = closed_loops(&m, &terrain, &|| Box::new(Passive));
     let config = TwinConfig::default();
     let open_twin = simulate_seven_dof(&m, &terrain, SevenDofInitial::REST, 1.0, &config, None).unwrap();
-    let open_model = seven_dof_response(
-        &m,
-        m.suspension.as_ref().unwrap(),
-        &terrain,
-        None,
-        WheeledState {
-            q: [0.0; 7],
-            qd: [0.0; 7],
-        },
-        1.0,
-        config.dt_s,
-    )
-    .unwrap();
+    let open_model = seven(&try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 1).unwrap());
     assert_eq!(twin.q, open_twin.q);
     assert_eq!(model.q, open_model.q);
 }
@@ -281,18 +296,15 @@ fn a_control_rate_above_the_step_rate_is_refused_by_both_models() {
         Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s"),
         other => panic!("{:?}", other.map(|_| ())),
     }
-    let model = seven_dof_closed_loop_response(
+    let model = try_closed_loop_response_every(
         &m,
-        m.suspension.as_ref().unwrap(),
         &Terrain::Flat,
         &mut Passive,
         1.5e-4,
-        WheeledState {
-            q: [0.0; 7],
-            qd: [0.0; 7],
-        },
+        InitialState::REST,
         0.1,
         config.dt_s,
+        1,
     );
     match model {
         Err(ModelError::Invalid { key, reason }) => {

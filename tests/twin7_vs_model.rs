@@ -1,6 +1,6 @@
 //! The 7-DOF rapier twin (`ridecheck_twin::simulate_seven_dof`: a chassis on four dynamic wheels on
 //! suspension joints sliding along the chassis, tires to the road) against the exact 7-DOF model
-//! (`ridecheck_model::seven_dof_response`) on the axle-suspension machine file.
+//! (`ridecheck_model::WheeledStepper`) on the axle-suspension machine file.
 //!
 //! At the default step (1e-4 s, 4 substeps) the twin's numerics are far below the differences its
 //! exact geometry makes: the chassis turns (a corner rises by x sin th1 - y sin th2 cos th1), the
@@ -10,7 +10,7 @@
 //! rotation and so no geometric part (`suspension_joint_converges_with_compensation`).
 
 use ridecheck_machine::{Machine, SevenDofTrace, Terrain, TerrainSpec, Track};
-use ridecheck_model::{WheeledState, seven_dof_response};
+use ridecheck_model::{WheeledMatrices, WheeledState, WheeledStepper, output_steps, road_inputs};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof};
 
 use crate::util::root;
@@ -95,20 +95,15 @@ fn runs(
     actuator: Option<&dyn Fn(f64) -> [f64; 4]>,
 ) -> (SevenDofTrace, SevenDofTrace) {
     let twin = simulate_seven_dof(m, terrain, initial, duration_s, config, actuator).expect("valid twin run");
-    let model = seven_dof_response(
-        m,
-        m.suspension.as_ref().expect("a suspension"),
-        terrain,
-        actuator,
-        WheeledState {
-            q: initial.q,
-            qd: initial.qd,
-        },
-        duration_s,
-        config.dt_s,
-    )
-    .expect("valid model run");
-    (twin, model)
+    let matrices = WheeledMatrices::new(m, m.suspension.as_ref().expect("a suspension"));
+    let stepper = WheeledStepper::try_new(m, &matrices, config.dt_s).expect("valid model run");
+    let state = WheeledState {
+        q: initial.q,
+        qd: initial.qd,
+    };
+    let steps = output_steps(duration_s, config.dt_s);
+    let model = stepper.run_trace_every(m, &road_inputs(m, terrain), actuator, state, steps, 1);
+    (twin, crate::closed_loop::seven(&model))
 }
 
 /// Largest |twin - model| over the largest |model - model(0)| of a per-wheel series (the dynamic

@@ -25,7 +25,7 @@ use std::time::Instant;
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Trace, WheelSample};
 use ridecheck_model::{
     RoadInputs, WheeledDampedMode, ModeLabel, WheeledMatrices, WheeledMode, WheeledState, WheeledStepper,
-    SevenDofTrace, Variant, wheeled_modes, try_response_with_inputs_every,
+    Variant, wheeled_modes, try_response_with_inputs_every,
 };
 
 /// Timed runs per case; the median is reported.
@@ -118,8 +118,13 @@ fn main() {
     });
     println!("  discretization (26x26 exp)  {median:8.3} ({fastest:8.3}) ms");
     let stepper = WheeledStepper::try_new(&machine, &matrices, DT_S).expect("in range");
+    // The machine with its suspension: the general Trace's static loads count the wheels.
+    let suspended = Machine {
+        suspension: Some(suspension),
+        ..machine.clone()
+    };
     let (median, fastest) = median_ms(|| {
-        let trace = stepper.run(&road, None, WheeledState::REST, steps);
+        let trace = stepper.run_trace_every(&suspended, &road, None, WheeledState::REST, steps, 1);
         trace.q[steps][0]
     });
     let verdict = |m: f64| if m < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
@@ -128,9 +133,9 @@ fn main() {
         median * 1e6 / SAMPLES as f64,
         verdict(median)
     );
-    let mut trace = SevenDofTrace::default();
+    let mut trace = Trace::default();
     let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &road, None, WheeledState::REST, steps);
+        stepper.run_trace_into(&mut trace, &suspended, &road, None, WheeledState::REST, steps, 1);
         trace.q[steps][0]
     });
     println!(
@@ -142,7 +147,7 @@ fn main() {
     let table: Vec<RoadInputs> = (0..SAMPLES).map(|n| road(n as f64 * DT_S)).collect();
     let precomputed = |t: f64| table[(t / DT_S).round() as usize];
     let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &precomputed, None, WheeledState::REST, steps);
+        stepper.run_trace_into(&mut trace, &suspended, &precomputed, None, WheeledState::REST, steps, 1);
         trace.q[steps][0]
     });
     println!(
@@ -151,23 +156,7 @@ fn main() {
         verdict(median)
     );
     let (median, fastest) = median_ms(|| {
-        let trace = SevenDofTrace {
-            t_s: vec![1.0; SAMPLES],
-            q: vec![[1.0; 7]; SAMPLES],
-            qd: vec![[1.0; 7]; SAMPLES],
-            qdd: vec![[1.0; 7]; SAMPLES],
-            road_m: vec![[1.0; 4]; SAMPLES],
-            actuator_n: vec![[1.0; 4]; SAMPLES],
-            tire_force_n: vec![[1.0; 4]; SAMPLES],
-            suspension_travel_m: vec![[1.0; 4]; SAMPLES],
-            suspension_force_n: vec![[1.0; 4]; SAMPLES],
-        };
-        black_box(&trace);
-        trace.q[steps][0]
-    });
-    println!("  fresh trace memory alone    {median:8.3} ({fastest:8.3}) ms  (allocate, fill, drop)");
-    let (median, fastest) = median_ms(|| {
-        stepper.run_into(&mut trace, &road, Some(&actuator), WheeledState::REST, steps);
+        stepper.run_trace_into(&mut trace, &suspended, &road, Some(&actuator), WheeledState::REST, steps, 1);
         trace.q[steps][0]
     });
     println!(
@@ -176,10 +165,6 @@ fn main() {
         verdict(median)
     );
     // The ordinary API, as validate calls it: discretization + a fresh general Trace.
-    let suspended = Machine {
-        suspension: Some(suspension),
-        ..machine.clone()
-    };
     for every in [1, 10] {
         let (median, fastest) = median_ms(|| {
             let trace = try_response_with_inputs_every(

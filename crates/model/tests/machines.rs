@@ -2,6 +2,8 @@
 //! and the spectral model dispatch to the 7-DOF model (and the paper's machine keeps its 3-DOF path,
 //! to the bit).
 
+mod common;
+
 use std::f64::consts::TAU;
 
 use nalgebra::Complex;
@@ -9,7 +11,7 @@ use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, Seat, Susp
 use ridecheck_model::{
     ExactStepper, Matrices, ModelError, Modes, Output, PowerLawRoad, RoadInputs, WheeledMatrices, WheeledState,
     SpectralError, SpectralModel, Variant, check_machine_step, response_with_inputs, road_inputs,
-    wheeled_frequency_response, wheeled_modes, seven_dof_response, try_machine_modes, try_modes,
+    wheeled_frequency_response, wheeled_modes, try_machine_modes, try_modes,
     try_response_every, wheelbase_notches,
 };
 
@@ -71,7 +73,7 @@ fn ordinary_response_of_a_suspended_machine_is_the_seven_dof_response() {
     let state = WheeledState::from_body(initial);
     assert_eq!(state.q, [0.0; 7]);
     assert_eq!(state.qd, [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0]);
-    let seven = seven_dof_response(&machine, &suspension, &bump(), None, state, duration, dt).unwrap();
+    let seven = common::response7(&machine, &suspension, &bump(), None, state, duration, dt).unwrap();
     assert!(trace.is_consistent());
     assert_eq!(trace.len(), seven.len());
     assert_eq!(trace.wheels.len(), seven.len());
@@ -166,13 +168,13 @@ fn machine_modes_dispatch_and_carry_the_body_modes_in_the_three_dof_type() {
     let paper = Machine::paper_mmt45();
     let modes = try_machine_modes(&paper).unwrap();
     assert_eq!(modes.body, try_modes(&Matrices::new(&paper, Variant::Derived)).unwrap());
-    assert!(modes.seven_dof.is_none());
+    assert!(modes.wheeled.is_none());
 
     let machine = uneven();
     let matrices = WheeledMatrices::new(&machine, machine.suspension.as_ref().unwrap());
     let seven = wheeled_modes(&matrices).unwrap();
     let modes = try_machine_modes(&machine).unwrap();
-    assert_eq!(modes.seven_dof.as_ref(), Some(&seven));
+    assert_eq!(modes.wheeled.as_ref(), Some(&seven));
     assert_eq!(modes.body, Modes::from_wheeled(&seven));
     let md = matrices.mass_diagonal();
     for c in Coord::ALL {
@@ -193,7 +195,7 @@ fn machine_modes_dispatch_and_carry_the_body_modes_in_the_three_dof_type() {
             (c, source.omega_n_rad_s, source.omega_d_rad_s, source.zeta)
         );
     }
-    assert_eq!(modes.seven_dof.unwrap().damped_hop.len(), 4);
+    assert_eq!(modes.wheeled.unwrap().damped_hop.len(), 4);
 }
 
 /// The outputs of `Output::ALL` of a trace at sample n: q, q'', dynamic tire forces, seat.

@@ -38,6 +38,20 @@ fn coupled() -> Machine {
     }
 }
 
+/// Every machine file of `validation/machines` (with and without `[suspension]`).
+fn machine_files() -> Vec<Machine> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/machines");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .expect("the machine files")
+        .map(|e| e.expect("a directory entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    let machines: Vec<Machine> = paths.iter().map(|p| Machine::load(p).expect("a valid machine file")).collect();
+    assert!(machines.iter().any(|m| m.suspension.is_some()) && machines.iter().any(|m| m.suspension.is_none()));
+    machines
+}
+
 fn model(machine: &Machine) -> SpectralModel {
     SpectralModel::new(machine, Variant::Derived).expect("the machine moves and its modes exist")
 }
@@ -128,7 +142,8 @@ fn trace_output(trace: &Trace, i: usize, y: Output) -> f64 {
 }
 
 /// Exact time response on a sine road with a crest angle (left and right out of phase) vs the track
-/// transfers: this fixes the sign of the delay and which track is which.
+/// transfers, on every machine file (the 3-DOF and the 7-DOF plant) and a coupled machine: this
+/// fixes the sign of the delay and which track is which.
 #[test]
 fn track_transfer_is_the_time_domain_steady_state() {
     /// Sine amplitude, m.
@@ -145,8 +160,9 @@ fn track_transfer_is_the_time_domain_steady_state() {
     /// (p / w)^2 larger than itself, which turns that into (p h)^2 / 12 = 3.3e-5 on the pitch
     /// acceleration (p = 200 rad/s; measured 3.3e-5, 4x less at h / 2). The transient left after
     /// 59 s is below exp(-0.4 s^-1 x 59 s) = 6e-11 (the slowest: heave, zeta w_n = 0.4 s^-1).
+    /// The 7-DOF plant's wheel hop (p = 133 rad/s) stays below the pitch mode's (p h)^2 / 12.
     const STEADY_REL_TOL: f64 = 1e-4;
-    for machine in [paper(), coupled()] {
+    for machine in machine_files().into_iter().chain([coupled()]) {
         let m = model(&machine);
         let zeta_w = m
             .damped

@@ -2,13 +2,15 @@
 //! static equilibrium, the exact response against the frequency response's steady state, and the
 //! frequency response at w = 0.
 
+mod common;
+
 use std::f64::consts::TAU;
 
 use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, Machine, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
     HopPattern, RoadInputs, ModeLabel, WheeledMatrices, WheeledState, WheeledStepper, Variant, WHEEL_OFFSET,
-    modes, rigid_limit, wheeled_frequency_response, wheeled_modes, seven_dof_response, wheeled_undamped_modes,
+    modes, rigid_limit, wheeled_frequency_response, wheeled_modes, wheeled_undamped_modes,
 };
 
 /// A plausible test suspension: m_u 150 kg, k_s 1.5e5 N/m, c_s 8e3 N s/m per wheel.
@@ -195,7 +197,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         start_x_m: 3.0,
         track,
     };
-    let trace = seven_dof_response(
+    let trace = common::response7(
         &machine,
         &suspension,
         &bump(Track::Both),
@@ -221,7 +223,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         assert!(max(&|n| trace.q[n][r] - trace.q[n][l]) < SYMMETRY_TOL * heave);
     }
     // The same bump under one track rolls the body.
-    let one = seven_dof_response(
+    let one = common::response7(
         &machine,
         &suspension,
         &bump(Track::Left),
@@ -234,7 +236,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
     let roll = (0..one.len()).map(|n| one.q[n][2].abs()).fold(0.0, f64::max);
     assert!(roll > 1e3 * SYMMETRY_TOL * pitch, "roll {roll}");
     // At rest on a flat road: nothing moves, the forces are the static loads, exactly.
-    let rest = seven_dof_response(
+    let rest = common::response7(
         &machine,
         &suspension,
         &Terrain::Flat,
@@ -284,7 +286,7 @@ fn exact_response_matches_the_steady_state_of_the_frequency_response() {
     };
     let dt = 1e-4;
     let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
-    let trace = stepper.run(&road, None, WheeledState::REST, 130_000);
+    let trace = common::run7(&stepper, &machine, &road, None, WheeledState::REST, 130_000);
     let frf = wheeled_frequency_response(&m, omega).unwrap();
     let z: [Complex<f64>; 4] = std::array::from_fn(|w| Complex::from_polar(amplitude[w], phase[w]));
     let steady = |h: &dyn Fn(usize) -> Complex<f64>| (0..4).map(|j| h(j) * z[j]).sum::<Complex<f64>>();
@@ -378,7 +380,7 @@ fn frequency_response_at_zero_is_static() {
     let u = [1000.0, -400.0, 250.0, 0.0];
     let stepper = WheeledStepper::try_new(&machine, &m, 1e-3).unwrap();
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
-    let trace = stepper.run(&flat, Some(&|_t| u), WheeledState::REST, 20_000);
+    let trace = common::run7(&stepper, &machine, &flat, Some(&|_t| u), WheeledState::REST, 20_000);
     let expect = m.static_response([0.0; 4], u);
     let last = trace.q.last().unwrap();
     let scale = expect.iter().fold(0.0f64, |a, x| a.max(x.abs()));
@@ -439,10 +441,8 @@ fn exact_response_matches_rk4_of_the_corner_equations() {
         ]
     };
     let m = WheeledMatrices::new(&machine, &suspension);
-    let trace =
-        WheeledStepper::try_new(&machine, &m, dt)
-            .unwrap()
-            .run(&road, Some(&actuator), WheeledState::REST, steps);
+    let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
+    let trace = common::run7(&stepper, &machine, &road, Some(&actuator), WheeledState::REST, steps);
 
     // The equations of motion per corner: s_w = z + x_w th1 + s_w l th2 - z_w (suspension
     // extension), P_w = -k_s s_w - c_s s_w' + u_w (upwards on the corner, downwards on the wheel),
@@ -515,10 +515,8 @@ fn held_actuator_forces_match_the_frequency_response() {
     let actuator = move |t: f64| std::array::from_fn(|w| amplitude[w] * (omega * t + phase[w]).cos());
     let dt = 1e-4;
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
-    let trace =
-        WheeledStepper::try_new(&machine, &m, dt)
-            .unwrap()
-            .run(&flat, Some(&actuator), WheeledState::REST, 130_000);
+    let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
+    let trace = common::run7(&stepper, &machine, &flat, Some(&actuator), WheeledState::REST, 130_000);
     let frf = wheeled_frequency_response(&m, omega).unwrap();
     let hold = (0.5 * omega * dt).sin() / (0.5 * omega * dt) * Complex::from_polar(1.0, -0.5 * omega * dt);
     let mut worst = 0.0f64;
