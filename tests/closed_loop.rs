@@ -12,9 +12,7 @@ use ridecheck_machine::{
     ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, InitialState, Machine, Passive, Sensed,
     SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
 };
-use ridecheck_model::{
-    ModelError, Variant, try_closed_loop_response_every, try_response_every,
-};
+use ridecheck_model::{ModelError, Variant, try_closed_loop_response_every, try_response_every};
 use ridecheck_twin::{
     SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop, simulate_seven_dof,
     simulate_seven_dof_closed_loop,
@@ -147,7 +145,8 @@ fn the_passive_controller_is_the_passive_run_to_the_bit() {
     let (twin, model) = closed_loops(&m, &terrain, &|| Box::new(Passive));
     let config = TwinConfig::default();
     let open_twin = simulate_seven_dof(&m, &terrain, SevenDofInitial::REST, 1.0, &config, None).unwrap();
-    let open_model = seven(&try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 1).unwrap());
+    let open_model =
+        seven(&try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 1).unwrap());
     assert_eq!(twin.q, open_twin.q);
     assert_eq!(model.q, open_model.q);
 }

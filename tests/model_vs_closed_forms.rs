@@ -9,7 +9,7 @@
 //! equations of motion written out by hand (`crates/model/tests/rk4.rs`).
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{modal_table, printed_eq7_departures};
+use ridecheck_model::{modes::modal_table, plant::printed_eq7_departures};
 
 use crate::util::root;
 

@@ -1,6 +1,6 @@
 //! The 7-DOF rapier twin (`ridecheck_twin::simulate_seven_dof`: a chassis on four dynamic wheels on
 //! suspension joints sliding along the chassis, tires to the road) against the exact 7-DOF model
-//! (`ridecheck_model::WheeledStepper`) on the axle-suspension machine file.
+//! (`ridecheck_model::response::WheeledStepper`) on the axle-suspension machine file.
 //!
 //! At the default step (1e-4 s, 4 substeps) the twin's numerics are far below the differences its
 //! exact geometry makes: the chassis turns (a corner rises by x sin th1 - y sin th2 cos th1), the
@@ -10,7 +10,10 @@
 //! rotation and so no geometric part (`suspension_joint_converges_with_compensation`).
 
 use ridecheck_machine::{Machine, SevenDofTrace, Terrain, TerrainSpec, Track};
-use ridecheck_model::{WheeledMatrices, WheeledState, WheeledStepper, output_steps, road_inputs};
+use ridecheck_model::{
+    plant::WheeledMatrices,
+    response::{WheeledState, WheeledStepper, output_steps, road_inputs},
+};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof};
 
 use crate::util::root;

@@ -3,7 +3,7 @@
 //! off-diagonal terms).
 
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace, Track};
-use ridecheck_model::{Modes, energy_shares};
+use ridecheck_model::{Modes, modes::energy_shares};
 
 use crate::peaks::peak_abs;
 use crate::{Assumption, AssumptionKind, Thresholds};

@@ -1,7 +1,7 @@
 //! The machine-level checks ([`check_machine`]): they depend on the machine only, not on a run.
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{Matrices, Variant, modes, try_machine_modes};
+use ridecheck_model::{Matrices, Variant, modes::modes, try_machine_modes};
 
 use crate::decoupling::heave_pitch_coupling;
 use crate::paper::paper_coefficients;

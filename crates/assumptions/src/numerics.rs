@@ -7,7 +7,11 @@
 //! would go below it (c = 0). `value <= threshold` is the verdict.
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{Matrices, WheeledMatrices, Variant, modes, wheeled_undamped_modes};
+use ridecheck_model::{
+    Matrices, Variant,
+    modes::{modes, wheeled_undamped_modes},
+    plant::WheeledMatrices,
+};
 use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m, suspension_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};

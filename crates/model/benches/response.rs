@@ -1,4 +1,4 @@
-//! Times the exact response (eq. 6 discretized by [`ridecheck_model::ExactStepper`]) of the paper's
+//! Times the exact response (eq. 6 discretized by [`ridecheck_model::response::ExactStepper`]) of the paper's
 //! machine: 10 s at a 1e-4 s output step (100,001 samples), free (Fig. 2 initial velocities) and on
 //! the section-4 bump z = 0.2 sin(11 t) under the front-right wheel. Goal: under 10 ms per response.
 //!
@@ -8,7 +8,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
-use ridecheck_model::{ExactStepper, Matrices, Variant, output_steps, response, road_inputs};
+use ridecheck_model::{
+    Matrices, Variant, response,
+    response::{ExactStepper, output_steps, road_inputs},
+};
 
 /// Timed runs per case; the median is reported.
 const RUNS: usize = 21;

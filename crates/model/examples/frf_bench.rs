@@ -10,7 +10,10 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{Matrices, PowerLawRoad, SpectralModel, Variant, wheel_transfer};
+use ridecheck_model::{
+    Matrices, SpectralModel, Variant,
+    spectral::{PowerLawRoad, wheel_transfer},
+};
 
 /// Timed runs per case; the median is reported.
 const RUNS: usize = 21;

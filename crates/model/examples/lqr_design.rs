@@ -1,4 +1,4 @@
-//! The LQR design of `ridecheck_model::design_lqr` on both machines: the 7-DOF axle-suspension
+//! The LQR design of `ridecheck_model::control::design_lqr` on both machines: the 7-DOF axle-suspension
 //! machine with its four road states (18 states, 4 inputs) and the paper's 3-DOF machine with the
 //! actuator in parallel with each tire (10 states): prints the gains, the Riccati solution's
 //! residual, the passive and closed-loop modes, and the design time (median of 21; the goal for the
@@ -12,7 +12,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
+use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 
 fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/machines");

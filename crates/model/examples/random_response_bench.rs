@@ -1,4 +1,4 @@
-//! Times the exact response (eq. 6 discretized by [`ridecheck_model::ExactStepper`]) of the paper's
+//! Times the exact response (eq. 6 discretized by [`ridecheck_model::response::ExactStepper`]) of the paper's
 //! machine to 60 s of a random two-track road at a 1e-4 s step (600,001 samples). The road is a
 //! `RoadProfile` sampled every 1 cm from random-phase harmonics (two independent tracks, waviness 2,
 //! 0.05..5 cycles/m), built before timing. Goal: under 60 ms per response.
@@ -17,7 +17,9 @@ use std::time::Instant;
 
 use ridecheck_machine::{InitialState, Machine, RoadProfile, Terrain, Trace};
 use ridecheck_model::{
-    ExactStepper, Matrices, RoadInputs, Variant, output_steps, response, road_inputs, try_response_every,
+    Matrices, Variant, response,
+    response::{ExactStepper, RoadInputs, output_steps, road_inputs},
+    try_response_every,
 };
 
 /// Timed runs per case; the median is reported.

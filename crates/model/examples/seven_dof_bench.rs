@@ -24,8 +24,10 @@ use std::time::Instant;
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Trace, WheelSample};
 use ridecheck_model::{
-    RoadInputs, WheeledDampedMode, ModeLabel, WheeledMatrices, WheeledMode, WheeledState, WheeledStepper,
-    Variant, wheeled_modes, try_response_with_inputs_every,
+    Variant,
+    modes::{ModeLabel, WheeledDampedMode, WheeledMode, wheeled_modes},
+    plant::WheeledMatrices,
+    response::{RoadInputs, WheeledState, WheeledStepper, try_response_with_inputs_every},
 };
 
 /// Timed runs per case; the median is reported.
@@ -156,7 +158,15 @@ fn main() {
         verdict(median)
     );
     let (median, fastest) = median_ms(|| {
-        stepper.run_trace_into(&mut trace, &suspended, &road, Some(&actuator), WheeledState::REST, steps, 1);
+        stepper.run_trace_into(
+            &mut trace,
+            &suspended,
+            &road,
+            Some(&actuator),
+            WheeledState::REST,
+            steps,
+            1,
+        );
         trace.q[steps][0]
     });
     println!(

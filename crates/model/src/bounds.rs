@@ -22,7 +22,7 @@ use crate::plant::Matrices;
 pub const MAX_RATE_MATRIX_ENTRY: f64 = 1e100;
 
 /// Largest 1-norm of the argument of the step's exponential, the 14x14 augmented matrix of
-/// [`ExactStepper`](crate::ExactStepper) (A h and its hold blocks). Scaling and squaring (Al-Mohy &
+/// [`ExactStepper`](crate::response::ExactStepper) (A h and its hold blocks). Scaling and squaring (Al-Mohy &
 /// Higham 2009) takes about log2(norm / 4.25) squarings, each of which can double the relative
 /// rounding error: at 1e6, 18 squarings, 2^18 x 1.1e-16 = 3e-11 of the transition matrix, far below
 /// every tolerance. Beyond about 1e30 the powers A^8 and A^10 that choose the scaling overflow and

@@ -7,7 +7,7 @@
 //! the machine is important to study". That admits three roads ([`RoadReading`]): the front
 //! wheels only, both axles with the rear wheels (l1 + l2) / v later, or all four wheels in phase;
 //! and two regimes ([`Regime`]): the steady state (exact, from the frequency response,
-//! [`crate::steady_state`]) or the whole run from rest with the road starting at zero height
+//! [`crate::frequency::steady_state`]) or the whole run from rest with the road starting at zero height
 //! (exact response, crests refined by [`crate::CrestFinder`]). Eq. (9), DLC = F_d / G = k (z - delta)
 //! / m g, admits several measures, all computed ([`Section4Response`]): per tire, peak total force
 //! over the static load and peak |dynamic force| over the static load; per machine, the resultant

@@ -10,7 +10,11 @@
 use nalgebra::{SMatrix, Vector3, Vector4};
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, Trace, Track, Wheel};
 use ridecheck_model::{
-    Matrices, Variant, assign_labels, modes, printed_eq7_departures, response, response_with_inputs,
+    Matrices, Variant,
+    modes::{assign_labels, modes},
+    plant::printed_eq7_departures,
+    response,
+    response::response_with_inputs,
 };
 
 /// Eigenvalues of a 3x3 symmetric problem with entries ~1e4..1e7: a few ulps relative.

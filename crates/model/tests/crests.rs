@@ -3,7 +3,7 @@
 //! [`CrestFinder`] re-runs the exact model between samples and must find the continuous crest.
 
 use ridecheck_machine::{Coord, InitialState, Machine, Side, Terrain};
-use ridecheck_model::{CrestFinder, Signal, Variant, response, road_inputs};
+use ridecheck_model::{CrestFinder, Variant, crest::Signal, response, response::road_inputs};
 
 /// The crest found on the 0.1 ms dense grid by the parabola: off by ~(p h')^4 / 43 = 3.7e-9 for
 /// p h' = 0.02 (pitch), plus the exact discretization's rounding (~1e-12).

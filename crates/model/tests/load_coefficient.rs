@@ -7,8 +7,11 @@
 use nalgebra::Complex;
 use ridecheck_machine::{Machine, Wheel};
 use ridecheck_model::{
-    PAPER_DLC, PAPER_DLC_ROUNDING, Regime, RoadReading, SECTION4_AMPLITUDE_M as A, SECTION4_OMEGA_RAD_S as W,
-    Section4Response, Variant, damping_readings, section4_readings, section4_response,
+    Variant,
+    load_coefficient::{
+        PAPER_DLC, PAPER_DLC_ROUNDING, Regime, RoadReading, SECTION4_AMPLITUDE_M as A, SECTION4_OMEGA_RAD_S as W,
+        Section4Response, damping_readings, section4_readings, section4_response,
+    },
 };
 
 /// A 3x3 complex solve against a closed-form ratio of two complex numbers: rounding only.
@@ -80,7 +83,7 @@ impl FromRest {
 /// sample (off by ~(p h)^4 / 43 < 1e-14 for p <= 100 rad/s).
 fn peak_abs(f: &dyn Fn(f64) -> f64) -> f64 {
     let h = 1e-5;
-    let n = (ridecheck_model::START_RUN_S / h).round() as usize;
+    let n = (ridecheck_model::load_coefficient::START_RUN_S / h).round() as usize;
     let (mut best, mut at) = (0.0_f64, 0);
     for i in 0..=n {
         let v = f(i as f64 * h).abs();
@@ -203,8 +206,8 @@ fn in_phase_run_from_rest_matches_the_closed_form() {
 /// the same oscillator with 16 k and 16 c.
 #[test]
 fn damping_readings_of_the_acceleration_match_closed_forms() {
-    use ridecheck_model::{Amplitude, FIG3_CENTRE_K_N_M};
-    let find = |list: &[ridecheck_model::DampingReading], road: RoadReading, variant: Variant| {
+    use ridecheck_model::load_coefficient::{Amplitude, FIG3_CENTRE_K_N_M};
+    let find = |list: &[ridecheck_model::load_coefficient::DampingReading], road: RoadReading, variant: Variant| {
         *list
             .iter()
             .find(|r| {
@@ -315,7 +318,7 @@ fn steady_heave_ratio_over_the_damping_range_is_the_transmissibility_ratio() {
             r.road == RoadReading::AllInPhase
                 && r.regime == Regime::SteadyState
                 && r.variant == Variant::Derived
-                && r.amplitude == ridecheck_model::Amplitude::Heave
+                && r.amplitude == ridecheck_model::load_coefficient::Amplitude::Heave
         })
         .unwrap();
     let t = |c: f64| transmissibility(4.0 * m.k_n_m, 4.0 * c, m.mass_kg).norm();

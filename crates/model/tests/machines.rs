@@ -9,10 +9,13 @@ use std::f64::consts::TAU;
 use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, Seat, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
-    ExactStepper, Matrices, ModelError, Modes, Output, PowerLawRoad, RoadInputs, WheeledMatrices, WheeledState,
-    SpectralError, SpectralModel, Variant, check_machine_step, response_with_inputs, road_inputs,
-    wheeled_frequency_response, wheeled_modes, try_machine_modes, try_modes,
-    try_response_every, wheelbase_notches,
+    Matrices, ModelError, Modes, SpectralModel, Variant,
+    frequency::wheeled_frequency_response,
+    modes::{try_modes, wheeled_modes},
+    plant::WheeledMatrices,
+    response::{ExactStepper, RoadInputs, WheeledState, check_machine_step, response_with_inputs, road_inputs},
+    spectral::{Output, PowerLawRoad, SpectralError, wheelbase_notches},
+    try_machine_modes, try_response_every,
 };
 
 fn axle(m_u_kg: f64, k_s_n_m: f64, c_s_n_s_m: f64) -> AxleSuspension {
@@ -429,7 +432,7 @@ const CREST_REL_TOL: f64 = 1e-6;
 #[test]
 fn crests_of_a_suspended_machine_are_found_by_the_seven_dof_model() {
     use ridecheck_machine::{Side, parabola_vertex};
-    use ridecheck_model::{CrestFinder, Signal};
+    use ridecheck_model::{CrestFinder, crest::Signal};
     let machine = uneven();
     let terrain = bump();
     let inputs = road_inputs(&machine, &terrain);

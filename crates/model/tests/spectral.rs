@@ -8,8 +8,14 @@ use std::sync::Arc;
 use nalgebra::Complex;
 use ridecheck_machine::{Coord, InitialState, Machine, RoadProfile, Terrain, Trace, Wheel};
 use ridecheck_model::{
-    Matrices, OUTPUT_COUNT, Output, PowerLawRoad, RoadSpectrum, SpectralError, SpectralModel, TrackTransfer, Variant,
-    response, steady_state, try_response_every, wheel_transfer, wheelbase_notches,
+    Matrices, SpectralModel, Variant,
+    frequency::steady_state,
+    response,
+    spectral::{
+        OUTPUT_COUNT, Output, PowerLawRoad, RoadSpectrum, SpectralError, TrackTransfer, wheel_transfer,
+        wheelbase_notches,
+    },
+    try_response_every,
 };
 
 /// The same products and sums as `steady_state`, possibly in another order: rounding only.
@@ -47,7 +53,10 @@ fn machine_files() -> Vec<Machine> {
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
     paths.sort();
-    let machines: Vec<Machine> = paths.iter().map(|p| Machine::load(p).expect("a valid machine file")).collect();
+    let machines: Vec<Machine> = paths
+        .iter()
+        .map(|p| Machine::load(p).expect("a valid machine file"))
+        .collect();
     assert!(machines.iter().any(|m| m.suspension.is_some()) && machines.iter().any(|m| m.suspension.is_none()));
     machines
 }
@@ -745,7 +754,7 @@ fn band_rms_matches_a_long_time_domain_run_on_a_random_road() {
             let rms = m.band_rms(&random_road(g), band.0, band.1).unwrap();
             for y in Output::ALL {
                 let i = y.index();
-                use ridecheck_model::SeatAxis;
+                use ridecheck_model::spectral::SeatAxis;
                 // Identical tracks do not roll the machine (nor sway a seat above the centre of
                 // mass), and a seat at the centre of mass has no horizontal acceleration: both
                 // sides ~0.

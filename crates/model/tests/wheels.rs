@@ -9,8 +9,11 @@ use std::f64::consts::TAU;
 use nalgebra::Complex;
 use ridecheck_machine::{AxleSuspension, Coord, Machine, Suspension, Terrain, Track, Wheel};
 use ridecheck_model::{
-    HopPattern, RoadInputs, ModeLabel, WheeledMatrices, WheeledState, WheeledStepper, Variant, WHEEL_OFFSET,
-    modes, rigid_limit, wheeled_frequency_response, wheeled_modes, wheeled_undamped_modes,
+    Variant,
+    frequency::wheeled_frequency_response,
+    modes::{HopPattern, ModeLabel, modes, wheeled_modes, wheeled_undamped_modes},
+    plant::{WHEEL_OFFSET, WheeledMatrices, rigid_limit},
+    response::{RoadInputs, WheeledState, WheeledStepper},
 };
 
 /// A plausible test suspension: m_u 150 kg, k_s 1.5e5 N/m, c_s 8e3 N s/m per wheel.

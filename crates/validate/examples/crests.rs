@@ -15,7 +15,7 @@
 use std::path::Path;
 
 use ridecheck_machine::{Coord, CrestTracker, Side, Trace, Wheel};
-use ridecheck_model::{CrestFinder, Signal, Variant, response, road_inputs, try_response_every};
+use ridecheck_model::{CrestFinder, Variant, crest::Signal, response, response::road_inputs, try_response_every};
 use ridecheck_twin::{TwinConfig, simulate};
 use ridecheck_validate::run::{RunOptions, twin_config};
 use ridecheck_validate::scenario::load;

@@ -348,7 +348,7 @@ pub fn expected_a_w(s: &crate::spectral::SpectralAnalysis) -> Option<[f64; 3]> {
 
 /// The analytic model's exact steady-state a_w per seat axis (x, y, z) on a sinusoidal road,
 /// m/s^2: the seat's acceleration amplitude from the frequency response H(i w) (eq. 6 in the
-/// frequency domain, [`ridecheck_model::steady_state`]) with each wheel's phase on the road,
+/// frequency domain, [`ridecheck_model::frequency::steady_state`]) with each wheel's phase on the road,
 /// through the seat's linearised kinematics, times the weighting's gain at f = w / 2 pi, over
 /// sqrt 2 (the r.m.s. of a sine). `None` off a sinusoidal road, for a machine with an axle
 /// suspension (its 7-DOF response has no such closed form here) and where H is singular.
@@ -369,14 +369,14 @@ pub fn steady_state_a_w(machine: &ridecheck_machine::Machine, terrain: &Terrain)
     let kappa = std::f64::consts::TAU / wavelength_m;
     let omega = kappa * machine.speed_m_s;
     let matrices = ridecheck_model::Matrices::new(machine, ridecheck_model::Variant::Derived);
-    ridecheck_model::try_frequency_response(&matrices, omega)?;
+    ridecheck_model::frequency::try_frequency_response(&matrices, omega)?;
     // Wheel w meets h = A sin(kappa s), s = x_w + v t - start_x - y_w tan(crest angle): in the
     // steady state h = Re(-i A e^(i kappa (x_w - start_x - y_w tan)) e^(i w t)).
     let road = ridecheck_machine::Wheel::ALL.map(|w| {
         let phase = kappa * (machine.wheel_x_m(w) - start_x_m - machine.wheel_y_m(w) * crest_angle_rad.tan());
         Complex::new(0.0, -amplitude_m) * Complex::from_polar(1.0, phase)
     });
-    let steady = ridecheck_model::steady_state(machine, &matrices, omega, road);
+    let steady = ridecheck_model::frequency::steady_state(machine, &matrices, omega, road);
     let l = machine.seat.kinematics();
     let f_hz = omega / std::f64::consts::TAU;
     let weightings = [Weighting::Wd, Weighting::Wd, Weighting::Wk];

@@ -8,7 +8,7 @@ mod verdict;
 use ridecheck_machine::{
     Coord, HopPattern, Model, Quantity, QuantityGroup, Side, SweepParameter, Trace, Wheel, WheelSample,
 };
-use ridecheck_model::Signal;
+use ridecheck_model::crest::Signal;
 
 use self::crests::{AnalyticCrests, signed_peak, twin_extremes};
 use self::spread::{peak_gain_spread, record_s, rms_spread, seat_aw_spread};

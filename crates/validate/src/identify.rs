@@ -171,7 +171,7 @@ fn log_distance(omega_rad_s: f64, reference_rad_s: f64) -> f64 {
 /// undamped p of eq. (8) beside the twin's |lambda|, whose labels may differ from the damped modes'
 /// when l1 != l2 mixes heave and pitch.
 pub fn nearest_pulsation(modes: &[IdentifiedMode], reference_rad_s: f64) -> Option<f64> {
-    ridecheck_model::nearest_pulsation(reference_rad_s, modes.iter().map(|m| m.omega_n_rad_s))
+    ridecheck_model::modes::nearest_pulsation(reference_rad_s, modes.iter().map(|m| m.omega_n_rad_s))
 }
 
 /// Pairs identified modes with reference pulsations: returns, for each reference, the index of the

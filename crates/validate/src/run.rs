@@ -26,7 +26,7 @@ use std::sync::Arc;
 
 use ridecheck_assumptions::{Assumption, ScenarioError, Thresholds};
 use ridecheck_machine::Trace;
-use ridecheck_model::{ModelError, Modes, WheeledModes};
+use ridecheck_model::{ModelError, Modes, modes::WheeledModes};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun};
 
 use crate::identify::{IdentifiedMode, IdentifyError, match_to_reference, matrix_pencil, pencil_eigenvalues};
@@ -340,7 +340,7 @@ mod tests {
     use std::sync::Mutex;
 
     use ridecheck_machine::{InitialState, Machine, Terrain};
-    use ridecheck_model::{Matrices, Variant, modes, response};
+    use ridecheck_model::{Matrices, Variant, modes::modes, response};
 
     /// The exact response is a sum of damped exponentials sampled without error; what is left is
     /// the conditioning of the pencil, far below the 0.1% / 5% goals.

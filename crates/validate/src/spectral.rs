@@ -22,7 +22,10 @@ use std::f64::consts::TAU;
 
 use crate::compare::rms;
 use ridecheck_machine::{Coord, Machine, RandomRoad, Terrain, TerrainSpec, Trace, Wheel};
-use ridecheck_model::{Modes, Output, RoadSpectrum, SeatAxis, SpectralModel, Variant};
+use ridecheck_model::{
+    Modes, SpectralModel, Variant,
+    spectral::{Output, RoadSpectrum, SeatAxis},
+};
 use ridecheck_signal::{Welch, peak_near, welch_cross, welch_psd};
 
 mod road_check;
@@ -241,7 +244,7 @@ impl ChannelPsd {
 /// both integrals by Simpson's rule on the grid the band RMS uses (its cells resolve the poles of H,
 /// so they resolve S^2 too, whose poles are the same).
 fn statistical_bandwidth(
-    grid: &ridecheck_model::IntegrationGrid,
+    grid: &ridecheck_model::spectral::IntegrationGrid,
     psd: &[f64],
     weight_sq: &dyn Fn(f64) -> f64,
 ) -> Option<f64> {
@@ -466,7 +469,7 @@ pub fn analyse(
         });
     }
     // Frequency responses.
-    let notches = ridecheck_model::wheelbase_notches(machine, band_hz.1).map_err(|e| fail(e.to_string()))?;
+    let notches = ridecheck_model::spectral::wheelbase_notches(machine, band_hz.1).map_err(|e| fail(e.to_string()))?;
     let mut frf = Vec::new();
     for c in Coord::ALL {
         let output = Output::Q(c);

@@ -42,7 +42,7 @@ use nalgebra::{Complex, DMatrix};
 use ridecheck_machine::{Controller, Machine, Sensed, Wheel, show};
 
 use crate::control::riccati::{Care, RiccatiError, solve_care};
-use crate::{Matrices, WheeledMatrices, Variant};
+use crate::{Matrices, Variant, plant::WheeledMatrices};
 
 /// The lowest spatial frequency of ISO 8608's band, cycles/m (wavelength 91 m): the default road
 /// cut-off n0 of the disturbance model.

@@ -60,7 +60,7 @@ pub fn try_frequency_response(matrices: &Matrices, omega_rad_s: f64) -> Option<S
 
 /// The steady state of `matrices` (built for `machine`) at `omega_rad_s` under the road amplitudes
 /// `road_m` (complex, wheel order). Tire forces use the machine's k and c per tire (eq. 4-5), for
-/// either variant, as [`crate::ExactStepper`] does.
+/// either variant, as [`crate::response::ExactStepper`] does.
 pub fn steady_state(
     machine: &Machine,
     matrices: &Matrices,

@@ -3,11 +3,11 @@
 //! ```text
 //! Q = (K - w^2 M + i w C)^-1 [(Kr + i w Cr) Z + F U]
 //! ```
-//! (as [`crate::frequency_response`] for the 3-DOF model). No time stepping: exact amplitudes.
+//! (as [`crate::frequency::frequency_response`] for the 3-DOF model). No time stepping: exact amplitudes.
 
 use nalgebra::{Complex, SMatrix};
 
-use crate::plant::{WheeledMatrices, WHEEL_OFFSET};
+use crate::plant::{WHEEL_OFFSET, WheeledMatrices};
 
 /// Complex 7x8 transfer matrix: rows q, columns the 4 road inputs then the 4 actuators.
 type Transfer7 = SMatrix<Complex<f64>, 7, 8>;

@@ -74,7 +74,7 @@ impl Modes {
     /// `shape` the body part (z, th1, th2) of the 7-DOF shape, renormalised so that
     /// phi_b^T diag(m, J1, J2) phi_b = 1 (the invariant of [`Mode::shape`]; the 7-DOF shape is
     /// normalised over all seven coordinates, its body part to the mode's body share of kinetic
-    /// energy, [`crate::WheeledMode::body_share`]) with its labelled component positive. The wheel
+    /// energy, [`crate::modes::WheeledMode::body_share`]) with its labelled component positive. The wheel
     /// parts, the hop modes and the complex damped shapes stay in `seven`.
     pub fn from_wheeled(seven: &WheeledModes) -> Modes {
         let coord = |label: ModeLabel| match label {

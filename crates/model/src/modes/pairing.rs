@@ -7,7 +7,7 @@
 /// kinetic energy of eq. 3 split by coordinate): the labelling criterion, dimensionless, so it does
 /// not depend on units of length and angle. `mass_diagonal` is (m, J1, J2)
 /// ([`Matrices::mass_diagonal`](crate::Matrices::mass_diagonal)); `shape_abs2` is |phi_i|^2, i.e.
-/// `mode.shape.map(|x| x * x)` for an undamped [`Mode`](crate::Mode). The shares sum to 1; a zero
+/// `mode.shape.map(|x| x * x)` for an undamped [`Mode`](crate::modes::Mode). The shares sum to 1; a zero
 /// shape has no shares (NaN), which a mode never is.
 pub fn energy_shares(mass_diagonal: [f64; 3], shape_abs2: [f64; 3]) -> [f64; 3] {
     let e = [0, 1, 2].map(|i| mass_diagonal[i] * shape_abs2[i]);

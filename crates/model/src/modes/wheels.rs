@@ -8,7 +8,7 @@ use ridecheck_machine::Coord;
 use crate::bounds::ModelError;
 use crate::modes::pairing::{assign_labels, energy_shares};
 
-use crate::plant::{Matrix7, WHEELED_DOF, WheeledMatrices, WHEEL_OFFSET};
+use crate::plant::{Matrix7, WHEEL_OFFSET, WHEELED_DOF, WheeledMatrices};
 
 /// The 14x14 state matrix of x = (q, q').
 pub type Matrix14 = SMatrix<f64, 14, 14>;
@@ -226,7 +226,7 @@ fn position_shape(a: &Matrix14, md: &[f64; 7], lambda: Complex<f64>) -> ([Comple
 }
 
 /// The damped modes from the eigenvalues lambda of [`wheeled_state_matrix`], as the 3-DOF
-/// [`crate::damped_modes`] does:
+/// [`crate::modes::damped_modes`] does:
 /// - an oscillating mode is a conjugate pair: omega_n = |lambda|, omega_d = Im(lambda),
 ///   zeta = -Re(lambda) / |lambda|, its shape the position part of the eigenvector;
 /// - an overdamped mode is a pair of real eigenvalues l_a, l_b (the roots of
@@ -317,7 +317,7 @@ pub fn wheeled_damped_modes(
 
 /// Both modal analyses of the 7-DOF model ([`wheeled_undamped_modes`],
 /// [`wheeled_damped_modes`]), after checking that every entry of M^-1 K and M^-1 C is finite and
-/// within [`crate::MAX_RATE_MATRIX_ENTRY`] (as [`crate::check_matrices`] does for the 3-DOF model).
+/// within [`crate::bounds::MAX_RATE_MATRIX_ENTRY`] (as [`crate::bounds::check_matrices`] does for the 3-DOF model).
 pub fn wheeled_modes(matrices: &WheeledMatrices) -> Result<WheeledModes, ModelError> {
     check_rates(matrices)?;
     let (body, hop) = wheeled_undamped_modes(matrices);
@@ -330,7 +330,7 @@ pub fn wheeled_modes(matrices: &WheeledMatrices) -> Result<WheeledModes, ModelEr
     })
 }
 
-/// Every entry of M^-1 K and M^-1 C finite and within [`crate::MAX_RATE_MATRIX_ENTRY`].
+/// Every entry of M^-1 K and M^-1 C finite and within [`crate::bounds::MAX_RATE_MATRIX_ENTRY`].
 pub(crate) fn check_rates(matrices: &WheeledMatrices) -> Result<(), ModelError> {
     let md = matrices.mass_diagonal();
     for (name, mat) in [
@@ -340,11 +340,11 @@ pub(crate) fn check_rates(matrices: &WheeledMatrices) -> Result<(), ModelError> 
         for i in 0..WHEELED_DOF {
             for j in 0..WHEELED_DOF {
                 let value = mat[(i, j)] / md[i];
-                if !value.is_finite() || value.abs() > crate::MAX_RATE_MATRIX_ENTRY {
+                if !value.is_finite() || value.abs() > crate::bounds::MAX_RATE_MATRIX_ENTRY {
                     return Err(ModelError::Overflow {
                         matrix: name,
                         value,
-                        limit: crate::MAX_RATE_MATRIX_ENTRY,
+                        limit: crate::bounds::MAX_RATE_MATRIX_ENTRY,
                         variant: "seven_dof",
                     });
                 }

@@ -1,17 +1,15 @@
 //! The exact response of the 7-DOF model to road inputs (first-order hold on the heights, as
-//! [`crate::ExactStepper`]) and to actuator forces (zero-order hold), as the general [`Trace`] with its `wheels`.
+//! [`crate::response::ExactStepper`]) and to actuator forces (zero-order hold), as the general [`Trace`] with its `wheels`.
 
 use nalgebra::{SMatrix, Vector4};
-use ridecheck_machine::{
-    ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace, WheelSample,
-};
+use ridecheck_machine::{ActuatorTrace, Controller, InitialState, Machine, Sensed, Trace, WheelSample};
 
-use crate::bounds::{ModelError, check_exponential};
 use super::RoadInputs;
 use super::hold::Hold;
+use crate::bounds::{ModelError, check_exponential};
 
-use crate::plant::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
 use crate::modes::check_rates;
+use crate::plant::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
 
 type Matrix14 = SMatrix<f64, 14, 14>;
 type Matrix14x4 = SMatrix<f64, 14, 4>;
@@ -57,7 +55,7 @@ impl WheeledState {
 
 /// The exact discrete-time 7-DOF system at one output step h.
 ///
-/// As for [`crate::ExactStepper`] (see its docs for the derivation and references), the state is
+/// As for [`crate::response::ExactStepper`] (see its docs for the derivation and references), the state is
 /// x = (q, w) with w = q' - G h_r, G = M^-1 Cr, so that the road rate needs no derivative of the
 /// input:
 /// ```text
@@ -298,13 +296,22 @@ impl WheeledStepper {
             g: &self.g,
         };
         let zero = Vector4::zeros();
-        let mut sink = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
-            sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
-        };
+        let mut sink =
+            |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
+                sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
+            };
         hold.run(road, &initial.q, &initial.qd, law, n_steps, every, &mut sink);
     }
 
-    fn sample(&self, t_s: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: &Vector4<f64>) -> Sample {
+    fn sample(
+        &self,
+        t_s: f64,
+        q: &Vector7,
+        qd: &Vector7,
+        z: &Vector4<f64>,
+        zd: &Vector4<f64>,
+        u: &Vector4<f64>,
+    ) -> Sample {
         let corner = self.wheel * q.fixed_rows::<3>(0);
         let corner_d = self.wheel * qd.fixed_rows::<3>(0);
         let mut tire = [0.0; 4];

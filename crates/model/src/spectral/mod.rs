@@ -5,7 +5,7 @@
 //! # Per-wheel transfer functions
 //! For a unit road amplitude under one wheel j at pulsation w (z_r = Re(e_j e^(i w t))), the steady-state
 //! amplitudes of the ten [`Output`]s are the columns of a 10x4 complex matrix ([`wheel_transfer`]),
-//! exactly as [`crate::steady_state`] computes them:
+//! exactly as [`crate::frequency::steady_state`] computes them:
 //! ```text
 //! Q   = H(i w),  H = (K - w^2 M + i w C)^-1 (Kr + i w Cr)     (3x4, eq. 6: frequency_response)
 //! Q'' = -w^2 Q                                                (3x4)
@@ -100,6 +100,5 @@ pub use model::SpectralModel;
 pub use output::{OUTPUT_COUNT, Output, SeatAxis, SpectralError};
 pub use road::{InputSpectrum, OutputPsd, PowerLawRoad, RoadSpectrum};
 pub use transfer::{
-    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheeled_transfer, wheel_transfer,
-    wheelbase_notches,
+    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheel_transfer, wheelbase_notches, wheeled_transfer,
 };

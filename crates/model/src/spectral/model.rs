@@ -8,8 +8,7 @@ use ridecheck_machine::{Machine, Wheel};
 use super::transfer::rear_delay_s;
 use super::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputPsd,
-    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheeled_transfer,
-    wheel_transfer,
+    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheel_transfer, wheeled_transfer,
 };
 use crate::modes::{DampedMode, ModeLabel, WheeledDampedMode, try_machine_modes, try_modes};
 use crate::plant::{Matrices, Plant, Variant, WheeledMatrices};

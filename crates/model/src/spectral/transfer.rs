@@ -6,7 +6,10 @@ use ridecheck_machine::{Machine, Wheel};
 use super::{OUTPUT_COUNT, Output, SpectralError};
 use crate::frequency::try_frequency_response;
 use crate::plant::{Matrices, SAME_ENTRY_REL_TOL};
-use crate::{WheeledMatrices, WHEEL_OFFSET, wheeled_frequency_response};
+use crate::{
+    frequency::wheeled_frequency_response,
+    plant::{WHEEL_OFFSET, WheeledMatrices},
+};
 
 /// A 13x4 complex matrix: rows are [`Output::ALL`], columns are wheels ([`Wheel::ALL`]).
 pub type OutputMatrix = SMatrix<Complex<f64>, OUTPUT_COUNT, 4>;
@@ -29,7 +32,7 @@ impl WheelTransfer {
 }
 
 /// The per-wheel transfer functions of `matrices` (built for `machine`, whose k and c give the tire
-/// forces, for either variant as [`crate::steady_state`] does) at `omega_rad_s`.
+/// forces, for either variant as [`crate::frequency::steady_state`] does) at `omega_rad_s`.
 pub fn wheel_transfer(
     machine: &Machine,
     matrices: &Matrices,

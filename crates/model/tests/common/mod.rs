@@ -3,7 +3,9 @@
 
 use ridecheck_machine::{Machine, Suspension, Terrain, Trace};
 use ridecheck_model::{
-    ActuatorInputs, ModelError, RoadInputs, WheeledMatrices, WheeledState, WheeledStepper, output_steps, road_inputs,
+    ModelError,
+    plant::WheeledMatrices,
+    response::{ActuatorInputs, RoadInputs, WheeledState, WheeledStepper, output_steps, road_inputs},
 };
 
 /// A response of the 7-DOF plant, seven coordinates per sample (q = (z, th1, th2, z_fd, .., z_ss)).
@@ -71,5 +73,12 @@ pub fn response7(
 ) -> Result<Seven, ModelError> {
     let stepper = WheeledStepper::try_new(machine, &WheeledMatrices::new(machine, suspension), dt_s)?;
     let inputs = road_inputs(machine, terrain);
-    Ok(run7(&stepper, machine, &inputs, actuator, state, output_steps(duration_s, dt_s)))
+    Ok(run7(
+        &stepper,
+        machine,
+        &inputs,
+        actuator,
+        state,
+        output_steps(duration_s, dt_s),
+    ))
 }

@@ -43,7 +43,7 @@ pub use study::{ControlMetrics, ControlStudy, LawResult};
 
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{ActuatorTrace, Controller, Groundhook, LoadError, Machine, Passive, Skyhook, Trace};
-use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
+use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 
 /// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
 /// samples per period of the wheel hop (about 16 Hz on the axle-suspension machine) and more.
@@ -93,7 +93,7 @@ impl LawSpec {
     }
 
     /// The law for `machine` (the LQR designed on it), or the design's refusal.
-    pub fn build(&self, machine: &Machine) -> Result<Box<dyn Controller + Send>, ridecheck_model::LqrError> {
+    pub fn build(&self, machine: &Machine) -> Result<Box<dyn Controller + Send>, ridecheck_model::control::LqrError> {
         Ok(match self {
             LawSpec::Passive => Box::new(Passive),
             LawSpec::Skyhook(c) => Box::new(Skyhook { c_sky_n_s_m: [*c; 4] }),
@@ -201,9 +201,9 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
                         .unwrap_or(DEFAULT_ROAD_CUTOFF_CYCLES_M),
                 };
                 design_lqr(machine, &w).map_err(|e| match &e {
-                    ridecheck_model::LqrError::Weight { key, reason } => s.error(key, reason.clone()),
+                    ridecheck_model::control::LqrError::Weight { key, reason } => s.error(key, reason.clone()),
                     // No weight explains it (design_lqr names the one that does): the design as a whole.
-                    ridecheck_model::LqrError::Riccati(r) => c.error(
+                    ridecheck_model::control::LqrError::Riccati(r) => c.error(
                         "lqr",
                         format!(
                             "the LQR design on machine {} has no stabilising solution of its Riccati equation, \

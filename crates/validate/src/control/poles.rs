@@ -2,7 +2,7 @@
 //! closed-loop free responses of the linear model and of the twin.
 
 use ridecheck_machine::{Machine, Trace};
-use ridecheck_model::{LqrWeights, design_lqr};
+use ridecheck_model::control::{LqrWeights, design_lqr};
 
 /// An LQR's closed-loop poles: the design's, and the nearest ones the matrix pencil finds in the
 /// free responses of the linear model and of the twin (each in the closed loop).

@@ -11,7 +11,11 @@
 //! by `cargo run --release -p ridecheck-validate --example crests`).
 
 use ridecheck_machine::{Crest, Extremes, Side, Trace, TraceCrests};
-use ridecheck_model::{CrestFinder, RoadInputs, Signal, Variant, road_inputs};
+use ridecheck_model::{
+    CrestFinder, Variant,
+    crest::Signal,
+    response::{RoadInputs, road_inputs},
+};
 
 use crate::run::CaseResult;
 

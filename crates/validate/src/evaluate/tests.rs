@@ -3,7 +3,7 @@ use super::*;
 use crate::ScenarioReport;
 use crate::run::{CaseResult, RunOptions, identify_twin, twin_config};
 use ridecheck_machine::{Crest, Extremes, HeightGrid, Scene, Trace, TraceCrests};
-use ridecheck_model::{CrestFinder, Matrices, Variant, modes, response, road_inputs};
+use ridecheck_model::{CrestFinder, Matrices, Variant, modes::modes, response, response::road_inputs};
 use ridecheck_twin::{FieldError, TwinRun};
 use std::path::Path;
 

@@ -272,10 +272,10 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
 /// The body and wheel-hop modes of a machine with an axle suspension (`docs/seven-dof.md`), with the
 /// twin's identified wheel-hop modes.
 fn seven_dof_modes_json(
-    m: &ridecheck_model::WheeledModes,
+    m: &ridecheck_model::modes::WheeledModes,
     twin_hop: Option<&[crate::identify::IdentifiedMode; 4]>,
 ) -> Value {
-    let mode = |u: &ridecheck_model::WheeledMode, d: &ridecheck_model::WheeledDampedMode| {
+    let mode = |u: &ridecheck_model::modes::WheeledMode, d: &ridecheck_model::modes::WheeledDampedMode| {
         json!({
             "p_rad_s": u.p_rad_s,
             "p_hz": u.frequency_hz(),

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use ridecheck_machine::{Coord, Machine};
-use ridecheck_model::{Matrices, Variant, modes, printed_eq7_departures};
+use ridecheck_model::{Matrices, Variant, modes::modes, plant::printed_eq7_departures};
 
 use super::format::{num, ratio};
 
@@ -31,7 +31,7 @@ pub struct PaperFindings {
 }
 
 /// The printed-eq.-7 pulsations beside the derived ones and the departures of the printed matrices
-/// ([`ridecheck_model::printed_eq7_departures`]) for `machine`.
+/// ([`ridecheck_model::plant::printed_eq7_departures`]) for `machine`.
 pub fn paper_findings(machine: &Machine) -> PaperFindings {
     let md = modes(&Matrices::new(machine, Variant::Derived));
     let mp = modes(&Matrices::new(machine, Variant::PrintedEq7));

@@ -1,12 +1,12 @@
 //! The section-4 sentences under every reading of the text (a scenario's `readings`): the tables of
 //! DLC = 1.6 (eq. 9) and of "the amplitude of motion decreases by only 128 %" (Fig. 4), which
 //! reading reproduces the paper's number, and their JSON. The numbers are the analytic model's
-//! ([`ridecheck_model::section4_readings`], [`ridecheck_model::damping_readings`]).
+//! ([`ridecheck_model::load_coefficient::section4_readings`], [`ridecheck_model::load_coefficient::damping_readings`]).
 
 use std::fmt::Write as _;
 
 use ridecheck_machine::Machine;
-use ridecheck_model::{
+use ridecheck_model::load_coefficient::{
     DampingReading, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, SECTION4_AMPLITUDE_M, SECTION4_OMEGA_RAD_S,
     Section4Response,
 };
@@ -171,7 +171,7 @@ fn damping_text(list: &[DampingReading], full: bool) -> String {
     }
     let heave_most = list
         .iter()
-        .filter(|r| r.amplitude == ridecheck_model::Amplitude::Heave)
+        .filter(|r| r.amplitude == ridecheck_model::load_coefficient::Amplitude::Heave)
         .max_by(|a, b| a.decrease_over_high().total_cmp(&b.decrease_over_high()));
     let line = |target: f64| match nearest_form(list, target) {
         Some((r, form, v)) => format!("{} {form} = {}", damping_label(&r), percent(v)),

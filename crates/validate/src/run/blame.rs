@@ -132,7 +132,7 @@ pub fn culprit(machine: &Machine, dt_s: f64, passes: &dyn Fn(&Machine, f64) -> b
 
 #[cfg(test)]
 mod tests {
-    use ridecheck_model::{Matrices, Variant, check_machine_step, check_matrices};
+    use ridecheck_model::{Matrices, Variant, bounds::check_matrices, response::check_machine_step};
 
     use super::*;
 

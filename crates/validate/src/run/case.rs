@@ -4,7 +4,9 @@
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
 use ridecheck_machine::{Model, QuantityGroup, Trace};
 use ridecheck_model::{
-    Matrices, ModelError, Modes, WheeledModes, Variant, try_machine_modes, try_modes, try_response_every,
+    Matrices, ModelError, Modes, Variant,
+    modes::{WheeledModes, try_modes},
+    try_machine_modes, try_response_every,
 };
 use ridecheck_twin::{TwinRun, simulate};
 

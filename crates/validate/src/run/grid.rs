@@ -57,7 +57,7 @@ pub(crate) fn align(
 }
 
 /// Every `every`-th sample of `trace`, from the first (what the analytic job keeps while stepping,
-/// [`ridecheck_model::ExactStepper::run_every`]; the tests compare the two).
+/// [`ridecheck_model::response::ExactStepper::run_every`]; the tests compare the two).
 #[cfg(test)]
 pub(crate) fn thin(trace: &Trace, every: usize) -> Trace {
     let mut out = Trace {

@@ -17,7 +17,7 @@
 use std::path::PathBuf;
 
 use ridecheck_machine::{Machine, show};
-use ridecheck_model::{Matrices, ModelError, Variant, check_matrices, try_modes};
+use ridecheck_model::{Matrices, ModelError, Variant, bounds::check_matrices, modes::try_modes};
 use ridecheck_twin::check_run;
 
 use crate::run::blame::{Culprit, culprit};
@@ -82,7 +82,7 @@ fn model_in_range(machine: &Machine, dt_s: f64) -> bool {
     Variant::ALL
         .iter()
         .all(|&v| check_matrices(&Matrices::new(machine, v)).is_ok())
-        && ridecheck_model::check_machine_step(machine, Variant::Derived, dt_s).is_ok()
+        && ridecheck_model::response::check_machine_step(machine, Variant::Derived, dt_s).is_ok()
 }
 
 /// Whether the machine's modes can be computed (checks 3 and 4).
@@ -203,7 +203,7 @@ fn check_model(scenario: &Scenario, case: &Case, options: &RunOptions) -> Result
         check_matrices(&Matrices::new(&case.machine, variant)).map_err(refusal)?;
     }
     // The machine's own model: the 7-DOF exponential on a machine with an axle suspension.
-    ridecheck_model::check_machine_step(&case.machine, Variant::Derived, config.dt_s).map_err(refusal)
+    ridecheck_model::response::check_machine_step(&case.machine, Variant::Derived, config.dt_s).map_err(refusal)
 }
 
 /// Checks 2 and 3 of the module: the twin's own checks, and a run long enough to identify modes.

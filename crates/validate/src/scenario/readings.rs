@@ -1,6 +1,6 @@
 //! `readings`: the sentences of the paper's section 4 a scenario reports beside its rows, each
 //! computed under every reading of the text with the analytic model ([`ridecheck_model::section4`
-//! functions](ridecheck_model::section4_readings)), once, on first use.
+//! functions](ridecheck_model::load_coefficient::section4_readings)), once, on first use.
 //!
 //! - `"dlc"`: "for c = 800 Ns/m results the dynamic loads coefficient DLC = 1.6" (eq. 9), on the
 //!   scenario's machine (its overrides applied: the `dlc` scenario sets c = 800 N s/m).
@@ -13,7 +13,9 @@ use std::sync::OnceLock;
 
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{LoadError, Machine, SweepParameter};
-use ridecheck_model::{DampingReading, FIG3_CENTRE_K_N_M, Section4Response, damping_readings, section4_readings};
+use ridecheck_model::load_coefficient::{
+    DampingReading, FIG3_CENTRE_K_N_M, Section4Response, damping_readings, section4_readings,
+};
 
 use super::Sweep;
 
