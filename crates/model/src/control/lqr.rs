@@ -41,8 +41,8 @@
 use nalgebra::{Complex, DMatrix};
 use ridecheck_machine::{Controller, Machine, Sensed, Wheel, show};
 
+use crate::Variant;
 use crate::control::riccati::{Care, RiccatiError, solve_care};
-use crate::{Matrices, Variant, plant::WheeledMatrices};
 
 /// The lowest spatial frequency of ISO 8608's band, cycles/m (wavelength 91 m): the default road
 /// cut-off n0 of the disturbance model.
@@ -129,9 +129,9 @@ struct Plant {
 impl Plant {
     fn new(machine: &Machine, w0: f64) -> Plant {
         // M (diagonal), C, K, Kr, Cr and the actuator's F, as dense matrices of n_dof rows.
-        let (n_dof, md, c, k, kr, cr, f) = match &machine.suspension {
-            Some(s) => {
-                let m = WheeledMatrices::new(machine, s);
+        let plant = crate::Plant::new(machine, Variant::Derived).expect("every machine has the derived plant");
+        let (n_dof, md, c, k, kr, cr, f) = match plant {
+            crate::Plant::Wheeled(m) => {
                 let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, x);
                 (
                     7,
@@ -143,8 +143,7 @@ impl Plant {
                     d(&|i, j| m.actuator[(i, j)], 4),
                 )
             }
-            None => {
-                let m = Matrices::new(machine, Variant::Derived);
+            crate::Plant::Body(m) => {
                 let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(3, cols, x);
                 (
                     3,
@@ -154,7 +153,7 @@ impl Plant {
                     d(&|i, j| m.road_stiffness[(i, j)], 4),
                     d(&|i, j| m.road_damping[(i, j)], 4),
                     // The actuator in parallel with the tire: a force at the corner, B^T u (eq. 2).
-                    d(&|i, j| m.wheel[(j, i)], 4),
+                    d(&|i, j| m.actuator()[(i, j)], 4),
                 )
             }
         };

@@ -134,6 +134,13 @@ impl Matrices {
         }
     }
 
+    /// F = B^T (3x4), the actuator input matrix of the plant without wheel coordinates: an actuator
+    /// force u_w in parallel with tire w, between body corner w and the road (the limit of a
+    /// massless wheel), pushes the corner up, +u_w at the corner row b_w of eq. (2).
+    pub fn actuator(&self) -> SMatrix<f64, 3, 4> {
+        self.wheel.transpose()
+    }
+
     /// Diagonal of M: (m, J1, J2).
     pub fn mass_diagonal(&self) -> [f64; 3] {
         [self.mass[(0, 0)], self.mass[(1, 1)], self.mass[(2, 2)]]

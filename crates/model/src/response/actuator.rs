@@ -39,27 +39,11 @@ impl ExactStepper {
         assert!(control_every > 0, "a control period of at least one step");
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
         let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
-        let mut held = [0.0; 4];
-        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
-        let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
-            if sensor.wants(n) {
-                let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
-                let qdd = sensor.observe(n, &seven);
-                if n.is_multiple_of(control_every) {
-                    let sensed = Sensed::from_body_state(
-                        t,
-                        &(*q).into(),
-                        &(*qd).into(),
-                        &(*z).into(),
-                        &(*zd).into(),
-                        corner_rows,
-                    )
-                    .with_accelerations(qdd, corner_rows);
-                    held = controller.force_n(&sensed);
-                }
-            }
-            held
+        let rates = |qd: &Vector3<f64>, zd: &Vector4<f64>| [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
+        let sensed = |t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
+            Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), corner_rows)
         };
+        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
         self.drive(
             &mut trace,
             Some(&mut actuators),
@@ -84,7 +68,7 @@ pub(super) fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt
         .mass
         .try_inverse()
         .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_f = minv * matrices.wheel.transpose();
+    let minv_f = minv * matrices.actuator();
     let bu = minv_f * dt_s;
     let norm_1 = (0..4)
         .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())

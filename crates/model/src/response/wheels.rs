@@ -225,37 +225,16 @@ impl WheeledStepper {
         let mut actuators = ActuatorTrace::with_capacity(samples);
         prepare_trace(&mut trace, machine, samples);
         let seat = machine.seat;
-        let mut law = self.feedback(controller, control_every, corner_rows);
+        let rates = |qd: &Vector7, _: &Vector4<f64>| (*qd).into();
+        let sensed = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
+            Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), corner_rows)
+        };
+        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
         self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
             s.push_trace(&mut trace, &seat);
             actuators.push(s.actuator_n, s.travel_rate_m_s);
         });
         (trace, actuators)
-    }
-
-    /// The feedback law of the closed loops: `controller` on the state at the start of every
-    /// `control_every`-th step, its forces held in between.
-    fn feedback<'a>(
-        &'a self,
-        controller: &'a mut dyn Controller,
-        control_every: usize,
-        corner_rows: &'a [[f64; 3]; 4],
-    ) -> impl FnMut(usize, f64, &Vector7, &Vector7, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
-        let mut held = [0.0; 4];
-        let mut sensor = ridecheck_machine::AccelerationSensor::new(control_every, self.dt_s);
-        move |step: usize, t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
-            if sensor.wants(step) {
-                let qd: [f64; 7] = (*qd).into();
-                let qdd = sensor.observe(step, &qd);
-                if step.is_multiple_of(control_every) {
-                    let q: [f64; 7] = (*q).into();
-                    let sensed =
-                        Sensed::from_state(t, &q, &qd, &(*z).into(), corner_rows).with_accelerations(qdd, corner_rows);
-                    held = controller.force_n(&sensed);
-                }
-            }
-            held
-        }
     }
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
