@@ -24,6 +24,8 @@ use crate::bounds::ModelError;
 
 /// The linear plant of one machine file, of N = 3 or N = 7 coordinates.
 #[derive(Debug, Clone, PartialEq)]
+// Built once per analysis and read in place: boxing the larger variant would buy nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum Plant {
     /// The paper's machine: the body on four tires, no wheel coordinates (eq. 2-7).
     Body(Matrices),

@@ -13,10 +13,6 @@ use super::RoadInputs;
 pub(crate) type Law<'a, const N: usize> =
     dyn FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
 
-/// A kept sample: `(t, q, q', z_r, z_r', u)`, u the forces held from it (none: passive).
-pub(crate) type Sink<'a, const N: usize> =
-    dyn FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>, Option<&Vector4<f64>>) + 'a;
-
 /// The discrete-time plant at one step h: x = (q, w), w = q' - G z_r.
 pub(crate) struct Hold<'a, const N: usize, const S: usize> {
     /// h, s.
@@ -47,7 +43,9 @@ impl<const N: usize, const S: usize> Hold<'_, N, S> {
         mut law: Option<&mut Law<'_, N>>,
         n_steps: usize,
         every: usize,
-        sink: &mut Sink<'_, N>,
+        // A kept sample: `(t, q, q', z_r, z_r', u)`, u the forces held from it (none: passive);
+        // generic, so that each plant's output rows are inlined into the loop.
+        mut sink: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>, Option<&Vector4<f64>>),
     ) {
         debug_assert_eq!(S, 2 * N, "the state is (q, w)");
         let gamma_now = self.gamma1 - self.gamma2;
@@ -89,6 +87,7 @@ impl<const N: usize, const S: usize> Hold<'_, N, S> {
 /// the wheels' or, without wheel coordinates, the road's rates under them), `sensed(t, q, q', z_r,
 /// z_r')` the state the controller is given, to which the sensed accelerations are added
 /// ([`Sensed::with_accelerations`] with `corner_rows`, the rows b_i of eq. 2).
+#[allow(clippy::type_complexity)]
 pub(crate) fn feedback<'a, const N: usize>(
     controller: &'a mut dyn Controller,
     control_every: usize,

@@ -227,19 +227,19 @@ impl ExactStepper {
             gamma_u: &self.gamma_u,
             g: &self.g,
         };
-        let mut sink = |t: f64,
-                        q: &Vector3<f64>,
-                        qd: &Vector3<f64>,
-                        z: &Vector4<f64>,
-                        zd: &Vector4<f64>,
-                        u: Option<&Vector4<f64>>| {
+        let sink = |t: f64,
+                    q: &Vector3<f64>,
+                    qd: &Vector3<f64>,
+                    z: &Vector4<f64>,
+                    zd: &Vector4<f64>,
+                    u: Option<&Vector4<f64>>| {
             if let (Some(a), Some(u)) = (actuators.as_mut(), u) {
                 a.push((*u).into(), (self.wheel * qd - zd).into());
             }
             // A force of exactly zero adds nothing (the passive controller gives the open loop).
             self.push_sample(trace, t, q, qd, z, zd, u.filter(|u| **u != Vector4::zeros()));
         };
-        hold.run(inputs, &initial.q, &initial.qd, law, n_steps, every, &mut sink);
+        hold.run(inputs, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     #[allow(clippy::too_many_arguments)]

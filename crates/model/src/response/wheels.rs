@@ -275,11 +275,11 @@ impl WheeledStepper {
             g: &self.g,
         };
         let zero = Vector4::zeros();
-        let mut sink =
+        let sink =
             |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
                 sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
             };
-        hold.run(road, &initial.q, &initial.qd, law, n_steps, every, &mut sink);
+        hold.run(road, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     fn sample(
