@@ -12,7 +12,7 @@
 use nalgebra::{Matrix3, SMatrix};
 use ridecheck_machine::show;
 
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
 
 /// Largest magnitude of an entry of M^-1 K (s^-2), M^-1 C (s^-1), M^-1 Kr and M^-1 Cr. The eigen
 /// solvers of the modes (the symmetric one of eq. 8, the Schur form of the 6x6 state matrix and the
@@ -22,7 +22,7 @@ use crate::matrices::Matrices;
 pub const MAX_RATE_MATRIX_ENTRY: f64 = 1e100;
 
 /// Largest 1-norm of the argument of the step's exponential, the 14x14 augmented matrix of
-/// [`ExactStepper`](crate::ExactStepper) (A h and its hold blocks). Scaling and squaring (Al-Mohy &
+/// [`ExactStepper`](crate::response::ExactStepper) (A h and its hold blocks). Scaling and squaring (Al-Mohy &
 /// Higham 2009) takes about log2(norm / 4.25) squarings, each of which can double the relative
 /// rounding error: at 1e6, 18 squarings, 2^18 x 1.1e-16 = 3e-11 of the transition matrix, far below
 /// every tolerance. Beyond about 1e30 the powers A^8 and A^10 that choose the scaling overflow and
@@ -73,7 +73,7 @@ pub enum ModelError {
     #[error(
         "the printed matrices of eq. (7) are the paper's 3-DOF system: a machine with an axle suspension (7-DOF) has no printed variant"
     )]
-    PrintedSevenDof,
+    PrintedWheeled,
     /// A run's setting is impossible (e.g. a control period that is not a whole number of steps).
     #[error("key `{key}`: {reason}")]
     Invalid {
@@ -161,7 +161,7 @@ pub fn check_exponential<const N: usize>(argument: &SMatrix<f64, N, N>, dt_s: f6
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::matrices::Variant;
+    use crate::plant::Variant;
     use ridecheck_machine::Machine;
 
     #[test]

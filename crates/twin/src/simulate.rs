@@ -7,9 +7,7 @@
 //! ([`TraceCrests`]), which the trace (every `sample_every`-th step) would miss. One loop
 //! ([`collect`]) serves both worlds through [`SteppedWorld`].
 
-use ridecheck_machine::{
-    BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample,
-};
+use ridecheck_machine::{BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample};
 
 use crate::config::TwinConfig;
 use crate::error::TwinError;

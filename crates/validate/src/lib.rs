@@ -8,7 +8,8 @@
 //! `validate` command line is a parser in front of it.
 //!
 //! ```
-//! use ridecheck_machine::{InitialState, Machine, Quantity, TerrainSpec};
+//! use ridecheck_machine::{InitialState, Machine, TerrainSpec};
+//! use ridecheck_record::Quantity;
 //! use ridecheck_validate::entry::{self, Assumptions, Request, Scenarios};
 //! use ridecheck_validate::scenario::ScenarioBuilder;
 //!

@@ -6,7 +6,7 @@ use ridecheck_control::{ActuatorTrace, Controller, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace};
 
 use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
-use crate::matrices::Matrices;
+use crate::plant::Matrices;
 
 impl ExactStepper {
     /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
@@ -16,7 +16,7 @@ impl ExactStepper {
     /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
     /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
     /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_control::control_every`]). The trace is the one `run_every` writes, its q''
+    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
     /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
     /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
     /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
@@ -40,27 +40,11 @@ impl ExactStepper {
         assert!(control_every > 0, "a control period of at least one step");
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
         let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
-        let mut held = [0.0; 4];
-        let mut sensor = ridecheck_control::AccelerationSensor::new(control_every, self.dt_s);
-        let mut law = |n: usize, t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
-            if sensor.wants(n) {
-                let seven = [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
-                let qdd = sensor.observe(n, &seven);
-                if n.is_multiple_of(control_every) {
-                    let sensed = Sensed::from_body_state(
-                        t,
-                        &(*q).into(),
-                        &(*qd).into(),
-                        &(*z).into(),
-                        &(*zd).into(),
-                        corner_rows,
-                    )
-                    .with_accelerations(qdd, corner_rows);
-                    held = controller.force_n(&sensed);
-                }
-            }
-            held
+        let rates = |qd: &Vector3<f64>, zd: &Vector4<f64>| [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
+        let sensed = |t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
+            Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), corner_rows)
         };
+        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
         self.drive(
             &mut trace,
             Some(&mut actuators),
@@ -85,7 +69,7 @@ pub(super) fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt
         .mass
         .try_inverse()
         .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_f = minv * matrices.wheel.transpose();
+    let minv_f = minv * matrices.actuator();
     let bu = minv_f * dt_s;
     let norm_1 = (0..4)
         .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())

@@ -38,13 +38,13 @@ mod poles;
 mod study;
 
 pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
-pub use poles::PoleCheck;
-pub use study::ControlStudy;
+pub use poles::{PoleCheck, identified_poles};
+pub use study::{ControlMetrics, ControlStudy, LawResult};
 
-use ridecheck_control::{ActuatorTrace, Controller, Groundhook, Passive, Skyhook};
 use ridecheck_machine::toml_table::TomlTable;
+use ridecheck_control::{ActuatorTrace, Controller, Groundhook, Passive, Skyhook};
 use ridecheck_machine::{LoadError, Machine, Trace};
-use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
+use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 
 /// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
 /// samples per period of the wheel hop (about 16 Hz on the axle-suspension machine) and more.
@@ -94,7 +94,7 @@ impl LawSpec {
     }
 
     /// The law for `machine` (the LQR designed on it), or the design's refusal.
-    pub fn build(&self, machine: &Machine) -> Result<Box<dyn Controller + Send>, ridecheck_model::LqrError> {
+    pub fn build(&self, machine: &Machine) -> Result<Box<dyn Controller + Send>, ridecheck_model::control::LqrError> {
         Ok(match self {
             LawSpec::Passive => Box::new(Passive),
             LawSpec::Skyhook(c) => Box::new(Skyhook { c_sky_n_s_m: [*c; 4] }),
@@ -145,7 +145,7 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
         .opt_string_list("compare")?
         .ok_or_else(|| c.error("compare", "missing (a list of controllers is required)"))?;
     let control_dt_s = c.opt_f64("control_dt_s")?.unwrap_or(DEFAULT_CONTROL_DT_S);
-    ridecheck_control::control_every(control_dt_s, dt_s)
+    ridecheck_machine::control_every(control_dt_s, dt_s)
         .map_err(|reason| c.error("control_dt_s", format!("{reason} (the twin's step here)")))?;
     let force_limit_n = match c.opt_f64("force_limit_n")? {
         Some(f) if f.is_nan() || f <= 0.0 => {
@@ -202,9 +202,9 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
                         .unwrap_or(DEFAULT_ROAD_CUTOFF_CYCLES_M),
                 };
                 design_lqr(machine, &w).map_err(|e| match &e {
-                    ridecheck_model::LqrError::Weight { key, reason } => s.error(key, reason.clone()),
+                    ridecheck_model::control::LqrError::Weight { key, reason } => s.error(key, reason.clone()),
                     // No weight explains it (design_lqr names the one that does): the design as a whole.
-                    ridecheck_model::LqrError::Riccati(r) => c.error(
+                    ridecheck_model::control::LqrError::Riccati(r) => c.error(
                         "lqr",
                         format!(
                             "the LQR design on machine {} has no stabilising solution of its Riccati equation, \

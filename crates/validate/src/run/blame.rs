@@ -6,9 +6,7 @@
 //! ([`REFERENCE_AXLE`]), the twin's default step for the step. Of several such keys (or, when no
 //! single one suffices, of all) the one furthest from its reference in orders of magnitude.
 
-use ridecheck_machine::{
-    AXLE_MATRIX_VALUES, Machine, NUMERIC_KEYS, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS,
-};
+use ridecheck_machine::{AXLE_MATRIX_VALUES, Machine, NUMERIC_KEYS, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS};
 use ridecheck_twin::TwinConfig;
 
 /// The machine keys the matrices of eq. 2-5 are built from: the body's candidates for the blame.
@@ -132,7 +130,7 @@ pub fn culprit(machine: &Machine, dt_s: f64, passes: &dyn Fn(&Machine, f64) -> b
 
 #[cfg(test)]
 mod tests {
-    use ridecheck_model::{Matrices, Variant, check_machine_step, check_matrices};
+    use ridecheck_model::{Matrices, Variant, bounds::check_matrices, response::check_machine_step};
 
     use super::*;
 

@@ -4,7 +4,9 @@
 use ridecheck_assumptions::{CheckRun, ScenarioRun, check_scenario};
 use ridecheck_machine::Trace;
 use ridecheck_model::{
-    Matrices, ModelError, Modes, SevenDofModes, Variant, try_machine_modes, try_modes, try_response_every,
+    Matrices, ModelError, Modes, Variant,
+    modes::{WheeledModes, try_modes},
+    try_machine_modes, try_response_every,
 };
 use ridecheck_record::{Model, QuantityGroup};
 use ridecheck_twin::{TwinRun, simulate};
@@ -24,7 +26,7 @@ pub(crate) struct AnalyticRun {
     printed_modes: Modes,
     /// The body and wheel-hop modes of a machine with an axle suspension (`modes` holds its body
     /// modes).
-    seven_dof: Option<SevenDofModes>,
+    seven_dof: Option<WheeledModes>,
     /// The response on the twin's output grid (before alignment).
     trace: Trace,
 }
@@ -83,7 +85,7 @@ pub(crate) fn run_job(
                 // The paper's printed eq. (7) concerns the body on its tires (the rigid limit of a
                 // machine with an axle suspension: `docs/seven-dof.md`).
                 printed_modes: try_modes(&Matrices::new(m, Variant::PrintedEq7)).map_err(model_error)?,
-                seven_dof: modes.seven_dof,
+                seven_dof: modes.wheeled,
                 trace,
             })))
         }

@@ -42,8 +42,8 @@ use nalgebra::{Complex, DMatrix};
 use ridecheck_control::{Controller, Sensed};
 use ridecheck_machine::{Machine, Wheel, show};
 
-use crate::riccati::{Care, RiccatiError, solve_care};
-use crate::{Matrices, SevenDofMatrices, Variant};
+use crate::Variant;
+use crate::control::riccati::{Care, RiccatiError, solve_care};
 
 /// The lowest spatial frequency of ISO 8608's band, cycles/m (wavelength 91 m): the default road
 /// cut-off n0 of the disturbance model.
@@ -130,9 +130,9 @@ struct Plant {
 impl Plant {
     fn new(machine: &Machine, w0: f64) -> Plant {
         // M (diagonal), C, K, Kr, Cr and the actuator's F, as dense matrices of n_dof rows.
-        let (n_dof, md, c, k, kr, cr, f) = match &machine.suspension {
-            Some(s) => {
-                let m = SevenDofMatrices::new(machine, s);
+        let plant = crate::Plant::new(machine, Variant::Derived).expect("every machine has the derived plant");
+        let (n_dof, md, c, k, kr, cr, f) = match plant {
+            crate::Plant::Wheeled(m) => {
                 let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, x);
                 (
                     7,
@@ -144,8 +144,7 @@ impl Plant {
                     d(&|i, j| m.actuator[(i, j)], 4),
                 )
             }
-            None => {
-                let m = Matrices::new(machine, Variant::Derived);
+            crate::Plant::Body(m) => {
                 let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(3, cols, x);
                 (
                     3,
@@ -155,7 +154,7 @@ impl Plant {
                     d(&|i, j| m.road_stiffness[(i, j)], 4),
                     d(&|i, j| m.road_damping[(i, j)], 4),
                     // The actuator in parallel with the tire: a force at the corner, B^T u (eq. 2).
-                    d(&|i, j| m.wheel[(j, i)], 4),
+                    d(&|i, j| m.actuator()[(i, j)], 4),
                 )
             }
         };
