@@ -1,6 +1,6 @@
 //! The actuator channel in feedback: a controller (`ridecheck_machine::Controller`) closes the loop
-//! on each model's own sensed state, the 7-DOF model (`seven_dof_closed_loop_response`) and its
-//! twin (`simulate_seven_dof_closed_loop`), on the axle-suspension machine: the passive controller
+//! on each model's own sensed state, the 7-DOF model (`try_closed_loop_response_every`) and its
+//! twin (`simulate_closed_loop`), on the axle-suspension machine: the passive controller
 //! is the open-loop passive run to the bit, the two closed loops agree as the open loops do, the
 //! classical laws do what they are for, and an impossible control period is refused in both.
 //!
@@ -10,16 +10,10 @@
 
 use ridecheck_machine::{
     ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, InitialState, Machine, Passive, Sensed,
-    SevenDofTrace, Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
+    Skyhook, Terrain, TerrainSpec, Trace, Track, Wheel,
 };
-use ridecheck_model::{
-    ModelError, SevenDofState, Variant, seven_dof_closed_loop_response, seven_dof_response,
-    try_closed_loop_response_every, try_response_every,
-};
-use ridecheck_twin::{
-    SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop, simulate_seven_dof,
-    simulate_seven_dof_closed_loop,
-};
+use ridecheck_model::{ModelError, Variant, try_closed_loop_response_every, try_response_every};
+use ridecheck_twin::{TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop};
 
 use crate::util::root;
 
@@ -52,52 +46,53 @@ fn bump(m: &Machine) -> Terrain {
     TerrainSpec::paper_bump(SMALL_BUMP_M, Track::Right).resolve(m).unwrap()
 }
 
-fn closed_loops(
-    m: &Machine,
-    terrain: &Terrain,
-    controller: &dyn Fn() -> Box<dyn Controller>,
-) -> (SevenDofTrace, SevenDofTrace) {
-    closed_loops_from(m, terrain, SevenDofInitial::REST, controller)
+fn closed_loops(m: &Machine, terrain: &Terrain, controller: &dyn Fn() -> Box<dyn Controller>) -> (Trace, Trace) {
+    closed_loops_from(m, terrain, InitialState::REST, controller)
+}
+
+/// The seven coordinates of each sample of a trace: the body's q, then the wheels' z_w.
+fn q7(t: &Trace) -> Vec<[f64; 7]> {
+    t.q.iter()
+        .zip(&t.wheels)
+        .map(|(b, w)| [b[0], b[1], b[2], w.z_m[0], w.z_m[1], w.z_m[2], w.z_m[3]])
+        .collect()
 }
 
 /// The twin's and the model's closed loops of one case, 1 s, sampled at the twin's step.
 fn closed_loops_from(
     m: &Machine,
     terrain: &Terrain,
-    initial: SevenDofInitial,
+    initial: InitialState,
     controller: &dyn Fn() -> Box<dyn Controller>,
-) -> (SevenDofTrace, SevenDofTrace) {
+) -> (Trace, Trace) {
     let config = TwinConfig::default();
-    let twin =
-        simulate_seven_dof_closed_loop(m, terrain, initial, 1.0, &config, controller().as_mut(), CONTROL_DT_S).unwrap();
-    let model = seven_dof_closed_loop_response(
+    let (twin, _) =
+        simulate_closed_loop(m, terrain, initial, 1.0, &config, controller().as_mut(), CONTROL_DT_S).unwrap();
+    let (model, _) = try_closed_loop_response_every(
         m,
-        m.suspension.as_ref().unwrap(),
         terrain,
         controller().as_mut(),
         CONTROL_DT_S,
-        SevenDofState {
-            q: initial.q,
-            qd: initial.qd,
-        },
+        initial,
         1.0,
         config.dt_s,
+        1,
     )
     .unwrap();
-    (twin, model)
+    (twin.trace, model)
 }
 
-fn error_over_peak(twin: &SevenDofTrace, model: &SevenDofTrace) -> f64 {
+fn error_over_peak(twin: &Trace, model: &Trace) -> f64 {
     assert_eq!(twin.len(), model.len());
+    let (twin, model) = (q7(twin), q7(model));
     let each: Vec<f64> = (0..7)
         .map(|i| {
             let err = twin
-                .q
                 .iter()
-                .zip(&model.q)
+                .zip(&model)
                 .map(|(a, b)| (a[i] - b[i]).abs())
                 .fold(0.0, f64::max);
-            let peak = model.q.iter().map(|b| b[i].abs()).fold(0.0, f64::max);
+            let peak = model.iter().map(|b| b[i].abs()).fold(0.0, f64::max);
             err / peak
         })
         .collect();
@@ -119,22 +114,11 @@ fn the_passive_controller_is_the_passive_run_to_the_bit() {
     let terrain = bump(&m);
     let (twin, model) = closed_loops(&m, &terrain, &|| Box::new(Passive));
     let config = TwinConfig::default();
-    let open_twin = simulate_seven_dof(&m, &terrain, SevenDofInitial::REST, 1.0, &config, None).unwrap();
-    let open_model = seven_dof_response(
-        &m,
-        m.suspension.as_ref().unwrap(),
-        &terrain,
-        None,
-        SevenDofState {
-            q: [0.0; 7],
-            qd: [0.0; 7],
-        },
-        1.0,
-        config.dt_s,
-    )
-    .unwrap();
-    assert_eq!(twin.q, open_twin.q);
-    assert_eq!(model.q, open_model.q);
+    let open_twin = simulate(&m, &terrain, InitialState::REST, 1.0, &config).unwrap().trace;
+    let open_model =
+        try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 1).unwrap();
+    assert_eq!(twin, open_twin);
+    assert_eq!(model, open_model);
 }
 
 #[test]
@@ -162,13 +146,15 @@ fn the_closed_loops_agree_and_the_laws_do_what_they_are_for() {
         println!("{name}: twin vs model, closed loop, error over peak {e:.2e}");
         assert!(e < CLOSED_LOOP_TOLERANCE, "{name}: {e:e}");
         assert!(
-            twin.actuator_n.iter().any(|u| u.iter().any(|&x| x.abs() > 100.0)),
+            twin.wheels
+                .iter()
+                .any(|w| w.actuator_n.iter().any(|&x| x.abs() > 100.0)),
             "{name}: no force"
         );
     }
     // Skyhook calms the body: RMS heave acceleration and heave velocity below the passive's.
-    let heave_acc = |t: &SevenDofTrace| rms(t.qdd.iter().map(|a| a[0]));
-    let heave_vel = |t: &SevenDofTrace| rms(t.qd.iter().map(|v| v[0]));
+    let heave_acc = |t: &Trace| rms(t.qdd.iter().map(|a| a[0]));
+    let heave_vel = |t: &Trace| rms(t.qd.iter().map(|v| v[0]));
     for (model, sky, passive) in [
         ("twin", &sky_twin, &passive_twin),
         ("model", &sky_model, &passive_model),
@@ -184,13 +170,13 @@ fn the_closed_loops_agree_and_the_laws_do_what_they_are_for() {
     }
     // Groundhook damps the wheel hop: after a kick of the front-right wheel (0.3 m/s, flat road),
     // its RMS velocity over the run is below the passive's.
-    let kick = SevenDofInitial {
-        q: [0.0; 7],
-        qd: [0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.0],
+    let kick = InitialState {
+        wheel_qd_m_s: [0.3, 0.0, 0.0, 0.0],
+        ..InitialState::REST
     };
     let (passive_twin, passive_model) = closed_loops_from(&m, &Terrain::Flat, kick, &|| Box::new(Passive));
     let (ground_twin, ground_model) = closed_loops_from(&m, &Terrain::Flat, kick, &ground);
-    let wheel_vel = |t: &SevenDofTrace| rms(t.qd.iter().map(|v| v[3]));
+    let wheel_vel = |t: &Trace| rms(t.wheels.iter().map(|w| w.zd_m_s[0]));
     for (model, g, passive) in [
         ("twin", &ground_twin, &passive_twin),
         ("model", &ground_model, &passive_model),
@@ -216,13 +202,14 @@ const LAG_S: f64 = 1e-2;
 const POWER_TOLERANCE: f64 = 1e-2;
 
 /// The power of each actuator of a 7-DOF trace: u times the extension rate b_i . q_b' - z_w'.
-fn power(m: &Machine, t: &SevenDofTrace) -> [ActuatorPower; 4] {
+fn power(m: &Machine, t: &Trace) -> [ActuatorPower; 4] {
     Wheel::ALL.map(|w| {
         let (i, b) = (w.index(), m.corner_row(w));
         let rate =
             t.qd.iter()
-                .map(move |v| b[0] * v[0] + b[1] * v[1] + b[2] * v[2] - v[3 + i]);
-        ActuatorPower::of(t.actuator_n.iter().map(move |u| u[i]), rate)
+                .zip(&t.wheels)
+                .map(move |(v, wh)| b[0] * v[0] + b[1] * v[1] + b[2] * v[2] - wh.zd_m_s[i]);
+        ActuatorPower::of(t.wheels.iter().map(move |wh| wh.actuator_n[i]), rate)
     })
 }
 
@@ -245,7 +232,11 @@ fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agr
     };
     let (twin, model) = closed_loops(&m, &terrain, &channel);
     for (name, t) in [("twin", &twin), ("model", &model)] {
-        let peak = t.actuator_n.iter().flatten().fold(0.0f64, |a, u| a.max(u.abs()));
+        let peak = t
+            .wheels
+            .iter()
+            .flat_map(|w| w.actuator_n)
+            .fold(0.0f64, |a, u| a.max(u.abs()));
         println!("{name}: peak actuator force {peak:.1} N (limit {FORCE_LIMIT_N} N)");
         assert!(peak <= FORCE_LIMIT_N && peak > 0.9 * FORCE_LIMIT_N, "{name}: {peak}");
     }
@@ -268,31 +259,20 @@ fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agr
 fn a_control_rate_above_the_step_rate_is_refused_by_both_models() {
     let m = machine();
     let config = TwinConfig::default();
-    let twin = simulate_seven_dof_closed_loop(
-        &m,
-        &Terrain::Flat,
-        SevenDofInitial::REST,
-        0.1,
-        &config,
-        &mut Passive,
-        5e-5,
-    );
+    let twin = simulate_closed_loop(&m, &Terrain::Flat, InitialState::REST, 0.1, &config, &mut Passive, 5e-5);
     match twin {
         Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s"),
         other => panic!("{:?}", other.map(|_| ())),
     }
-    let model = seven_dof_closed_loop_response(
+    let model = try_closed_loop_response_every(
         &m,
-        m.suspension.as_ref().unwrap(),
         &Terrain::Flat,
         &mut Passive,
         1.5e-4,
-        SevenDofState {
-            q: [0.0; 7],
-            qd: [0.0; 7],
-        },
+        InitialState::REST,
         0.1,
         config.dt_s,
+        1,
     );
     match model {
         Err(ModelError::Invalid { key, reason }) => {

@@ -1,5 +1,6 @@
-//! The 7-DOF rapier twin (`ridecheck_twin::simulate_seven_dof`: a chassis on four dynamic wheels on
-//! suspension joints sliding along the chassis, tires to the road) against the exact 7-DOF model
+//! The rapier twin of a machine with an axle suspension (`ridecheck_twin::simulate`: a chassis on
+//! four dynamic wheels on suspension joints sliding along the chassis, tires to the road) against
+//! the exact 7-DOF model
 //! (`ridecheck_model::seven_dof_response`) on the axle-suspension machine file.
 //!
 //! At the default step (1e-4 s, 4 substeps) the twin's numerics are far below the differences its
@@ -9,9 +10,9 @@
 //! suspension joint's own convergence is measured on a heave and wheel-hop vibration, which has no
 //! rotation and so no geometric part (`suspension_joint_converges_with_compensation`).
 
-use ridecheck_machine::{Machine, SevenDofTrace, Terrain, TerrainSpec, Track};
+use ridecheck_machine::{InitialState, Machine, SevenDofTrace, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{SevenDofState, seven_dof_response};
-use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof};
+use ridecheck_twin::{TwinConfig, simulate, simulate_driven};
 
 use crate::util::root;
 
@@ -48,17 +49,27 @@ const REST_DRIFT: f64 = 1e-6;
 const SECOND_ORDER_FALL: f64 = 6.0;
 
 /// The body's initial velocities of Fig. 2 (0.1 m/s, 0.1 rad/s, 0.1 rad/s), wheels at rest.
-const FREE: SevenDofInitial = SevenDofInitial {
-    q: [0.0; 7],
-    qd: [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0],
-};
+const FREE: InitialState = InitialState::PAPER_FIG2;
+
+/// The seven coordinates of each sample of a trace: the body's q, then the wheels' z_w.
+fn q7(t: &Trace) -> Vec<[f64; 7]> {
+    t.q.iter()
+        .zip(&t.wheels)
+        .map(|(b, w)| [b[0], b[1], b[2], w.z_m[0], w.z_m[1], w.z_m[2], w.z_m[3]])
+        .collect()
+}
+
+/// A wheel channel of every sample of a trace.
+fn per_wheel(t: &Trace, channel: impl Fn(&ridecheck_machine::WheelSample) -> [f64; 4]) -> Vec<[f64; 4]> {
+    t.wheels.iter().map(channel).collect()
+}
 
 /// Largest |twin - model| over the largest |model| for each coordinate of q.
-fn error_over_peak(twin: &SevenDofTrace, model: &SevenDofTrace) -> [f64; 7] {
+fn error_over_peak(twin: &Trace, model: &SevenDofTrace) -> [f64; 7] {
     assert_eq!(twin.len(), model.len(), "the two traces share their sample times");
     let mut err = [0.0f64; 7];
     let mut peak = [0.0f64; 7];
-    for (a, b) in twin.q.iter().zip(&model.q) {
+    for (a, b) in q7(twin).iter().zip(&model.q) {
         for i in 0..7 {
             err[i] = err[i].max((a[i] - b[i]).abs());
             peak[i] = peak[i].max(b[i].abs());
@@ -68,7 +79,7 @@ fn error_over_peak(twin: &SevenDofTrace, model: &SevenDofTrace) -> [f64; 7] {
 }
 
 /// Twin and model on the same case, sampled at the twin's step.
-fn compare(m: &Machine, terrain: &Terrain, initial: SevenDofInitial, duration_s: f64, config: &TwinConfig) -> [f64; 7] {
+fn compare(m: &Machine, terrain: &Terrain, initial: InitialState, duration_s: f64, config: &TwinConfig) -> [f64; 7] {
     compare_driven(m, terrain, initial, duration_s, config, None)
 }
 
@@ -76,7 +87,7 @@ fn compare(m: &Machine, terrain: &Terrain, initial: SevenDofInitial, duration_s:
 fn compare_driven(
     m: &Machine,
     terrain: &Terrain,
-    initial: SevenDofInitial,
+    initial: InitialState,
     duration_s: f64,
     config: &TwinConfig,
     actuator: Option<&dyn Fn(f64) -> [f64; 4]>,
@@ -89,20 +100,23 @@ fn compare_driven(
 fn runs(
     m: &Machine,
     terrain: &Terrain,
-    initial: SevenDofInitial,
+    initial: InitialState,
     duration_s: f64,
     config: &TwinConfig,
     actuator: Option<&dyn Fn(f64) -> [f64; 4]>,
-) -> (SevenDofTrace, SevenDofTrace) {
-    let twin = simulate_seven_dof(m, terrain, initial, duration_s, config, actuator).expect("valid twin run");
+) -> (Trace, SevenDofTrace) {
+    let twin = simulate_driven(m, terrain, initial, duration_s, config, actuator)
+        .expect("valid twin run")
+        .trace;
+    let seven = |b: [f64; 3], w: [f64; 4]| [b[0], b[1], b[2], w[0], w[1], w[2], w[3]];
     let model = seven_dof_response(
         m,
         m.suspension.as_ref().expect("a suspension"),
         terrain,
         actuator,
         SevenDofState {
-            q: initial.q,
-            qd: initial.qd,
+            q: seven(initial.q, initial.wheel_q_m),
+            qd: seven(initial.qd, initial.wheel_qd_m_s),
         },
         duration_s,
         config.dt_s,
@@ -144,24 +158,20 @@ fn assert_within(case: &str, e: &[f64; 7], tolerance: f64) {
 
 /// The free vibration of the body and wheels from q' = (0.1 m/s, ...), no rotation: heave and the
 /// four wheel-hop modes only.
-const HEAVE_HOP: SevenDofInitial = SevenDofInitial {
-    q: [0.0; 7],
-    qd: [0.1, 0.0, 0.0, -0.3, -0.3, -0.3, -0.3],
+const HEAVE_HOP: InitialState = InitialState {
+    q: [0.0; 3],
+    qd: [0.1, 0.0, 0.0],
+    wheel_q_m: [0.0; 4],
+    wheel_qd_m_s: [-0.3; 4],
 };
 
 #[test]
 fn twin7_rests_in_static_equilibrium() {
     let m = machine();
-    let run = simulate_seven_dof(
-        &m,
-        &Terrain::Flat,
-        SevenDofInitial::REST,
-        0.5,
-        &TwinConfig::default(),
-        None,
-    )
-    .unwrap();
-    let drift = run.q.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    let run = simulate(&m, &Terrain::Flat, InitialState::REST, 0.5, &TwinConfig::default())
+        .unwrap()
+        .trace;
+    let drift = q7(&run).iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
     println!("rest: largest |q| over 0.5 s {drift:.2e}");
     assert!(drift < REST_DRIFT, "drift {drift:e}");
     // The static loads: each tire carries its corner's share of the body and its wheel.
@@ -171,7 +181,7 @@ fn twin7_rests_in_static_equilibrium() {
     for (i, w) in ridecheck_machine::Wheel::ALL.iter().enumerate() {
         let expected = body[i] + s.of(*w).m_u_kg * m.g_m_s2;
         assert!((last[i] - expected).abs() < 1e-6 * expected, "{} {expected}", last[i]);
-        assert!((run.suspension_force_n.last().unwrap()[i] - body[i]).abs() < 1e-6 * body[i]);
+        assert!((run.wheels.last().unwrap().suspension_force_n[i] - body[i]).abs() < 1e-6 * body[i]);
     }
 }
 
@@ -186,7 +196,7 @@ fn twin7_free_vibration_matches_the_model() {
 fn twin7_paper_bump_matches_the_model() {
     let m = machine();
     let bump = TerrainSpec::paper_bump(0.2, Track::Right).resolve(&m).unwrap();
-    let e = compare(&m, &bump, SevenDofInitial::REST, 1.0, &TwinConfig::default());
+    let e = compare(&m, &bump, InitialState::REST, 1.0, &TwinConfig::default());
     assert_within("paper bump 0.2 m front right", &e, GEOMETRY_TOLERANCE);
 }
 
@@ -194,11 +204,11 @@ fn twin7_paper_bump_matches_the_model() {
 fn twin7_paper_bump_difference_is_geometry_not_numerics() {
     let m = machine();
     let bump = TerrainSpec::paper_bump(0.2, Track::Right).resolve(&m).unwrap();
-    let coarse = compare(&m, &bump, SevenDofInitial::REST, 1.0, &TwinConfig::default());
+    let coarse = compare(&m, &bump, InitialState::REST, 1.0, &TwinConfig::default());
     let fine = compare(
         &m,
         &bump,
-        SevenDofInitial::REST,
+        InitialState::REST,
         1.0,
         &TwinConfig {
             dt_s: 3e-5,
@@ -230,7 +240,7 @@ fn twin7_held_actuator_forces_match_the_model() {
     let e = compare_driven(
         &m,
         &Terrain::Flat,
-        SevenDofInitial::REST,
+        InitialState::REST,
         1.0,
         &TwinConfig::default(),
         Some(&u),
@@ -241,19 +251,23 @@ fn twin7_held_actuator_forces_match_the_model() {
     let (twin, model) = runs(
         &m,
         &Terrain::Flat,
-        SevenDofInitial::REST,
+        InitialState::REST,
         1.0,
         &TwinConfig::default(),
         Some(&u),
     );
-    assert_eq!(twin.actuator_n, model.actuator_n);
+    assert_eq!(per_wheel(&twin, |w| w.actuator_n), model.actuator_n);
     for (name, t, md) in [
         (
             "suspension travel",
-            &twin.suspension_travel_m,
+            &per_wheel(&twin, |w| w.travel_m),
             &model.suspension_travel_m,
         ),
-        ("suspension force", &twin.suspension_force_n, &model.suspension_force_n),
+        (
+            "suspension force",
+            &per_wheel(&twin, |w| w.suspension_force_n),
+            &model.suspension_force_n,
+        ),
         ("tire force", &twin.tire_force_n, &model.tire_force_n),
     ] {
         let e = series_error(t, md);

@@ -1,4 +1,4 @@
-//! Benchmark of the closed-loop 7-DOF twin (`simulate_seven_dof_closed_loop`): steps per second of
+//! Benchmark of the closed-loop 7-DOF twin (`simulate_closed_loop`): steps per second of
 //! a 10 s run over the paper's 0.2 m bump under the front-right wheel, with skyhook through a
 //! saturated, lagging actuator at 1 kHz, against the same run open loop (passive), at the default
 //! step, on one core; the best of three.
@@ -9,8 +9,8 @@
 use std::path::Path;
 use std::time::Instant;
 
-use ridecheck_machine::{ActuatorChannel, Machine, Skyhook, TerrainSpec, Track};
-use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof, simulate_seven_dof_closed_loop};
+use ridecheck_machine::{ActuatorChannel, InitialState, Machine, Skyhook, TerrainSpec, Track};
+use ridecheck_twin::{TwinConfig, simulate, simulate_closed_loop};
 
 /// Length of the benchmarked run, s.
 const DURATION_S: f64 = 10.0;
@@ -34,15 +34,15 @@ fn main() {
     let (mut open_s, mut closed_s) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..REPEATS {
         let start = Instant::now();
-        simulate_seven_dof(&machine, &terrain, SevenDofInitial::REST, DURATION_S, &config, None).expect("valid run");
+        simulate(&machine, &terrain, InitialState::REST, DURATION_S, &config).expect("valid run");
         open_s = open_s.min(start.elapsed().as_secs_f64());
         let mut controller =
             ActuatorChannel::new(Skyhook { c_sky_n_s_m: [2e4; 4] }, 5e3, 1e-2, 1e-3).expect("a valid channel");
         let start = Instant::now();
-        simulate_seven_dof_closed_loop(
+        simulate_closed_loop(
             &machine,
             &terrain,
-            SevenDofInitial::REST,
+            InitialState::REST,
             DURATION_S,
             &config,
             &mut controller,

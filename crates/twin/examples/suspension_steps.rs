@@ -1,16 +1,16 @@
 //! Benchmark of the 7-DOF twin (an example rather than a `cargo bench` target, as `steps.rs`):
-//! steps per second of `SevenDofTwin::step` on the axle-suspension machine file over the paper's
-//! 0.2 m bump, and the wall time of a whole 10 s `simulate_seven_dof` run (every step sampled), at
+//! steps per second of `Twin::step` on the axle-suspension machine file over the paper's
+//! 0.2 m bump, and the wall time of a whole 10 s `simulate` run (every step sampled), at
 //! the default step, on one core.
 //!
-//! `cargo run --release -p ridecheck-twin --example seven_dof_steps [substeps] [duration_s]`
+//! `cargo run --release -p ridecheck-twin --example suspension_steps [substeps] [duration_s]`
 //! (default: the default configuration's substeps, a 10 s run).
 
 use std::path::Path;
 use std::time::Instant;
 
-use ridecheck_machine::{Machine, TerrainSpec, Track};
-use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TwinConfig, simulate_seven_dof};
+use ridecheck_machine::{InitialState, Machine, TerrainSpec, Track};
+use ridecheck_twin::{Twin, TwinConfig, simulate};
 
 /// Length of the benchmarked run, s (default).
 const DURATION_S: f64 = 10.0;
@@ -30,16 +30,12 @@ fn main() {
     let duration_s: f64 = std::env::args()
         .nth(2)
         .map_or(DURATION_S, |arg| arg.parse().expect("duration_s: a number > 0"));
-    let initial = SevenDofInitial {
-        q: [0.0; 7],
-        qd: [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0],
-    };
+    let initial = InitialState::PAPER_FIG2;
     let mut best_steps_per_s = 0.0f64;
     let mut best_run_s = f64::INFINITY;
     let mut steps = 0;
     for _ in 0..REPEATS {
-        let mut twin =
-            SevenDofTwin::new(&machine, &terrain, initial, duration_s, &config, [0.0; 4]).expect("valid run");
+        let mut twin = Twin::new(&machine, &terrain, initial, duration_s, &config).expect("valid run");
         steps = twin.n_steps();
         let start = Instant::now();
         for _ in 0..steps {
@@ -48,12 +44,12 @@ fn main() {
         let elapsed = start.elapsed().as_secs_f64();
         best_steps_per_s = best_steps_per_s.max(steps as f64 / elapsed);
         let start = Instant::now();
-        let run = simulate_seven_dof(&machine, &terrain, initial, duration_s, &config, None).expect("valid run");
+        let run = simulate(&machine, &terrain, initial, duration_s, &config).expect("valid run");
         best_run_s = best_run_s.min(start.elapsed().as_secs_f64());
-        assert_eq!(run.len(), steps + 1);
+        assert_eq!(run.trace.len(), steps + 1);
     }
     println!(
-        "7-DOF twin, dt = {} s, {} substeps, {steps} steps: {:.0} steps/s (SevenDofTwin::step), {duration_s} s run (simulate_seven_dof, every step sampled) in {:.3} s; best of {REPEATS}",
+        "7-DOF twin, dt = {} s, {} substeps, {steps} steps: {:.0} steps/s (Twin::step), {duration_s} s run (simulate, every step sampled) in {:.3} s; best of {REPEATS}",
         config.dt_s, config.substeps, best_steps_per_s, best_run_s
     );
 }

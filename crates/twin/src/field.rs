@@ -27,6 +27,8 @@ use parry3d::shape::HeightField;
 use parry3d::utils::Array2;
 use ridecheck_machine::{HeightGrid, Machine, Terrain, Wheel};
 
+use crate::error::{TwinError, invalid};
+
 /// Length of road added before the rear wheels' start and after the front wheels' end, m: the
 /// field must cover the last step's look-ahead and leave some road around the machine in 3-D views.
 pub const FIELD_MARGIN_M: f64 = 1.0;
@@ -183,15 +185,15 @@ pub fn field_samples(machine: &Machine, terrain: &Terrain, duration_s: f64, cell
 
 impl RoadField {
     /// Builds the field for `machine` running `duration_s` over `terrain`, with columns at most
-    /// `cell_m` apart. Returns an error message when it would hold more than `max_samples` (by
-    /// default [`MAX_FIELD_SAMPLES`], `TwinConfig::max_field_samples`).
+    /// `cell_m` apart. Refuses a field of more than `max_samples` (by default
+    /// [`MAX_FIELD_SAMPLES`], `TwinConfig::max_field_samples`), naming `heightfield_cell_m`.
     pub(crate) fn build(
         machine: &Machine,
         terrain: &Terrain,
         duration_s: f64,
         cell_m: f64,
         max_samples: usize,
-    ) -> Result<RoadField, String> {
+    ) -> Result<RoadField, TwinError> {
         let Layout {
             length_m,
             dx,
@@ -202,8 +204,11 @@ impl RoadField {
             ny,
         } = layout(machine, terrain, duration_s, cell_m);
         if nx.saturating_mul(ny) > max_samples {
-            return Err(format!(
-                "the heightfield would need {nx} x {ny} samples (cell {dx} m over {length_m:.1} m), more than {max_samples}"
+            return Err(invalid(
+                "heightfield_cell_m",
+                format!(
+                    "the heightfield would need {nx} x {ny} samples (cell {dx} m over {length_m:.1} m), more than {max_samples}"
+                ),
             ));
         }
         let mut heights_m = Vec::with_capacity(nx * ny);

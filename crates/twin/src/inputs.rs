@@ -1,8 +1,8 @@
 //! Refuses a run before any world is built: impossible machine values, settings, initial state or
 //! terrain ([`TwinError::InvalidConfig`], naming the key), a stiffness about rest beyond what the
 //! eigen solver can take ([`MAX_STIFFNESS_RATE`]), a step too large for the stiffest mode
-//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`]; for a machine with an axle suspension the 7-DOF
-//! twin's, the wheel hop) and a heightfield beyond its limit; cheap checks
+//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`](crate::MAX_P_H); for a machine with an axle
+//! suspension the wheel hop's) and a heightfield beyond its limit; cheap checks
 //! only, in that order, so that none of them hangs or panics on any finite input ([`check_run`]).
 
 use ridecheck_machine::{InitialState, Machine, Terrain};
@@ -10,8 +10,7 @@ use ridecheck_machine::{InitialState, Machine, Terrain};
 use crate::config::TwinConfig;
 use crate::error::{TwinError, invalid};
 use crate::field::field_samples;
-use crate::seven_dof::check::check_suspension;
-use crate::stability::{MAX_P_H, p_max_rad_s, stiffness_matrix};
+use crate::stability::{check_step, stiffness_matrix};
 
 /// Largest magnitude of an entry of M^-1/2 K M^-1/2 (s^-2) that [`p_max_rad_s`] gives to the
 /// symmetric eigen solver: its sums of squares stay below 1e201, far from f64::MAX = 1.8e308. The
@@ -59,7 +58,8 @@ pub fn check_run(
             ),
         ));
     }
-    if initial.q.iter().chain(initial.qd.iter()).any(|x| !x.is_finite()) {
+    let state = [&initial.q[..], &initial.qd, &initial.wheel_q_m, &initial.wheel_qd_m_s];
+    if state.iter().flat_map(|x| x.iter()).any(|x| !x.is_finite()) {
         return Err(invalid(
             "initial",
             format!("q and q' must be finite, found {initial:?}"),
@@ -110,23 +110,7 @@ pub fn check_run(
             ),
         ));
     }
-    if let Some(suspension) = &machine.suspension {
-        // The 7-DOF twin: its own step limit (the wheel hop) and wheel inertia.
-        check_suspension(machine, suspension, config)?;
-    } else {
-        let p_max = p_max_rad_s(machine);
-        let p_h = p_max * config.substep_s();
-        if !p_h.is_finite() || p_h > MAX_P_H {
-            return Err(TwinError::StepTooLarge {
-                dt_s: config.dt_s,
-                mode: "the stiffest mode of the body on its tires",
-                substeps: config.substeps,
-                p_max_rad_s: p_max,
-                p_h,
-                limit: MAX_P_H,
-            });
-        }
-    }
+    check_step(machine, config)?;
     let samples = field_samples(machine, terrain, duration_s, config.heightfield_cell_m);
     if samples > config.max_field_samples {
         return Err(invalid(

@@ -1,8 +1,8 @@
 //! `ridecheck_twin`: the machine as a rapier3d (f64) rigid body on four spring-damper joints over a
 //! parry3d heightfield. Never depends on the analytic model.
 //!
-//! [`simulate`] builds the world (the 7-DOF twin of [`seven_dof`] when the machine has an axle
-//! suspension) from a [`Machine`](ridecheck_machine::Machine) and a
+//! [`simulate`] builds the world (with four wheels on suspension joints when the machine has an
+//! axle suspension, `docs/seven-dof.md`) from a [`Machine`](ridecheck_machine::Machine) and a
 //! [`Terrain`](ridecheck_machine::Terrain), lets rapier step it and returns the response as the same
 //! [`Trace`](ridecheck_machine::Trace) the analytic model produces, plus a
 //! [`Scene`](ridecheck_machine::Scene) and the [`HeightGrid`](ridecheck_machine::HeightGrid) for 3-D
@@ -25,11 +25,12 @@
 //!
 //! # The world and its numerics in short
 //! The chassis is one dynamic body (x, y and yaw locked; it travels at v by its initial velocity);
-//! each tire is a kinematic body on the road under its wheel, joined to the chassis corner by a
-//! rapier joint with one force-based motor along world z whose spring measures the exact deflection
-//! (eq. 2 is its linearization). rapier solves that motor implicitly in each substep
+//! each tire is a kinematic body on the road under its wheel, joined to the chassis corner (with an
+//! axle suspension: to a wheel body that slides along the chassis' z axis on a suspension joint
+//! from the corner) by a rapier joint with one force-based motor along world z whose spring
+//! measures the exact deflection (eq. 2 is its linearization). rapier solves that motor implicitly in each substep
 //! h = dt / substeps ([`TwinConfig::substep_s`]), which adds a damper k h; the twin gives the motor
-//! the damping c - k h ([`motor_damping_n_s_m`]), which turns the scheme into symplectic Euler
+//! the damping c - k h ([`motor_damping_n_s_m`], [`suspension_damping_n_s_m`]), which turns the scheme into symplectic Euler
 //! (kick-drift) with an implicit damper of exactly c, and repairs the half-substep lag of kick-drift
 //! with three second-order corrections. The explicit spring is stable for p h < [`STABLE_P_H`];
 //! runs with p_max h > [`MAX_P_H`] are refused. Unilateral tires ([`TireModel::Unilateral`]) are
@@ -42,23 +43,21 @@
 //! - `config`: the settings of a run ([`TwinConfig`], [`TireModel`]) and the substep h;
 //! - `inputs`: refuses impossible inputs, overflowing stiffness, too large a step and too large a
 //!   field before any world is built ([`check_run`]);
-//! - `stability`: the twin's linear stiffness about rest and the step limit ([`p_max_rad_s`]);
+//! - `stability`: the twin's linear stiffness about rest and the step limit ([`p_max_rad_s`]; with
+//!   an axle suspension the wheel hop's bound, [`p_max_bound_rad_s`]);
 //! - `field`: the road as a parry3d heightfield, queried by ray casts ([`RoadField`]);
-//! - `motor`: the tire motor's compensated damping;
+//! - `motor`: the tire and suspension motors' compensated damping;
 //! - `angles`: exact pitch and roll rates of the chassis ([`pitch_roll_rates`]);
-//! - `world`: builds the rapier world ([`Twin::new`]); `world::stepping` advances it one step with
-//!   the kick-drift corrections, `world::unilateral` decides which tires act, `world::sample` reads
-//!   it back in the paper's terms ([`TwinSample`]);
+//! - `world`: builds the rapier world of either machine ([`Twin::new`]: per corner, chassis corner
+//!   -> [suspension joint + wheel body] -> tire joint -> road, the bracket present only with a
+//!   suspension); `world::stepping` advances it one step with the kick-drift corrections and the
+//!   bump stops, `world::unilateral` decides which tires act, `world::sample` reads it back in the
+//!   paper's terms ([`TwinSample`], with the wheels' [`WheelState`]);
+//! - `closed_loop`: the one driver of a run, its actuator forces none, a function of time or a
+//!   controller on the twin's own sampled state;
 //! - `simulate`: a whole run collected into a trace, a scene and the heightfield ([`simulate`],
-//!   [`TwinRun`]);
-//! - `closed_loop`: a controller on the twin's own sampled state, for either machine
-//!   ([`simulate_closed_loop`]; on the 3-DOF machine the actuator acts in parallel with each tire,
-//!   between the chassis corner and the road, the limit of a massless wheel);
-//! - `error`: why a run is refused ([`TwinError`]);
-//! - [`seven_dof`]: the 7-DOF twin of a machine with an axle suspension (chassis, four dynamic
-//!   wheels sliding along the chassis on suspension joints with bump stops, linear or unilateral tires to the
-//!   road), [`simulate_seven_dof`]; [`simulate`] and [`check_run`] use it for every machine with
-//!   a suspension.
+//!   [`simulate_driven`], [`simulate_closed_loop`], [`TwinRun`]);
+//! - `error`: why a run is refused ([`TwinError`]).
 
 #![deny(missing_docs)]
 
@@ -69,21 +68,17 @@ mod error;
 mod field;
 mod inputs;
 mod motor;
-pub mod seven_dof;
 mod simulate;
 mod stability;
 mod world;
 
 pub use angles::pitch_roll_rates;
-pub use closed_loop::simulate_closed_loop;
+pub use closed_loop::Actuator;
 pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig};
 pub use error::TwinError;
 pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField, field_samples};
 pub use inputs::{MAX_STIFFNESS_RATE, check_run};
-pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m};
-pub use seven_dof::{
-    SevenDofInitial, SevenDofTwin, simulate_seven_dof, simulate_seven_dof_closed_loop, suspension_damping_n_s_m,
-};
-pub use simulate::{TwinRun, simulate};
-pub use stability::{MAX_P_H, STABLE_P_H, p_max_rad_s, stiffness_matrix};
-pub use world::{Twin, TwinSample, yaw_inertia_kg_m2};
+pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m, suspension_damping_n_s_m};
+pub use simulate::{TwinRun, simulate, simulate_closed_loop, simulate_driven};
+pub use stability::{MAX_P_H, STABLE_P_H, p_max_bound_rad_s, p_max_rad_s, stiffness_matrix};
+pub use world::{STOP_ARMING_MARGIN_M, Twin, TwinSample, WheelState, yaw_inertia_kg_m2};

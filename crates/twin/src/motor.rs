@@ -33,3 +33,12 @@ pub fn motor_damping_n_s_m(machine: &Machine, config: &TwinConfig) -> f64 {
     };
     c.max(MIN_IMPLICIT_DAMPING_N_S_M - kh)
 }
+
+/// The suspension motor's damping, N s/m: c_s - k_s h when compensating, c_s otherwise, with the
+/// implicit damping kept at or above [`MIN_IMPLICIT_DAMPING_N_S_M`] (as the tire's,
+/// [`motor_damping_n_s_m`]).
+pub fn suspension_damping_n_s_m(k_s: f64, c_s: f64, config: &TwinConfig) -> f64 {
+    let kh = k_s * config.substep_s();
+    let c = if config.compensate_damping { c_s - kh } else { c_s };
+    c.max(MIN_IMPLICIT_DAMPING_N_S_M - kh)
+}

@@ -1,21 +1,24 @@
-//! A whole run: [`simulate`] builds the world of the machine (the 3-DOF [`Twin`], or the 7-DOF
-//! twin when the machine has an axle suspension), steps it for the duration and collects the
-//! samples into the same [`Trace`] the analytic model produces (q'' by central differences of q'
-//! over the two steps around each sample; the seat's acceleration by the same differences of its
-//! world velocity, in the body's axes; the wheels' z'' the same way), with the [`Scene`] and the
+//! A whole run: [`simulate`] builds the world of the machine ([`Twin`], with wheels on an axle
+//! suspension when the machine has one), steps it for the duration and collects the samples into
+//! the same [`Trace`] the analytic model produces (q'' by central differences of q' over the two
+//! steps around each sample; the seat's acceleration by the same differences of its world
+//! velocity, in the body's axes; the wheels' z'' the same way), with the [`Scene`] and the
 //! heightfield for 3-D views, and the crests of q, q'' and the tire forces over every step
 //! ([`TraceCrests`]), which the trace (every `sample_every`-th step) would miss. One loop
-//! ([`collect`]) serves both worlds through [`SteppedWorld`].
+//! ([`collect`]) serves every run, open or closed loop, through the one [`Driver`];
+//! [`simulate_driven`] holds actuator forces given as a function of time, [`simulate_closed_loop`]
+//! computes them from a controller.
 
 use ridecheck_machine::{
-    BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample,
+    ActuatorTrace, BodyPose, Controller, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker,
+    TraceCrests, WheelSample,
 };
 
+use crate::closed_loop::{Actuator, Driver};
 use crate::config::TwinConfig;
 use crate::error::TwinError;
-use crate::field::{FieldError, RoadField};
-use crate::seven_dof::{SevenDofInitial, run_seven_dof};
-use crate::world::{Twin, TwinSample};
+use crate::field::FieldError;
+use crate::world::TwinSample;
 
 /// The result of a twin run.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,13 +40,13 @@ pub struct TwinRun {
 
 /// Runs the twin for `duration_s` from `initial` (about static equilibrium).
 ///
-/// A machine with an axle suspension (`machine.suspension`) runs on the 7-DOF twin
-/// ([`crate::seven_dof`]) and gives the same trace, in the terms `Trace` defines for such a machine:
-/// q, q', q'' are the body's; `road_m`, `deflection_m` (z_w - road) and `tire_force_n` (the tire's
-/// total force on its wheel) belong to the tire under each wheel; `trace.wheels` holds the wheels
-/// and `scene.wheels_m` their centres. Its initial state is the body's and the wheels' of
-/// `initial` (by default every wheel at rest in its static position), as the analytic 7-DOF model
-/// reads an [`InitialState`].
+/// A machine with an axle suspension (`machine.suspension`) runs with four wheels on suspension
+/// joints and gives the same trace, in the terms `Trace` defines for such a machine: q, q', q''
+/// are the body's; `road_m`, `deflection_m` (z_w - road) and `tire_force_n` (the tire's total
+/// force on its wheel) belong to the tire under each wheel; `trace.wheels` holds the wheels and
+/// `scene.wheels_m` their centres. Its initial state is the body's and the wheels' of `initial`
+/// (by default every wheel at rest in its static position), as the analytic model reads an
+/// [`InitialState`].
 ///
 /// The seat's acceleration (`Trace::seat_accel_m_s2`) is its exact rigid-body kinematics: the
 /// seat point's world velocity v_c + omega x (R r) ([`TwinSample::seat_velocity_m_s`]) differenced
@@ -53,6 +56,7 @@ pub struct TwinRun {
 /// sense (g sin th) is not included.
 ///
 /// [`TwinSample::seat_velocity_m_s`]: crate::TwinSample::seat_velocity_m_s
+/// [`Twin`]: crate::Twin
 pub fn simulate(
     machine: &Machine,
     terrain: &Terrain,
@@ -60,70 +64,57 @@ pub fn simulate(
     duration_s: f64,
     config: &TwinConfig,
 ) -> Result<TwinRun, TwinError> {
-    if machine.suspension.is_some() {
-        return run_seven_dof(
-            machine,
-            terrain,
-            SevenDofInitial::with_wheels_at_rest(initial),
-            duration_s,
-            config,
-            None,
-        );
-    }
-    let mut twin = Twin::new(machine, terrain, initial, duration_s, config)?;
-    collect(&mut twin, machine, config)
+    simulate_driven(machine, terrain, initial, duration_s, config, None)
 }
 
-/// The wheels of a 7-DOF world at one instant, as [`collect`] reads them.
-pub(crate) struct WheelRead {
-    /// Wheel centre heights above their static position, m.
-    pub z_m: [f64; 4],
-    /// Their rates, m/s.
-    pub zd_m_s: [f64; 4],
-    /// Suspension travel, m.
-    pub travel_m: [f64; 4],
-    /// Suspension and actuator force on each corner, static load included, N.
-    pub suspension_force_n: [f64; 4],
-    /// Actuator forces held from now on, N.
-    pub actuator_n: [f64; 4],
-    /// Wheel centres (world), m.
-    pub wheels_m: [[f64; 3]; 4],
+/// As [`simulate`], with actuator forces `actuator(t)` (none: passive) held over each step at their
+/// value at its start (see [`Twin::set_actuator_n`](crate::Twin::set_actuator_n) for where they act
+/// on each machine).
+pub fn simulate_driven(
+    machine: &Machine,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    config: &TwinConfig,
+    actuator: Option<Actuator<'_>>,
+) -> Result<TwinRun, TwinError> {
+    let mut driver = Driver::open(machine, terrain, initial, duration_s, config, actuator)?;
+    collect(&mut driver, machine, config)
 }
 
-/// A world that [`collect`] can step and read.
-pub(crate) trait SteppedWorld {
-    /// Number of steps of the run.
-    fn n_steps(&self) -> usize;
-    /// One step.
-    fn step(&mut self);
-    /// Called at step `n` (after it was taken) before the state is read: the inputs held from now on.
-    fn before_sample(&mut self, _n: usize) -> Result<(), TwinError> {
-        Ok(())
-    }
-    /// The state now, and the wheels if the world has them.
-    fn read(&self) -> (TwinSample, Option<WheelRead>);
-    /// The road field.
-    fn field(&self) -> &RoadField;
-    /// The field error so far.
-    fn field_error(&self) -> FieldError;
-}
-
-impl SteppedWorld for Twin {
-    fn n_steps(&self) -> usize {
-        Twin::n_steps(self)
-    }
-    fn step(&mut self) {
-        Twin::step(self);
-    }
-    fn read(&self) -> (TwinSample, Option<WheelRead>) {
-        (self.sample(), None)
-    }
-    fn field(&self) -> &RoadField {
-        Twin::field(self)
-    }
-    fn field_error(&self) -> FieldError {
-        Twin::field_error(self)
-    }
+/// The closed loop on either machine: runs the twin of `machine` over `terrain` for `duration_s`
+/// from `initial` as [`simulate`] does (the same [`TwinRun`]: trace, scene, heightfield, crests;
+/// linear or unilateral tires, `config.tires`), with the actuator forces
+/// `controller.force_n(sensed)` computed from the twin's own sampled state (never the analytic
+/// model's) at the start of every control period `control_dt_s` and held over it (zero-order hold).
+/// - A machine with an axle suspension: the actuator between body corner i and wheel i, sensed by
+///   [`Sensed::from_state`](ridecheck_machine::Sensed::from_state) of the body and the wheels.
+/// - The paper's machine (no suspension): the actuator in parallel with tire i between the chassis
+///   corner and the road (the limit of a massless wheel), +u_i along world z at the corner where
+///   tire joint i attaches; sensed with the road's heights and rates under the wheels standing for
+///   the wheels (`Sensed::from_body_state`; B's rows the corner rows of eq. 2,
+///   [`Machine::corner_row`]).
+///
+/// The first forces drive the trial step of a compensated world's constructor, so they come from
+/// `initial` and the road at t = 0 (`terrain.wheel_heights_m`, `wheel_rates_m_s`). The passive
+/// controller gives exactly `simulate`'s run. The [`ActuatorTrace`] holds the samples of the trace
+/// (every `config.sample_every`-th step): the force held from each on and the actuator's extension
+/// rate (with wheels the suspension travel rate b_i . q' - z_w'; without, the twin's tire
+/// deflection rate delta_i'). A control period that is not a whole number (>= 1) of steps
+/// `config.dt_s` ([`ridecheck_machine::control_every`]) is refused as
+/// [`TwinError::InvalidConfig`] naming `control_dt_s`.
+pub fn simulate_closed_loop(
+    machine: &Machine,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    config: &TwinConfig,
+    controller: &mut dyn Controller,
+    control_dt_s: f64,
+) -> Result<(TwinRun, ActuatorTrace), TwinError> {
+    let mut driver = Driver::closed(machine, terrain, initial, duration_s, config, controller, control_dt_s)?;
+    let run = collect(&mut driver, machine, config)?;
+    Ok((run, driver.into_actuators()))
 }
 
 /// The rates that are differenced for the accelerations: q' (3), the seat's world velocity (3),
@@ -137,8 +128,8 @@ type Rates = [f64; RATES];
 /// first) and at it, its pose.
 type Pending = (usize, Option<Rates>, Rates, BodyPose);
 
-fn rates(s: &TwinSample, wheels: Option<&WheelRead>) -> [f64; RATES] {
-    let zd = wheels.map_or([0.0; 4], |w| w.zd_m_s);
+fn rates(s: &TwinSample) -> [f64; RATES] {
+    let zd = s.wheels.map_or([0.0; 4], |w| w.zd_m_s);
     [
         s.qd[0],
         s.qd[1],
@@ -170,13 +161,10 @@ fn set_accelerations(trace: &mut Trace, idx: usize, d: [f64; RATES], pose: &Body
     }
 }
 
-/// Steps `world` through its run and collects the trace, the scene, the field and the crests.
-pub(crate) fn collect<W: SteppedWorld>(
-    world: &mut W,
-    machine: &Machine,
-    config: &TwinConfig,
-) -> Result<TwinRun, TwinError> {
-    let n_steps = world.n_steps();
+/// The sampler: steps the driver's world through its run and collects the trace, the scene, the
+/// field and the crests.
+fn collect(driver: &mut Driver<'_>, machine: &Machine, config: &TwinConfig) -> Result<TwinRun, TwinError> {
+    let n_steps = driver.twin.n_steps();
     let every = config.sample_every;
     let dt = config.dt_s;
     let capacity = n_steps / every + 1;
@@ -196,11 +184,11 @@ pub(crate) fn collect<W: SteppedWorld>(
     let mut pending: Option<Pending> = None;
     for n in 0..=n_steps {
         if n > 0 {
-            world.step();
+            driver.twin.step();
         }
-        world.before_sample(n)?;
-        let (s, wheels) = world.read();
-        let r = rates(&s, wheels.as_ref());
+        driver.before_sample(n)?;
+        let s = driver.twin.sample();
+        let r = rates(&s);
         crests.push_state(s.t_s, s.q, s.tire_force_n);
         if let Some(b) = prev {
             // q'' of the step before: central, or forward at the first step.
@@ -232,7 +220,7 @@ pub(crate) fn collect<W: SteppedWorld>(
             trace.deflection_m.push(s.deflection_m);
             trace.tire_force_n.push(s.tire_force_n);
             trace.seat_accel_m_s2.push([0.0; 3]);
-            if let Some(w) = &wheels {
+            if let Some(w) = &s.wheels {
                 trace.wheels.push(WheelSample {
                     z_m: w.z_m,
                     zd_m_s: w.zd_m_s,
@@ -241,7 +229,7 @@ pub(crate) fn collect<W: SteppedWorld>(
                     suspension_force_n: w.suspension_force_n,
                     actuator_n: w.actuator_n,
                 });
-                scene.wheels_m.push(w.wheels_m);
+                scene.wheels_m.push(w.centres_m);
             }
             // Backward at the last sample, zero at the first (overwritten by the central
             // difference when the next step comes).
@@ -254,6 +242,7 @@ pub(crate) fn collect<W: SteppedWorld>(
             if n < n_steps {
                 pending = Some((idx, prev, r, s.chassis));
             }
+            driver.keep(&s);
         }
         prev2 = prev;
         prev = Some(r);
@@ -261,8 +250,8 @@ pub(crate) fn collect<W: SteppedWorld>(
     Ok(TwinRun {
         trace,
         scene,
-        heightfield: world.field().grid().clone(),
-        field_error: world.field_error(),
+        heightfield: driver.twin.field().grid().clone(),
+        field_error: driver.twin.field_error(),
         crests: crests.finish(),
     })
 }

@@ -1,10 +1,14 @@
 //! The time step limit: the explicit spring of the compensated motor is stable for p h < 2
 //! ([`STABLE_P_H`]), p the pulsation of a mode; [`p_max_rad_s`] is the largest eigenpulsation of the
 //! twin's own linear stiffness about rest, and a run with p_max h > [`MAX_P_H`] is refused
-//! (`docs/twin-numerics.md`, *Time step limit*).
+//! (`docs/twin-numerics.md`, *Time step limit*). With an axle suspension the stiffest mode is the
+//! wheel hop, bounded by [`p_max_bound_rad_s`] ([`check_step`] takes the one that applies).
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
-use ridecheck_machine::{Machine, Wheel};
+use ridecheck_machine::{Machine, Suspension, Wheel};
+
+use crate::config::TwinConfig;
+use crate::error::TwinError;
 
 /// Stability limit of p h for the explicit spring of the compensated motor: symplectic Euler on
 /// x'' = -p^2 x is stable for p h < 2 (its amplification matrix has |eigenvalues| = 1 below it).
@@ -38,4 +42,58 @@ pub fn p_max_rad_s(machine: &Machine) -> f64 {
     let a = s * stiffness_matrix(machine) * s;
     let eig = SymmetricEigen::new(a);
     eig.eigenvalues.max().max(0.0).sqrt()
+}
+
+/// An upper bound of the largest undamped eigenpulsation of the machine with an axle suspension
+/// about rest, rad/s: Gershgorin's circle theorem on M^-1/2 K M^-1/2 (the largest eigenvalue of a
+/// symmetric matrix is at most the largest absolute row sum), with K the linear stiffness of the
+/// suspension and the tires (B^T Ks B, -B^T Ks, Ks + k I in blocks; `docs/seven-dof.md`).
+pub fn p_max_bound_rad_s(machine: &Machine, suspension: &Suspension) -> f64 {
+    let md = [machine.mass_kg, machine.j1_pitch_kg_m2, machine.j2_roll_kg_m2];
+    let mut row_sum = [0.0f64; 7];
+    for w in Wheel::ALL {
+        let i = w.index();
+        let a = suspension.of(w);
+        let b = machine.corner_row(w);
+        let m_u = a.m_u_kg;
+        // Body block k_s b b^T, body-wheel block -k_s b.
+        for r in 0..3 {
+            for c in 0..3 {
+                row_sum[r] += (a.k_s_n_m * b[r] * b[c]).abs() / (md[r] * md[c]).sqrt();
+            }
+            let coupling = (a.k_s_n_m * b[r]).abs() / (md[r] * m_u).sqrt();
+            row_sum[r] += coupling;
+            row_sum[3 + i] += coupling;
+        }
+        row_sum[3 + i] += (a.k_s_n_m + machine.k_n_m) / m_u;
+    }
+    row_sum
+        .iter()
+        .fold(0.0f64, |a, &x| if x.is_finite() { a.max(x) } else { f64::INFINITY })
+        .sqrt()
+}
+
+/// Refuses a substep too large for the stiffest mode ([`TwinError::StepTooLarge`], p_max h >
+/// [`MAX_P_H`]): of the body on its tires ([`p_max_rad_s`]), or with an axle suspension the wheel
+/// hop ([`p_max_bound_rad_s`]).
+pub(crate) fn check_step(machine: &Machine, config: &TwinConfig) -> Result<(), TwinError> {
+    let (p_max, mode) = match &machine.suspension {
+        Some(suspension) => (
+            p_max_bound_rad_s(machine, suspension),
+            "the wheel hop (the 7-DOF machine's stiffest mode, bounded by Gershgorin's theorem)",
+        ),
+        None => (p_max_rad_s(machine), "the stiffest mode of the body on its tires"),
+    };
+    let p_h = p_max * config.substep_s();
+    if !p_h.is_finite() || p_h > MAX_P_H {
+        return Err(TwinError::StepTooLarge {
+            dt_s: config.dt_s,
+            mode,
+            substeps: config.substeps,
+            p_max_rad_s: p_max,
+            p_h,
+            limit: MAX_P_H,
+        });
+    }
+    Ok(())
 }

@@ -1,12 +1,9 @@
-//! The 7-DOF twin through the ordinary API: `simulate` on a machine with an axle suspension gives
+//! The twin with wheels through the ordinary API: `simulate` on a machine with an axle suspension gives
 //! the general trace (the body, the tire under each wheel, the wheels); unilateral tires; the bump
 //! stops; the step limit of the wheel hop.
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::seven_dof::seven_dof_p_max_bound_rad_s;
-use ridecheck_twin::{
-    MAX_P_H, SevenDofInitial, TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_seven_dof,
-};
+use ridecheck_twin::{MAX_P_H, TireModel, TwinConfig, TwinError, TwinRun, p_max_bound_rad_s, simulate};
 
 #[path = "support/axle.rs"]
 mod axle;
@@ -25,7 +22,7 @@ fn lowest(run: &TwinRun, wheel: usize) -> f64 {
 }
 
 #[test]
-fn simulate_runs_the_seven_dof_twin_for_a_machine_with_a_suspension() {
+fn simulate_runs_the_wheels_of_a_machine_with_a_suspension() {
     let m = with_suspension(AXLE);
     let terrain = paper_bump(&m, 0.05);
     let config = TwinConfig::default();
@@ -34,24 +31,8 @@ fn simulate_runs_the_seven_dof_twin_for_a_machine_with_a_suspension() {
     assert!(t.is_consistent() && t.has_wheels() && t.wheels.len() == t.len());
     assert_eq!(run.scene.wheels_m.len(), t.len());
     assert_eq!(t.static_load_n, m.tire_static_loads_n());
-    // The same run as simulate_seven_dof from the body's state with the wheels at rest.
-    let seven = simulate_seven_dof(
-        &m,
-        &terrain,
-        SevenDofInitial::with_wheels_at_rest(InitialState::PAPER_FIG2),
-        0.5,
-        &config,
-        None,
-    )
-    .unwrap();
-    assert_eq!(seven.len(), t.len());
     for k in 0..t.len() {
         let w = &t.wheels[k];
-        assert_eq!(&seven.q[k][..3], &t.q[k][..]);
-        assert_eq!(&seven.q[k][3..], &w.z_m[..]);
-        assert_eq!(&seven.qdd[k][3..], &w.zdd_m_s2[..]);
-        assert_eq!(seven.tire_force_n[k], t.tire_force_n[k]);
-        assert_eq!(seven.suspension_travel_m[k], w.travel_m);
         for i in 0..4 {
             // The deflection is the wheel's height above its static position minus the road's.
             assert_eq!(t.deflection_m[k][i], w.z_m[i] - t.road_m[k][i]);
@@ -76,17 +57,6 @@ fn unilateral() -> TwinConfig {
         tires: TireModel::Unilateral,
         ..TwinConfig::default()
     }
-}
-
-#[test]
-fn unilateral_equals_linear_while_every_tire_is_loaded() {
-    let m = with_suspension(AXLE);
-    let terrain = paper_bump(&m, 0.02);
-    let linear = simulate(&m, &terrain, InitialState::PAPER_FIG2, 1.0, &TwinConfig::default()).unwrap();
-    let least = (0..4).map(|i| lowest(&linear, i)).fold(f64::INFINITY, f64::min);
-    assert!(least > 0.0, "a tire unloaded: {least} N");
-    let uni = simulate(&m, &terrain, InitialState::PAPER_FIG2, 1.0, &unilateral()).unwrap();
-    assert_eq!(uni.trace, linear.trace);
 }
 
 #[test]
@@ -180,7 +150,7 @@ fn the_bump_stops_hold_the_travel_and_do_nothing_far_from_them() {
 #[test]
 fn simulate_refuses_a_step_too_large_for_the_wheel_hop() {
     let m = with_suspension(AXLE);
-    let bound = seven_dof_p_max_bound_rad_s(&m, &m.suspension.unwrap());
+    let bound = p_max_bound_rad_s(&m, &m.suspension.unwrap());
     let substeps = TwinConfig::default().substeps;
     let dt_limit = MAX_P_H * substeps as f64 / bound;
     let at = |dt_s: f64| TwinConfig {

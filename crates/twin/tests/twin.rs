@@ -9,7 +9,7 @@
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{
-    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
+    MAX_P_H, STABLE_P_H, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
 };
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
@@ -428,7 +428,6 @@ fn sampling_decimates_and_keeps_the_trace_consistent() {
             q[0]
         );
     }
-    let _ = TireModel::Linear;
 }
 
 /// The seat at the centre of mass (the default): its world velocity is the centre's, differenced

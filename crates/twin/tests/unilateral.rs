@@ -1,7 +1,8 @@
 //! Unilateral tires: a tire pushes only. On the paper's 0.2 m bump under the front-right
 //! wheel (k = 25e5 N/m, c = 800 N s/m) the linear tire would pull the ground (its total force goes
 //! below zero: the wheel would leave the road); the unilateral tire carries no force instead, and
-//! takes load again on contact. While every tire stays loaded the two models are the same.
+//! takes load again on contact. While every tire stays loaded the two models are the same, on the
+//! paper's machine and on the one with an axle suspension.
 
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{TireModel, Twin, TwinConfig, simulate};
@@ -96,40 +97,59 @@ fn linear_tire_pulls_on_the_paper_bump_and_unilateral_never_does() {
     assert!(roll_diff > VISIBLE_ROLL_RAD, "roll difference {roll_diff}");
 }
 
+/// The machine files, the paper's and the one with an axle suspension: each behaviour below holds
+/// on both, the tires joined to the chassis corners or to the wheels.
+fn machine_files() -> [Machine; 2] {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/machines");
+    ["mmt45.toml", "mmt45-axle-suspension.toml"].map(|f| Machine::load(&dir.join(f)).expect("the machine file loads"))
+}
+
 #[test]
 fn the_joint_never_pulls_either() {
-    // The impulse rapier applied, not only the recorded law, stays >= 0.
-    let m = Machine::paper_mmt45();
-    let terrain = paper_bump(&m, 0.2);
-    let mut twin = Twin::new(&m, &terrain, InitialState::REST, 1.0, &unilateral()).unwrap();
-    let mut lowest = f64::INFINITY;
-    for _ in 0..twin.n_steps() {
-        twin.step();
-        lowest = twin.joint_forces_n().iter().fold(lowest, |a, &f| a.min(f));
+    // The impulse rapier applied, not only the recorded law, stays >= 0, on both machines.
+    for m in machine_files() {
+        let terrain = paper_bump(&m, 0.2);
+        let mut twin = Twin::new(&m, &terrain, InitialState::REST, 1.0, &unilateral()).unwrap();
+        let mut lowest = f64::INFINITY;
+        for _ in 0..twin.n_steps() {
+            twin.step();
+            lowest = twin.joint_forces_n().iter().fold(lowest, |a, &f| a.min(f));
+        }
+        assert!(
+            lowest >= 0.0,
+            "wheels {}: a joint pulled: {lowest} N",
+            twin.has_wheels()
+        );
     }
-    assert!(lowest >= 0.0, "a joint pulled: {lowest} N");
 }
 
 #[test]
 fn unilateral_equals_linear_while_every_tire_is_loaded() {
-    let m = Machine::paper_mmt45();
-    // A 2 mm bump: the dynamic forces stay below the static loads (a 2 cm one already lifts the
-    // front-right wheel of this stiff machine).
-    let terrain = paper_bump(&m, 0.002);
-    let linear = simulate(&m, &terrain, InitialState::REST, 2.0, &TwinConfig::default()).unwrap();
-    let lowest = linear
-        .trace
-        .tire_force_n
-        .iter()
-        .flatten()
-        .fold(f64::INFINITY, |a, &f| a.min(f));
-    assert!(lowest > 0.0, "precondition: every tire loaded, lowest {lowest} N");
-    let uni = simulate(&m, &terrain, InitialState::REST, 2.0, &unilateral()).unwrap();
-    if let Some(k) = (0..linear.trace.len()).find(|&k| linear.trace.q[k] != uni.trace.q[k]) {
-        panic!(
-            "differ at t = {}: {:?} vs {:?}",
-            linear.trace.t_s[k], linear.trace.q[k], uni.trace.q[k]
+    // Bumps under which the dynamic forces stay below the static loads: 2 mm on the paper's stiff
+    // machine from rest (a 2 cm one already lifts its front-right wheel), 2 cm on the suspended one
+    // from the velocities of Fig. 2.
+    let cases = [(0.002, InitialState::REST, 2.0), (0.02, InitialState::PAPER_FIG2, 1.0)];
+    for (m, (bump_m, initial, duration_s)) in machine_files().into_iter().zip(cases) {
+        let terrain = paper_bump(&m, bump_m);
+        let linear = simulate(&m, &terrain, initial, duration_s, &TwinConfig::default()).unwrap();
+        let lowest = linear
+            .trace
+            .tire_force_n
+            .iter()
+            .flatten()
+            .fold(f64::INFINITY, |a, &f| a.min(f));
+        let wheels = m.suspension.is_some();
+        assert!(
+            lowest > 0.0,
+            "wheels {wheels}: precondition: every tire loaded, lowest {lowest} N"
         );
+        let uni = simulate(&m, &terrain, initial, duration_s, &unilateral()).unwrap();
+        if let Some(k) = (0..linear.trace.len()).find(|&k| linear.trace.q[k] != uni.trace.q[k]) {
+            panic!(
+                "wheels {wheels}: differ at t = {}: {:?} vs {:?}",
+                linear.trace.t_s[k], linear.trace.q[k], uni.trace.q[k]
+            );
+        }
+        assert!(uni.trace == linear.trace, "wheels {wheels}: the traces differ");
     }
-    assert!(linear.trace.tire_force_n == uni.trace.tire_force_n, "forces differ");
 }

@@ -1,10 +1,9 @@
-//! The 7-DOF twin without the analytic model: the engine's numerical damping c + k h of both
-//! joints (tire and suspension) and its compensation, seen in the energy of an undamped vibration,
-//! and the refusals.
+//! The twin with wheels on an axle suspension, without the analytic model: the engine's numerical
+//! damping c + k h of both joints (tire and suspension) and its compensation, seen in the energy of
+//! an undamped vibration, and the refusals.
 
-use ridecheck_machine::{AxleSuspension, Machine, Terrain, Wheel};
-use ridecheck_twin::seven_dof::{SevenDofSample, seven_dof_p_max_bound_rad_s};
-use ridecheck_twin::{SevenDofInitial, SevenDofTwin, TwinConfig, TwinError, simulate_seven_dof};
+use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, Wheel};
+use ridecheck_twin::{Twin, TwinConfig, TwinError, TwinSample, p_max_bound_rad_s, simulate};
 
 #[path = "support/axle.rs"]
 mod axle;
@@ -12,22 +11,25 @@ use axle::{AXLE, with_suspension};
 
 /// Heave and wheel hop, no rotation: the springs stay vertical and the energy about rest is exactly
 /// the quadratic form below.
-const HEAVE_HOP: SevenDofInitial = SevenDofInitial {
-    q: [0.0; 7],
-    qd: [0.1, 0.0, 0.0, -0.3, -0.3, -0.3, -0.3],
+const HEAVE_HOP: InitialState = InitialState {
+    q: [0.0; 3],
+    qd: [0.1, 0.0, 0.0],
+    wheel_q_m: [0.0; 4],
+    wheel_qd_m_s: [-0.3; 4],
 };
 
 /// Kinetic energy plus the springs' energy about the static equilibrium, J (linear springs and
 /// gravity: the preloads and the weights cancel in it).
-fn energy_j(m: &Machine, s: &SevenDofSample) -> f64 {
+fn energy_j(m: &Machine, s: &TwinSample) -> f64 {
     let susp = m.suspension.unwrap();
+    let wheels = s.wheels.expect("the wheels of a machine with a suspension");
     let mut e =
         0.5 * (m.mass_kg * s.qd[0].powi(2) + m.j1_pitch_kg_m2 * s.qd[1].powi(2) + m.j2_roll_kg_m2 * s.qd[2].powi(2));
     for w in Wheel::ALL {
         let (i, a) = (w.index(), susp.of(w));
-        e += 0.5 * a.m_u_kg * s.qd[3 + i].powi(2);
-        e += 0.5 * a.k_s_n_m * s.suspension_travel_m[i].powi(2);
-        e += 0.5 * m.k_n_m * (s.q[3 + i] - s.road_m[i]).powi(2);
+        e += 0.5 * a.m_u_kg * wheels.zd_m_s[i].powi(2);
+        e += 0.5 * a.k_s_n_m * wheels.travel_m[i].powi(2);
+        e += 0.5 * m.k_n_m * s.deflection_m[i].powi(2);
     }
     e
 }
@@ -40,7 +42,7 @@ fn energy_change(compensate_damping: bool) -> f64 {
         compensate_damping,
         ..TwinConfig::default()
     };
-    let mut twin = SevenDofTwin::new(&m, &Terrain::Flat, HEAVE_HOP, 1.0, &config, [0.0; 4]).unwrap();
+    let mut twin = Twin::new(&m, &Terrain::Flat, HEAVE_HOP, 1.0, &config).unwrap();
     let e0 = energy_j(&m, &twin.sample());
     for _ in 0..twin.n_steps() {
         twin.step();
@@ -69,24 +71,23 @@ fn compensation_removes_the_numerical_damping_of_both_joints() {
 }
 
 #[test]
-fn the_seven_dof_twin_refuses_what_it_cannot_run() {
+fn the_twin_with_wheels_refuses_what_it_cannot_run() {
     let m = with_suspension(AXLE);
     let key = |r: Result<_, TwinError>| match r {
         Err(TwinError::InvalidConfig { key, .. }) => key,
         other => panic!("expected a refusal, got {other:?}"),
     };
     let run = |m: &Machine, config: &TwinConfig, u: [f64; 4]| {
-        SevenDofTwin::new(m, &Terrain::Flat, SevenDofInitial::REST, 0.1, config, u).map(|_| ())
+        Twin::with_actuator(m, &Terrain::Flat, InitialState::REST, 0.1, config, u).map(|_| ())
     };
     let config = TwinConfig::default();
-    assert_eq!(key(run(&Machine::paper_mmt45(), &config, [0.0; 4])), "suspension");
     assert_eq!(key(run(&m, &config, [f64::NAN, 0.0, 0.0, 0.0])), "actuator");
-    let bad_initial = SevenDofInitial {
-        q: [0.0, 0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0],
-        qd: [0.0; 7],
+    let bad_initial = InitialState {
+        wheel_q_m: [f64::INFINITY, 0.0, 0.0, 0.0],
+        ..InitialState::REST
     };
     assert_eq!(
-        key(simulate_seven_dof(&m, &Terrain::Flat, bad_initial, 0.1, &config, None).map(|_| ())),
+        key(simulate(&m, &Terrain::Flat, bad_initial, 0.1, &config).map(|_| ())),
         "initial"
     );
     // The wheel hop (about 102 rad/s) at h = 1e-2 s: p h > MAX_P_H.
@@ -99,7 +100,7 @@ fn the_seven_dof_twin_refuses_what_it_cannot_run() {
         run(&m, &coarse, [0.0; 4]),
         Err(TwinError::StepTooLarge { .. })
     ));
-    let bound = seven_dof_p_max_bound_rad_s(&m, &m.suspension.unwrap());
+    let bound = p_max_bound_rad_s(&m, &m.suspension.unwrap());
     // sqrt((k + k_s) / m_u) = 102 rad/s is a lower bound of the largest pulsation.
     assert!(bound >= ((m.k_n_m + AXLE.k_s_n_m) / AXLE.m_u_kg).sqrt(), "{bound}");
 }

@@ -1,14 +1,16 @@
-//! Unilateral tires ([`TireModel::Unilateral`](crate::TireModel::Unilateral)): a tire pushes only.
+//! Unilateral tires ([`TireModel::Unilateral`](crate::TireModel::Unilateral)): a tire pushes only,
+//! on the chassis corner or (with a suspension) on its wheel, which can then leave the road.
 //!
 //! Before each step the twin predicts each tire's total force at the start and at the end of the
 //! step from the state now; a tire acts in the step only if both are >= 0, otherwise its motor's
-//! largest force is zero for the step. If the step then shows a tire that acted pulling, the step
-//! is taken again from the saved state with that tire off. So the recorded force is never negative
-//! and a contact change is placed within one step, an impulse error of order |F'| dt^2 / 2 per event
+//! largest force is zero for the step. If the step then shows a tire that acted pulling (by the
+//! motor law at the end of the step or by the impulse rapier applied), the step is taken again from
+//! the saved state with that tire off. So the recorded force is never negative and a contact change
+//! is placed within one step, an impulse error of order |F'| dt^2 / 2 per event
 //! (`docs/twin-numerics.md`, *Unilateral tires*).
 
 use rapier3d::math::{Pose, Vector};
-use rapier3d::prelude::JointAxis;
+use rapier3d::prelude::{JointAxis, RigidBodyHandle};
 
 use super::Twin;
 
@@ -24,10 +26,14 @@ impl Twin {
         for (i, on) in plan.iter_mut().enumerate() {
             let [xw, y] = self.wheel_xy_m[i];
             let (road_next, _) = self.field.height_and_slope(xw + v * t_next, y);
-            let corner_vz = now.deflection_rate_m_s[i] + now.road_rate_m_s[i];
-            let rate = corner_vz - (road_next - self.road_m[i]) / dt;
-            let delta = now.deflection_m[i];
-            let f_start = self.static_load_n[i] - k * delta - c * rate;
+            // The vertical velocity of body 2 of the tire joint: the wheel's, or the corner's (formed
+            // back from the deflection rate, as it always was for the paper's machine).
+            let top_vz = match &now.wheels {
+                Some(w) => w.zd_m_s[i],
+                None => now.deflection_rate_m_s[i] + now.road_rate_m_s[i],
+            };
+            let rate = top_vz - (road_next - self.road_m[i]) / dt;
+            let f_start = self.tire_load_n[i] - k * now.deflection_m[i] - c * rate;
             let f_end = f_start - k * dt * rate;
             *on = f_start >= 0.0 && f_end >= 0.0;
         }
@@ -57,7 +63,7 @@ impl Twin {
     fn set_tires_on(&mut self, on: [bool; 4]) {
         for (i, &want) in on.iter().enumerate() {
             if want != self.tire_on[i] {
-                if let Some(joint) = self.impulse_joints.get_mut(self.joints[i], true) {
+                if let Some(joint) = self.impulse_joints.get_mut(self.tire_joints[i], true) {
                     joint
                         .data
                         .set_motor_max_force(JointAxis::LinZ, if want { f64::MAX } else { 0.0 });
@@ -69,10 +75,18 @@ impl Twin {
 
     fn snapshot(&self) -> Snapshot {
         let rb = &self.bodies[self.chassis];
+        let rapier_vel = |b: RigidBodyHandle| (self.bodies[b].linvel(), self.bodies[b].angvel());
         Snapshot {
             chassis_pose: *rb.position(),
             chassis_vel: (rb.linvel(), rb.angvel()),
             tire_poses: self.tires.map(|t| *self.bodies[t].position()),
+            wheels: self.wheels.as_ref().map(|w| {
+                (
+                    w.bodies.map(|b| *self.bodies[b].position()),
+                    w.bodies.map(rapier_vel),
+                    w.acc,
+                )
+            }),
             step_index: self.step_index,
             road_m: self.road_m,
             road_rate_m_s: self.road_rate_m_s,
@@ -81,6 +95,7 @@ impl Twin {
             chassis_acc: self.chassis_acc,
             centring_offset_m: self.centring_offset_m,
             actuator_prev_n: self.actuator_prev_n,
+            forces_on: self.forces_on,
         }
     }
 
@@ -92,15 +107,25 @@ impl Twin {
         for (t, pose) in self.tires.iter().zip(&s.tire_poses) {
             self.bodies[*t].set_position(*pose, true);
         }
+        if let (Some(wheels), Some((poses, vel, acc))) = (&mut self.wheels, &s.wheels) {
+            for i in 0..4 {
+                let wheel = &mut self.bodies[wheels.bodies[i]];
+                wheel.set_position(poses[i], true);
+                wheel.set_linvel(vel[i].0, true);
+                wheel.set_angvel(vel[i].1, true);
+            }
+            wheels.acc = *acc;
+        }
         self.step_index = s.step_index;
         self.road_m = s.road_m;
         self.road_rate_m_s = s.road_rate_m_s;
         self.corner_vz_m_s = s.corner_vz_m_s;
         self.corner_acc_m_s2 = s.corner_acc_m_s2;
-        self.chassis_vel = s.chassis_vel;
         self.chassis_acc = s.chassis_acc;
         self.centring_offset_m = s.centring_offset_m;
         self.actuator_prev_n = s.actuator_prev_n;
+        self.forces_on = s.forces_on;
+        self.read_velocities();
     }
 }
 
@@ -109,6 +134,8 @@ struct Snapshot {
     chassis_pose: Pose,
     chassis_vel: (Vector, Vector),
     tire_poses: [Pose; 4],
+    /// The wheels' poses, rapier velocities (linear, angular) and accelerations, if any.
+    wheels: Option<([Pose; 4], [(Vector, Vector); 4], [Vector; 4])>,
     step_index: usize,
     road_m: [f64; 4],
     road_rate_m_s: [f64; 4],
@@ -117,4 +144,5 @@ struct Snapshot {
     chassis_acc: (Vector, Vector),
     centring_offset_m: [f64; 4],
     actuator_prev_n: [f64; 4],
+    forces_on: bool,
 }

@@ -1,5 +1,5 @@
 //! The axle suspension of `validation/machines/mmt45-axle-suspension.toml` under the paper's body,
-//! shared by the 7-DOF twin's tests.
+//! shared by the tests of the twin with wheels.
 
 use ridecheck_machine::{AxleSuspension, Machine, Suspension};
 
