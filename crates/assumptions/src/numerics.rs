@@ -8,7 +8,8 @@
 
 use ridecheck_machine::Machine;
 use ridecheck_model::{Matrices, SevenDofMatrices, Variant, modes, seven_dof_undamped_modes};
-use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m, suspension_damping_n_s_m};
+use ridecheck_twin::TwinConfig;
+use ridecheck_twin::numerics::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m, suspension_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};
 

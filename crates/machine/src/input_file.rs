@@ -25,7 +25,7 @@ pub const MAX_TOML_BYTES: u64 = 16_000_000;
 
 /// Largest CSV road profile, bytes: 256 MB, over three million samples at full precision (three
 /// numbers of up to 24 characters a line), while the twin's default heightfield holds 5e6 heights
-/// over at least four rows (`ridecheck_twin::MAX_FIELD_SAMPLES`): a larger file could not be run
+/// over at least four rows (`ridecheck_twin::field::MAX_FIELD_SAMPLES`): a larger file could not be run
 /// at the default limits, and reading it whole keeps it below the default memory budget of 2 GB.
 pub const MAX_PROFILE_BYTES: u64 = 256_000_000;
 

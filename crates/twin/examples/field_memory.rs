@@ -21,7 +21,9 @@ use parry3d::math::Vector;
 use parry3d::shape::HeightField;
 use parry3d::utils::Array2;
 use ridecheck_machine::{InitialState, Machine, RandomRoad, RoadClass, Terrain, TerrainSpec};
-use ridecheck_twin::{DEFAULT_HEIGHTFIELD_CELL_M, Twin, TwinConfig, field_samples};
+use ridecheck_twin::field::field_samples;
+use ridecheck_twin::world::Twin;
+use ridecheck_twin::{DEFAULT_HEIGHTFIELD_CELL_M, TwinConfig};
 
 /// Length of the road, m: from the rear axle at t = 0 to the front axle at the end of the run.
 const ROAD_LENGTH_M: f64 = 1000.0;

@@ -7,7 +7,8 @@
 use std::time::Instant;
 
 use ridecheck_machine::{InitialState, Machine, TerrainSpec, Track};
-use ridecheck_twin::{Twin, TwinConfig, simulate};
+use ridecheck_twin::world::Twin;
+use ridecheck_twin::{TwinConfig, simulate};
 
 /// Length of the benchmarked run, s.
 const DURATION_S: f64 = 10.0;

@@ -10,7 +10,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use ridecheck_machine::{InitialState, Machine, TerrainSpec, Track};
-use ridecheck_twin::{Twin, TwinConfig, simulate};
+use ridecheck_twin::world::Twin;
+use ridecheck_twin::{TwinConfig, simulate};
 
 /// Length of the benchmarked run, s (default).
 const DURATION_S: f64 = 10.0;

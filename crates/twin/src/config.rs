@@ -9,7 +9,7 @@ pub enum TireModel {
     #[default]
     Linear,
     /// Pushes only: a tire whose total force would be negative carries none (the wheel lifts off);
-    /// see [`Twin::step`](crate::Twin::step) and `docs/twin-numerics.md` (*Unilateral tires*) for
+    /// see [`Twin::step`](crate::world::Twin::step) and `docs/twin-numerics.md` (*Unilateral tires*) for
     /// the scheme and its error.
     Unilateral,
 }
@@ -25,7 +25,7 @@ pub struct TwinConfig {
     pub compensate_damping: bool,
     /// Heightfield cell size along x, m: an upper bound, reduced so that the kinks of the profile
     /// fall on samples. Along y the rows lie on the two wheel tracks (spacing: the half track), so
-    /// the wheel paths see the exact profile sampled along x (see [`crate::RoadField`]).
+    /// the wheel paths see the exact profile sampled along x (see [`crate::field::RoadField`]).
     pub heightfield_cell_m: f64,
     /// Linear or unilateral tires.
     pub tires: TireModel,
@@ -39,7 +39,7 @@ pub struct TwinConfig {
     /// *Roll of the unilateral twin*.
     pub roll_seed_rad: f64,
     /// Largest number of height samples the road's field may hold (default
-    /// [`MAX_FIELD_SAMPLES`](crate::MAX_FIELD_SAMPLES)); a caller whose memory budget allows a longer
+    /// [`MAX_FIELD_SAMPLES`](crate::field::MAX_FIELD_SAMPLES)); a caller whose memory budget allows a longer
     /// road raises it.
     pub max_field_samples: usize,
 }
@@ -55,7 +55,7 @@ pub const SYMMETRIC_ROLL_SEED_RAD: f64 = 1e-6;
 
 impl TwinConfig {
     /// rapier's substep h = dt / substeps, s, computed as rapier does (`base_dt / num_substeps`):
-    /// the step of each implicit motor solve (see [`motor_damping_n_s_m`](crate::motor_damping_n_s_m)).
+    /// the step of each implicit motor solve (see [`motor_damping_n_s_m`](crate::numerics::motor_damping_n_s_m)).
     /// The one place it is computed.
     pub fn substep_s(&self) -> f64 {
         self.dt_s / self.substeps as f64

@@ -7,7 +7,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TwinError {
     /// The time step (`dt_s`, with `substeps`) is too large for the stiffest mode (see
-    /// [`MAX_P_H`](crate::MAX_P_H)).
+    /// [`MAX_P_H`](crate::numerics::MAX_P_H)).
     #[error(
         "time step `dt_s` = {} s ({substeps} substeps) is too large for {mode}: p_max h = {} for p_max = {} rad/s, the stable limit used is {limit}",
         show(*dt_s),

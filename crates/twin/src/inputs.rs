@@ -1,7 +1,7 @@
 //! Refuses a run before any world is built: impossible machine values, settings, initial state or
 //! terrain ([`TwinError::InvalidConfig`], naming the key), a stiffness about rest beyond what the
 //! eigen solver can take ([`MAX_STIFFNESS_RATE`]), a step too large for the stiffest mode
-//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`](crate::MAX_P_H); for a machine with an axle
+//! ([`TwinError::StepTooLarge`], see [`MAX_P_H`](crate::numerics::MAX_P_H); for a machine with an axle
 //! suspension the wheel hop's) and a heightfield beyond its limit; cheap checks
 //! only, in that order, so that none of them hangs or panics on any finite input ([`check_run`]).
 

@@ -6,7 +6,7 @@
 //! [`Terrain`](ridecheck_machine::Terrain), lets rapier step it and returns the response as the same
 //! [`Trace`](ridecheck_machine::Trace) the analytic model produces, plus a
 //! [`Scene`](ridecheck_machine::Scene) and the [`HeightGrid`](ridecheck_machine::HeightGrid) for 3-D
-//! views. [`Twin`] is the world itself, stepped one step at a time (for the
+//! views. [`world::Twin`] is the world itself, stepped one step at a time (for the
 //! benchmark and for tests that look inside).
 //!
 //! ```
@@ -30,29 +30,35 @@
 //! from the corner) by a rapier joint with one force-based motor along world z whose spring
 //! measures the exact deflection (eq. 2 is its linearization). rapier solves that motor implicitly in each substep
 //! h = dt / substeps ([`TwinConfig::substep_s`]), which adds a damper k h; the twin gives the motor
-//! the damping c - k h ([`motor_damping_n_s_m`], [`suspension_damping_n_s_m`]), which turns the scheme into symplectic Euler
+//! the damping c - k h ([`numerics::motor_damping_n_s_m`], [`numerics::suspension_damping_n_s_m`]), which turns the scheme into symplectic Euler
 //! (kick-drift) with an implicit damper of exactly c, and repairs the half-substep lag of kick-drift
-//! with three second-order corrections. The explicit spring is stable for p h < [`STABLE_P_H`];
-//! runs with p_max h > [`MAX_P_H`] are refused. Unilateral tires ([`TireModel::Unilateral`]) are
+//! with three second-order corrections. The explicit spring is stable for p h < [`numerics::STABLE_P_H`];
+//! runs with p_max h > [`numerics::MAX_P_H`] are refused. Unilateral tires ([`TireModel::Unilateral`]) are
 //! switched off for a step when they would pull, and the step is retaken if one pulled anyway.
 //!
 //! The derivations (from rapier's source), the measurements behind each choice and the tests that
 //! pin them are in `docs/twin-numerics.md` at the repository root.
 //!
+//! # The public surface
+//! The entry points [`simulate`], [`simulate_driven`], [`simulate_closed_loop`] (and the planner's
+//! [`check_run`]), their settings ([`TwinConfig`]) and errors ([`TwinError`]); three modules for a
+//! reader who looks inside: [`world`] (the world stepped by hand), [`field`] (the road's
+//! heightfield), [`numerics`] (damping, step limit).
+//!
 //! # Modules, one per stage
 //! - `config`: the settings of a run ([`TwinConfig`], [`TireModel`]) and the substep h;
 //! - `inputs`: refuses impossible inputs, overflowing stiffness, too large a step and too large a
 //!   field before any world is built ([`check_run`]);
-//! - `stability`: the twin's linear stiffness about rest and the step limit ([`p_max_rad_s`]; with
-//!   an axle suspension the wheel hop's bound, [`p_max_bound_rad_s`]);
-//! - `field`: the road as a parry3d heightfield, queried by ray casts ([`RoadField`]);
+//! - `stability`: the twin's linear stiffness about rest and the step limit ([`numerics::p_max_rad_s`];
+//!   with an axle suspension the wheel hop's bound, [`numerics::p_max_bound_rad_s`]);
+//! - `field`: the road as a parry3d heightfield, queried by ray casts ([`field::RoadField`]);
 //! - `motor`: the tire and suspension motors' compensated damping;
-//! - `angles`: exact pitch and roll rates of the chassis ([`pitch_roll_rates`]);
-//! - `world`: builds the rapier world of either machine ([`Twin::new`]: per corner, chassis corner
+//! - `angles`: exact pitch and roll rates of the chassis ([`numerics::pitch_roll_rates`]);
+//! - `world`: builds the rapier world of either machine ([`world::Twin::new`]: per corner, chassis corner
 //!   -> [suspension joint + wheel body] -> tire joint -> road, the bracket present only with a
 //!   suspension); `world::stepping` advances it one step with the kick-drift corrections and the
 //!   bump stops, `world::unilateral` decides which tires act, `world::sample` reads it back in the
-//!   paper's terms ([`TwinSample`], with the wheels' [`WheelState`]);
+//!   paper's terms ([`world::TwinSample`], with the wheels' [`world::WheelState`]);
 //! - `closed_loop`: the one driver of a run, its actuator forces none, a function of time or a
 //!   controller on the twin's own sampled state;
 //! - `simulate`: a whole run collected into a trace, a scene and the heightfield ([`simulate`],
@@ -65,20 +71,24 @@ mod angles;
 mod closed_loop;
 mod config;
 mod error;
-mod field;
+pub mod field;
 mod inputs;
 mod motor;
 mod simulate;
 mod stability;
-mod world;
+pub mod world;
 
-pub use angles::pitch_roll_rates;
 pub use closed_loop::Actuator;
 pub use config::{DEFAULT_HEIGHTFIELD_CELL_M, SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig};
 pub use error::TwinError;
-pub use field::{FIELD_MARGIN_M, FieldError, MAX_FIELD_SAMPLES, RoadField, field_samples};
-pub use inputs::{MAX_STIFFNESS_RATE, check_run};
-pub use motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m, suspension_damping_n_s_m};
+pub use inputs::check_run;
 pub use simulate::{TwinRun, simulate, simulate_closed_loop, simulate_driven};
-pub use stability::{MAX_P_H, STABLE_P_H, p_max_bound_rad_s, p_max_rad_s, stiffness_matrix};
-pub use world::{STOP_ARMING_MARGIN_M, Twin, TwinSample, WheelState, yaw_inertia_kg_m2};
+
+/// The numerics of the world: the motors' compensated damping, the step limit and the stiffness it
+/// comes from, the chassis' exact angle rates (`docs/twin-numerics.md`).
+pub mod numerics {
+    pub use crate::angles::pitch_roll_rates;
+    pub use crate::inputs::MAX_STIFFNESS_RATE;
+    pub use crate::motor::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m, suspension_damping_n_s_m};
+    pub use crate::stability::{MAX_P_H, STABLE_P_H, p_max_bound_rad_s, p_max_rad_s, stiffness_matrix};
+}

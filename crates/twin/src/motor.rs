@@ -4,7 +4,7 @@
 //! the body feels is c_m + k h (backward Euler's numerical damping). With the motor damping set to
 //! c_m = c - k h ([`motor_damping_n_s_m`], the default) the scheme becomes symplectic Euler
 //! (kick-drift) with an implicit damper of exactly c: no numerical damping, stable for
-//! p h < [`STABLE_P_H`](crate::STABLE_P_H). The derivation from rapier's `joint/motor_model.rs` and
+//! p h < [`STABLE_P_H`](crate::numerics::STABLE_P_H). The derivation from rapier's `joint/motor_model.rs` and
 //! `joint_velocity_constraint.rs`, and the three second-order corrections that kick-drift needs, are
 //! in `docs/twin-numerics.md` (*Numerical damping of the joints, and its compensation*).
 

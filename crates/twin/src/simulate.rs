@@ -55,8 +55,8 @@ pub struct TwinRun {
 /// are kinematic accelerations: the component of gravity that a tilted accelerometer would also
 /// sense (g sin th) is not included.
 ///
-/// [`TwinSample::seat_velocity_m_s`]: crate::TwinSample::seat_velocity_m_s
-/// [`Twin`]: crate::Twin
+/// [`TwinSample::seat_velocity_m_s`]: crate::world::TwinSample::seat_velocity_m_s
+/// [`Twin`]: crate::world::Twin
 pub fn simulate(
     machine: &Machine,
     terrain: &Terrain,
@@ -68,7 +68,7 @@ pub fn simulate(
 }
 
 /// As [`simulate`], with actuator forces `actuator(t)` (none: passive) held over each step at their
-/// value at its start (see [`Twin::set_actuator_n`](crate::Twin::set_actuator_n) for where they act
+/// value at its start (see [`Twin::set_actuator_n`](crate::world::Twin::set_actuator_n) for where they act
 /// on each machine).
 pub fn simulate_driven(
     machine: &Machine,

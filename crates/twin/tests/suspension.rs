@@ -3,7 +3,8 @@
 //! stops; the step limit of the wheel hop.
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::{MAX_P_H, TireModel, TwinConfig, TwinError, TwinRun, p_max_bound_rad_s, simulate};
+use ridecheck_twin::numerics::{MAX_P_H, p_max_bound_rad_s};
+use ridecheck_twin::{TireModel, TwinConfig, TwinError, TwinRun, simulate};
 
 #[path = "support/axle.rs"]
 mod axle;

@@ -8,9 +8,9 @@
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::{
-    MAX_P_H, STABLE_P_H, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
-};
+use ridecheck_twin::numerics::{MAX_P_H, STABLE_P_H, p_max_rad_s, stiffness_matrix};
+use ridecheck_twin::world::Twin;
+use ridecheck_twin::{TwinConfig, TwinError, TwinRun, simulate};
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
 const ACCURACY: f64 = 1e-3;

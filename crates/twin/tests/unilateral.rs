@@ -5,7 +5,8 @@
 //! paper's machine and on the one with an axle suspension.
 
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::{TireModel, Twin, TwinConfig, simulate};
+use ridecheck_twin::world::Twin;
+use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
     TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()

@@ -3,7 +3,9 @@
 //! an undamped vibration, and the refusals.
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, Wheel};
-use ridecheck_twin::{Twin, TwinConfig, TwinError, TwinSample, p_max_bound_rad_s, simulate};
+use ridecheck_twin::numerics::p_max_bound_rad_s;
+use ridecheck_twin::world::{Twin, TwinSample};
+use ridecheck_twin::{TwinConfig, TwinError, simulate};
 
 #[path = "support/axle.rs"]
 mod axle;

@@ -36,7 +36,7 @@
 //!   suspension (body 2), with one `ForceBased` motor along world z: the spring measures
 //!   d = (corner or wheel) height - road height exactly (eq. 2 is its linearization); its target
 //!   RIDE_HEIGHT_M + F_i / k holds the tire's static load F_i (the wheel's weight included). Its
-//!   damping is [`motor_damping_n_s_m`](crate::motor_damping_n_s_m). Linear, or unilateral
+//!   damping is [`motor_damping_n_s_m`](crate::numerics::motor_damping_n_s_m). Linear, or unilateral
 //!   ([`TireModel::Unilateral`](crate::TireModel::Unilateral), module `unilateral`).
 //! - **Road**: before every step each tire body is moved to the field's height under its wheel at
 //!   the end of the step, by a vertical ray cast into the parry3d heightfield ([`RoadField`]).

@@ -3,7 +3,7 @@
 //! rapier's step, and the estimates of the step's accelerations that the kick-drift corrections
 //! use; and the shift of the initial velocity that starts a kick-drift run half a substep early.
 //!
-//! Kick-drift (the compensated motor, see [`motor_damping_n_s_m`](crate::motor_damping_n_s_m))
+//! Kick-drift (the compensated motor, see [`motor_damping_n_s_m`](crate::numerics::motor_damping_n_s_m))
 //! keeps velocities half a substep h behind positions, which costs first order in three places; a
 //! compensated run repairs each with a second-order estimate, on every motor (tire and suspension):
 //! 1. the damper sees the joint rate at t_n + h/2: each motor's target is raised by c h a / (2 k),

@@ -4,7 +4,8 @@ use crate::ScenarioReport;
 use crate::run::{CaseResult, RunOptions, identify_twin, twin_config};
 use ridecheck_machine::{Crest, Extremes, HeightGrid, Scene, Trace, TraceCrests};
 use ridecheck_model::{CrestFinder, Matrices, Variant, modes, response, road_inputs};
-use ridecheck_twin::{FieldError, TwinRun};
+use ridecheck_twin::TwinRun;
+use ridecheck_twin::field::FieldError;
 use std::path::Path;
 
 /// The exact crests of `analytic` (the case's exact response), every value scaled by `scale`.

@@ -25,7 +25,8 @@ use std::mem::size_of;
 use std::path::{Path, PathBuf};
 
 use ridecheck_machine::BodyPose;
-use ridecheck_twin::{MAX_FIELD_SAMPLES, TwinConfig, field_samples};
+use ridecheck_twin::TwinConfig;
+use ridecheck_twin::field::{MAX_FIELD_SAMPLES, field_samples};
 
 use crate::run::plan::{JobKind, case_jobs};
 use crate::run::{RunError, RunOptions, twin_config};
