@@ -15,7 +15,8 @@ use ridecheck_assumptions::{
 };
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{Variant, response};
-use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, simulate};
+use ridecheck_twin::numerics::MIN_IMPLICIT_DAMPING_N_S_M;
+use ridecheck_twin::{TwinConfig, simulate};
 
 use AssumptionKind::*;
 
