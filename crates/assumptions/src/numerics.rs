@@ -12,7 +12,8 @@ use ridecheck_model::{
     modes::{modes, wheeled_undamped_modes},
     plant::WheeledMatrices,
 };
-use ridecheck_twin::{MIN_IMPLICIT_DAMPING_N_S_M, TwinConfig, motor_damping_n_s_m, suspension_damping_n_s_m};
+use ridecheck_twin::TwinConfig;
+use ridecheck_twin::numerics::{MIN_IMPLICIT_DAMPING_N_S_M, motor_damping_n_s_m, suspension_damping_n_s_m};
 
 use crate::{Assumption, AssumptionKind, Thresholds};
 

@@ -4,7 +4,7 @@
 //! the body feels is c_m + k h (backward Euler's numerical damping). With the motor damping set to
 //! c_m = c - k h ([`motor_damping_n_s_m`], the default) the scheme becomes symplectic Euler
 //! (kick-drift) with an implicit damper of exactly c: no numerical damping, stable for
-//! p h < [`STABLE_P_H`](crate::STABLE_P_H). The derivation from rapier's `joint/motor_model.rs` and
+//! p h < [`STABLE_P_H`](crate::numerics::STABLE_P_H). The derivation from rapier's `joint/motor_model.rs` and
 //! `joint_velocity_constraint.rs`, and the three second-order corrections that kick-drift needs, are
 //! in `docs/twin-numerics.md` (*Numerical damping of the joints, and its compensation*).
 
@@ -31,5 +31,14 @@ pub fn motor_damping_n_s_m(machine: &Machine, config: &TwinConfig) -> f64 {
     } else {
         machine.c_n_s_m
     };
+    c.max(MIN_IMPLICIT_DAMPING_N_S_M - kh)
+}
+
+/// The suspension motor's damping, N s/m: c_s - k_s h when compensating, c_s otherwise, with the
+/// implicit damping kept at or above [`MIN_IMPLICIT_DAMPING_N_S_M`] (as the tire's,
+/// [`motor_damping_n_s_m`]).
+pub fn suspension_damping_n_s_m(k_s: f64, c_s: f64, config: &TwinConfig) -> f64 {
+    let kh = k_s * config.substep_s();
+    let c = if config.compensate_damping { c_s - kh } else { c_s };
     c.max(MIN_IMPLICIT_DAMPING_N_S_M - kh)
 }
