@@ -8,7 +8,9 @@
 //! (`try_closed_loop_response_every`, `simulate_closed_loop`): the actuator acts in parallel with
 //! each tire, between the body corner and the road (the limit of a massless wheel).
 
-use ridecheck_control::{ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook};
+use ridecheck_control::{
+    ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook,
+};
 use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{ModelError, Variant, try_closed_loop_response_every, try_response_every};
 use ridecheck_twin::{TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop};

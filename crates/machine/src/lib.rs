@@ -52,7 +52,6 @@ mod suspension;
 mod terrain;
 pub mod toml_table;
 mod trace;
-mod trace7;
 
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use frame::{Coord, RIDE_HEIGHT_M, Wheel};
@@ -71,4 +70,3 @@ pub use terrain::{
 };
 pub use toml_table::{LoadError, show};
 pub use trace::{InitialState, Trace, WheelSample};
-pub use trace7::SevenDofTrace;

@@ -10,7 +10,9 @@
 //! computes them from a controller.
 
 use ridecheck_control::{ActuatorTrace, Controller};
-use ridecheck_machine::{BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample};
+use ridecheck_machine::{
+    BodyPose, HeightGrid, InitialState, Machine, Scene, Terrain, Trace, TraceCrestTracker, TraceCrests, WheelSample,
+};
 
 use crate::closed_loop::{Actuator, Driver};
 use crate::config::TwinConfig;

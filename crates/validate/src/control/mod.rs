@@ -41,8 +41,8 @@ pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
 pub use poles::PoleCheck;
 pub use study::ControlStudy;
 
-use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_control::{ActuatorTrace, Controller, Groundhook, Passive, Skyhook};
+use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{LoadError, Machine, Trace};
 use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 

@@ -6,8 +6,8 @@ mod spread;
 mod verdict;
 
 use ridecheck_machine::{Coord, HopPattern, Side, Trace, Wheel, WheelSample};
-use ridecheck_record::{Model, Quantity, QuantityGroup, SweepParameter};
 use ridecheck_model::crest::Signal;
+use ridecheck_record::{Model, Quantity, QuantityGroup, SweepParameter};
 
 use self::crests::{AnalyticCrests, signed_peak, twin_extremes};
 use self::spread::{peak_gain_spread, record_s, rms_spread, seat_aw_spread};

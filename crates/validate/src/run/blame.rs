@@ -6,7 +6,9 @@
 //! ([`REFERENCE_AXLE`]), the twin's default step for the step. Of several such keys (or, when no
 //! single one suffices, of all) the one furthest from its reference in orders of magnitude.
 
-use ridecheck_machine::{AXLE_MATRIX_VALUES, Machine, NUMERIC_KEYS, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS};
+use ridecheck_machine::{
+    AXLE_MATRIX_VALUES, Machine, NUMERIC_KEYS, REFERENCE_AXLE, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS,
+};
 use ridecheck_twin::TwinConfig;
 
 /// The machine keys the matrices of eq. 2-5 are built from: the body's candidates for the blame.

@@ -13,10 +13,10 @@ use std::sync::OnceLock;
 
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{LoadError, Machine};
-use ridecheck_record::SweepParameter;
 use ridecheck_model::load_coefficient::{
     DampingReading, FIG3_CENTRE_K_N_M, Section4Response, damping_readings, section4_readings,
 };
+use ridecheck_record::SweepParameter;
 
 use super::Sweep;
 
