@@ -14,6 +14,9 @@ use crate::world::{Twin, TwinSample};
 pub type Actuator<'a> = &'a dyn Fn(f64) -> [f64; 4];
 
 /// How the actuator forces of a run are set.
+// One `Law` per run, held by its driver for the whole run: the size of the feedback variant costs
+// nothing, boxing it would add an allocation and an indirection to every step.
+#[allow(clippy::large_enum_variant)]
 enum Law<'a> {
     /// Forces as a function of time (none: passive).
     Open(Option<Actuator<'a>>),

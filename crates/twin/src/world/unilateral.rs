@@ -129,13 +129,16 @@ impl Twin {
     }
 }
 
+/// The wheels' poses, rapier velocities (linear, angular) and accelerations.
+type WheelSnapshot = ([Pose; 4], [(Vector, Vector); 4], [Vector; 4]);
+
 /// The state a unilateral step may be taken again from.
 struct Snapshot {
     chassis_pose: Pose,
     chassis_vel: (Vector, Vector),
     tire_poses: [Pose; 4],
     /// The wheels' poses, rapier velocities (linear, angular) and accelerations, if any.
-    wheels: Option<([Pose; 4], [(Vector, Vector); 4], [Vector; 4])>,
+    wheels: Option<WheelSnapshot>,
     step_index: usize,
     road_m: [f64; 4],
     road_rate_m_s: [f64; 4],
