@@ -92,6 +92,7 @@
 pub mod bounds;
 pub mod control;
 pub mod crest;
+mod error;
 pub mod frequency;
 pub mod load_coefficient;
 pub mod modes;

@@ -20,7 +20,7 @@ pub use wheels::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WHEELED_DOF, Wheeled
 
 use ridecheck_machine::Machine;
 
-use crate::bounds::ModelError;
+use crate::error::ModelError;
 
 /// The linear plant of one machine file, of N = 3 or N = 7 coordinates.
 #[derive(Debug, Clone, PartialEq)]
