@@ -132,6 +132,28 @@ pub struct Scene {
     pub wheels_m: Vec<[[f64; 3]; 4]>,
 }
 
+impl Scene {
+    /// Bytes one sample takes on `machine`: the element of every per-sample vector, the wheel
+    /// centres only with an axle suspension (destructured, as [`Trace::bytes_per_sample`](crate::Trace::bytes_per_sample)).
+    pub fn bytes_per_sample(machine: &Machine) -> usize {
+        fn element<T>(_: &[T]) -> usize {
+            std::mem::size_of::<T>()
+        }
+        let Scene {
+            chassis,
+            corners_m,
+            tire_points_m,
+            wheels_m,
+        } = Scene::default();
+        let wheels = if machine.suspension.is_some() {
+            element(&wheels_m)
+        } else {
+            0
+        };
+        element(&chassis) + element(&corners_m) + element(&tire_points_m) + wheels
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

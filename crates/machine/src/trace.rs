@@ -77,6 +77,42 @@ impl Trace {
         }
     }
 
+    /// Bytes one sample takes on `machine`: the element of every per-sample vector, the wheels'
+    /// only with an axle suspension (25 f64 on the paper's machine, 49 with `[suspension]`).
+    /// Destructured field by field, so that a field added to the trace cannot be left out of the
+    /// count (the run budget's trace sizes, `ridecheck_validate::run::budget`).
+    pub fn bytes_per_sample(machine: &Machine) -> usize {
+        fn element<T>(_: &[T]) -> usize {
+            std::mem::size_of::<T>()
+        }
+        let Trace {
+            t_s,
+            q,
+            qd,
+            qdd,
+            road_m,
+            deflection_m,
+            tire_force_n,
+            seat_accel_m_s2,
+            static_load_n: _,
+            wheels,
+        } = Trace::default();
+        let wheels = if machine.suspension.is_some() {
+            element(&wheels)
+        } else {
+            0
+        };
+        element(&t_s)
+            + element(&q)
+            + element(&qd)
+            + element(&qdd)
+            + element(&road_m)
+            + element(&deflection_m)
+            + element(&tire_force_n)
+            + element(&seat_accel_m_s2)
+            + wheels
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.t_s.len()

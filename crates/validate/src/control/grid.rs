@@ -21,11 +21,13 @@ pub fn thin_as_twin(machine: &Machine, full: ControlRun, every: usize, dt_s: f64
     let every = every.max(1);
     let tr = &full.trace;
     let n = tr.len();
+    // Sized once: the run budget counts these samples beside the full run's (`run::budget`).
+    let kept = n.div_ceil(every);
     let mut out = Trace {
         static_load_n: tr.static_load_n,
-        ..Trace::default()
+        ..Trace::with_capacity(machine, kept)
     };
-    let mut actuator = ActuatorTrace::default();
+    let mut actuator = ActuatorTrace::with_capacity(kept);
     let diff = |i: usize, f: &dyn Fn(usize) -> f64| {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
         (f(b) - f(a)) / ((b - a) as f64 * dt_s)

@@ -6,11 +6,17 @@
 //! - steps: a twin run takes round(duration / dt) steps of `substeps` solver substeps each (the
 //!   unit of its work); an analytic run round(duration / dt) steps of the exact stepper (at the
 //!   twin's step, see `case::run_job`). The plan's total is held to [`Limits::max_steps`].
-//! - memory: what the runs keep until the report, all cases at once: each run's samples at the
-//!   output step (both models thin while stepping: the analytic response keeps every
-//!   `sample_every`-th step as it goes, the twin likewise), [`TRACE_SAMPLE_BYTES`] per sample of a
-//!   trace and [`SCENE_SAMPLE_BYTES`] per sample of the twin's 3-D poses, and the twin's
-//!   heightfield ([`FIELD_SAMPLE_BYTES`] per height). Held to [`Limits::max_memory_bytes`].
+//! - memory: what the runs keep until the report, all cases at once, and what the jobs running at
+//!   once (`--jobs`) hold above it while they run ([`held_bytes`]). A sample takes what its types
+//!   say ([`sample_bytes`]: [`Trace::bytes_per_sample`] for this machine, with or without wheels,
+//!   plus [`Scene::bytes_per_sample`] for a twin run and [`ActuatorTrace::bytes_per_sample`] for a
+//!   closed loop). The runs thin to the output step while stepping (every `sample_every`-th step),
+//!   except the linear closed loop, which keeps every step and thins at its end
+//!   (`crate::control::thin_as_twin`): it holds both while it thins. A twin run holds its
+//!   heightfield ([`FIELD_SAMPLE_BYTES`] per height) while its world steps; a comparison of
+//!   controllers keeps one of them after. Held to [`Limits::max_memory_bytes`]; a counting
+//!   allocator holds each kind of job's estimate within 25 % of its measured peak
+//!   (`crates/validate/tests/budget.rs`).
 //! - the heightfield of each twin run, held to [`Limits::max_field_samples`] (the twin's
 //!   [`MAX_FIELD_SAMPLES`], raised in proportion with the memory limit).
 //!
@@ -21,12 +27,12 @@
 //! point alone fits, `output_dt_s` when the file's step is finer than the default and the default
 //! would fit, else `duration_s`. Several scenarios that fit alone but not together name the limit.
 
-use std::mem::size_of;
 use std::path::{Path, PathBuf};
 
-use ridecheck_machine::BodyPose;
+use ridecheck_machine::{ActuatorTrace, Machine, Scene, Trace};
 use ridecheck_twin::{MAX_FIELD_SAMPLES, TwinConfig, field_samples};
 
+use crate::control::ControlModel;
 use crate::run::plan::{JobKind, case_jobs};
 use crate::run::{RunError, RunOptions, twin_config};
 use crate::scenario::{Case, DEFAULT_OUTPUT_DT_S, Scenario};
@@ -42,14 +48,6 @@ pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 /// these traces one scenario at a time. `validate --all` (the random roads included) peaks at
 /// 530 MB as a whole process with its recordings, 315 MB without (measured).
 pub const DEFAULT_MAX_MEMORY_MB: u64 = 2_000;
-
-/// Bytes of one sample of a [`Trace`](ridecheck_machine::Trace): t, q, q', q'' and the four-wheel
-/// road heights, deflections and tire forces.
-pub const TRACE_SAMPLE_BYTES: u64 = (size_of::<f64>() + 3 * size_of::<[f64; 3]>() + 3 * size_of::<[f64; 4]>()) as u64;
-
-/// Bytes of one sample of the twin's [`Scene`](ridecheck_machine::Scene): the chassis pose, the four
-/// corners and the four tire points.
-pub const SCENE_SAMPLE_BYTES: u64 = (size_of::<BodyPose>() + 2 * size_of::<[[f64; 3]; 4]>()) as u64;
 
 /// Bytes per height of a twin run's heightfield while the world steps: the grid the run returns,
 /// the field's parry shape and the collider's clone of it (8 bytes per height each, plus parry's
@@ -100,6 +98,8 @@ pub struct JobCost {
     pub field_samples: u64,
     /// Bytes kept until the report, saturating.
     pub bytes: u64,
+    /// The most bytes the job holds while it runs (at least `bytes`), saturating.
+    pub peak_bytes: u64,
 }
 
 /// The estimate of a whole plan.
@@ -107,7 +107,7 @@ pub struct JobCost {
 pub struct Budget {
     /// Steps of every job, saturating.
     pub steps: u64,
-    /// Bytes kept by every job, saturating.
+    /// Bytes kept by every job, and held above that by the jobs running at once, saturating.
     pub bytes: u64,
     /// Jobs counted.
     pub jobs: usize,
@@ -124,18 +124,48 @@ fn run_steps(duration_s: f64, dt_s: f64) -> u64 {
     }
 }
 
+/// Bytes of one sample a job of `kind` keeps on `machine`: its trace, the twin's 3-D poses, the
+/// closed loop's actuator channel.
+pub fn sample_bytes(machine: &Machine, kind: JobKind) -> u64 {
+    let trace = Trace::bytes_per_sample(machine);
+    let scene = Scene::bytes_per_sample(machine);
+    let actuator = ActuatorTrace::bytes_per_sample();
+    (match kind {
+        JobKind::Analytic => trace,
+        JobKind::Twin | JobKind::Check(_) => trace + scene,
+        JobKind::Control(_, ControlModel::Linear) => trace + actuator,
+        JobKind::Control(..) => trace + scene + actuator,
+    }) as u64
+}
+
 /// The cost of one job of `case` with the twin settings `config`.
 pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
     let every = config.sample_every.max(1) as u64;
+    let per_sample = sample_bytes(&case.machine, kind);
     match kind {
-        JobKind::Analytic | JobKind::Control(_, crate::control::ControlModel::Linear) => {
+        JobKind::Analytic => {
             let steps = run_steps(case.duration_s, config.dt_s);
             let samples = steps / every + 1;
+            let bytes = samples.saturating_mul(per_sample);
             JobCost {
                 steps,
                 samples,
                 field_samples: 0,
-                bytes: samples.saturating_mul(TRACE_SAMPLE_BYTES),
+                bytes,
+                peak_bytes: bytes,
+            }
+        }
+        JobKind::Control(_, ControlModel::Linear) => {
+            // Every step kept, then thinned to the output step with both held.
+            let steps = run_steps(case.duration_s, config.dt_s);
+            let samples = steps / every + 1;
+            let bytes = samples.saturating_mul(per_sample);
+            JobCost {
+                steps,
+                samples,
+                field_samples: 0,
+                bytes,
+                peak_bytes: (steps + 1).saturating_mul(per_sample).saturating_add(bytes),
             }
         }
         JobKind::Twin | JobKind::Check(_) | JobKind::Control(..) => {
@@ -148,16 +178,36 @@ pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
                 JobKind::Control(law, model) if !crate::control::keeps_heightfield(law, model) => 0,
                 _ => field,
             };
+            let traces = samples.saturating_mul(per_sample);
             JobCost {
                 steps: n.saturating_mul(config.substeps as u64),
                 samples,
                 field_samples: field,
-                bytes: samples
-                    .saturating_mul(TRACE_SAMPLE_BYTES + SCENE_SAMPLE_BYTES)
-                    .saturating_add(kept_field.saturating_mul(FIELD_SAMPLE_BYTES)),
+                bytes: traces.saturating_add(kept_field.saturating_mul(FIELD_SAMPLE_BYTES)),
+                peak_bytes: traces.saturating_add(field.saturating_mul(FIELD_SAMPLE_BYTES)),
             }
         }
     }
+}
+
+/// The memory a set of jobs needs, bytes: what each keeps, plus what the `workers` of them that
+/// hold the most above that while they run hold at once (the work queue runs `workers` jobs at a
+/// time, longest first; counted as if the worst of them overlapped).
+pub fn held_bytes(costs: &[JobCost], workers: usize) -> u64 {
+    let mut above: Vec<u64> = costs.iter().map(|c| c.peak_bytes.saturating_sub(c.bytes)).collect();
+    above.sort_unstable_by(|a, b| b.cmp(a));
+    costs
+        .iter()
+        .map(|c| c.bytes)
+        .chain(above.into_iter().take(workers.max(1)))
+        .fold(0u64, u64::saturating_add)
+}
+
+/// Runs one job of `case` and drops what it made: what [`JobCost::peak_bytes`] estimates, for its
+/// measurement by a counting allocator (`crates/validate/tests/budget.rs`).
+#[doc(hidden)]
+pub fn run_job_and_drop(scenario: &Scenario, case: &Case, kind: JobKind, options: &RunOptions) -> Result<(), RunError> {
+    super::case::run_job(scenario, case, kind, options).map(drop)
 }
 
 /// A refusal of the budget, naming `key` of `file`.
@@ -224,11 +274,13 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
     let mut budget = Budget::default();
     // (bytes, scenario index) per scenario, and the largest single case per scenario.
     let mut per_scenario: Vec<(u64, u64)> = Vec::with_capacity(scenarios.len());
+    let mut all_costs: Vec<JobCost> = Vec::new();
     for scenario in scenarios {
         let config = twin_config(scenario, options);
-        let (mut scenario_bytes, mut largest_case) = (0u64, 0u64);
+        let mut largest_case = 0u64;
+        let mut scenario_costs: Vec<JobCost> = Vec::new();
         for case in &scenario.cases {
-            let mut case_bytes = 0u64;
+            let mut case_costs: Vec<JobCost> = Vec::new();
             for kind in case_jobs(scenario, case, options) {
                 let cost = job_cost(case, kind, &config);
                 if cost.field_samples > limits.max_field_samples() as u64 {
@@ -275,8 +327,9 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
                 }
                 budget.steps = budget.steps.saturating_add(cost.steps);
                 budget.jobs += 1;
-                case_bytes = case_bytes.saturating_add(cost.bytes);
+                case_costs.push(cost);
             }
+            let case_bytes = held_bytes(&case_costs, options.workers);
             if case_bytes > limits.max_memory_bytes {
                 let finer_than_default = scenario.output_dt_given && scenario.output_dt_s < DEFAULT_OUTPUT_DT_S;
                 let at_default = (case_bytes as f64 * scenario.output_dt_s / DEFAULT_OUTPUT_DT_S) as u64;
@@ -298,9 +351,10 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
                     ),
                 ));
             }
-            scenario_bytes = scenario_bytes.saturating_add(case_bytes);
+            scenario_costs.extend(case_costs);
             largest_case = largest_case.max(case_bytes);
         }
+        let scenario_bytes = held_bytes(&scenario_costs, options.workers);
         if scenario_bytes > limits.max_memory_bytes {
             let key = scenario
                 .sweep
@@ -319,7 +373,7 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
                 ),
             ));
         }
-        budget.bytes = budget.bytes.saturating_add(scenario_bytes);
+        all_costs.extend(scenario_costs);
         per_scenario.push((scenario_bytes, largest_case));
         if budget.steps > limits.max_steps {
             let key = scenario
@@ -337,6 +391,7 @@ pub fn check_budget(scenarios: &[Scenario], options: &RunOptions) -> Result<Budg
             ));
         }
     }
+    budget.bytes = held_bytes(&all_costs, options.workers);
     if budget.bytes > limits.max_memory_bytes {
         let (i, _) = per_scenario
             .iter()
@@ -483,9 +538,20 @@ mod tests {
     }
 
     #[test]
-    fn sizes_count_every_channel() {
-        // t (1) + q, q', q'' (3 x 3) + road, deflection, force (3 x 4) = 22 f64.
-        assert_eq!(TRACE_SAMPLE_BYTES, 22 * 8);
+    fn jobs_running_at_once_add_what_they_hold_above_what_they_keep() {
+        let cost = |bytes, peak_bytes| JobCost {
+            steps: 0,
+            samples: 0,
+            field_samples: 0,
+            bytes,
+            peak_bytes,
+        };
+        let costs = [cost(10, 110), cost(20, 20), cost(5, 1005), cost(1, 51)];
+        // Kept: 36; above it: 1000, 100, 50, 0.
+        assert_eq!(held_bytes(&costs, 1), 36 + 1000);
+        assert_eq!(held_bytes(&costs, 2), 36 + 1000 + 100);
+        assert_eq!(held_bytes(&costs, 8), 36 + 1150);
+        assert_eq!(held_bytes(&[], 4), 0);
     }
 
     #[test]
