@@ -18,6 +18,7 @@
 //!   damper from each wheel to the ground's reference, acting on the wheel, `u_i = +c_ground v_wheel,i`
 //!   (the wheel feels -u_i).
 
+use crate::key_error::KeyError;
 use crate::toml_table::show;
 
 /// What a controller senses at the start of a control period (wheel order of [`crate::Wheel`]).
@@ -131,6 +132,18 @@ impl ActuatorTrace {
             force_n: Vec::with_capacity(samples),
             extension_rate_m_s: Vec::with_capacity(samples),
         }
+    }
+
+    /// Bytes one sample takes (destructured, as [`Trace::bytes_per_sample`](crate::Trace::bytes_per_sample)).
+    pub fn bytes_per_sample() -> usize {
+        fn element<T>(_: &[T]) -> usize {
+            std::mem::size_of::<T>()
+        }
+        let ActuatorTrace {
+            force_n,
+            extension_rate_m_s,
+        } = ActuatorTrace::default();
+        element(&force_n) + element(&extension_rate_m_s)
     }
 
     /// Number of samples.
@@ -261,6 +274,49 @@ impl Controller for Groundhook {
     }
 }
 
+/// The settings of an actuator channel ([`ActuatorChannel`]), checked once where they are read
+/// ([`ActuatorSettings::new`]): a scenario's `[controller]` keys `force_limit_n`, `lag_s` and
+/// `control_dt_s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorSettings {
+    /// Largest force magnitude, N (> 0; infinite: no limit).
+    pub force_limit_n: f64,
+    /// First-order lag, s (>= 0; 0: none).
+    pub lag_s: f64,
+    /// The control period T, s (> 0).
+    pub period_s: f64,
+}
+
+impl ActuatorSettings {
+    /// The settings, or why not (a limit <= 0, a negative lag, a period <= 0: each named by its
+    /// scenario key).
+    pub fn new(force_limit_n: f64, lag_s: f64, period_s: f64) -> Result<ActuatorSettings, KeyError> {
+        if force_limit_n.is_nan() || force_limit_n <= 0.0 {
+            return Err(KeyError::new(
+                "force_limit_n",
+                format!("must be > 0 N, found {}", show(force_limit_n)),
+            ));
+        }
+        if !(lag_s.is_finite() && lag_s >= 0.0) {
+            return Err(KeyError::new(
+                "lag_s",
+                format!("must be a number >= 0 s, found {}", show(lag_s)),
+            ));
+        }
+        if !(period_s.is_finite() && period_s > 0.0) {
+            return Err(KeyError::new(
+                "control_dt_s",
+                format!("must be a number > 0 s, found {}", show(period_s)),
+            ));
+        }
+        Ok(ActuatorSettings {
+            force_limit_n,
+            lag_s,
+            period_s,
+        })
+    }
+}
+
 /// The actuator between a controller and the machine: the commanded forces limited to
 /// +-`force_limit_n` (saturation), then through a first-order lag of time constant `lag_s`
 /// (`tau u' = u_cmd - u`), sampled at the control period `period_s`: over each period the lag is
@@ -271,12 +327,8 @@ impl Controller for Groundhook {
 pub struct ActuatorChannel<C> {
     /// The controller whose commands the actuator follows.
     pub controller: C,
-    /// Largest force magnitude, N (> 0).
-    pub force_limit_n: f64,
-    /// First-order lag, s (>= 0).
-    pub lag_s: f64,
-    /// The control period T, s.
-    pub period_s: f64,
+    /// Its limit, lag and period.
+    pub settings: ActuatorSettings,
     /// The actuator's forces now.
     state_n: [f64; 4],
     /// Periods in which a command exceeded the limit, and periods in all.
@@ -286,27 +338,21 @@ pub struct ActuatorChannel<C> {
 impl<C: Controller> ActuatorChannel<C> {
     /// A channel on `controller`, or why not (a limit <= 0, a negative lag, a period <= 0: each
     /// named by its scenario key).
-    pub fn new(controller: C, force_limit_n: f64, lag_s: f64, period_s: f64) -> Result<Self, (&'static str, String)> {
-        if force_limit_n.is_nan() || force_limit_n <= 0.0 {
-            return Err(("force_limit_n", format!("must be > 0 N, found {}", show(force_limit_n))));
-        }
-        if !(lag_s.is_finite() && lag_s >= 0.0) {
-            return Err(("lag_s", format!("must be a number >= 0 s, found {}", show(lag_s))));
-        }
-        if !(period_s.is_finite() && period_s > 0.0) {
-            return Err((
-                "control_dt_s",
-                format!("must be a number > 0 s, found {}", show(period_s)),
-            ));
-        }
-        Ok(ActuatorChannel {
+    pub fn new(controller: C, force_limit_n: f64, lag_s: f64, period_s: f64) -> Result<Self, KeyError> {
+        Ok(ActuatorChannel::with_settings(
             controller,
-            force_limit_n,
-            lag_s,
-            period_s,
+            ActuatorSettings::new(force_limit_n, lag_s, period_s)?,
+        ))
+    }
+
+    /// A channel on `controller` with settings already checked.
+    pub fn with_settings(controller: C, settings: ActuatorSettings) -> Self {
+        ActuatorChannel {
+            controller,
+            settings,
             state_n: [0.0; 4],
             saturated: (0, 0),
-        })
+        }
     }
 
     /// The share of control periods in which some command exceeded the force limit.
@@ -325,16 +371,16 @@ impl<C: Controller> Controller for ActuatorChannel<C> {
     }
     fn force_n(&mut self, sensed: &Sensed) -> [f64; 4] {
         let command = self.controller.force_n(sensed);
-        let limit = self.force_limit_n;
+        let ActuatorSettings {
+            force_limit_n: limit,
+            lag_s,
+            period_s,
+        } = self.settings;
         self.saturated.1 += 1;
         if command.iter().any(|u| u.abs() > limit) {
             self.saturated.0 += 1;
         }
-        let keep = if self.lag_s > 0.0 {
-            (-self.period_s / self.lag_s).exp()
-        } else {
-            0.0
-        };
+        let keep = if lag_s > 0.0 { (-period_s / lag_s).exp() } else { 0.0 };
         for (u, cmd) in self.state_n.iter_mut().zip(command) {
             let target = cmd.clamp(-limit, limit);
             *u = target + (*u - target) * keep;
@@ -379,24 +425,40 @@ impl ActuatorPower {
 
 /// Steps of `dt_s` per control period `control_dt_s` (its zero-order hold), or why not: the period
 /// must be a positive whole number of steps (a control rate above the step rate cannot be held).
-pub fn control_every(control_dt_s: f64, dt_s: f64) -> Result<usize, String> {
+pub fn control_every(control_dt_s: f64, dt_s: f64) -> Result<usize, ControlPeriodError> {
     let ratio = control_dt_s / dt_s;
     let every = ratio.round();
     if !(control_dt_s.is_finite() && control_dt_s > 0.0) {
-        return Err(format!(
-            "the control period must be a number > 0 s, found {}",
-            show(control_dt_s)
-        ));
+        return Err(ControlPeriodError::NotPositive { control_dt_s });
     }
     if every < 1.0 || (ratio - every).abs() > 1e-6 * ratio {
-        return Err(format!(
-            "the control period {} s must be a whole number (>= 1) of time steps dt = {} s: \
-             a control rate above the step rate, or between two steps, cannot be held",
-            show(control_dt_s),
-            show(dt_s)
-        ));
+        return Err(ControlPeriodError::NotWholeSteps { control_dt_s, dt_s });
     }
     Ok(every as usize)
+}
+
+/// Why a control period cannot be held by a stepper ([`control_every`]).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum ControlPeriodError {
+    /// Not a number > 0.
+    #[error("the control period must be a number > 0 s, found {}", show(*control_dt_s))]
+    NotPositive {
+        /// The period, s.
+        control_dt_s: f64,
+    },
+    /// Not a whole number (>= 1) of steps.
+    #[error(
+        "the control period {} s must be a whole number (>= 1) of time steps dt = {} s: \
+         a control rate above the step rate, or between two steps, cannot be held",
+        show(*control_dt_s),
+        show(*dt_s)
+    )]
+    NotWholeSteps {
+        /// The period, s.
+        control_dt_s: f64,
+        /// The step, s.
+        dt_s: f64,
+    },
 }
 
 #[cfg(test)]
@@ -445,12 +507,12 @@ mod tests {
         assert!((u[0] - 1e3 * (1.0 - (-1.0f64).exp())).abs() < 1e-9, "{u:?}");
         assert_eq!(lagged.saturated_share(), 0.0);
         assert_eq!(
-            ActuatorChannel::new(Passive, 0.0, 0.0, 1e-3).unwrap_err().0,
+            ActuatorChannel::new(Passive, 0.0, 0.0, 1e-3).unwrap_err().key,
             "force_limit_n"
         );
-        assert_eq!(ActuatorChannel::new(Passive, 1e3, -1.0, 1e-3).unwrap_err().0, "lag_s");
+        assert_eq!(ActuatorChannel::new(Passive, 1e3, -1.0, 1e-3).unwrap_err().key, "lag_s");
         assert_eq!(
-            ActuatorChannel::new(Passive, 1e3, 0.0, 0.0).unwrap_err().0,
+            ActuatorChannel::new(Passive, 1e3, 0.0, 0.0).unwrap_err().key,
             "control_dt_s"
         );
     }
@@ -486,7 +548,12 @@ mod tests {
     fn the_control_period_is_a_whole_number_of_steps() {
         assert_eq!(control_every(1e-3, 1e-4), Ok(10));
         assert_eq!(control_every(1e-4, 1e-4), Ok(1));
-        assert!(control_every(5e-5, 1e-4).unwrap_err().contains("above the step rate"));
+        assert!(
+            control_every(5e-5, 1e-4)
+                .unwrap_err()
+                .to_string()
+                .contains("above the step rate")
+        );
         assert!(control_every(1.5e-4, 1e-4).is_err());
         assert!(control_every(0.0, 1e-4).is_err());
         assert!(control_every(f64::NAN, 1e-4).is_err());

@@ -2,6 +2,7 @@
 //! how each reads and sets a [`Machine`]. Loading, checks, scenario overrides, sweeps, the markdown
 //! and the JSON of a machine all go through it, so a key is described once.
 
+use crate::key_error::KeyError;
 use crate::machine::Machine;
 use crate::toml_table;
 
@@ -60,14 +61,15 @@ impl MachineKey {
         }
     }
 
-    /// Whether `value` obeys the rule; the reason when it does not.
-    pub fn check(&self, value: f64) -> Result<(), String> {
+    /// Whether `value` obeys the rule; this key and the reason when it does not.
+    pub fn check(&self, value: f64) -> Result<(), KeyError> {
+        let refuse = |reason: String| Err(KeyError::new(self.name, reason));
         if !value.is_finite() {
-            return Err(format!("must be finite, found {value}"));
+            return refuse(format!("must be finite, found {value}"));
         }
         match self.rule {
-            KeyRule::Positive if value <= 0.0 => Err(format!("must be > 0, found {}", toml_table::show(value))),
-            KeyRule::NonNegative if value < 0.0 => Err(format!("must be >= 0, found {}", toml_table::show(value))),
+            KeyRule::Positive if value <= 0.0 => refuse(format!("must be > 0, found {}", toml_table::show(value))),
+            KeyRule::NonNegative if value < 0.0 => refuse(format!("must be >= 0, found {}", toml_table::show(value))),
             _ => Ok(()),
         }
     }

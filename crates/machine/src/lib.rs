@@ -38,6 +38,7 @@ pub mod atomic_file;
 pub mod control;
 mod crest;
 pub mod input_file;
+mod key_error;
 mod keys;
 mod machine;
 mod quantity;
@@ -56,14 +57,15 @@ pub use atomic_file::{
     special_kind, write_atomic,
 };
 pub use control::{
-    AccelerationSensor, ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed,
-    Skyhook, control_every,
+    AccelerationSensor, ActuatorChannel, ActuatorPower, ActuatorSettings, ActuatorTrace, ControlPeriodError,
+    Controller, Groundhook, Passive, Sensed, Skyhook, control_every,
 };
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
+pub use key_error::KeyError;
 pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
-pub use machine::{Coord, Machine, Wheel};
+pub use machine::{Coord, Machine, SetKeyError, Wheel};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
-pub use road::{RandomRoad, RoadClass, RoadProfile, TrackRelation};
+pub use road::{NotARoadClass, RandomRoad, RoadClass, RoadProfile, TrackRelation};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use seat::{SEAT_KEYS, Seat};
 pub use series::{Model, Series};

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::key_error::KeyError;
 use crate::keys::{KeyRule, MachineKey, NUMERIC_KEYS, is_machine_key};
 use crate::seat::{SEAT_KEYS, Seat};
 use crate::suspension::{SUSPENSION_AXLES, SUSPENSION_KEY_PATHS, SUSPENSION_KEYS, Suspension, is_suspension_key};
@@ -150,6 +151,25 @@ pub struct Machine {
     pub source: Option<PathBuf>,
 }
 
+/// Why [`Machine::set_key`] refused a value (the messages name no file: its caller's does).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SetKeyError {
+    /// No numeric machine key of that name.
+    #[error("not a numeric machine key{suggestion} (known: {known})")]
+    Unknown {
+        /// ` (did you mean `k_n_m`?)`, or nothing.
+        suggestion: String,
+        /// Every numeric key, comma separated.
+        known: String,
+    },
+    /// The value breaks the key's rule.
+    #[error("{}", .0.reason)]
+    Rule(KeyError),
+    /// The value makes the suspension impossible (a sag beyond its travel).
+    #[error("makes `{}` impossible: {}", .0.key, .0.reason)]
+    Suspension(KeyError),
+}
+
 impl Machine {
     /// The MMT 45 wheel loader of section 3 with the assumed half track of 1.0 m; the same values as
     /// `validation/machines/mmt45.toml` (a test checks that they agree).
@@ -283,9 +303,9 @@ impl Machine {
     /// Checks the values a machine built in code must satisfy (the rules of [`NUMERIC_KEYS`], the
     /// seat's and the suspension's, the same as [`Machine::load`]); returns the offending key and the
     /// reason.
-    pub fn check(&self) -> Result<(), (&'static str, String)> {
+    pub fn check(&self) -> Result<(), KeyError> {
         for key in &NUMERIC_KEYS {
-            key.check((key.get)(self)).map_err(|reason| (key.name, reason))?;
+            key.check((key.get)(self))?;
         }
         self.seat.check(self)?;
         match &self.suspension {
@@ -296,21 +316,17 @@ impl Machine {
 
     /// Sets the numeric key `name` to `value` (in the file's unit: `speed_km_h` in km/h) and checks
     /// it by its rule; an unknown key or an impossible value gives the reason.
-    pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), String> {
-        let key = MachineKey::find(name).ok_or_else(|| {
-            format!(
-                "not a numeric machine key{} (known: {})",
-                toml_table::suggestion(toml_table::did_you_mean(name, NUMERIC_KEYS.iter().map(|k| k.name))),
-                NUMERIC_KEYS.map(|k| k.name).join(", ")
-            )
+    pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), SetKeyError> {
+        let key = MachineKey::find(name).ok_or_else(|| SetKeyError::Unknown {
+            suggestion: toml_table::suggestion(toml_table::did_you_mean(name, NUMERIC_KEYS.iter().map(|k| k.name))),
+            known: NUMERIC_KEYS.map(|k| k.name).join(", "),
         })?;
-        key.check(value)?;
+        key.check(value).map_err(SetKeyError::Rule)?;
         let mut changed = self.clone();
         (key.set)(&mut changed, value);
         // A new mass, axle distance or gravity moves the static loads, so the suspension's sag.
         if let Some(s) = &changed.suspension {
-            s.check(&changed)
-                .map_err(|(k, reason)| format!("makes `{k}` impossible: {reason}"))?;
+            s.check(&changed).map_err(SetKeyError::Suspension)?;
         }
         *self = changed;
         Ok(())
@@ -535,7 +551,7 @@ half_track_m = "guess"
         assert_eq!(err.key(), Some("l1_m"));
         assert!(!err.to_string().contains("did you mean"), "{err}");
         let mut m = Machine::paper_mmt45();
-        let reason = m.set_key("k_nm", 1.0).unwrap_err();
+        let reason = m.set_key("k_nm", 1.0).unwrap_err().to_string();
         assert!(reason.contains("(did you mean `k_n_m`?)"), "{reason}");
     }
 

@@ -2,6 +2,7 @@
 //! the centre of mass in the body frame, and the linearised kinematics of eq. (2) that carry the
 //! generalized accelerations q'' to it.
 
+use crate::key_error::KeyError;
 use crate::machine::Machine;
 use crate::scene::RIDE_HEIGHT_M;
 use crate::toml_table::{self, LoadError, TomlTable};
@@ -73,16 +74,16 @@ impl Seat {
     /// Checks the seat against `machine`: finite, over the machine's footprint (x in [-l2, l1],
     /// |y| <= half track) and above the road (z > -[`RIDE_HEIGHT_M`], the height of the centre of
     /// mass over the road at rest). Returns the offending key (`seat.x_m`, ...) and the reason.
-    pub fn check(&self, machine: &Machine) -> Result<(), (&'static str, String)> {
+    pub fn check(&self, machine: &Machine) -> Result<(), KeyError> {
         let show = toml_table::show;
         for (key, value) in [("seat.x_m", self.x_m), ("seat.y_m", self.y_m), ("seat.z_m", self.z_m)] {
             if !value.is_finite() {
-                return Err((key, format!("must be finite, found {value}")));
+                return Err(KeyError::new(key, format!("must be finite, found {value}")));
             }
         }
         let (l1, l2, l) = (machine.l1_m, machine.l2_m, machine.half_track_m);
         if self.x_m < -l2 || self.x_m > l1 {
-            return Err((
+            return Err(KeyError::new(
                 "seat.x_m",
                 format!(
                     "must lie over the machine, between the rear axle -l2 = {} and the front axle l1 = {} m, found {}",
@@ -93,7 +94,7 @@ impl Seat {
             ));
         }
         if self.y_m.abs() > l {
-            return Err((
+            return Err(KeyError::new(
                 "seat.y_m",
                 format!(
                     "must lie over the machine, |y| <= half track {} m, found {}",
@@ -103,7 +104,7 @@ impl Seat {
             ));
         }
         if self.z_m <= -RIDE_HEIGHT_M {
-            return Err((
+            return Err(KeyError::new(
                 "seat.z_m",
                 format!(
                     "must be above the road, > -{} m (the centre of mass is {} m above the road at rest), found {}",
@@ -125,7 +126,7 @@ impl Seat {
             y_m: t.f64("y_m")?,
             z_m: t.f64("z_m")?,
         };
-        seat.check(machine).map_err(|(key, reason)| {
+        seat.check(machine).map_err(|KeyError { key, reason }| {
             let key = key.strip_prefix("seat.").unwrap_or(key);
             t.error(key, reason)
         })?;
@@ -238,7 +239,7 @@ mod tests {
                 y_m: seat[1],
                 z_m: seat[2],
             };
-            assert_eq!(m.check().unwrap_err().0, key, "{seat:?}");
+            assert_eq!(m.check().unwrap_err().key, key, "{seat:?}");
         }
         // A shorter machine leaves a seat that fitted the longer one outside.
         m.seat = Seat {
@@ -248,7 +249,7 @@ mod tests {
         };
         m.check().unwrap();
         m.l1_m = 1.5;
-        assert_eq!(m.check().unwrap_err().0, "seat.x_m");
+        assert_eq!(m.check().unwrap_err().key, "seat.x_m");
     }
 
     /// Step of the finite differences, s: small enough that the second-order terms of the motion

@@ -7,6 +7,7 @@
 //! `[suspension.front]` and `[suspension.rear]`, each with the keys of [`SUSPENSION_KEYS`]
 //! (`travel_m` optional). The 7-DOF equations are derived in `docs/seven-dof.md`.
 
+use crate::key_error::KeyError;
 use crate::machine::{Machine, Wheel};
 use crate::toml_table::{self, LoadError, TomlTable};
 
@@ -83,7 +84,7 @@ impl AxleSuspension {
     /// Checks the axle's values: m_u and k_s finite and > 0, c_s finite and >= 0, and a travel, if
     /// any, finite and at least the static sag under `load_n` (the larger static load of the
     /// axle's wheels). `keys` are the full names of [`SUSPENSION_KEYS`] for this axle.
-    fn check(&self, load_n: f64, keys: &[&'static str]) -> Result<(), (&'static str, String)> {
+    fn check(&self, load_n: f64, keys: &[&'static str]) -> Result<(), KeyError> {
         let show = toml_table::show;
         for (key, value, zero_allowed) in [
             (keys[0], self.m_u_kg, false),
@@ -91,22 +92,22 @@ impl AxleSuspension {
             (keys[2], self.c_s_n_s_m, true),
         ] {
             if !value.is_finite() {
-                return Err((key, format!("must be finite, found {value}")));
+                return Err(KeyError::new(key, format!("must be finite, found {value}")));
             }
             if zero_allowed && value < 0.0 {
-                return Err((key, format!("must be >= 0, found {}", show(value))));
+                return Err(KeyError::new(key, format!("must be >= 0, found {}", show(value))));
             }
             if !zero_allowed && value <= 0.0 {
-                return Err((key, format!("must be > 0, found {}", show(value))));
+                return Err(KeyError::new(key, format!("must be > 0, found {}", show(value))));
             }
         }
         if let Some(travel) = self.travel_m {
             if !travel.is_finite() {
-                return Err((keys[3], format!("must be finite, found {travel}")));
+                return Err(KeyError::new(keys[3], format!("must be finite, found {travel}")));
             }
             let sag = self.static_sag_m(load_n);
             if travel < sag {
-                return Err((
+                return Err(KeyError::new(
                     keys[3],
                     format!(
                         "the bump-stop clearance {} m is below the static sag of the suspension, load / k_s = {} N / {} N/m = {} m: \
@@ -147,7 +148,7 @@ impl Suspension {
     /// Checks the suspension on `machine` (the rules of [`AxleSuspension`]'s fields: m_u, k_s > 0,
     /// c_s >= 0, all finite; a travel at least the static sag of its wheels). Returns the offending
     /// key (`suspension.front.travel_m`, ...) and the reason.
-    pub fn check(&self, machine: &Machine) -> Result<(), (&'static str, String)> {
+    pub fn check(&self, machine: &Machine) -> Result<(), KeyError> {
         let front_load = machine
             .static_load_n(Wheel::FrontRight)
             .max(machine.static_load_n(Wheel::FrontLeft));
@@ -180,7 +181,7 @@ impl Suspension {
             front: axles[0],
             rear: axles[1],
         };
-        suspension.check(machine).map_err(|(key, reason)| {
+        suspension.check(machine).map_err(|KeyError { key, reason }| {
             let key = key.strip_prefix("suspension.").unwrap_or(key);
             t.error(key, reason)
         })?;
@@ -405,7 +406,7 @@ mod tests {
             let mut s = m.suspension.unwrap();
             edit(&mut s);
             m.suspension = Some(s);
-            m.check().unwrap_err().0
+            m.check().unwrap_err().key
         };
         assert_eq!(with(|s| s.front.m_u_kg = 0.0), "suspension.front.m_u_kg");
         assert_eq!(with(|s| s.rear.k_s_n_m = f64::NAN), "suspension.rear.k_s_n_m");
@@ -417,12 +418,12 @@ mod tests {
         );
         // A heavier body sags the springs further: the front's 0.1 m travel no longer covers it.
         let mut heavy = good.clone();
-        let reason = heavy.set_key("mass_kg", 9000.0).unwrap_err();
+        let reason = heavy.set_key("mass_kg", 9000.0).unwrap_err().to_string();
         assert!(reason.contains("suspension.front.travel_m"), "{reason}");
         assert_eq!(heavy, good, "a refused key leaves the machine as it was");
         heavy.set_key("mass_kg", 8000.0).unwrap();
         assert_eq!(heavy.mass_kg, 8000.0);
         heavy.mass_kg = 9000.0;
-        assert_eq!(heavy.check().unwrap_err().0, "suspension.front.travel_m");
+        assert_eq!(heavy.check().unwrap_err().key, "suspension.front.travel_m");
     }
 }

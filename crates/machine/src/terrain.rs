@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use crate::key_error::KeyError;
 use crate::machine::{Machine, Wheel};
 use crate::road::iso8608::DEFAULT_DX_M;
 use crate::road::{RandomRoad, RoadProfile};
@@ -448,7 +449,7 @@ impl TerrainSpec {
     /// axle at t = 0 to the front axle at the end, the wheelbase plus `speed x duration`. Fails with
     /// the key at fault (`length_m`, `dx_m` or `file` of the road, `duration_s` of the run, or a
     /// machine key) and the reason otherwise.
-    pub fn resolve_run(&self, machine: &Machine, duration_s: f64) -> Result<Terrain, (&'static str, String)> {
+    pub fn resolve_run(&self, machine: &Machine, duration_s: f64) -> Result<Terrain, KeyError> {
         let needed_m = machine.wheelbase_m() + machine.speed_m_s * duration_s;
         let (key, length_m) = match self {
             TerrainSpec::Random(road) => ("length_m", road.length_m.unwrap_or(needed_m)),
@@ -456,14 +457,17 @@ impl TerrainSpec {
             _ => return self.resolve(machine),
         };
         if machine.speed_m_s <= 0.0 {
-            return Err(("speed_km_h", "must be > 0 for a road that is not flat".to_string()));
+            return Err(KeyError::new(
+                "speed_km_h",
+                "must be > 0 for a road that is not flat".to_string(),
+            ));
         }
         if let TerrainSpec::Random(road) = self {
             // The band RMS, before any synthesis (an absurd Gd(n0) or waviness would overflow it).
             let rms_m = road.band_variance_m2().sqrt();
             let bound_m = MAX_ROAD_HEIGHT_OVER_MACHINE_SIZE * machine_size_m(machine);
             if !rms_m.is_finite() || rms_m > bound_m {
-                return Err((
+                return Err(KeyError::new(
                     random_road_key(road),
                     format!(
                         "the road's RMS height over its band is {} m (Gd(n0) = {} m^3, waviness {}), more than the \
@@ -492,7 +496,7 @@ impl TerrainSpec {
                 } else {
                     "duration_s"
                 };
-                return Err((
+                return Err(KeyError::new(
                     key,
                     format!(
                         "{} m of road at dx_m = {} m is {samples:.3e} samples per track, more than {MAX_RANDOM_ROAD_SAMPLES:.0e}: synthesising it would take ~{} GB (the run needs {} m of road; coarsen dx_m or shorten length_m)",
@@ -507,7 +511,7 @@ impl TerrainSpec {
         // A road exactly as long as needed is enough: allow the rounding of the sum above.
         const LENGTH_ROUNDING_M: f64 = 1e-9;
         if length_m + LENGTH_ROUNDING_M < needed_m {
-            return Err((
+            return Err(KeyError::new(
                 key,
                 format!(
                     "the road is {} m long, shorter than the wheelbase {} m plus the run {} m/s x {} s = {} m",
@@ -533,7 +537,7 @@ impl TerrainSpec {
     /// Places the road for `machine`: lengths from its speed, start from its axle positions.
     /// Fails (key `speed_km_h`, reason) when a road feature is asked of a machine that does not move.
     /// A sampled road is placed as for a run of zero duration: use [`TerrainSpec::resolve_run`] for a run.
-    pub fn resolve(&self, machine: &Machine) -> Result<Terrain, (&'static str, String)> {
+    pub fn resolve(&self, machine: &Machine) -> Result<Terrain, KeyError> {
         let v = machine.speed_m_s;
         let axle_x = |axle: Axle| match axle {
             Axle::Front => machine.l1_m,
@@ -543,7 +547,10 @@ impl TerrainSpec {
             return self.resolve_run(machine, 0.0);
         }
         if !matches!(self, TerrainSpec::Flat) && v <= 0.0 {
-            return Err(("speed_km_h", "must be > 0 for a road that is not flat".to_string()));
+            return Err(KeyError::new(
+                "speed_km_h",
+                "must be > 0 for a road that is not flat".to_string(),
+            ));
         }
         let terrain = match *self {
             TerrainSpec::Flat => Terrain::Flat,

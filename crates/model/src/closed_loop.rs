@@ -43,7 +43,7 @@ pub fn try_closed_loop_response_every(
     }
     let control = control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
         key: "control_dt_s",
-        reason,
+        reason: reason.to_string(),
     })?;
     let every = every.max(1);
     let steps = output_steps(duration_s, dt_s);

@@ -112,7 +112,7 @@ pub fn simulate_closed_loop(
     controller: &mut dyn Controller,
     control_dt_s: f64,
 ) -> Result<(TwinRun, ActuatorTrace), TwinError> {
-    let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
+    let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why.to_string()))?;
     let rows = Wheel::ALL.map(|w| machine.corner_row(w));
     if machine.suspension.is_some() {
         let initial = SevenDofInitial::with_wheels_at_rest(initial);

@@ -28,7 +28,7 @@ pub fn check_run(
     duration_s: f64,
     config: &TwinConfig,
 ) -> Result<(), TwinError> {
-    if let Err((key, reason)) = machine.check() {
+    if let Err(ridecheck_machine::KeyError { key, reason }) = machine.check() {
         return Err(invalid(key, reason));
     }
     let positive = |key: &'static str, x: f64| {

@@ -311,7 +311,7 @@ pub fn prediction(
         None => scenario.to_string(),
     };
     let at = point.map_or(String::new(), |p| {
-        format!("class {} at {:.1} km/h: ", p.label_class, p.speed_km_h)
+        format!("class {} at {:.1} km/h: ", p.class, p.speed_km_h)
     });
     Some(Assumption::judge(
         label,

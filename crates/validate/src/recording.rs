@@ -233,7 +233,7 @@ fn control_runs(
     let control = ControlContent {
         passive,
         laws: study.laws.iter().skip(1).map(|l| l.name.to_string()).collect(),
-        force_limit_n: study.force_limit_n,
+        force_limit_n: study.actuator.force_limit_n,
         scene_cases,
         actuators,
     };

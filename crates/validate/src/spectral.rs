@@ -291,12 +291,7 @@ struct RandomRoadSpectrum {
 
 impl RoadSpectrum for RandomRoadSpectrum {
     fn gd_m3(&self, n: f64) -> f64 {
-        let (lo, hi) = self.road.band_cycles_m;
-        if (lo..=hi).contains(&n) {
-            self.road.gd_m3(n)
-        } else {
-            0.0
-        }
+        self.road.gd_m3(n)
     }
 
     fn coherence(&self, n: f64) -> f64 {

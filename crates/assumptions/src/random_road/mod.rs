@@ -28,7 +28,7 @@
 //! Gaussian F - G of RMS s G falls below -G (a linear tire pulling) a share Phi(-1 / s) of the
 //! time, 0.1% at s = 1 / 3.09 = 0.32 (standard normal distribution).
 
-use ridecheck_machine::{Coord, Machine, Trace, Wheel};
+use ridecheck_machine::{Coord, Machine, RoadClass, Trace, Wheel};
 
 use crate::peaks::{NEGLIGIBLE_EXCURSION_FRACTION, excursion_levers_m, relative};
 use crate::{Assumption, AssumptionKind, Thresholds};
@@ -54,8 +54,8 @@ pub struct ContactReport {
 /// One run of a sweep over road classes and speeds, for [`holds_up_to`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactPoint {
-    /// The road class (`"A"` to `"H"` of ISO 8608; any other label sorts after them).
-    pub label_class: String,
+    /// The road class of ISO 8608.
+    pub class: RoadClass,
     /// The machine's speed, km/h.
     pub speed_km_h: f64,
     /// The `road_contact` value: the largest share of the window a unilateral tire is off the road, 1.
@@ -341,7 +341,7 @@ pub(crate) fn random_road_checks(
 /// (analytic) trace and the unilateral twin's, and whether both hold under `th`. The speed is the
 /// machine's.
 pub fn contact_point(
-    label_class: &str,
+    class: RoadClass,
     machine: &Machine,
     analytic: &Trace,
     unilateral: &Trace,
@@ -352,7 +352,7 @@ pub fn contact_point(
     let off_road_share = cmp.worst_off_road().0;
     let rms_difference = cmp.worst_difference().0;
     ContactPoint {
-        label_class: label_class.to_string(),
+        class,
         speed_km_h: machine.speed_m_s * KM_H_PER_M_S,
         off_road_share,
         rms_difference,
@@ -371,20 +371,6 @@ const KM_H_PER_M_S: f64 = 3.6;
 /// Speeds closer than this are one speed of a sweep, km/h: speeds converted from m/s differ by
 /// round-off only (1e-6 km/h is far below any step a sweep takes).
 const SAME_SPEED_KM_H: f64 = 1e-6;
-
-/// The ISO 8608 classes in order, A (smoothest) to H.
-const CLASS_ORDER: [&str; 8] = ["A", "B", "C", "D", "E", "F", "G", "H"];
-
-/// Sort key of a class label: its place in A..H, other labels after them in text order.
-fn class_key(label: &str) -> (usize, &str) {
-    (
-        CLASS_ORDER
-            .iter()
-            .position(|c| *c == label)
-            .unwrap_or(CLASS_ORDER.len()),
-        label,
-    )
-}
 
 /// A speed for the sentence: whole km/h without decimals, else one decimal.
 fn km_h(v: f64) -> String {
@@ -419,17 +405,18 @@ pub fn holds_up_to(points: &[ContactPoint]) -> String {
     if points.is_empty() {
         return "no road class and speed was swept".to_string();
     }
-    let mut classes: Vec<&str> = points.iter().map(|p| p.label_class.as_str()).collect();
-    classes.sort_by(|a, b| class_key(a).cmp(&class_key(b)));
+    // A to H: the order of the enum.
+    let mut classes: Vec<RoadClass> = points.iter().map(|p| p.class).collect();
+    classes.sort();
     classes.dedup();
     let mut speeds: Vec<f64> = points.iter().map(|p| p.speed_km_h).collect();
     speeds.sort_by(f64::total_cmp);
     speeds.dedup_by(|b, a| (*b - *a).abs() < SAME_SPEED_KM_H);
     // The run that decides a class and speed: a failing one first, then the longest off the road.
-    let cell = |class: &str, v: f64| {
+    let cell = |class: RoadClass, v: f64| {
         points
             .iter()
-            .filter(|p| p.label_class == class && (p.speed_km_h - v).abs() < SAME_SPEED_KM_H)
+            .filter(|p| p.class == class && (p.speed_km_h - v).abs() < SAME_SPEED_KM_H)
             .min_by(|a, b| {
                 a.holds
                     .cmp(&b.holds)
@@ -448,7 +435,7 @@ pub fn holds_up_to(points: &[ContactPoint]) -> String {
         let by_speed: Vec<String> = speeds
             .iter()
             .map(|&v| {
-                let cells: Vec<(&str, &ContactPoint)> =
+                let cells: Vec<(RoadClass, &ContactPoint)> =
                     classes.iter().filter_map(|&c| cell(c, v).map(|p| (c, p))).collect();
                 let (up_to, fail) = line(&cells);
                 let held = match up_to {

@@ -110,14 +110,14 @@ fn checks_compare_rms_and_report_each_tire() {
     assert!(rms_v.detail.starts_with("largest: z''"), "{}", rms_v.detail);
     // Roll is zero in both: not excited, not compared.
     assert!(rms_v.detail.contains("th2 not excited"), "{}", rms_v.detail);
-    let p = contact_point("C", &m, &analytic, &unilateral, 0.0, &th);
+    let p = contact_point(RoadClass::C, &m, &analytic, &unilateral, 0.0, &th);
     assert_eq!(
         (p.off_road_share, p.rms_difference, p.holds),
         (contact.value, rms_v.value, false)
     );
     assert!((p.speed_km_h - m.speed_m_s * 3.6).abs() < ROUNDING);
     // The same trace twice: nothing off the road, no difference.
-    let same = contact_point("A", &m, &analytic, &analytic, 0.0, &th);
+    let same = contact_point(RoadClass::A, &m, &analytic, &analytic, 0.0, &th);
     assert_eq!(
         (same.off_road_share, same.rms_difference, same.holds),
         (0.25, 0.0, false)
@@ -125,7 +125,7 @@ fn checks_compare_rms_and_report_each_tire() {
     let calm = trace(&m, &t_s, &accel, &pitch, |k, i| {
         g[i] * (1.0 + if k.is_multiple_of(2) { 0.2 } else { -0.2 })
     });
-    let calm = contact_point("A", &m, &calm, &calm, 0.0, &th);
+    let calm = contact_point(RoadClass::A, &m, &calm, &calm, 0.0, &th);
     assert_eq!((calm.off_road_share, calm.rms_difference, calm.holds), (0.0, 0.0, true));
     // +0, not -0: the share is printed.
     assert!(calm.off_road_share.is_sign_positive());
@@ -133,7 +133,7 @@ fn checks_compare_rms_and_report_each_tire() {
 
 fn point(class: &str, speed_km_h: f64, off_road_share: f64, holds: bool) -> ContactPoint {
     ContactPoint {
-        label_class: class.to_string(),
+        class: class.parse().expect("a class letter"),
         speed_km_h,
         off_road_share,
         rms_difference: 0.01,
@@ -233,6 +233,6 @@ fn shares_and_rms_are_taken_over_the_window_it_names() {
     let same_accel = "RMS z'' linear 1.0000e0 vs unilateral 1.0000e0 (+0.0%)";
     assert!(window_rms.detail.contains(same_accel), "{}", window_rms.detail);
     assert!(!whole_rms.detail.contains(same_accel), "{}", whole_rms.detail);
-    let p = contact_point("C", &m, &analytic, &unilateral, 2.0, &th);
+    let p = contact_point(RoadClass::C, &m, &analytic, &unilateral, 2.0, &th);
     assert_eq!((p.off_road_share, p.rms_difference), (window.value, window_rms.value));
 }

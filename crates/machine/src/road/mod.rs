@@ -12,7 +12,7 @@
 pub mod csv;
 pub mod iso8608;
 
-pub use iso8608::{RandomRoad, RoadClass, TrackRelation};
+pub use iso8608::{NotARoadClass, RandomRoad, RoadClass, TrackRelation};
 
 /// Two wheel tracks sampled every `dx_m` from `x0_m` (world frame, m), linear between samples.
 ///

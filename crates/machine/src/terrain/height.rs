@@ -2,6 +2,7 @@
 //! RMS, held to a fraction of the machine's size, the key of the road's height named when it is not.
 
 use super::{Terrain, TerrainSpec};
+use crate::key_error::KeyError;
 use crate::machine::Machine;
 use crate::road::RandomRoad;
 use crate::toml_table::show;
@@ -36,7 +37,7 @@ impl TerrainSpec {
 
     /// Refuses a placed road higher than [`MAX_ROAD_HEIGHT_OVER_MACHINE_SIZE`] times the machine's
     /// size, or with a height that is not finite, naming the key of its height.
-    pub(super) fn check_height(&self, machine: &Machine, terrain: &Terrain) -> Result<(), (&'static str, String)> {
+    pub(super) fn check_height(&self, machine: &Machine, terrain: &Terrain) -> Result<(), KeyError> {
         let finite = match terrain {
             Terrain::Profile(p) => p.left_m.iter().chain(&p.right_m).all(|h| h.is_finite()),
             other => other.peak_height_m().is_finite(),
@@ -47,7 +48,7 @@ impl TerrainSpec {
         if finite && peak_m <= bound_m {
             return Ok(());
         }
-        Err((
+        Err(KeyError::new(
             self.height_key(),
             format!(
                 "the road's largest height is {} m, more than the largest road height for machine {}: \

@@ -530,7 +530,7 @@ pub fn seven_dof_closed_loop_response(
 ) -> Result<SevenDofTrace, ModelError> {
     let every = ridecheck_machine::control_every(control_dt_s, dt_s).map_err(|reason| ModelError::Invalid {
         key: "control_dt_s",
-        reason,
+        reason: reason.to_string(),
     })?;
     let stepper = SevenDofStepper::try_new(machine, &SevenDofMatrices::new(machine, suspension), dt_s)?;
     let inputs = road_inputs(machine, terrain);

@@ -1,6 +1,6 @@
 //! Random two-track roads (ISO 8608 power law) and the input and output PSDs they give.
 
-use ridecheck_machine::road::iso8608::N0_CYCLES_M;
+use ridecheck_machine::road::iso8608::power_law_gd_m3;
 
 use super::{OUTPUT_COUNT, Output};
 
@@ -37,10 +37,7 @@ pub struct PowerLawRoad {
 
 impl RoadSpectrum for PowerLawRoad {
     fn gd_m3(&self, n_cycles_m: f64) -> f64 {
-        match self.band_cycles_m {
-            Some((lo, hi)) if !(lo..=hi).contains(&n_cycles_m) => 0.0,
-            _ => self.gd_n0_m3 * (n_cycles_m / N0_CYCLES_M).powf(-self.waviness),
-        }
+        power_law_gd_m3(self.gd_n0_m3, self.waviness, self.band_cycles_m, n_cycles_m)
     }
 
     fn coherence(&self, _n_cycles_m: f64) -> f64 {

@@ -128,7 +128,7 @@ pub fn simulate_seven_dof_closed_loop(
     controller: &mut dyn Controller,
     control_dt_s: f64,
 ) -> Result<SevenDofTrace, TwinError> {
-    let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
+    let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why.to_string()))?;
     let run = run_seven_dof_closed_loop(machine, terrain, initial, duration_s, config, controller, every)?;
     Ok(seven_dof_trace(&run.trace))
 }

@@ -42,7 +42,9 @@ pub use poles::{PoleCheck, identified_poles};
 pub use study::{ControlMetrics, ControlStudy, LawResult};
 
 use ridecheck_machine::toml_table::TomlTable;
-use ridecheck_machine::{ActuatorTrace, Controller, Groundhook, LoadError, Machine, Passive, Skyhook, Trace};
+use ridecheck_machine::{
+    ActuatorSettings, ActuatorTrace, Controller, Groundhook, KeyError, LoadError, Machine, Passive, Skyhook, Trace,
+};
 use ridecheck_model::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
 
 /// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
@@ -118,12 +120,8 @@ impl LawSpec {
 pub struct ControlSpec {
     /// Passive first, then the laws of `compare` in their order.
     pub laws: Vec<LawSpec>,
-    /// Control period, s.
-    pub control_dt_s: f64,
-    /// Force limit, N (infinite: none).
-    pub force_limit_n: f64,
-    /// First-order lag, s.
-    pub lag_s: f64,
+    /// The actuator's force limit (infinite: none), lag and control period, checked when read.
+    pub actuator: ActuatorSettings,
 }
 
 /// Reads `[controller]` (module docs); `dt_s` is the twin's step the scenario runs at.
@@ -146,26 +144,10 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
     let control_dt_s = c.opt_f64("control_dt_s")?.unwrap_or(DEFAULT_CONTROL_DT_S);
     ridecheck_machine::control_every(control_dt_s, dt_s)
         .map_err(|reason| c.error("control_dt_s", format!("{reason} (the twin's step here)")))?;
-    let force_limit_n = match c.opt_f64("force_limit_n")? {
-        Some(f) if f.is_nan() || f <= 0.0 => {
-            return Err(c.error(
-                "force_limit_n",
-                format!("must be > 0 N, found {}", ridecheck_machine::show(f)),
-            ));
-        }
-        Some(f) => f,
-        None => f64::INFINITY,
-    };
-    let lag_s = match c.opt_f64("lag_s")? {
-        Some(l) if !(l.is_finite() && l >= 0.0) => {
-            return Err(c.error(
-                "lag_s",
-                format!("must be a number >= 0 s, found {}", ridecheck_machine::show(l)),
-            ));
-        }
-        Some(l) => l,
-        None => 0.0,
-    };
+    let force_limit_n = c.opt_f64("force_limit_n")?.unwrap_or(f64::INFINITY);
+    let lag_s = c.opt_f64("lag_s")?.unwrap_or(0.0);
+    let actuator = ActuatorSettings::new(force_limit_n, lag_s, control_dt_s)
+        .map_err(|KeyError { key, reason }| c.error(key, reason))?;
     let mut laws = vec![LawSpec::Passive];
     for name in &names {
         let law = match name.as_str() {
@@ -236,12 +218,7 @@ pub(crate) fn read_control(t: &mut TomlTable, machine: &Machine, dt_s: f64) -> R
         }
     }
     c.finish()?;
-    Ok(Some(ControlSpec {
-        laws,
-        control_dt_s,
-        force_limit_n,
-        lag_s,
-    }))
+    Ok(Some(ControlSpec { laws, actuator }))
 }
 
 impl ControlSpec {
@@ -249,31 +226,36 @@ impl ControlSpec {
     /// not show acting: fewer than [`MIN_CONTROL_PERIODS_PER_RUN`] control periods, or fewer than
     /// [`MIN_LAG_TIME_CONSTANTS_PER_RUN`] actuator time constants. Returns the key at fault
     /// (`control_dt_s` or `lag_s`, in `[controller]`) and the reason.
-    pub fn check_run_length(&self, duration_s: f64) -> Result<(), (&'static str, String)> {
+    pub fn check_run_length(&self, duration_s: f64) -> Result<(), KeyError> {
         use crate::report::num;
-        let periods = duration_s / self.control_dt_s;
+        let ActuatorSettings {
+            lag_s,
+            period_s: control_dt_s,
+            ..
+        } = self.actuator;
+        let periods = duration_s / control_dt_s;
         if periods < MIN_CONTROL_PERIODS_PER_RUN {
-            return Err((
+            return Err(KeyError::new(
                 "control_dt_s",
                 format!(
                     "a control period of {} s leaves {} periods in the run of {} s, fewer than \
                      {MIN_CONTROL_PERIODS_PER_RUN}: the laws would hardly act, and their comparison would compare \
                      nothing (use control_dt_s <= {} s)",
-                    num(self.control_dt_s),
+                    num(control_dt_s),
                     num(periods),
                     num(duration_s),
                     num(duration_s / MIN_CONTROL_PERIODS_PER_RUN)
                 ),
             ));
         }
-        if self.lag_s * MIN_LAG_TIME_CONSTANTS_PER_RUN > duration_s {
-            return Err((
+        if lag_s * MIN_LAG_TIME_CONSTANTS_PER_RUN > duration_s {
+            return Err(KeyError::new(
                 "lag_s",
                 format!(
                     "an actuator lag of {} s is more than 1/{MIN_LAG_TIME_CONSTANTS_PER_RUN} of the run of {} s: \
                      the actuator would not deliver 95 % of a command within the run (1 - e^-3), and the \
                      comparison would compare forces never applied (use lag_s <= {} s)",
-                    num(self.lag_s),
+                    num(lag_s),
                     num(duration_s),
                     num(duration_s / MIN_LAG_TIME_CONSTANTS_PER_RUN)
                 ),

@@ -1,7 +1,7 @@
 //! A comparison of controllers from its runs: the metrics of each run over the analysis window,
 //! each law's improvements over passive and its errors, the comparison table and its JSON.
 
-use ridecheck_machine::{ActuatorPower, Machine};
+use ridecheck_machine::{ActuatorPower, ActuatorSettings, Machine};
 
 use super::{ControlModel, ControlRun, ControlSpec, PoleCheck, RUNAWAY_TRAVEL_RATIO, body_error_over_peak};
 
@@ -195,12 +195,8 @@ pub struct ControlStudy {
     pub case: Option<String>,
     /// Start of the analysis window, s.
     pub window_start_s: f64,
-    /// Control period, s.
-    pub control_dt_s: f64,
-    /// Force limit, N (infinite: none).
-    pub force_limit_n: f64,
-    /// Lag, s.
-    pub lag_s: f64,
+    /// The actuator's limit, lag and control period (the `[controller]`'s).
+    pub actuator: ActuatorSettings,
     /// Whether the actuator acts in parallel with the tire (a machine without a suspension).
     pub parallel_to_tire: bool,
     /// Passive first, then each law compared.
@@ -258,9 +254,7 @@ impl ControlStudy {
         ControlStudy {
             case: None,
             window_start_s,
-            control_dt_s: spec.control_dt_s,
-            force_limit_n: spec.force_limit_n,
-            lag_s: spec.lag_s,
+            actuator: spec.actuator,
             parallel_to_tire: machine.suspension.is_none(),
             laws,
         }
@@ -277,13 +271,13 @@ impl ControlStudy {
             } else {
                 "actuator between each body corner and its wheel"
             },
-            self.control_dt_s * 1e3,
-            if self.force_limit_n.is_finite() {
-                format!("{:.0} N", self.force_limit_n)
+            self.actuator.period_s * 1e3,
+            if self.actuator.force_limit_n.is_finite() {
+                format!("{:.0} N", self.actuator.force_limit_n)
             } else {
                 "none".into()
             },
-            self.lag_s * 1e3,
+            self.actuator.lag_s * 1e3,
             self.window_start_s
         )];
         for law in &self.laws {
@@ -349,9 +343,9 @@ impl ControlStudy {
         json!({
             "case": self.case,
             "window_start_s": self.window_start_s,
-            "control_dt_s": self.control_dt_s,
-            "force_limit_n": if self.force_limit_n.is_finite() { Some(self.force_limit_n) } else { None },
-            "lag_s": self.lag_s,
+            "control_dt_s": self.actuator.period_s,
+            "force_limit_n": if self.actuator.force_limit_n.is_finite() { Some(self.actuator.force_limit_n) } else { None },
+            "lag_s": self.actuator.lag_s,
             "actuator": if self.parallel_to_tire { "parallel_to_tire" } else { "corner_to_wheel" },
             "laws": self.laws.iter().map(|l| json!({
                 "name": l.name,

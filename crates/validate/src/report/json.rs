@@ -231,7 +231,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
                     "peak_force_unilateral_n": t.peak_force_unilateral_n,
                 })).collect::<Vec<_>>()),
                 "road_point": c.contact_point.as_ref().map(|p| json!({
-                    "class": p.label_class,
+                    "class": p.class.letter(),
                     "speed_km_h": p.speed_km_h,
                     "off_road_share": p.off_road_share,
                     "rms_difference": p.rms_difference,

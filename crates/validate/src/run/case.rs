@@ -133,16 +133,14 @@ fn run_closed_loop(
     let controller = law_spec
         .build(m)
         .map_err(|e| input(&format!("controller.{}", law_spec.name()), e.to_string()))?;
-    let mut channel =
-        ridecheck_machine::ActuatorChannel::new(controller, spec.force_limit_n, spec.lag_s, spec.control_dt_s)
-            .map_err(|(key, reason)| input(&format!("controller.{key}"), reason))?;
+    let mut channel = ridecheck_machine::ActuatorChannel::with_settings(controller, spec.actuator);
     match model {
         ControlModel::Linear => {
             let (trace, actuator) = ridecheck_model::try_closed_loop_response_every(
                 m,
                 &case.terrain,
                 &mut channel,
-                spec.control_dt_s,
+                spec.actuator.period_s,
                 case.initial,
                 case.duration_s,
                 config.dt_s,
@@ -177,7 +175,7 @@ fn run_closed_loop(
                 case.duration_s,
                 &config,
                 &mut channel,
-                spec.control_dt_s,
+                spec.actuator.period_s,
             )
             .map_err(|error| RunError::Twin {
                 scenario: scenario.name.clone(),
@@ -483,7 +481,7 @@ pub(crate) fn assemble(
         .then(|| crate::spectral::window_start_s(&case.machine, &case.terrain_spec, &derived));
     let contact_point = match (&case.road_point, &unilateral, &options.assumptions) {
         (Some(p), Some(u), Some(th)) => Some(ridecheck_assumptions::contact_point(
-            p.class.letter(),
+            p.class,
             &case.machine,
             &analytic,
             &u.trace,
@@ -515,7 +513,7 @@ pub(crate) fn assemble(
                 kind,
                 value,
                 threshold,
-                format!("class {} at {:.1} km/h: {what} {value:.4}", p.label_class, p.speed_km_h),
+                format!("class {} at {:.1} km/h: {what} {value:.4}", p.class, p.speed_km_h),
             ));
         }
     }

@@ -212,7 +212,7 @@ fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions)
     // A `[controller]`'s period must stay a whole number of the step the run takes (the file's was
     // checked on loading; `--dt` may change the step).
     if let Some(control) = &scenario.control
-        && let Err(reason) = ridecheck_machine::control_every(control.control_dt_s, config.dt_s)
+        && let Err(reason) = ridecheck_machine::control_every(control.actuator.period_s, config.dt_s)
     {
         return Err(RunError::Input {
             scenario: scenario.name.clone(),
@@ -227,7 +227,7 @@ fn check_twin_and_length(scenario: &Scenario, case: &Case, options: &RunOptions)
             } else {
                 "controller.control_dt_s".to_string()
             },
-            reason,
+            reason: reason.to_string(),
         });
     }
     if case.twin {

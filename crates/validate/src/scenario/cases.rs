@@ -14,18 +14,19 @@ use super::{Case, RoadPoint, RoadSweep, Sweep};
 /// the road is at fault (a sampled road too short), on `duration_s` when the run is, else on
 /// `terrain` naming the machine key.
 fn resolve(t: &TomlTable, machine: &Machine, spec: &TerrainSpec, duration_s: f64) -> Result<Terrain, LoadError> {
-    spec.resolve_run(machine, duration_s).map_err(|(key, reason)| {
-        if key == "duration_s" {
-            t.error(key, reason)
-        } else if ridecheck_machine::is_machine_key(key) {
-            t.error(
-                "terrain",
-                format!("cannot place the road for machine {}: `{key}` {reason}", machine.name),
-            )
-        } else {
-            t.error(&format!("terrain.{key}"), reason)
-        }
-    })
+    spec.resolve_run(machine, duration_s)
+        .map_err(|ridecheck_machine::KeyError { key, reason }| {
+            if key == "duration_s" {
+                t.error(key, reason)
+            } else if ridecheck_machine::is_machine_key(key) {
+                t.error(
+                    "terrain",
+                    format!("cannot place the road for machine {}: `{key}` {reason}", machine.name),
+                )
+            } else {
+                t.error(&format!("terrain.{key}"), reason)
+            }
+        })
 }
 
 /// The cases of a scenario with its own `[terrain]`: one run, or one per sweep value.
@@ -163,15 +164,7 @@ pub(super) fn read_road_sweep(
     }
     let mut classes = Vec::new();
     for l in &letters {
-        match RoadClass::from_letter(l) {
-            Some(c) => classes.push(c),
-            None => {
-                return Err(s.error(
-                    "classes",
-                    format!("`{l}` is not an ISO 8608 class: A, B, C, D, E, F, G or H"),
-                ));
-            }
-        }
+        classes.push(l.parse::<RoadClass>().map_err(|e| s.error("classes", e.to_string()))?);
     }
     if let Some((i, l)) = letters.iter().enumerate().find(|(i, l)| letters[..*i].contains(l)) {
         return Err(s.error(
@@ -235,7 +228,7 @@ pub(super) fn road_sweep_cases(
         for &speed_km_h in &grid.speeds_km_h {
             let mut m = machine.clone();
             m.set_key("speed_km_h", speed_km_h)
-                .map_err(|reason| t.error("road_sweep.speeds_km_h", reason))?;
+                .map_err(|reason| t.error("road_sweep.speeds_km_h", reason.to_string()))?;
             let spec = TerrainSpec::Random(ridecheck_machine::RandomRoad {
                 class: Some(class),
                 gd_n0_m3: class.gd_n0_m3(),

@@ -121,7 +121,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     };
     if let (Some(c), Some(shortest)) = (&control, cases.iter().map(|c| c.duration_s).min_by(f64::total_cmp)) {
         c.check_run_length(shortest)
-            .map_err(|(key, reason)| t.error(&format!("controller.{key}"), reason))?;
+            .map_err(|ridecheck_machine::KeyError { key, reason }| t.error(&format!("controller.{key}"), reason))?;
     }
     outputs::check_runs_give_outputs(&t, &outputs, sweep.as_ref(), &cases)?;
     check_output_step_of_cases(&t, &timing, &cases)?;
@@ -283,7 +283,9 @@ fn read_overrides(t: &mut TomlTable, base: &Machine) -> Result<(Machine, Vec<(St
     if let Some(mut o) = t.opt_table("machine_overrides")? {
         for key in o.keys() {
             let value = o.f64(&key)?;
-            machine.set_key(&key, value).map_err(|reason| o.error(&key, reason))?;
+            machine
+                .set_key(&key, value)
+                .map_err(|reason| o.error(&key, reason.to_string()))?;
             overrides.push((key, value));
         }
         o.finish()?;

@@ -33,6 +33,7 @@
 
 use std::f64::consts::PI;
 
+use crate::key_error::KeyError;
 use crate::toml_table::{LoadError, TomlTable, show};
 
 mod coherence;
@@ -132,14 +133,44 @@ impl RoadClass {
         ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize]
     }
 
-    /// The class of a letter `A` to `H` (upper case), None otherwise.
-    pub fn from_letter(letter: &str) -> Option<RoadClass> {
-        RoadClass::ALL.into_iter().find(|c| c.letter() == letter)
-    }
-
     /// Gd(n0) representing the class (the geometric mean of its band, ISO 8608:2016 Table C.2), m^3.
     pub fn gd_n0_m3(self) -> f64 {
         CLASS_GD_N0_M3[self as usize]
+    }
+}
+
+/// The power law of ISO 8608, Gd(n) = Gd(n0) (n / n0)^-w with n0 = [`N0_CYCLES_M`], m^3 (one-sided,
+/// per cycles/m), zero outside `band_cycles_m` (bounds included) when one is given: the one formula
+/// of Gd, for a generated road ([`RandomRoad::gd_m3`]) and for the analytic model's road spectra.
+pub fn power_law_gd_m3(gd_n0_m3: f64, waviness: f64, band_cycles_m: Option<(f64, f64)>, n_cycles_m: f64) -> f64 {
+    match band_cycles_m {
+        Some((lo, hi)) if !(lo..=hi).contains(&n_cycles_m) => 0.0,
+        _ => gd_n0_m3 * (n_cycles_m / N0_CYCLES_M).powf(-waviness),
+    }
+}
+
+/// A letter that is not one of ISO 8608's classes (`A` to `H`, upper case): the one parse of a
+/// class, for a road's `class` and a road sweep's `classes`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("`{0}` is not an ISO 8608 road class (one of A, B, C, D, E, F, G, H)")]
+pub struct NotARoadClass(pub String);
+
+impl std::str::FromStr for RoadClass {
+    type Err = NotARoadClass;
+
+    /// The class of a letter `A` to `H` (upper case).
+    fn from_str(letter: &str) -> Result<RoadClass, NotARoadClass> {
+        RoadClass::ALL
+            .into_iter()
+            .find(|c| c.letter() == letter)
+            .ok_or_else(|| NotARoadClass(letter.to_string()))
+    }
+}
+
+impl std::fmt::Display for RoadClass {
+    /// The letter.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.letter())
     }
 }
 
@@ -230,12 +261,12 @@ impl RandomRoad {
     /// Checks the values: the key at fault (`gd_n0_m3`, `waviness`, `n_min_cycles_m`,
     /// `n_max_cycles_m`, `length_m`, `dx_m` or `fade_in_m`) and the reason otherwise.
     /// [`RandomRoad::generate`] expects a road that passes.
-    pub fn check(&self) -> Result<(), (&'static str, String)> {
-        let positive = |key: &'static str, x: f64| -> Result<(), (&'static str, String)> {
+    pub fn check(&self) -> Result<(), KeyError> {
+        let positive = |key: &'static str, x: f64| -> Result<(), KeyError> {
             if x.is_finite() && x > 0.0 {
                 Ok(())
             } else {
-                Err((key, format!("must be finite and > 0, found {}", show(x))))
+                Err(KeyError::new(key, format!("must be finite and > 0, found {}", show(x))))
             }
         };
         positive("gd_n0_m3", self.gd_n0_m3)?;
@@ -244,7 +275,7 @@ impl RandomRoad {
         positive("n_min_cycles_m", n_min)?;
         positive("n_max_cycles_m", n_max)?;
         if n_min >= n_max {
-            return Err((
+            return Err(KeyError::new(
                 "n_min_cycles_m",
                 format!(
                     "the band is empty or reversed: n_min_cycles_m = {} must be below n_max_cycles_m = {}",
@@ -259,7 +290,7 @@ impl RandomRoad {
         positive("dx_m", self.dx_m)?;
         let dx_max = 1.0 / (MIN_SAMPLES_PER_WAVELENGTH * n_max);
         if self.dx_m > dx_max {
-            return Err((
+            return Err(KeyError::new(
                 "dx_m",
                 format!(
                     "dx_m = {} m gives {:.3} samples per shortest wavelength (1 / n_max_cycles_m = {:.4} m); at least \
@@ -273,7 +304,7 @@ impl RandomRoad {
             ));
         }
         if !(self.fade_in_m.is_finite() && self.fade_in_m >= 0.0) {
-            return Err((
+            return Err(KeyError::new(
                 "fade_in_m",
                 format!("must be finite and >= 0, found {}", show(self.fade_in_m)),
             ));
@@ -307,19 +338,12 @@ impl RandomRoad {
                     "missing: give a road class (`class`, A to H) or its Gd(n0) (`gd_n0_m3`, m^3)",
                 ));
             }
-            (Some(letter), None) => match RoadClass::from_letter(&letter) {
-                Some(class) => (Some(class), class.gd_n0_m3()),
-                None => {
-                    let letters: Vec<&str> = RoadClass::ALL.iter().map(|c| c.letter()).collect();
-                    return Err(t.error(
-                        "class",
-                        format!(
-                            "`{letter}` is not an ISO 8608 road class (one of {})",
-                            letters.join(", ")
-                        ),
-                    ));
-                }
-            },
+            (Some(letter), None) => {
+                let class: RoadClass = letter
+                    .parse()
+                    .map_err(|e: NotARoadClass| t.error("class", e.to_string()))?;
+                (Some(class), class.gd_n0_m3())
+            }
             (None, Some(gd)) => (None, gd),
         };
         let waviness = t.opt_f64("waviness")?.unwrap_or(DEFAULT_WAVINESS);
@@ -353,7 +377,7 @@ impl RandomRoad {
             tracks,
             fade_in_m,
         };
-        road.check().map_err(|(key, reason)| {
+        road.check().map_err(|KeyError { key, reason }| {
             // A rule between two keys blames the one the file wrote.
             let key = match key {
                 "n_min_cycles_m" if n_min.is_none() && n_max.is_some() => "n_max_cycles_m",
@@ -365,9 +389,10 @@ impl RandomRoad {
         Ok(road)
     }
 
-    /// Displacement PSD Gd(n), m^3 (one-sided, per cycles/m), inside and outside the band.
+    /// Displacement PSD Gd(n) of the generated road, m^3 (one-sided, per cycles/m): the power law
+    /// inside its band, zero outside ([`power_law_gd_m3`]).
     pub fn gd_m3(&self, n_cycles_m: f64) -> f64 {
-        self.gd_n0_m3 * (n_cycles_m / N0_CYCLES_M).powf(-self.waviness)
+        power_law_gd_m3(self.gd_n0_m3, self.waviness, Some(self.band_cycles_m), n_cycles_m)
     }
 
     /// The integral of Gd(n) from `lo_cycles_m` to `hi_cycles_m` (0 < lo <= hi), m^2: the variance of

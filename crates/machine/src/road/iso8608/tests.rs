@@ -132,9 +132,9 @@ fn classes_are_the_geometric_means_of_iso_8608() {
     for pair in RoadClass::ALL.windows(2) {
         assert_eq!(pair[1].gd_n0_m3(), 4.0 * pair[0].gd_n0_m3(), "{:?}", pair);
     }
-    assert_eq!(RoadClass::from_letter("D"), Some(RoadClass::D));
-    assert_eq!(RoadClass::from_letter("d"), None);
-    assert_eq!(RoadClass::from_letter("I"), None);
+    assert_eq!("D".parse(), Ok(RoadClass::D));
+    assert_eq!("d".parse::<RoadClass>(), Err(NotARoadClass("d".to_string())));
+    assert!("I".parse::<RoadClass>().is_err());
 }
 
 #[test]
