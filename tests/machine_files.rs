@@ -12,18 +12,15 @@ const READ_BACK_REL_TOL: f64 = 1e-15;
 #[test]
 fn mmt45_file_is_the_papers_machine() {
     let m = Machine::load(&root().join("validation/machines/mmt45.toml")).unwrap();
-    let paper = Machine::paper_mmt45();
-    assert_eq!(m.name, paper.name);
-    assert_eq!(m.mass_kg, paper.mass_kg);
-    assert_eq!(m.j1_pitch_kg_m2, paper.j1_pitch_kg_m2);
-    assert_eq!(m.j2_roll_kg_m2, paper.j2_roll_kg_m2);
-    assert_eq!(m.k_n_m, paper.k_n_m);
-    assert_eq!(m.c_n_s_m, paper.c_n_s_m);
-    assert_eq!(m.l1_m, paper.l1_m);
-    assert_eq!(m.l2_m, paper.l2_m);
-    assert_eq!(m.half_track_m, paper.half_track_m);
-    assert!((m.speed_m_s - paper.speed_m_s).abs() < 1e-12);
-    assert_eq!(m.g_m_s2, paper.g_m_s2);
+    // Every field, the seat, the (absent) suspension and the assumptions' reasons included; only
+    // the source differs (the compiled-in text has no file).
+    assert_eq!(
+        Machine {
+            source: None,
+            ..m.clone()
+        },
+        Machine::paper_mmt45()
+    );
     assert!(
         m.is_assumed("half_track_m"),
         "the half track must be marked as an assumption"

@@ -35,6 +35,9 @@ pub struct MachineKey {
     /// For a key whose file unit is not SI (the speed, in km/h): the name and value that reports
     /// give ([`MachineKey::si`]).
     pub si: Option<SiForm>,
+    /// Whether the matrices M, C, K of eq. (2)-(5) are built from it (the speed and gravity are
+    /// not: they move the road's timing and the static loads).
+    pub in_matrices: bool,
 }
 
 /// The SI form of a machine key whose file unit is not SI.
@@ -86,6 +89,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.mass_kg,
         set: |m, v| m.mass_kg = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "j1_pitch_kg_m2",
@@ -95,6 +99,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.j1_pitch_kg_m2,
         set: |m, v| m.j1_pitch_kg_m2 = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "j2_roll_kg_m2",
@@ -104,6 +109,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.j2_roll_kg_m2,
         set: |m, v| m.j2_roll_kg_m2 = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "k_n_m",
@@ -113,6 +119,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.k_n_m,
         set: |m, v| m.k_n_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "c_n_s_m",
@@ -122,6 +129,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.c_n_s_m,
         set: |m, v| m.c_n_s_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "l1_m",
@@ -131,6 +139,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.l1_m,
         set: |m, v| m.l1_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "l2_m",
@@ -140,6 +149,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.l2_m,
         set: |m, v| m.l2_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "half_track_m",
@@ -149,6 +159,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.half_track_m,
         set: |m, v| m.half_track_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "speed_km_h",
@@ -161,6 +172,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
             name: "speed_m_s",
             get: |m| m.speed_m_s,
         }),
+        in_matrices: false,
     },
     MachineKey {
         name: "g_m_s2",
@@ -170,10 +182,29 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.g_m_s2,
         set: |m, v| m.g_m_s2 = v,
         si: None,
+        in_matrices: false,
     },
 ];
+
+/// The tire stiffness's key, `k_n_m`, from the table (for reports that name it).
+pub const K_N_M: &str = NUMERIC_KEYS[3].name;
+
+/// The tire damping's key, `c_n_s_m`, from the table (for reports that name it).
+pub const C_N_S_M: &str = NUMERIC_KEYS[4].name;
 
 /// Whether `key` is a key of a machine file (`name` or a numeric key).
 pub fn is_machine_key(key: &str) -> bool {
     key == "name" || MachineKey::find(key).is_some()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_named_keys_are_the_tables_and_the_matrices_skip_speed_and_gravity() {
+        assert_eq!((K_N_M, C_N_S_M), ("k_n_m", "c_n_s_m"));
+        let not_in_matrices: Vec<&str> = NUMERIC_KEYS.iter().filter(|k| !k.in_matrices).map(|k| k.name).collect();
+        assert_eq!(not_in_matrices, ["speed_km_h", "g_m_s2"]);
+    }
 }

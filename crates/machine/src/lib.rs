@@ -62,10 +62,10 @@ pub use control::{
 };
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use key_error::KeyError;
-pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
-pub use machine::{Coord, Machine, SetKeyError, Wheel};
+pub use keys::{C_N_S_M, K_N_M, KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
+pub use machine::{Coord, Machine, PAPER_MMT45_TOML, SetKeyError, Wheel};
 pub use quantity::{Focus, Quantity, QuantityGroup, SweepParameter};
-pub use road::{NotARoadClass, RandomRoad, RoadClass, RoadProfile, TrackRelation};
+pub use road::{NotARoadClass, ProfileError, RandomRoad, RoadClass, RoadProfile, TrackRelation};
 pub use scene::{BodyPose, HeightGrid, RIDE_HEIGHT_M, Scene};
 pub use seat::{SEAT_KEYS, Seat};
 pub use series::{Model, Series};

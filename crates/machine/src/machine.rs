@@ -151,6 +151,10 @@ pub struct Machine {
     pub source: Option<PathBuf>,
 }
 
+/// The paper's machine file, `validation/machines/mmt45.toml`, as text: what
+/// [`Machine::paper_mmt45`] is built from.
+pub const PAPER_MMT45_TOML: &str = include_str!("../../../validation/machines/mmt45.toml");
+
 /// Why [`Machine::set_key`] refused a value (the messages name no file: its caller's does).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum SetKeyError {
@@ -171,30 +175,14 @@ pub enum SetKeyError {
 }
 
 impl Machine {
-    /// The MMT 45 wheel loader of section 3 with the assumed half track of 1.0 m; the same values as
-    /// `validation/machines/mmt45.toml` (a test checks that they agree).
+    /// The MMT 45 wheel loader of section 3 with the assumed half track of 1.0 m: built from
+    /// `validation/machines/mmt45.toml` (compiled in, [`PAPER_MMT45_TOML`]), so that the code's
+    /// machine and the file are one; no source file (`source` is `None`).
     pub fn paper_mmt45() -> Machine {
-        Machine {
-            name: "MMT 45 wheel loader (paper, section 3)".to_string(),
-            mass_kg: 4000.0,
-            j1_pitch_kg_m2: 1000.0,
-            j2_roll_kg_m2: 1000.0,
-            k_n_m: 25e5,
-            c_n_s_m: 800.0,
-            l1_m: 2.0,
-            l2_m: 2.0,
-            half_track_m: 1.0,
-            speed_m_s: 20.0 / 3.6,
-            g_m_s2: 9.81,
-            seat: Seat::CENTRE_OF_MASS,
-            seat_from_file: false,
-            suspension: None,
-            assumed: vec![(
-                "half_track_m".to_string(),
-                "not given in the paper; 1.0 m assumed".to_string(),
-            )],
-            source: None,
-        }
+        let mut m = Machine::from_toml_str(Path::new("validation/machines/mmt45.toml"), PAPER_MMT45_TOML)
+            .expect("validation/machines/mmt45.toml is a valid machine file");
+        m.source = None;
+        m
     }
 
     /// Loads a machine file. Every key is required except `name`, the `[seat]` table (`x_m`, `y_m`,

@@ -22,6 +22,12 @@ pub struct ModelRun<'a> {
     pub reference: Option<usize>,
 }
 
+/// Why a spectrum or signal cannot be plotted or written ([`Spectrum::check`], [`Signal::check`]): the
+/// reason, which [`RecordingContent::check`] names with the plot.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ContentError(pub String);
+
 /// A swept quantity against a parameter (Fig. 3, Fig. 4), one series per model.
 #[derive(Debug, Clone)]
 pub struct Sweep {
@@ -90,48 +96,52 @@ impl Spectrum {
     /// series share, a series without points, a frequency that is not a positive number or not above
     /// the one before it (the x axis is log10 f), a value that is not a finite number, or, for
     /// [`Spectrum::log_values`], one that is not positive (the y axis is its log10).
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ContentError> {
         if self.name.is_empty() || self.name.contains(' ') || self.name.split('/').any(str::is_empty) {
-            return Err("the name is not an entity path (empty, a space or an empty segment)".to_string());
+            return Err(ContentError(
+                "the name is not an entity path (empty, a space or an empty segment)".to_string(),
+            ));
         }
         if self.series.is_empty() {
-            return Err("no series".to_string());
+            return Err(ContentError("no series".to_string()));
         }
         for (k, (series, points)) in self.series.iter().enumerate() {
             let label = series.label();
             if label.contains(['/', ' ']) || series.case.as_deref() == Some("") {
-                return Err(format!(
+                return Err(ContentError(format!(
                     "series label `{label}` cannot be an entity name (empty case, or has '/' or ' ')"
-                ));
+                )));
             }
             if self.series[..k].iter().any(|(s, _)| s == series) {
-                return Err(format!("two series are labelled `{label}`"));
+                return Err(ContentError(format!("two series are labelled `{label}`")));
             }
             if points.is_empty() {
-                return Err(format!("series `{label}` has no points"));
+                return Err(ContentError(format!("series `{label}` has no points")));
             }
             let mut previous: Option<f64> = None;
             for (j, &(f, v)) in points.iter().enumerate() {
                 let at = format!("series `{label}`, point {j} ({f} Hz, {v})");
                 if !(f.is_finite() && f > 0.0) {
-                    return Err(format!(
+                    return Err(ContentError(format!(
                         "{at}: the frequency is not a positive number (the axis is log10 f)"
-                    ));
+                    )));
                 }
                 if let Some(p) = previous
                     && f <= p
                 {
-                    return Err(format!("{at}: the frequency is not above the one before, {p} Hz"));
+                    return Err(ContentError(format!(
+                        "{at}: the frequency is not above the one before, {p} Hz"
+                    )));
                 }
                 previous = Some(f);
                 if !v.is_finite() {
-                    return Err(format!("{at}: the value is not a finite number"));
+                    return Err(ContentError(format!("{at}: the value is not a finite number")));
                 }
                 if self.log_values && v <= 0.0 {
-                    return Err(format!(
+                    return Err(ContentError(format!(
                         "{at}: the value is not positive, and the plot shows log10 of {}",
                         self.quantity
-                    ));
+                    )));
                 }
             }
         }
@@ -167,47 +177,51 @@ impl Signal {
     /// series share, a series without samples or whose times and values differ in number, a time
     /// that is not a finite number or not above the one before it, or a value that is not a finite
     /// number.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), ContentError> {
         if self.name.is_empty() || self.name.contains(' ') || self.name.split('/').any(str::is_empty) {
-            return Err("the name is not an entity path (empty, a space or an empty segment)".to_string());
+            return Err(ContentError(
+                "the name is not an entity path (empty, a space or an empty segment)".to_string(),
+            ));
         }
         if self.series.is_empty() {
-            return Err("no series".to_string());
+            return Err(ContentError("no series".to_string()));
         }
         for (k, (series, times_s, values)) in self.series.iter().enumerate() {
             let label = series.label();
             if label.contains(['/', ' ']) || series.case.as_deref() == Some("") {
-                return Err(format!(
+                return Err(ContentError(format!(
                     "series label `{label}` cannot be an entity name (empty case, or has '/' or ' ')"
-                ));
+                )));
             }
             if self.series[..k].iter().any(|(s, _, _)| s == series) {
-                return Err(format!("two series are labelled `{label}`"));
+                return Err(ContentError(format!("two series are labelled `{label}`")));
             }
             if times_s.is_empty() {
-                return Err(format!("series `{label}` has no samples"));
+                return Err(ContentError(format!("series `{label}` has no samples")));
             }
             if times_s.len() != values.len() {
-                return Err(format!(
+                return Err(ContentError(format!(
                     "series `{label}` has {} times for {} values",
                     times_s.len(),
                     values.len()
-                ));
+                )));
             }
             let mut previous: Option<f64> = None;
             for (j, (&t, &v)) in times_s.iter().zip(values).enumerate() {
                 let at = format!("series `{label}`, sample {j} ({t} s, {v})");
                 if !t.is_finite() {
-                    return Err(format!("{at}: the time is not a finite number"));
+                    return Err(ContentError(format!("{at}: the time is not a finite number")));
                 }
                 if let Some(p) = previous
                     && t <= p
                 {
-                    return Err(format!("{at}: the time is not above the one before, {p} s"));
+                    return Err(ContentError(format!(
+                        "{at}: the time is not above the one before, {p} s"
+                    )));
                 }
                 previous = Some(t);
                 if !v.is_finite() {
-                    return Err(format!("{at}: the value is not a finite number"));
+                    return Err(ContentError(format!("{at}: the value is not a finite number")));
                 }
             }
         }

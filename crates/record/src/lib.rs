@@ -58,8 +58,8 @@ pub mod terrain;
 pub mod timeseries;
 
 pub use content::{
-    ActuatorRun, Bars, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Signal, Spectrum,
-    Sweep,
+    ActuatorRun, Bars, ContentError, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent,
+    Signal, Spectrum, Sweep,
 };
 pub use error::RecordError;
 pub use file::{RecordStats, check_output_dir, write_recording};

@@ -158,13 +158,47 @@ fn row_times(chunk: &Chunk) -> Vec<f64> {
     }
 }
 
-/// Decodes the file at `path`. Errors (I/O, a truncated file, a chunk that does not decode) are
-/// returned as text.
-pub fn read_recording(path: &Path) -> Result<Decoded, String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+/// Why a recording could not be read back: the file, and what failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// The file cannot be opened.
+    #[error("{}: {reason}", path.display())]
+    Open {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The system's reason.
+        reason: std::io::Error,
+    },
+    /// A message does not decode (a truncated or corrupt file).
+    #[error("{}: decoding failed: {reason}", path.display())]
+    Decode {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The decoder's reason.
+        reason: String,
+    },
+    /// A chunk of a message does not decode.
+    #[error("{}: bad chunk: {reason}", path.display())]
+    Chunk {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The decoder's reason.
+        reason: String,
+    },
+}
+
+/// Decodes the file at `path`. Errors: I/O, a truncated file, a chunk that does not decode.
+pub fn read_recording(path: &Path) -> Result<Decoded, ReadError> {
+    let file = std::fs::File::open(path).map_err(|reason| ReadError::Open {
+        path: path.to_path_buf(),
+        reason,
+    })?;
     let mut out = Decoded::default();
     for msg in DecoderApp::decode_lazy(BufReader::new(file)) {
-        let msg = msg.map_err(|e| format!("{}: decoding failed: {e}", path.display()))?;
+        let msg = msg.map_err(|e| ReadError::Decode {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
         out.messages += 1;
         match msg {
             LogMsg::SetStoreInfo(info) => {
@@ -174,7 +208,10 @@ pub fn read_recording(path: &Path) -> Result<Decoded, String> {
             }
             LogMsg::BlueprintActivationCommand(_) => out.blueprint_activated = true,
             LogMsg::ArrowMsg(store_id, arrow) => {
-                let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| format!("{}: bad chunk: {e}", path.display()))?;
+                let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| ReadError::Chunk {
+                    path: path.to_path_buf(),
+                    reason: e.to_string(),
+                })?;
                 if store_id.kind() == StoreKind::Blueprint {
                     add_blueprint_chunk(&mut out, &chunk);
                     continue;

@@ -451,7 +451,7 @@ fn a_truncated_file_is_rejected_by_the_decoder_or_lacks_data() {
     let bytes = std::fs::read(&path).unwrap();
     std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
     match read_recording(&path) {
-        Err(e) => assert!(e.contains("cut.rrd"), "{e}"),
+        Err(e) => assert!(e.to_string().contains("cut.rrd"), "{e}"),
         Ok(half) => assert!(
             half.messages < whole.messages,
             "{} vs {}",

@@ -34,8 +34,9 @@ pub enum WeightingMethod {
     Iir,
 }
 
-/// A translational axis of the seat surface (ISO 2631-1:1997 Figure 1, basicentric axes).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// A translational axis of the seat surface (ISO 2631-1:1997 Figure 1, basicentric axes), in the
+/// machine body's axes (x fore-aft, y lateral, z vertical).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum SeatAxis {
     /// x, fore-and-aft.
     X,
@@ -48,6 +49,11 @@ pub enum SeatAxis {
 impl SeatAxis {
     /// The three axes in the order of [`seat_comfort`]'s arguments.
     pub const ALL: [SeatAxis; 3] = [SeatAxis::X, SeatAxis::Y, SeatAxis::Z];
+
+    /// 0, 1, 2 for x, y, z: the row of the axis in a seat's acceleration (`[f64; 3]`).
+    pub fn index(self) -> usize {
+        self as usize
+    }
 
     /// "x", "y" or "z".
     pub fn name(self) -> &'static str {

@@ -362,7 +362,7 @@ fn open_json(j: &Path, out_dir: &Path, removed: &mut Vec<PathBuf>) -> Result<Jso
     if let Ok(meta) = std::fs::metadata(j)
         && !meta.is_file()
     {
-        return open_stream(j, &meta).map_err(refuse);
+        return open_stream(j, &meta).map_err(|StreamRefusal(reason)| refuse(reason));
     }
     // A regular file, a new one or a link: the file the atomic writer will replace.
     let target = final_target(j).map_err(OutputError::Json)?;
@@ -382,32 +382,39 @@ fn open_json(j: &Path, out_dir: &Path, removed: &mut Vec<PathBuf>) -> Result<Jso
     Ok(JsonSink::File(j.to_path_buf()))
 }
 
+/// Why a special file cannot take the JSON (the reason, which [`open_json`] names with the path).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+struct StreamRefusal(String);
+
 /// Opens the character device or FIFO `j` for writing without waiting: `open(2)` of a FIFO for
 /// writing blocks until some process reads it, so it is opened non-blocking (a FIFO that nobody
 /// reads is refused at once, ENXIO) and set blocking once open, so the document is written whole
 /// into whoever reads. Other special files (block devices, sockets) are refused.
 #[cfg(unix)]
-fn open_stream(j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, String> {
+fn open_stream(j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, StreamRefusal> {
     use std::os::fd::AsRawFd;
     use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
     let t = meta.file_type();
     if !(t.is_char_device() || t.is_fifo()) {
-        return Err(format!(
+        return Err(StreamRefusal(format!(
             "is {}: only a regular file, a character device or a FIFO takes the JSON",
             special_kind(meta)
-        ));
+        )));
     }
     let file = std::fs::OpenOptions::new()
         .write(true)
         .custom_flags(libc::O_NONBLOCK)
         .open(j)
-        .map_err(|e| match e.raw_os_error() {
-            Some(libc::ENXIO) if t.is_fifo() => {
-                "is a FIFO that no process reads (writing would wait for a reader): start the reader first, \
+        .map_err(|e| {
+            StreamRefusal(match e.raw_os_error() {
+                Some(libc::ENXIO) if t.is_fifo() => {
+                    "is a FIFO that no process reads (writing would wait for a reader): start the reader first, \
                  or give a file"
-                    .to_string()
-            }
-            _ => format!("cannot open {} for writing: {e}", special_kind(meta)),
+                        .to_string()
+                }
+                _ => format!("cannot open {} for writing: {e}", special_kind(meta)),
+            })
         })?;
     let fd = file.as_raw_fd();
     // SAFETY: fcntl on a file descriptor this function owns (held by `file`), with integer
@@ -417,11 +424,11 @@ fn open_stream(j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, String> {
         flags >= 0 && libc::fcntl(fd, libc::F_SETFL, flags & !libc::O_NONBLOCK) >= 0
     };
     if !cleared {
-        return Err(format!(
+        return Err(StreamRefusal(format!(
             "cannot make {} blocking: {}",
             special_kind(meta),
             std::io::Error::last_os_error()
-        ));
+        )));
     }
     Ok(JsonSink::Stream {
         path: j.to_path_buf(),
@@ -431,8 +438,11 @@ fn open_stream(j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, String> {
 
 /// Special files are refused where they cannot be opened without waiting (not on Unix).
 #[cfg(not(unix))]
-fn open_stream(_j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, String> {
-    Err(format!("is {}: only a regular file takes the JSON", special_kind(meta)))
+fn open_stream(_j: &Path, meta: &std::fs::Metadata) -> Result<JsonSink, StreamRefusal> {
+    Err(StreamRefusal(format!(
+        "is {}: only a regular file takes the JSON",
+        special_kind(meta)
+    )))
 }
 
 /// The exclusive lock of an output folder for one run (see the module documentation); released

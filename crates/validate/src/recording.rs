@@ -387,7 +387,7 @@ type SeriesOf<'a> = dyn Fn(Model, Option<&Vec<(f64, f64)>>) -> Option<(Series, V
 /// The weighted PSD of a seat axis, |W(f)|^2 S(f), beside the unweighted one: the analytic model's
 /// exact PSD and the twins' estimates, each times the squared magnitude of the axis's weighting.
 fn weighted_seat_psd(p: &crate::spectral::ChannelPsd, axis: ridecheck_model::SeatAxis, series: &SeriesOf) -> Spectrum {
-    let weighting = crate::spectral::seat_weighting(axis);
+    let weighting = axis.weighting();
     let weigh = |curve: &Vec<(f64, f64)>| -> Vec<(f64, f64)> {
         curve
             .iter()

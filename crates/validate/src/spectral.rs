@@ -250,15 +250,6 @@ fn statistical_bandwidth(
     ridecheck_signal::statistical_bandwidth_hz(grid.simpson(&weighted), grid.simpson(&squared))
 }
 
-/// The ISO 2631-1 weighting of a seat axis (seated, health and comfort): Wd fore-aft and lateral,
-/// Wk vertical.
-pub fn seat_weighting(axis: SeatAxis) -> ridecheck_signal::Weighting {
-    match axis {
-        SeatAxis::Z => ridecheck_signal::Weighting::Wk,
-        SeatAxis::X | SeatAxis::Y => ridecheck_signal::Weighting::Wd,
-    }
-}
-
 /// Everything the frequency domain of a case gives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpectralAnalysis {
@@ -437,7 +428,7 @@ pub fn analyse(
             time_rms: (rms(&xa), xt.as_deref().map(rms), xu.as_deref().map(rms)),
             weighted_psd_rms: match c {
                 Channel::Seat(axis) => {
-                    let w = seat_weighting(axis);
+                    let w = axis.weighting();
                     let weight_sq = |f: f64| w.magnitude(f).powi(2);
                     Some(
                         model
@@ -451,7 +442,7 @@ pub fn analyse(
             statistical_bandwidth_hz: statistical_bandwidth(&integration, integration_psd.of(c.output()), &|_| 1.0),
             weighted_statistical_bandwidth_hz: match c {
                 Channel::Seat(axis) => {
-                    let w = seat_weighting(axis);
+                    let w = axis.weighting();
                     statistical_bandwidth(&integration, integration_psd.of(c.output()), &|f| {
                         w.magnitude(f).powi(2)
                     })

@@ -184,7 +184,7 @@ pub fn parse_profile(path: &Path, text: &str) -> Result<RoadProfile, LoadError> 
     }
     let left = rows.iter().map(|r| r.2).collect();
     let right = rows.iter().map(|r| r.3).collect();
-    RoadProfile::new(0.0, dx, left, right).map_err(|reason| error(last_line, None, reason))
+    RoadProfile::new(0.0, dx, left, right).map_err(|reason| error(last_line, None, reason.to_string()))
 }
 
 #[cfg(test)]

@@ -44,30 +44,37 @@ impl std::fmt::Debug for RoadProfile {
     }
 }
 
+/// Why two tracks are not a road profile ([`RoadProfile::new`]).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum ProfileError {
+    /// The sample spacing, m, is not finite and > 0.
+    #[error("the sample spacing must be finite and > 0, found {}", crate::toml_table::show(*.0))]
+    Spacing(f64),
+    /// The tracks' sample counts (left, right) differ.
+    #[error("the tracks differ in length: {0} left and {1} right samples")]
+    Lengths(usize, usize),
+    /// Fewer than two samples.
+    #[error("a profile needs at least 2 samples, found {0}")]
+    TooShort(usize),
+    /// A height, m, that is not finite.
+    #[error("every height must be finite, found {}", crate::toml_table::show(*.0))]
+    Height(f64),
+}
+
 impl RoadProfile {
     /// A profile of two tracks of equal length (at least two samples each), spacing `dx_m` > 0.
-    pub fn new(x0_m: f64, dx_m: f64, left_m: Vec<f64>, right_m: Vec<f64>) -> Result<RoadProfile, String> {
+    pub fn new(x0_m: f64, dx_m: f64, left_m: Vec<f64>, right_m: Vec<f64>) -> Result<RoadProfile, ProfileError> {
         if !(dx_m.is_finite() && dx_m > 0.0) {
-            return Err(format!(
-                "the sample spacing must be finite and > 0, found {}",
-                crate::toml_table::show(dx_m)
-            ));
+            return Err(ProfileError::Spacing(dx_m));
         }
         if left_m.len() != right_m.len() {
-            return Err(format!(
-                "the tracks differ in length: {} left and {} right samples",
-                left_m.len(),
-                right_m.len()
-            ));
+            return Err(ProfileError::Lengths(left_m.len(), right_m.len()));
         }
         if left_m.len() < 2 {
-            return Err(format!("a profile needs at least 2 samples, found {}", left_m.len()));
+            return Err(ProfileError::TooShort(left_m.len()));
         }
         if let Some(h) = left_m.iter().chain(&right_m).find(|h| !h.is_finite()) {
-            return Err(format!(
-                "every height must be finite, found {}",
-                crate::toml_table::show(*h)
-            ));
+            return Err(ProfileError::Height(*h));
         }
         Ok(RoadProfile {
             x0_m,

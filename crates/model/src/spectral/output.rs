@@ -7,31 +7,9 @@ use crate::bounds::ModelError;
 /// Number of [`Output`]s: q (3), q'' (3), tire forces (4), seat accelerations (3).
 pub const OUTPUT_COUNT: usize = 13;
 
-/// An axis of the operator's seat ([`ridecheck_machine::Seat`]), in the body's axes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum SeatAxis {
-    /// x, fore-aft.
-    X,
-    /// y, lateral.
-    Y,
-    /// z, vertical.
-    Z,
-}
-
-impl SeatAxis {
-    /// The three axes, x, y, z.
-    pub const ALL: [SeatAxis; 3] = [SeatAxis::X, SeatAxis::Y, SeatAxis::Z];
-
-    /// Row of the axis in [`ridecheck_machine::Seat::kinematics`].
-    pub fn index(self) -> usize {
-        self as usize
-    }
-
-    /// `x`, `y`, `z`.
-    pub fn name(self) -> &'static str {
-        ["x", "y", "z"][self.index()]
-    }
-}
+/// An axis of the operator's seat ([`ridecheck_machine::Seat`]), in the body's axes: the one
+/// definition, ISO 2631-1's, with its weighting.
+pub use ridecheck_signal::SeatAxis;
 
 /// One output of the model whose transfer functions and PSDs are computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

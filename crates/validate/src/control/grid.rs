@@ -76,16 +76,26 @@ pub fn body_error_over_peak(machine: &Machine, a: &Trace, b: &Trace) -> f64 {
     if peak > 0.0 { err / peak } else { 0.0 }
 }
 
+/// Two closed loops whose samples are not on one grid: the times of a sample of each, s.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("closed-loop samples at {a_s} s and {b_s} s: not one grid")]
+pub struct GridError {
+    /// The first run's time, s.
+    pub a_s: f64,
+    /// The second run's, s.
+    pub b_s: f64,
+}
+
 /// Cuts two runs to their common samples (the same grid: the analytic model samples where the twin
 /// does), or says why they differ.
-pub fn common_grid(a: &mut ControlRun, b: &mut ControlRun, dt_s: f64) -> Result<(), String> {
+pub fn common_grid(a: &mut ControlRun, b: &mut ControlRun, dt_s: f64) -> Result<(), GridError> {
     let n = a.trace.len().min(b.trace.len());
     for i in [0, n.saturating_sub(1)] {
         if n > 0 && (a.trace.t_s[i] - b.trace.t_s[i]).abs() > 1e-3 * dt_s {
-            return Err(format!(
-                "closed-loop samples at {} s and {} s: not one grid",
-                a.trace.t_s[i], b.trace.t_s[i]
-            ));
+            return Err(GridError {
+                a_s: a.trace.t_s[i],
+                b_s: b.trace.t_s[i],
+            });
         }
     }
     for r in [a, b] {

@@ -37,8 +37,8 @@ mod grid;
 mod poles;
 mod study;
 
-pub use grid::{body_error_over_peak, common_grid, thin_as_twin};
-pub use poles::{PoleCheck, identified_poles};
+pub use grid::{GridError, body_error_over_peak, common_grid, thin_as_twin};
+pub use poles::{PoleCheck, PoleError, identified_poles};
 pub use study::{ControlMetrics, ControlStudy, LawResult};
 
 use ridecheck_machine::toml_table::TomlTable;

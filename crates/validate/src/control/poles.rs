@@ -4,6 +4,8 @@
 use ridecheck_machine::{Machine, Trace};
 use ridecheck_model::{LqrWeights, design_lqr};
 
+use crate::identify::IdentifyError;
+
 /// An LQR's closed-loop poles: the design's, and the nearest ones the matrix pencil finds in the
 /// free responses of the linear model and of the twin (each in the closed loop).
 #[derive(Debug, Clone, PartialEq)]
@@ -22,7 +24,7 @@ pub struct PoleCheck {
 
 /// The exponentials of a closed-loop free response: the matrix pencil on z, th1, th2 and (on a
 /// machine with wheels) the four hop patterns, two per degree of freedom and a spare pair.
-pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Complex<f64>>, String> {
+pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Complex<f64>>, IdentifyError> {
     let channels: Vec<Vec<f64>> = if trace.has_wheels() {
         crate::run::seven_dof_channels(trace)
     } else {
@@ -37,7 +39,17 @@ pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Comple
     let decimate = ((crate::run::IDENTIFY_DT_S / dt_s).round() as usize).max(1);
     crate::identify::pencil_eigenvalues(&channels, dt_s, decimate, n_dof + 1, true)
         .map(|l| l.into_iter().filter(|l| l.im >= 0.0).collect())
-        .map_err(|e| e.to_string())
+}
+
+/// Why an LQR's pole check could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoleError {
+    /// The design failed (the file's weights were checked when it loaded, so only in code).
+    #[error("{0}")]
+    Design(#[from] ridecheck_model::LqrError),
+    /// The matrix pencil found no poles in a run.
+    #[error("{0}")]
+    Identify(#[from] IdentifyError),
 }
 
 /// For each design pole the nearest identified one, and the largest relative distance.
@@ -71,8 +83,8 @@ impl PoleCheck {
         linear: &Trace,
         twin: &Trace,
         dt_s: f64,
-    ) -> Result<PoleCheck, String> {
-        let design = design_lqr(machine, weights).map_err(|e| e.to_string())?;
+    ) -> Result<PoleCheck, PoleError> {
+        let design = design_lqr(machine, weights)?;
         let poles: Vec<nalgebra::Complex<f64>> = design
             .closed_loop_modes
             .iter()

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use ridecheck_machine::Machine;
+use ridecheck_machine::{C_N_S_M, K_N_M, Machine};
 use ridecheck_model::{
     DampingReading, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, SECTION4_AMPLITUDE_M, SECTION4_OMEGA_RAD_S,
     Section4Response,
@@ -237,7 +237,7 @@ pub(super) fn readings_json(r: &ScenarioReport) -> Option<Value> {
                 "rounding": PAPER_DLC_ROUNDING,
                 "road_amplitude_m": SECTION4_AMPLITUDE_M,
                 "omega_rad_s": SECTION4_OMEGA_RAD_S,
-                "c_n_s_m": sc.machine.c_n_s_m,
+                C_N_S_M: sc.machine.c_n_s_m,
                 "readings": t.dlc.iter().map(|x| json!({
                     "road": x.road.name(),
                     "regime": x.regime.name(),
@@ -264,7 +264,7 @@ pub(super) fn readings_json(r: &ScenarioReport) -> Option<Value> {
             json!({
                 "paper_decrease": PAPER_DAMPING_DECREASE,
                 "readings": t.damping.iter().map(|x| json!({
-                    "k_n_m": x.k_n_m,
+                    K_N_M: x.k_n_m,
                     "road": x.road.name(),
                     "regime": x.regime.name(),
                     "model": x.variant.name(),

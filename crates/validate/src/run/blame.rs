@@ -11,18 +11,6 @@ use ridecheck_machine::{
 };
 use ridecheck_twin::TwinConfig;
 
-/// The machine keys the matrices of eq. 2-5 are built from: the body's candidates for the blame.
-pub const MATRIX_KEYS: [&str; 8] = [
-    "mass_kg",
-    "j1_pitch_kg_m2",
-    "j2_roll_kg_m2",
-    "k_n_m",
-    "c_n_s_m",
-    "l1_m",
-    "l2_m",
-    "half_track_m",
-];
-
 /// The input a refusal names.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Culprit {
@@ -61,7 +49,7 @@ fn distance(value: f64, reference: f64) -> f64 {
 fn candidates(machine: &Machine, dt_s: f64) -> Vec<Candidate> {
     let paper = Machine::paper_mmt45();
     let mut out = Vec::new();
-    for key in NUMERIC_KEYS.iter().filter(|k| MATRIX_KEYS.contains(&k.name)) {
+    for key in NUMERIC_KEYS.iter().filter(|k| k.in_matrices) {
         let (value, reference) = ((key.get)(machine), (key.get)(&paper));
         if value != reference {
             let mut m = machine.clone();
@@ -127,7 +115,7 @@ pub fn culprit(machine: &Machine, dt_s: f64, passes: &dyn Fn(&Machine, f64) -> b
     let fixing: Vec<&Candidate> = all.iter().filter(|c| passes(&c.restored.0, c.restored.1)).collect();
     furthest(&fixing)
         .or_else(|| furthest(&all.iter().collect::<Vec<_>>()))
-        .unwrap_or(Culprit::Machine(MATRIX_KEYS[0], machine.mass_kg))
+        .unwrap_or(Culprit::Machine(NUMERIC_KEYS[0].name, machine.mass_kg))
 }
 
 #[cfg(test)]

@@ -226,9 +226,9 @@ fn assemble_control(
         .collect();
     for r in &mut laws {
         let [a, b, c] = r;
-        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
-        crate::control::common_grid(a, c, output_dt_s).map_err(|e| input("output_dt_s", e))?;
-        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
+        crate::control::common_grid(a, c, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
     }
     let window = if crate::comfort::applies(&case.terrain) {
         comfort_window(scenario, case, derived)?
