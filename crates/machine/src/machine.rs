@@ -216,12 +216,25 @@ impl Machine {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default()
         });
+        // Every numeric field is set from the file below, through its key.
         let mut machine = Machine {
             name,
+            mass_kg: 0.0,
+            j1_pitch_kg_m2: 0.0,
+            j2_roll_kg_m2: 0.0,
+            k_n_m: 0.0,
+            c_n_s_m: 0.0,
+            l1_m: 0.0,
+            l2_m: 0.0,
+            half_track_m: 0.0,
+            speed_m_s: 0.0,
+            g_m_s2: 0.0,
+            seat: Seat::CENTRE_OF_MASS,
+            seat_from_file: false,
+            suspension: None,
+            assumed: Vec::new(),
             source: Some(t.file().to_path_buf()),
-            ..Machine::paper_mmt45()
         };
-        machine.assumed.clear();
         for key in &NUMERIC_KEYS {
             let value = match key.rule {
                 KeyRule::Positive => t.positive(key.name)?,
