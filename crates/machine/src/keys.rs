@@ -2,6 +2,7 @@
 //! how each reads and sets a [`Machine`]. Loading, checks, scenario overrides, sweeps, the markdown
 //! and the JSON of a machine all go through it, so a key is described once.
 
+use crate::key_error::KeyError;
 use crate::machine::Machine;
 use crate::toml_table;
 
@@ -34,6 +35,9 @@ pub struct MachineKey {
     /// For a key whose file unit is not SI (the speed, in km/h): the name and value that reports
     /// give ([`MachineKey::si`]).
     pub si: Option<SiForm>,
+    /// Whether the matrices M, C, K of eq. (2)-(5) are built from it (the speed and gravity are
+    /// not: they move the road's timing and the static loads).
+    pub in_matrices: bool,
 }
 
 /// The SI form of a machine key whose file unit is not SI.
@@ -60,14 +64,15 @@ impl MachineKey {
         }
     }
 
-    /// Whether `value` obeys the rule; the reason when it does not.
-    pub fn check(&self, value: f64) -> Result<(), String> {
+    /// Whether `value` obeys the rule; this key and the reason when it does not.
+    pub fn check(&self, value: f64) -> Result<(), KeyError> {
+        let refuse = |reason: String| Err(KeyError::new(self.name, reason));
         if !value.is_finite() {
-            return Err(format!("must be finite, found {value}"));
+            return refuse(format!("must be finite, found {value}"));
         }
         match self.rule {
-            KeyRule::Positive if value <= 0.0 => Err(format!("must be > 0, found {}", toml_table::show(value))),
-            KeyRule::NonNegative if value < 0.0 => Err(format!("must be >= 0, found {}", toml_table::show(value))),
+            KeyRule::Positive if value <= 0.0 => refuse(format!("must be > 0, found {}", toml_table::show(value))),
+            KeyRule::NonNegative if value < 0.0 => refuse(format!("must be >= 0, found {}", toml_table::show(value))),
             _ => Ok(()),
         }
     }
@@ -84,6 +89,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.mass_kg,
         set: |m, v| m.mass_kg = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "j1_pitch_kg_m2",
@@ -93,6 +99,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.j1_pitch_kg_m2,
         set: |m, v| m.j1_pitch_kg_m2 = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "j2_roll_kg_m2",
@@ -102,6 +109,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.j2_roll_kg_m2,
         set: |m, v| m.j2_roll_kg_m2 = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "k_n_m",
@@ -111,6 +119,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.k_n_m,
         set: |m, v| m.k_n_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "c_n_s_m",
@@ -120,6 +129,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.c_n_s_m,
         set: |m, v| m.c_n_s_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "l1_m",
@@ -129,6 +139,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.l1_m,
         set: |m, v| m.l1_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "l2_m",
@@ -138,6 +149,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.l2_m,
         set: |m, v| m.l2_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "half_track_m",
@@ -147,6 +159,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.half_track_m,
         set: |m, v| m.half_track_m = v,
         si: None,
+        in_matrices: true,
     },
     MachineKey {
         name: "speed_km_h",
@@ -159,6 +172,7 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
             name: "speed_m_s",
             get: |m| m.speed_m_s,
         }),
+        in_matrices: false,
     },
     MachineKey {
         name: "g_m_s2",
@@ -168,10 +182,29 @@ pub const NUMERIC_KEYS: [MachineKey; 10] = [
         get: |m| m.g_m_s2,
         set: |m, v| m.g_m_s2 = v,
         si: None,
+        in_matrices: false,
     },
 ];
+
+/// The tire stiffness's key, `k_n_m`, from the table (for reports that name it).
+pub const K_N_M: &str = NUMERIC_KEYS[3].name;
+
+/// The tire damping's key, `c_n_s_m`, from the table (for reports that name it).
+pub const C_N_S_M: &str = NUMERIC_KEYS[4].name;
 
 /// Whether `key` is a key of a machine file (`name` or a numeric key).
 pub fn is_machine_key(key: &str) -> bool {
     key == "name" || MachineKey::find(key).is_some()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_named_keys_are_the_tables_and_the_matrices_skip_speed_and_gravity() {
+        assert_eq!((K_N_M, C_N_S_M), ("k_n_m", "c_n_s_m"));
+        let not_in_matrices: Vec<&str> = NUMERIC_KEYS.iter().filter(|k| !k.in_matrices).map(|k| k.name).collect();
+        assert_eq!(not_in_matrices, ["speed_km_h", "g_m_s2"]);
+    }
 }

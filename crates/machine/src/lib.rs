@@ -42,6 +42,7 @@
 
 mod crest;
 mod frame;
+mod key_error;
 mod keys;
 mod machine;
 mod machine_file;
@@ -55,9 +56,11 @@ mod trace;
 
 pub use crest::{Crest, CrestTracker, Extremes, Side, TraceCrestTracker, TraceCrests, parabola_vertex};
 pub use frame::{Coord, RIDE_HEIGHT_M, Wheel};
-pub use keys::{KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
-pub use machine::Machine;
-pub use road::{RandomRoad, RoadClass, RoadProfile, TrackRelation};
+pub use key_error::KeyError;
+pub use keys::{C_N_S_M, K_N_M, KeyRule, MachineKey, NUMERIC_KEYS, SiForm, is_machine_key};
+pub use machine::{Machine, PAPER_MMT45_TOML};
+pub use machine_file::SetKeyError;
+pub use road::{NotARoadClass, ProfileError, RandomRoad, RoadClass, RoadProfile, TrackRelation};
 pub use scene::{BodyPose, HeightGrid, Scene};
 pub use seat::{SEAT_KEYS, Seat};
 pub use suspension::{

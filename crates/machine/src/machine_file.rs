@@ -7,6 +7,7 @@
 use std::path::Path;
 
 use crate::frame::{RIDE_HEIGHT_M, Wheel};
+use crate::key_error::KeyError;
 use crate::keys::{KeyRule, MachineKey, NUMERIC_KEYS, is_machine_key};
 use crate::machine::Machine;
 use crate::seat::{SEAT_KEYS, Seat};
@@ -14,6 +15,25 @@ use crate::suspension::{
     AxleSuspension, SUSPENSION_AXLES, SUSPENSION_KEY_PATHS, SUSPENSION_KEYS, Suspension, is_suspension_key,
 };
 use crate::toml_table::{self, LoadError, TomlTable};
+
+/// Why [`Machine::set_key`] refused a value (the messages name no file: its caller's does).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SetKeyError {
+    /// No numeric machine key of that name.
+    #[error("not a numeric machine key{suggestion} (known: {known})")]
+    Unknown {
+        /// ` (did you mean `k_n_m`?)`, or nothing.
+        suggestion: String,
+        /// Every numeric key, comma separated.
+        known: String,
+    },
+    /// The value breaks the key's rule.
+    #[error("{}", .0.reason)]
+    Rule(KeyError),
+    /// The value makes the suspension impossible (a sag beyond its travel).
+    #[error("makes `{}` impossible: {}", .0.key, .0.reason)]
+    Suspension(KeyError),
+}
 
 impl Machine {
     /// Loads a machine file. Every key is required except `name`, the `[seat]` table (`x_m`, `y_m`,
@@ -47,12 +67,25 @@ impl Machine {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default()
         });
+        // Every numeric field is set from the file below, through its key.
         let mut machine = Machine {
             name,
+            mass_kg: 0.0,
+            j1_pitch_kg_m2: 0.0,
+            j2_roll_kg_m2: 0.0,
+            k_n_m: 0.0,
+            c_n_s_m: 0.0,
+            l1_m: 0.0,
+            l2_m: 0.0,
+            half_track_m: 0.0,
+            speed_m_s: 0.0,
+            g_m_s2: 0.0,
+            seat: Seat::CENTRE_OF_MASS,
+            seat_from_file: false,
+            suspension: None,
+            assumed: Vec::new(),
             source: Some(t.file().to_path_buf()),
-            ..Machine::paper_mmt45()
         };
-        machine.assumed.clear();
         for key in &NUMERIC_KEYS {
             let value = match key.rule {
                 KeyRule::Positive => t.positive(key.name)?,
@@ -122,9 +155,9 @@ impl Machine {
     /// Checks the values a machine built in code must satisfy (the rules of [`NUMERIC_KEYS`], the
     /// seat's and the suspension's, the same as [`Machine::load`]); returns the offending key and the
     /// reason.
-    pub fn check(&self) -> Result<(), (&'static str, String)> {
+    pub fn check(&self) -> Result<(), KeyError> {
         for key in &NUMERIC_KEYS {
-            key.check((key.get)(self)).map_err(|reason| (key.name, reason))?;
+            key.check((key.get)(self))?;
         }
         self.seat.check(self)?;
         match &self.suspension {
@@ -135,21 +168,17 @@ impl Machine {
 
     /// Sets the numeric key `name` to `value` (in the file's unit: `speed_km_h` in km/h) and checks
     /// it by its rule; an unknown key or an impossible value gives the reason.
-    pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), String> {
-        let key = MachineKey::find(name).ok_or_else(|| {
-            format!(
-                "not a numeric machine key{} (known: {})",
-                toml_table::suggestion(toml_table::did_you_mean(name, NUMERIC_KEYS.iter().map(|k| k.name))),
-                NUMERIC_KEYS.map(|k| k.name).join(", ")
-            )
+    pub fn set_key(&mut self, name: &str, value: f64) -> Result<(), SetKeyError> {
+        let key = MachineKey::find(name).ok_or_else(|| SetKeyError::Unknown {
+            suggestion: toml_table::suggestion(toml_table::did_you_mean(name, NUMERIC_KEYS.iter().map(|k| k.name))),
+            known: NUMERIC_KEYS.map(|k| k.name).join(", "),
         })?;
-        key.check(value)?;
+        key.check(value).map_err(SetKeyError::Rule)?;
         let mut changed = self.clone();
         (key.set)(&mut changed, value);
         // A new mass, axle distance or gravity moves the static loads, so the suspension's sag.
         if let Some(s) = &changed.suspension {
-            s.check(&changed)
-                .map_err(|(k, reason)| format!("makes `{k}` impossible: {reason}"))?;
+            s.check(&changed).map_err(SetKeyError::Suspension)?;
         }
         *self = changed;
         Ok(())
@@ -160,16 +189,16 @@ impl Seat {
     /// Checks the seat against `machine`: finite, over the machine's footprint (x in [-l2, l1],
     /// |y| <= half track) and above the road (z > -[`RIDE_HEIGHT_M`], the height of the centre of
     /// mass over the road at rest). Returns the offending key (`seat.x_m`, ...) and the reason.
-    pub fn check(&self, machine: &Machine) -> Result<(), (&'static str, String)> {
+    pub fn check(&self, machine: &Machine) -> Result<(), KeyError> {
         let show = toml_table::show;
         for (key, value) in [("seat.x_m", self.x_m), ("seat.y_m", self.y_m), ("seat.z_m", self.z_m)] {
             if !value.is_finite() {
-                return Err((key, format!("must be finite, found {value}")));
+                return Err(KeyError::new(key, format!("must be finite, found {value}")));
             }
         }
         let (l1, l2, l) = (machine.l1_m, machine.l2_m, machine.half_track_m);
         if self.x_m < -l2 || self.x_m > l1 {
-            return Err((
+            return Err(KeyError::new(
                 "seat.x_m",
                 format!(
                     "must lie over the machine, between the rear axle -l2 = {} and the front axle l1 = {} m, found {}",
@@ -180,7 +209,7 @@ impl Seat {
             ));
         }
         if self.y_m.abs() > l {
-            return Err((
+            return Err(KeyError::new(
                 "seat.y_m",
                 format!(
                     "must lie over the machine, |y| <= half track {} m, found {}",
@@ -190,7 +219,7 @@ impl Seat {
             ));
         }
         if self.z_m <= -RIDE_HEIGHT_M {
-            return Err((
+            return Err(KeyError::new(
                 "seat.z_m",
                 format!(
                     "must be above the road, > -{} m (the centre of mass is {} m above the road at rest), found {}",
@@ -212,7 +241,7 @@ impl Seat {
             y_m: t.f64("y_m")?,
             z_m: t.f64("z_m")?,
         };
-        seat.check(machine).map_err(|(key, reason)| {
+        seat.check(machine).map_err(|KeyError { key, reason }| {
             let key = key.strip_prefix("seat.").unwrap_or(key);
             t.error(key, reason)
         })?;
@@ -230,7 +259,7 @@ impl Suspension {
     /// Checks the suspension on `machine` (the rules of [`AxleSuspension`]'s fields: m_u, k_s > 0,
     /// c_s >= 0, all finite; a travel at least the static sag of its wheels). Returns the offending
     /// key (`suspension.front.travel_m`, ...) and the reason.
-    pub fn check(&self, machine: &Machine) -> Result<(), (&'static str, String)> {
+    pub fn check(&self, machine: &Machine) -> Result<(), KeyError> {
         let front_load = machine
             .static_load_n(Wheel::FrontRight)
             .max(machine.static_load_n(Wheel::FrontLeft));
@@ -263,7 +292,7 @@ impl Suspension {
             front: axles[0],
             rear: axles[1],
         };
-        suspension.check(machine).map_err(|(key, reason)| {
+        suspension.check(machine).map_err(|KeyError { key, reason }| {
             let key = key.strip_prefix("suspension.").unwrap_or(key);
             t.error(key, reason)
         })?;

@@ -71,7 +71,7 @@ impl<'a> Driver<'a> {
         controller: &'a mut dyn Controller,
         control_dt_s: f64,
     ) -> Result<Driver<'a>, TwinError> {
-        let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why))?;
+        let every = control_every(control_dt_s, config.dt_s).map_err(|why| invalid("control_dt_s", why.to_string()))?;
         let rows = Wheel::ALL.map(|w| machine.corner_row(w));
         let road0 = terrain.wheel_heights_m(machine, 0.0);
         let (wheel_q, wheel_qd) = if machine.suspension.is_some() {

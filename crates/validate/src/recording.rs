@@ -234,7 +234,7 @@ fn control_runs(
     let control = ControlContent {
         passive,
         laws: study.laws.iter().skip(1).map(|l| l.name.to_string()).collect(),
-        force_limit_n: study.force_limit_n,
+        force_limit_n: study.actuator.force_limit_n,
         scene_cases,
         actuators,
     };
@@ -392,7 +392,7 @@ fn weighted_seat_psd(
     axis: ridecheck_model::spectral::SeatAxis,
     series: &SeriesOf,
 ) -> Spectrum {
-    let weighting = crate::spectral::seat_weighting(axis);
+    let weighting = axis.weighting();
     let weigh = |curve: &Vec<(f64, f64)>| -> Vec<(f64, f64)> {
         curve
             .iter()

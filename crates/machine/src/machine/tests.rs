@@ -117,7 +117,7 @@ fn a_misspelled_key_is_named_with_the_key_it_stands_for() {
     assert_eq!(err.key(), Some("l1_m"));
     assert!(!err.to_string().contains("did you mean"), "{err}");
     let mut m = Machine::paper_mmt45();
-    let reason = m.set_key("k_nm", 1.0).unwrap_err();
+    let reason = m.set_key("k_nm", 1.0).unwrap_err().to_string();
     assert!(reason.contains("(did you mean `k_n_m`?)"), "{reason}");
 }
 

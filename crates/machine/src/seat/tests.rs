@@ -104,7 +104,7 @@ fn machine_check_checks_the_seat() {
             y_m: seat[1],
             z_m: seat[2],
         };
-        assert_eq!(m.check().unwrap_err().0, key, "{seat:?}");
+        assert_eq!(m.check().unwrap_err().key, key, "{seat:?}");
     }
     // A shorter machine leaves a seat that fitted the longer one outside.
     m.seat = Seat {
@@ -114,7 +114,7 @@ fn machine_check_checks_the_seat() {
     };
     m.check().unwrap();
     m.l1_m = 1.5;
-    assert_eq!(m.check().unwrap_err().0, "seat.x_m");
+    assert_eq!(m.check().unwrap_err().key, "seat.x_m");
 }
 
 /// Step of the finite differences, s: small enough that the second-order terms of the motion

@@ -8,6 +8,7 @@
 //! (`travel_m` optional). The 7-DOF equations are derived in `docs/seven-dof.md`.
 
 use crate::frame::Wheel;
+use crate::key_error::KeyError;
 
 /// The keys of each axle's table (`[suspension.front]`, `[suspension.rear]`), in file order;
 /// `travel_m` is optional.
@@ -82,7 +83,7 @@ impl AxleSuspension {
     /// Checks the axle's values: m_u and k_s finite and > 0, c_s finite and >= 0, and a travel, if
     /// any, finite and at least the static sag under `load_n` (the larger static load of the
     /// axle's wheels). `keys` are the full names of [`SUSPENSION_KEYS`] for this axle.
-    pub(crate) fn check(&self, load_n: f64, keys: &[&'static str]) -> Result<(), (&'static str, String)> {
+    pub(crate) fn check(&self, load_n: f64, keys: &[&'static str]) -> Result<(), KeyError> {
         let show = crate::toml_table::show;
         for (key, value, zero_allowed) in [
             (keys[0], self.m_u_kg, false),
@@ -90,22 +91,22 @@ impl AxleSuspension {
             (keys[2], self.c_s_n_s_m, true),
         ] {
             if !value.is_finite() {
-                return Err((key, format!("must be finite, found {value}")));
+                return Err(KeyError::new(key, format!("must be finite, found {value}")));
             }
             if zero_allowed && value < 0.0 {
-                return Err((key, format!("must be >= 0, found {}", show(value))));
+                return Err(KeyError::new(key, format!("must be >= 0, found {}", show(value))));
             }
             if !zero_allowed && value <= 0.0 {
-                return Err((key, format!("must be > 0, found {}", show(value))));
+                return Err(KeyError::new(key, format!("must be > 0, found {}", show(value))));
             }
         }
         if let Some(travel) = self.travel_m {
             if !travel.is_finite() {
-                return Err((keys[3], format!("must be finite, found {travel}")));
+                return Err(KeyError::new(keys[3], format!("must be finite, found {travel}")));
             }
             let sag = self.static_sag_m(load_n);
             if travel < sag {
-                return Err((
+                return Err(KeyError::new(
                     keys[3],
                     format!(
                         "the bump-stop clearance {} m is below the static sag of the suspension, load / k_s = {} N / {} N/m = {} m: \

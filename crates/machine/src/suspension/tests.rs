@@ -164,7 +164,7 @@ fn machine_check_checks_the_suspension() {
         let mut s = m.suspension.unwrap();
         edit(&mut s);
         m.suspension = Some(s);
-        m.check().unwrap_err().0
+        m.check().unwrap_err().key
     };
     assert_eq!(with(|s| s.front.m_u_kg = 0.0), "suspension.front.m_u_kg");
     assert_eq!(with(|s| s.rear.k_s_n_m = f64::NAN), "suspension.rear.k_s_n_m");
@@ -176,11 +176,11 @@ fn machine_check_checks_the_suspension() {
     );
     // A heavier body sags the springs further: the front's 0.1 m travel no longer covers it.
     let mut heavy = good.clone();
-    let reason = heavy.set_key("mass_kg", 9000.0).unwrap_err();
+    let reason = heavy.set_key("mass_kg", 9000.0).unwrap_err().to_string();
     assert!(reason.contains("suspension.front.travel_m"), "{reason}");
     assert_eq!(heavy, good, "a refused key leaves the machine as it was");
     heavy.set_key("mass_kg", 8000.0).unwrap();
     assert_eq!(heavy.mass_kg, 8000.0);
     heavy.mass_kg = 9000.0;
-    assert_eq!(heavy.check().unwrap_err().0, "suspension.front.travel_m");
+    assert_eq!(heavy.check().unwrap_err().key, "suspension.front.travel_m");
 }

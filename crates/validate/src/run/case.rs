@@ -136,16 +136,14 @@ fn run_closed_loop(
     let controller = law_spec
         .build(m)
         .map_err(|e| input(&format!("controller.{}", law_spec.name()), e.to_string()))?;
-    let mut channel =
-        ridecheck_control::ActuatorChannel::new(controller, spec.force_limit_n, spec.lag_s, spec.control_dt_s)
-            .map_err(|(key, reason)| input(&format!("controller.{key}"), reason))?;
+    let mut channel = ridecheck_control::ActuatorChannel::with_settings(controller, spec.actuator);
     match model {
         ControlModel::Linear => {
             let (trace, actuator) = ridecheck_model::try_closed_loop_response_every(
                 m,
                 &case.terrain,
                 &mut channel,
-                spec.control_dt_s,
+                spec.actuator.period_s,
                 case.initial,
                 case.duration_s,
                 config.dt_s,
@@ -180,7 +178,7 @@ fn run_closed_loop(
                 case.duration_s,
                 &config,
                 &mut channel,
-                spec.control_dt_s,
+                spec.actuator.period_s,
             )
             .map_err(|error| RunError::Twin {
                 scenario: scenario.name.clone(),
@@ -231,9 +229,9 @@ fn assemble_control(
         .collect();
     for r in &mut laws {
         let [a, b, c] = r;
-        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
-        crate::control::common_grid(a, c, output_dt_s).map_err(|e| input("output_dt_s", e))?;
-        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e))?;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
+        crate::control::common_grid(a, c, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
+        crate::control::common_grid(a, b, output_dt_s).map_err(|e| input("output_dt_s", e.to_string()))?;
     }
     let window = if crate::comfort::applies(&case.terrain) {
         comfort_window(scenario, case, derived)?
@@ -443,7 +441,7 @@ pub(crate) fn assemble(
         .then(|| crate::spectral::window_start_s(&case.machine, &case.terrain_spec, &derived));
     let contact_point = match (&case.road_point, &unilateral, &options.assumptions) {
         (Some(p), Some(u), Some(th)) => Some(ridecheck_assumptions::contact_point(
-            p.class.letter(),
+            p.class,
             &case.machine,
             &analytic,
             &u.trace,
@@ -475,7 +473,7 @@ pub(crate) fn assemble(
                 kind,
                 value,
                 threshold,
-                format!("class {} at {:.1} km/h: {what} {value:.4}", p.label_class, p.speed_km_h),
+                format!("class {} at {:.1} km/h: {what} {value:.4}", p.class, p.speed_km_h),
             ));
         }
     }

@@ -7,7 +7,7 @@
 
 use ridecheck_assumptions::CheckRun;
 
-use crate::control::ControlModel;
+pub use crate::control::ControlModel;
 use crate::run::RunOptions;
 use crate::scenario::{Case, Scenario};
 

@@ -186,7 +186,7 @@ impl ScenarioBuilder {
         // A random road written in Rust is held to the rules of its `[terrain]` keys.
         if let TerrainSpec::Random(road) = &self.road {
             road.check()
-                .map_err(|(key, reason)| t.error(&format!("terrain.{key}"), reason))?;
+                .map_err(|ridecheck_machine::KeyError { key, reason }| t.error(&format!("terrain.{key}"), reason))?;
         }
         for c in &self.checks {
             check_rule(&t, c)?;

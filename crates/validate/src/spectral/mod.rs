@@ -253,15 +253,6 @@ fn statistical_bandwidth(
     ridecheck_signal::statistical_bandwidth_hz(grid.simpson(&weighted), grid.simpson(&squared))
 }
 
-/// The ISO 2631-1 weighting of a seat axis (seated, health and comfort): Wd fore-aft and lateral,
-/// Wk vertical.
-pub fn seat_weighting(axis: SeatAxis) -> ridecheck_signal::Weighting {
-    match axis {
-        SeatAxis::Z => ridecheck_signal::Weighting::Wk,
-        SeatAxis::X | SeatAxis::Y => ridecheck_signal::Weighting::Wd,
-    }
-}
-
 /// Everything the frequency domain of a case gives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpectralAnalysis {
@@ -294,12 +285,7 @@ struct RandomRoadSpectrum {
 
 impl RoadSpectrum for RandomRoadSpectrum {
     fn gd_m3(&self, n: f64) -> f64 {
-        let (lo, hi) = self.road.band_cycles_m;
-        if (lo..=hi).contains(&n) {
-            self.road.gd_m3(n)
-        } else {
-            0.0
-        }
+        self.road.gd_m3(n)
     }
 
     fn coherence(&self, n: f64) -> f64 {
@@ -445,7 +431,7 @@ pub fn analyse(
             time_rms: (rms(&xa), xt.as_deref().map(rms), xu.as_deref().map(rms)),
             weighted_psd_rms: match c {
                 Channel::Seat(axis) => {
-                    let w = seat_weighting(axis);
+                    let w = axis.weighting();
                     let weight_sq = |f: f64| w.magnitude(f).powi(2);
                     Some(
                         model
@@ -459,7 +445,7 @@ pub fn analyse(
             statistical_bandwidth_hz: statistical_bandwidth(&integration, integration_psd.of(c.output()), &|_| 1.0),
             weighted_statistical_bandwidth_hz: match c {
                 Channel::Seat(axis) => {
-                    let w = seat_weighting(axis);
+                    let w = axis.weighting();
                     statistical_bandwidth(&integration, integration_psd.of(c.output()), &|f| {
                         w.magnitude(f).powi(2)
                     })
