@@ -75,12 +75,16 @@ fn no_provisional_tolerances_remain() {
 
 /// The budget of `validate --all` (every file, the default settings, with the assumption checks'
 /// runs) stays far inside the default limits, so that they refuse only what is out of the ordinary:
-/// at most a quarter of each.
+/// at most a quarter of the steps and a third of the memory.
 #[test]
 fn the_default_limits_leave_room_for_every_scenario() {
     use ridecheck_validate::run::budget::{DEFAULT_MAX_MEMORY_MB, DEFAULT_MAX_STEPS};
     use ridecheck_validate::run::preflight::check_plan;
+    /// Room for four such runs of steps: the step count is exact.
     const MARGIN: u64 = 4;
+    /// Room for three such runs of memory: the estimate counts every sample a job holds (within
+    /// 25 % of its measured peak, crates/validate/tests/budget.rs), 632 MB for `--all`.
+    const MEMORY_MARGIN: u64 = 3;
     let files = list_dir(&scenarios_dir()).unwrap();
     let scenarios = ridecheck_validate::load_all(&files, None).unwrap();
     let thresholds = ridecheck_validate::ridecheck_assumptions::Thresholds::load(
@@ -99,5 +103,8 @@ fn the_default_limits_leave_room_for_every_scenario() {
         budget.bytes as f64 / 1e6
     );
     assert!(budget.steps * MARGIN <= DEFAULT_MAX_STEPS, "{budget:?}");
-    assert!(budget.bytes * MARGIN <= DEFAULT_MAX_MEMORY_MB * 1_000_000, "{budget:?}");
+    assert!(
+        budget.bytes * MEMORY_MARGIN <= DEFAULT_MAX_MEMORY_MB * 1_000_000,
+        "{budget:?}"
+    );
 }

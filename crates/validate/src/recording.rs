@@ -7,7 +7,7 @@ use ridecheck_record::{ActuatorRun, Bars, ControlContent, ModelRun, RecordingCon
 use ridecheck_record::{Model, Quantity, QuantityGroup, Series};
 
 use crate::ScenarioReport;
-use crate::control::ControlModel;
+use crate::control::CLOSED_LOOP_MODELS;
 use crate::evaluate::Row;
 use crate::report::scenario_markdown;
 
@@ -170,7 +170,7 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
 
 /// The models of a control scenario's closed loops that are recorded: the linear model (the
 /// prediction, recorded as `analytic`) and the twin whose tires push only (the machine), by their
-/// index in [`ControlModel::ALL`].
+/// index in [`CLOSED_LOOP_MODELS`].
 const RECORDED_CONTROL_MODELS: [(usize, Model); 2] = [(0, Model::Analytic), (2, Model::Unilateral)];
 
 /// The closed loops of the first case with a control study, as runs labelled by model and law
@@ -212,9 +212,9 @@ fn control_runs(
             });
         }
     }
-    let unilateral = ControlModel::ALL
+    let unilateral = CLOSED_LOOP_MODELS
         .iter()
-        .position(|&m| m == ControlModel::Unilateral)
+        .position(|&m| m == Model::Unilateral)
         .expect("the unilateral twin is a control model");
     let best = study
         .laws

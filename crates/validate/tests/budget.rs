@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::run::budget::{job_cost, run_job_and_drop};
-use ridecheck_validate::run::plan::{ControlModel, JobKind};
+use ridecheck_validate::run::plan::{JobKind, Model};
 use ridecheck_validate::run::twin_config;
 
 /// Largest relative distance of an estimate from the measured peak: the budget counts the samples
@@ -88,17 +88,17 @@ fn the_memory_estimate_of_each_kind_of_job_is_within_a_quarter_of_its_measured_p
         (
             "control-road-c",
             &[
-                JobKind::Control(1, ControlModel::Linear),
-                JobKind::Control(0, ControlModel::Twin),
-                JobKind::Control(1, ControlModel::Unilateral),
+                JobKind::Control(1, Model::Analytic),
+                JobKind::Control(0, Model::Twin),
+                JobKind::Control(1, Model::Unilateral),
             ],
         ),
         (
             "axle-control-road-c",
             &[
-                JobKind::Control(1, ControlModel::Linear),
-                JobKind::Control(0, ControlModel::Twin),
-                JobKind::Control(1, ControlModel::Unilateral),
+                JobKind::Control(1, Model::Analytic),
+                JobKind::Control(0, Model::Twin),
+                JobKind::Control(1, Model::Unilateral),
             ],
         ),
     ];

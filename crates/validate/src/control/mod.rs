@@ -45,6 +45,7 @@ use ridecheck_control::{ActuatorSettings, ActuatorTrace, Controller, Groundhook,
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{KeyError, LoadError, Machine, Trace};
 use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
+use ridecheck_record::Model;
 
 /// Default control period, s: 1 kHz, a rate industrial suspension controllers run at and ten
 /// samples per period of the wheel hop (about 16 Hz on the axle-suspension machine) and more.
@@ -264,36 +265,15 @@ impl ControlSpec {
     }
 }
 
-/// The model a closed loop runs on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum ControlModel {
-    /// The linear analytic model.
-    Linear,
-    /// The twin with linear tires.
-    Twin,
-    /// The twin whose tires push only.
-    Unilateral,
-}
-
-impl ControlModel {
-    /// Every model, in the order of the reports.
-    pub const ALL: [ControlModel; 3] = [ControlModel::Linear, ControlModel::Twin, ControlModel::Unilateral];
-
-    /// Its name in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            ControlModel::Linear => "linear",
-            ControlModel::Twin => "twin",
-            ControlModel::Unilateral => "unilateral",
-        }
-    }
-}
+/// The models a closed loop runs on, in the order of the reports: the linear analytic model, the
+/// twin with linear tires, the twin whose tires push only.
+pub const CLOSED_LOOP_MODELS: [Model; 3] = [Model::Analytic, Model::Twin, Model::Unilateral];
 
 /// Whether the twin run of `law` (its index) on `model` keeps its heightfield: only the first (the
 /// passive machine on the twin), which the recording draws; the others drop theirs (a comparison
 /// of four laws runs eight twins over the same road).
-pub fn keeps_heightfield(law: u8, model: ControlModel) -> bool {
-    law == 0 && model == ControlModel::Twin
+pub fn keeps_heightfield(law: u8, model: Model) -> bool {
+    law == 0 && model == Model::Twin
 }
 
 /// One closed-loop run.

@@ -4,7 +4,7 @@
 use ridecheck_control::{ActuatorPower, ActuatorSettings};
 use ridecheck_machine::Machine;
 
-use super::{ControlModel, ControlRun, ControlSpec, PoleCheck, RUNAWAY_TRAVEL_RATIO, body_error_over_peak};
+use super::{CLOSED_LOOP_MODELS, ControlRun, ControlSpec, PoleCheck, RUNAWAY_TRAVEL_RATIO, body_error_over_peak};
 
 /// What a closed loop gives over the analysis window.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -134,7 +134,7 @@ impl ControlMetrics {
 pub struct LawResult {
     /// The law's name.
     pub name: &'static str,
-    /// Metrics per model ([`ControlModel::ALL`] order).
+    /// Metrics per model ([`CLOSED_LOOP_MODELS`] order).
     pub metrics: [ControlMetrics; 3],
     /// 1 - a_w(law) / a_w(passive) per model: the improvement of the seat's vibration total value.
     pub aw_improvement: [f64; 3],
@@ -250,7 +250,7 @@ impl ControlStudy {
             self.window_start_s
         )];
         for law in &self.laws {
-            for (k, model) in ControlModel::ALL.iter().enumerate() {
+            for (k, model) in CLOSED_LOOP_MODELS.iter().enumerate() {
                 let m = &law.metrics[k];
                 let improvement = if law.travel_ratio[k] > RUNAWAY_TRAVEL_RATIO {
                     format!("RUNS AWAY: travel x{:.0} of passive", law.travel_ratio[k])
@@ -329,7 +329,7 @@ impl ControlStudy {
                     "linear_error": p.linear_error,
                     "twin_error": p.twin_error,
                 })),
-                "models": ControlModel::ALL.iter().enumerate().map(|(k, model)| {
+                "models": CLOSED_LOOP_MODELS.iter().enumerate().map(|(k, model)| {
                     let m = &l.metrics[k];
                     json!({
                         "model": model.name(),

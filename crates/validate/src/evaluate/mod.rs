@@ -146,8 +146,8 @@ fn control_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
         return;
     };
     let (linear, twin) = (
-        crate::control::ControlModel::Linear as usize,
-        crate::control::ControlModel::Twin as usize,
+        ridecheck_record::Model::Analytic as usize,
+        ridecheck_record::Model::Twin as usize,
     );
     for law in &study.laws {
         let mut add = |mut row: Row| {

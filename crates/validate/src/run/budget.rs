@@ -31,10 +31,10 @@ use std::path::{Path, PathBuf};
 
 use ridecheck_control::ActuatorTrace;
 use ridecheck_machine::{Machine, Scene, Trace};
+use ridecheck_record::Model;
 use ridecheck_twin::TwinConfig;
 use ridecheck_twin::field::{MAX_FIELD_SAMPLES, field_samples};
 
-use crate::control::ControlModel;
 use crate::run::plan::{JobKind, case_jobs};
 use crate::run::{RunError, RunOptions, twin_config};
 use crate::scenario::{Case, DEFAULT_OUTPUT_DT_S, Scenario};
@@ -47,8 +47,9 @@ pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
 /// Default ceiling of the memory the runs keep, MB (1e6 bytes): 2 GB leaves room on a machine of
 /// 8 GB for the build, a second run and the recording of a scenario, which the writer makes from
-/// these traces one scenario at a time. `validate --all` (the random roads included) peaks at
-/// 530 MB as a whole process with its recordings, 315 MB without (measured).
+/// these traces one scenario at a time. `validate --all --no-record` (the random roads included)
+/// is estimated at 632 MB held at once and peaks at 583 MB resident as a whole process (measured
+/// with `/usr/bin/time -v`, two workers).
 pub const DEFAULT_MAX_MEMORY_MB: u64 = 2_000;
 
 /// Bytes per height of a twin run's heightfield while the world steps: the grid the run returns,
@@ -135,7 +136,7 @@ pub fn sample_bytes(machine: &Machine, kind: JobKind) -> u64 {
     (match kind {
         JobKind::Analytic => trace,
         JobKind::Twin | JobKind::Check(_) => trace + scene,
-        JobKind::Control(_, ControlModel::Linear) => trace + actuator,
+        JobKind::Control(_, Model::Analytic) => trace + actuator,
         JobKind::Control(..) => trace + scene + actuator,
     }) as u64
 }
@@ -157,7 +158,7 @@ pub fn job_cost(case: &Case, kind: JobKind, config: &TwinConfig) -> JobCost {
                 peak_bytes: bytes,
             }
         }
-        JobKind::Control(_, ControlModel::Linear) => {
+        JobKind::Control(_, Model::Analytic) => {
             // Every step kept, then thinned to the output step with both held.
             let steps = run_steps(case.duration_s, config.dt_s);
             let samples = steps / every + 1;

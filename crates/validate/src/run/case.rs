@@ -11,7 +11,7 @@ use ridecheck_model::{
 use ridecheck_record::{Model, QuantityGroup};
 use ridecheck_twin::{TwinRun, simulate};
 
-use crate::control::{ControlModel, ControlRun, ControlSpec, ControlStudy};
+use crate::control::{ControlRun, ControlSpec, ControlStudy};
 use crate::run::grid::{align, pick};
 use crate::run::plan::{JobKind, checks_assumptions};
 use crate::run::{CaseResult, RunError, RunOptions, identify_twin, identify_twin_seven_dof, twin_config};
@@ -126,7 +126,7 @@ fn run_closed_loop(
     case: &Case,
     spec: &ControlSpec,
     law: usize,
-    model: ControlModel,
+    model: Model,
     config: &ridecheck_twin::TwinConfig,
     twin_machine: &ridecheck_machine::Machine,
 ) -> Result<ControlRun, RunError> {
@@ -138,7 +138,7 @@ fn run_closed_loop(
         .map_err(|e| input(&format!("controller.{}", law_spec.name()), e.to_string()))?;
     let mut channel = ridecheck_control::ActuatorChannel::with_settings(controller, spec.actuator);
     match model {
-        ControlModel::Linear => {
+        Model::Analytic => {
             let (trace, actuator) = ridecheck_model::try_closed_loop_response_every(
                 m,
                 &case.terrain,
@@ -162,9 +162,9 @@ fn run_closed_loop(
             };
             Ok(crate::control::thin_as_twin(m, full, config.sample_every, config.dt_s))
         }
-        ControlModel::Twin | ControlModel::Unilateral => {
+        Model::Twin | Model::Unilateral => {
             let config = ridecheck_twin::TwinConfig {
-                tires: if model == ControlModel::Twin {
+                tires: if model == Model::Twin {
                     ridecheck_twin::TireModel::Linear
                 } else {
                     ridecheck_twin::TireModel::Unilateral
@@ -197,6 +197,8 @@ fn run_closed_loop(
                 twin: Some(run),
             })
         }
+        // The plan runs closed loops on `CLOSED_LOOP_MODELS` only (`run::plan::case_jobs`).
+        Model::PrintedEq7 => unreachable!("no closed loop runs on the printed eq. (7) coefficients"),
     }
 }
 
@@ -213,7 +215,7 @@ fn assemble_control(
     scenario: &Scenario,
     case: &Case,
     spec: &ControlSpec,
-    runs: Vec<(u8, ControlModel, ControlRun)>,
+    runs: Vec<(u8, Model, ControlRun)>,
     derived: &Modes,
     output_dt_s: f64,
     options: &RunOptions,
@@ -280,7 +282,7 @@ fn assemble_control(
     };
     let mut assumptions = Vec::new();
     if let Some(th) = &options.assumptions {
-        let u = ControlModel::Unilateral as usize;
+        let u = Model::Unilateral as usize;
         for law in study.laws.iter().skip(1) {
             let measured = ridecheck_assumptions::ClosedLoopLaw {
                 name: law.name,
@@ -338,7 +340,7 @@ pub(crate) struct CaseOutputs {
     twin: Option<TwinRun>,
     unilateral: Option<TwinRun>,
     small: Option<TwinRun>,
-    control: Vec<(u8, ControlModel, ControlRun)>,
+    control: Vec<(u8, Model, ControlRun)>,
     /// Summed wall time of the jobs, s.
     wall_s: f64,
 }

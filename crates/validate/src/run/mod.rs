@@ -186,7 +186,7 @@ pub struct CaseResult {
     pub contact_point: Option<ridecheck_assumptions::ContactPoint>,
     /// The controllers compared, for a scenario with a `[controller]`.
     pub control: Option<crate::control::ControlStudy>,
-    /// Their runs, `[law][model]` (passive first; [`crate::control::ControlModel::ALL`] order).
+    /// Their runs, `[law][model]` (passive first; [`crate::control::CLOSED_LOOP_MODELS`] order).
     pub control_runs: Vec<[crate::control::ControlRun; 3]>,
     /// The twin settings used.
     pub twin_config: TwinConfig,

@@ -7,7 +7,9 @@
 
 use ridecheck_assumptions::CheckRun;
 
-pub use crate::control::ControlModel;
+pub use ridecheck_record::Model;
+
+use crate::control::CLOSED_LOOP_MODELS;
 use crate::run::RunOptions;
 use crate::scenario::{Case, Scenario};
 
@@ -22,7 +24,7 @@ pub enum JobKind {
     Check(CheckRun),
     /// A closed loop of a `[controller]`: the law (its index in [`crate::control::ControlSpec::laws`])
     /// on one model.
-    Control(u8, ControlModel),
+    Control(u8, Model),
 }
 
 impl JobKind {
@@ -33,9 +35,10 @@ impl JobKind {
             JobKind::Twin => "twin",
             JobKind::Check(run) => run.name(),
             JobKind::Control(_, model) => match model {
-                ControlModel::Linear => "closed loop (linear)",
-                ControlModel::Twin => "closed loop (twin)",
-                ControlModel::Unilateral => "closed loop (unilateral)",
+                Model::Analytic => "closed loop (analytic)",
+                Model::Twin => "closed loop (twin)",
+                Model::Unilateral => "closed loop (unilateral)",
+                Model::PrintedEq7 => "closed loop (printed eq. 7)",
             },
         }
     }
@@ -64,7 +67,7 @@ pub fn case_jobs(scenario: &Scenario, case: &Case, options: &RunOptions) -> Vec<
     // A comparison of controllers: every law on every model; its passive runs are the open loops.
     if let Some(control) = &scenario.control {
         for law in 0..control.laws.len() {
-            kinds.extend(ControlModel::ALL.map(|m| JobKind::Control(law as u8, m)));
+            kinds.extend(CLOSED_LOOP_MODELS.map(|m| JobKind::Control(law as u8, m)));
         }
         return kinds;
     }
@@ -105,7 +108,7 @@ pub fn plan(s: usize, scenario: &Scenario, options: &RunOptions) -> Vec<Job> {
 /// analytic response is cheap beside it).
 pub fn cost(job: &Job, scenarios: &[Scenario]) -> f64 {
     match job.kind {
-        JobKind::Analytic | JobKind::Control(_, ControlModel::Linear) => 0.0,
+        JobKind::Analytic | JobKind::Control(_, Model::Analytic) => 0.0,
         JobKind::Twin | JobKind::Check(_) | JobKind::Control(..) => scenarios[job.scenario].cases[job.case].duration_s,
     }
 }
