@@ -20,7 +20,7 @@ use std::time::Instant;
 use ridecheck_machine::{InitialState, Machine, Terrain, Track};
 use ridecheck_model::{Variant, response};
 use ridecheck_record::{Focus, Model, Series};
-use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, Spectrum, write_recording};
+use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, SpectrumSeries, write_recording};
 use ridecheck_twin::{TwinConfig, simulate};
 
 fn main() {
@@ -159,7 +159,7 @@ fn scatter(k: u64) -> f64 {
 /// The demo's spectra: |H|, the response PSD S_out = |H|^2 S_in (Jovanovic Dolecek (2013), "Random
 /// Signals and Processes Primer with MATLAB", eq. 7.129) and a coherence falling from 1 above the
 /// mode (a made-up shape, for the display only).
-fn synthetic_spectra() -> Vec<Spectrum> {
+fn synthetic_spectra() -> Vec<SpectrumSeries> {
     let exact_grid: Vec<f64> = (0..=400)
         .map(|k| 10f64.powf(-1.0 + (TOP_HZ.log10() + 1.0) * k as f64 / 400.0))
         .collect();
@@ -187,21 +187,21 @@ fn synthetic_spectra() -> Vec<Spectrum> {
         ]
     };
     vec![
-        Spectrum {
+        SpectrumSeries {
             name: "psd/synthetic_heave".to_string(),
             title: "PSD of the synthetic SDOF response (f_n 1.6 Hz, zeta 0.2)".to_string(),
             quantity: "PSD (m^2/Hz)".to_string(),
             log_values: true,
             series: both(&psd, 1_000_000, false),
         },
-        Spectrum {
+        SpectrumSeries {
             name: "frf/synthetic_heave".to_string(),
             title: "|H| of the synthetic SDOF system, mass over base".to_string(),
             quantity: "|H| (m/m)".to_string(),
             log_values: true,
             series: both(&sdof_h, 2_000_000, false),
         },
-        Spectrum {
+        SpectrumSeries {
             name: "coherence/synthetic_heave".to_string(),
             title: "coherence of the synthetic SDOF response".to_string(),
             quantity: "coherence (1)".to_string(),

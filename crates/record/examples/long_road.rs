@@ -14,7 +14,7 @@ use std::time::Instant;
 
 use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace};
 use ridecheck_record::terrain::terrain_stride;
-use ridecheck_record::{DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, Spectrum, write_recording};
+use ridecheck_record::{DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, SpectrumSeries, write_recording};
 use ridecheck_record::{Focus, Model, Series};
 
 /// Output step of the runs, s (the scenarios' default `output_dt_s`).
@@ -96,7 +96,7 @@ fn grid(machine: &Machine, road_m: f64) -> HeightGrid {
 
 /// Welch-like spectra on 4097 bins up to 50 Hz (the bins of a 2^13-point segment at 1 ms, cut at
 /// 50 Hz) and the analytic ones on a log grid: PSDs, |H| and coherences of heave, pitch and roll.
-fn spectra() -> Vec<Spectrum> {
+fn spectra() -> Vec<SpectrumSeries> {
     let welch: Vec<f64> = (1..=4096).map(|n| n as f64 * 50.0 / 4096.0).collect();
     let log_grid: Vec<f64> = (0..=600).map(|k| 10f64.powf(-1.5 + 3.2 * k as f64 / 600.0)).collect();
     let sdof = |f: f64, fn_hz: f64| {
@@ -118,7 +118,7 @@ fn spectra() -> Vec<Spectrum> {
                     .collect(),
             )
         };
-        out.push(Spectrum {
+        out.push(SpectrumSeries {
             name: format!("psd/{coord}"),
             title: format!("PSD of {coord}"),
             quantity: format!("PSD of {coord} (unit^2/Hz)"),
@@ -132,7 +132,7 @@ fn spectra() -> Vec<Spectrum> {
                 series(Model::Unilateral, 4 + k as u64, &|f, _| 1.3 * psd(f)),
             ],
         });
-        out.push(Spectrum {
+        out.push(SpectrumSeries {
             name: format!("frf/{coord}"),
             title: format!("|H| of {coord}"),
             quantity: format!("|H| {coord} (unit/m)"),
@@ -145,7 +145,7 @@ fn spectra() -> Vec<Spectrum> {
                 series(Model::Twin, 7 + k as u64, &|f, _| sdof(f, fn_hz)),
             ],
         });
-        out.push(Spectrum {
+        out.push(SpectrumSeries {
             name: format!("coherence/{coord}"),
             title: format!("coherence of {coord}"),
             quantity: "coherence (1)".to_string(),

@@ -6,7 +6,7 @@
 use rerun::{BarChart, RecordingStream, TextDocument};
 
 use crate::style::Palette;
-use crate::{Bars, RecordError, Sweep};
+use crate::{Bars, RecordError, SweepSeries};
 
 fn rerun_err(e: impl std::fmt::Display) -> RecordError {
     RecordError::rerun("charts", e)
@@ -72,7 +72,7 @@ const SWEEP_BAR_FILL: f64 = 0.8;
 /// Positions and width of the bars of a sweep: the bars of series `s` (of `n`) at each parameter
 /// value x sit side by side within [`SWEEP_BAR_FILL`] of the smallest step between values, the
 /// first series on the left. Returns (offset of each series, bar width), in the parameter's unit.
-pub fn sweep_bar_geometry(sweep: &Sweep) -> (Vec<f64>, f64) {
+pub fn sweep_bar_geometry(sweep: &SweepSeries) -> (Vec<f64>, f64) {
     let mut xs: Vec<f64> = sweep
         .series
         .iter()
@@ -101,7 +101,7 @@ const SWEEP_SCALE_BELOW: f64 = 1e-2;
 
 /// The power of ten a sweep's values are multiplied by on its chart (0: none): for values all
 /// below [`SWEEP_SCALE_BELOW`] (errors of 1e-6), the one that brings the largest to 1..10.
-pub fn sweep_scale_exponent(sweep: &Sweep) -> i32 {
+pub fn sweep_scale_exponent(sweep: &SweepSeries) -> i32 {
     let largest = sweep
         .series
         .iter()
@@ -127,7 +127,7 @@ pub fn sweep_path(name: &str, label: &str) -> String {
 /// Static rather than on a timeline of the parameter: the viewer has one active timeline per
 /// recording (0.36 and 0.46 alike; a view cannot pick its own), so a sweep on a timeline of its own
 /// left the time histories on `sim_time` empty and in error, or the other way round.
-pub fn log_sweep(rec: &RecordingStream, sweep: &Sweep, palette: &Palette) -> Result<(), RecordError> {
+pub fn log_sweep(rec: &RecordingStream, sweep: &SweepSeries, palette: &Palette) -> Result<(), RecordError> {
     let name = sweep.name();
     let (offsets, width) = sweep_bar_geometry(sweep);
     let scale = 10f64.powi(sweep_scale_exponent(sweep));
@@ -158,8 +158,8 @@ mod tests {
 
     use super::*;
 
-    fn sweep(values: &[f64]) -> Sweep {
-        Sweep {
+    fn sweep(values: &[f64]) -> SweepSeries {
+        SweepSeries {
             parameter: SweepParameter::TireDamping,
             quantity: Quantity::MaxErrorOverPeak,
             coordinate: None,

@@ -22,7 +22,7 @@ pub struct ModelRun<'a> {
     pub reference: Option<usize>,
 }
 
-/// Why a spectrum or signal cannot be plotted or written ([`Spectrum::check`], [`Signal::check`]): the
+/// Why a spectrum or signal cannot be plotted or written ([`SpectrumSeries::check`], [`SignalSeries::check`]): the
 /// reason, which [`RecordingContent::check`] names with the plot.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]
@@ -30,7 +30,7 @@ pub struct ContentError(pub String);
 
 /// A swept quantity against a parameter (Fig. 3, Fig. 4), one series per model.
 #[derive(Debug, Clone)]
-pub struct Sweep {
+pub struct SweepSeries {
     /// The swept machine parameter.
     pub parameter: SweepParameter,
     /// The quantity plotted against it.
@@ -41,7 +41,7 @@ pub struct Sweep {
     pub series: Vec<(Series, Vec<(f64, f64)>)>,
 }
 
-impl Sweep {
+impl SweepSeries {
     /// Entity name of the sweep, `<quantity>[_<coordinate>]_vs_<parameter>`:
     /// `p_heave_rad_s_vs_k_n_m`, `max_error_over_peak_pitch_vs_c_n_s_m`.
     pub fn name(&self) -> String {
@@ -74,7 +74,7 @@ pub struct Bars {
 /// One spectral plot over frequency, one series per model: an output PSD, the magnitude of a
 /// frequency response, or a coherence.
 #[derive(Debug, Clone)]
-pub struct Spectrum {
+pub struct SpectrumSeries {
     /// Entity-friendly name, unique in the recording: `psd/accel_heave`, `frf/heave`,
     /// `coherence/heave`.
     pub name: String,
@@ -90,12 +90,12 @@ pub struct Spectrum {
     pub series: Vec<(Series, Vec<(f64, f64)>)>,
 }
 
-impl Spectrum {
+impl SpectrumSeries {
     /// Why this spectrum cannot be plotted, if it cannot: a name that is not an entity path (empty,
     /// a space, an empty segment), no series, a series label that is not an entity name or that two
     /// series share, a series without points, a frequency that is not a positive number or not above
     /// the one before it (the x axis is log10 f), a value that is not a finite number, or, for
-    /// [`Spectrum::log_values`], one that is not positive (the y axis is its log10).
+    /// [`SpectrumSeries::log_values`], one that is not positive (the y axis is its log10).
     pub fn check(&self) -> Result<(), ContentError> {
         if self.name.is_empty() || self.name.contains(' ') || self.name.split('/').any(str::is_empty) {
             return Err(ContentError(
@@ -153,7 +153,7 @@ impl Spectrum {
 /// running RMS (ISO 2631-1), one plot per entry, one series per model, written on the timeline
 /// [`crate::timeseries::TIMELINE`] as `signals/<name>/<label>` ([`crate::signals`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Signal {
+pub struct SignalSeries {
     /// Entity path below the signals' root, unique in the recording, its last segment the axis
     /// (plots of one axis share a row of the layout): `comfort/weighted/z`, `comfort/running_rms/z`.
     pub name: String,
@@ -161,12 +161,12 @@ pub struct Signal {
     pub title: String,
     /// What the values are, with their SI unit: `a_wz (m/s^2)`.
     pub quantity: String,
-    /// (series, sample times in s (increasing), values in the unit of [`Signal::quantity`]), the
+    /// (series, sample times in s (increasing), values in the unit of [`SignalSeries::quantity`]), the
     /// two vectors of one length.
     pub series: Vec<(Series, Vec<f64>, Vec<f64>)>,
 }
 
-impl Signal {
+impl SignalSeries {
     /// The axis of the signal: the last segment of its name (`z` of `comfort/weighted/z`).
     pub fn axis(&self) -> &str {
         self.name.rsplit('/').next().unwrap_or(&self.name)
@@ -253,12 +253,12 @@ pub struct RecordingContent<'a> {
     /// Bar charts (eigen scenario).
     pub bars: Vec<Bars>,
     /// Sweeps.
-    pub sweeps: Vec<Sweep>,
+    pub sweeps: Vec<SweepSeries>,
     /// Spectra (random roads): PSDs, frequency responses and coherences.
-    pub spectra: Vec<Spectrum>,
+    pub spectra: Vec<SpectrumSeries>,
     /// Time series that are not a model's state (the seat's ISO 2631-1 comfort signals), in the
     /// order of their plots; empty for none (then the layout has no tab "Comfort").
-    pub signals: Vec<Signal>,
+    pub signals: Vec<SignalSeries>,
     /// The quantity of interest to put next to the 3-D view.
     pub focus: Focus,
     /// A control scenario's closed loops: the runs' cases are the laws (`passive`, `lqr`, ...), and
@@ -336,7 +336,7 @@ impl RecordingContent<'_> {
     /// trace whose vectors differ in length or whose times do not increase, a label that is not an
     /// entity name or that two runs share, a reference that is not another run, a scene (its wheel
     /// centres, when it has them, included) or a heightfield of the wrong size, spectra that cannot
-    /// be plotted ([`Spectrum::check`]) and signals that cannot be written ([`Signal::check`]), or
+    /// be plotted ([`SpectrumSeries::check`]) and signals that cannot be written ([`SignalSeries::check`]), or
     /// either whose names collide.
     pub fn check(&self, options: &RecordOptions) -> Result<(), RecordError> {
         let invalid = |reason: String| RecordError::Invalid {

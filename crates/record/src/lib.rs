@@ -3,7 +3,7 @@
 //! [`write_recording`] turns one scenario's [`RecordingContent`] (the runs of each model, each a
 //! [`ModelRun`] with its typed [`Series`](crate::Series) and the run it is measured
 //! against, the twin's [`Scene`](ridecheck_machine::Scene) and
-//! [`HeightGrid`](ridecheck_machine::HeightGrid), the report, bars, sweeps, [`Spectrum`]s and [`Signal`]s) into a file that
+//! [`HeightGrid`](ridecheck_machine::HeightGrid), the report, bars, sweeps, [`SpectrumSeries`]s and [`SignalSeries`]s) into a file that
 //! opens in the Rerun viewer (`rerun recordings/<scenario>.rrd`) on a layout of its own. Entities
 //! are named by each series' label (`twin`, `twin_<case>`):
 //!
@@ -23,7 +23,7 @@
 //!   `sweeps/<name>/<label>` (bars at the parameter values) and `tables/<name>` ([`charts`]);
 //!   `spectra/<name>/plot/<label>` (PSDs, |H|, coherences over log10 f as 2-D lines, with their
 //!   frame, grid, tick labels and legend, [`spectra`]);
-//! - timeline `sim_time` (s): `signals/<name>/<label>`, each [`Signal`] (the seat's ISO 2631-1
+//! - timeline `sim_time` (s): `signals/<name>/<label>`, each [`SignalSeries`] (the seat's ISO 2631-1
 //!   weighted accelerations and their running RMS, `signals/comfort/weighted/z/twin`) at
 //!   [`RecordOptions::rate_hz`] ([`signals`]);
 //! - the blueprint: [`layout`] builds the tree of views (a tab per case of a multi-case scenario),
@@ -66,7 +66,7 @@ mod view_tree;
 
 pub use content::{
     ActuatorRun, Bars, ContentError, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent,
-    Signal, Spectrum, Sweep,
+    SignalSeries, SpectrumSeries, SweepSeries,
 };
 pub use error::RecordError;
 pub use file::{RecordStats, check_output_dir, write_recording};

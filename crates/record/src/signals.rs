@@ -1,5 +1,5 @@
 //! Signals that are not a model's state (the seat's ISO 2631-1 comfort signals: frequency-weighted
-//! accelerations and their running RMS): each [`Signal`] series as scalars on the timeline
+//! accelerations and their running RMS): each [`SignalSeries`] series as scalars on the timeline
 //! [`crate::timeseries::TIMELINE`] at `signals/<name>/<label>`, with its legend entry in its model's colour and line
 //! width, decimated to [`crate::RecordOptions::rate_hz`] as the time series are ([`resample`]).
 
@@ -8,7 +8,7 @@ use rerun::RecordingStream;
 use crate::resample;
 use crate::style::Palette;
 use crate::timeseries::{LINE_WIDTH, REFERENCE_LINE_WIDTH, log_series_style, send_scalars, time_column};
-use crate::{RecordError, Signal};
+use crate::{RecordError, SignalSeries};
 
 /// Root of the signals' entities.
 pub const SIGNALS_ROOT: &str = "signals";
@@ -25,7 +25,7 @@ pub fn signal_series_path(name: &str, label: &str) -> String {
 
 /// The legend names of a signal's series: the model of each, with its case (the label) when any
 /// series has one, as the spectra name theirs (a signal's plot may show several cases).
-pub fn signal_legend_names(signal: &Signal) -> Vec<String> {
+pub fn signal_legend_names(signal: &SignalSeries) -> Vec<String> {
     let with_case = signal.series.iter().any(|(s, _, _)| s.case.is_some());
     signal
         .series
@@ -40,10 +40,15 @@ pub fn signal_legend_names(signal: &Signal) -> Vec<String> {
         .collect()
 }
 
-/// Logs the series of `signal` (checked: [`Signal::check`]) at the samples a recording rate of
+/// Logs the series of `signal` (checked: [`SignalSeries::check`]) at the samples a recording rate of
 /// `rate_hz` keeps ([`resample::decimate`]), each in its model's colour of `palette`, on
 /// [`crate::timeseries::TIMELINE`].
-pub fn log_signal(rec: &RecordingStream, signal: &Signal, rate_hz: f64, palette: &Palette) -> Result<(), RecordError> {
+pub fn log_signal(
+    rec: &RecordingStream,
+    signal: &SignalSeries,
+    rate_hz: f64,
+    palette: &Palette,
+) -> Result<(), RecordError> {
     for ((series, times_s, values), name) in signal.series.iter().zip(signal_legend_names(signal)) {
         let path = signal_series_path(&signal.name, &series.label());
         let width = if series.model.is_reference() {

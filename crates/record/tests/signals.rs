@@ -1,4 +1,4 @@
-//! Signals read back from the file: each series of each [`Signal`] as scalars on `sim_time` at
+//! Signals read back from the file: each series of each [`SignalSeries`] as scalars on `sim_time` at
 //! `signals/<name>/<label>`, decimated to the recording rate, with its model's legend entry; in a
 //! tab "Comfort" after the time histories (after the spectra and the time histories with spectra),
 //! a row per axis; signals that cannot be written are refused before any file exists; the weighted
@@ -10,7 +10,9 @@ use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::signals::signal_series_path;
 use ridecheck_record::style::Palette;
 use ridecheck_record::{Model, Series};
-use ridecheck_record::{RecordError, RecordOptions, RecordingContent, Signal, Spectrum, resample, write_recording};
+use ridecheck_record::{
+    RecordError, RecordOptions, RecordingContent, SignalSeries, SpectrumSeries, resample, write_recording,
+};
 
 mod common;
 
@@ -28,12 +30,12 @@ fn times(dt_s: f64) -> Vec<f64> {
 
 /// Comfort signals of known formulas on two axes: a weighted acceleration and its running RMS per
 /// axis; z for the analytic model and the twin, x for the twin alone.
-fn signals() -> Vec<Signal> {
+fn signals() -> Vec<SignalSeries> {
     let a = times(ANALYTIC_DT_S);
     let t = times(TWIN_DT_S);
     let weighted = |ts: &[f64], gain: f64| -> Vec<f64> { ts.iter().map(|&t| gain * (40.0 * t).sin()).collect() };
     let rms = |ts: &[f64], gain: f64| -> Vec<f64> { ts.iter().map(|&t| gain * (1.0 - (-5.0 * t).exp())).collect() };
-    let signal = |name: &str, title: &str, quantity: &str, series: Vec<(Series, Vec<f64>, Vec<f64>)>| Signal {
+    let signal = |name: &str, title: &str, quantity: &str, series: Vec<(Series, Vec<f64>, Vec<f64>)>| SignalSeries {
         name: name.to_string(),
         title: title.to_string(),
         quantity: quantity.to_string(),
@@ -290,7 +292,7 @@ fn the_weighted_psd_row_follows_the_unweighted_one() {
     let f = fixture();
     let mut c = content(&f, "weighted-psd");
     let mut s = spectra();
-    let seat = |name: &str, gain: f64| Spectrum {
+    let seat = |name: &str, gain: f64| SpectrumSeries {
         name: name.to_string(),
         title: name.to_string(),
         quantity: "PSD of a (m^2/s^4/Hz)".to_string(),
@@ -327,7 +329,7 @@ fn the_weighted_psd_row_follows_the_unweighted_one() {
 fn signals_that_cannot_be_written_are_refused() {
     let f = fixture();
     let dir = temp_dir("signals-refused");
-    type Edit = fn(&mut Vec<Signal>);
+    type Edit = fn(&mut Vec<SignalSeries>);
     let cases: [(&str, Edit, &str); 12] = [
         ("empty-name", |s| s[0].name.clear(), "not an entity path"),
         (

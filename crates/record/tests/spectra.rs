@@ -9,7 +9,7 @@ use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::spectra::{FREQUENCY_AXIS_TITLE, LegendPlace, SpectrumPlot, spectrum_series_path};
 use ridecheck_record::style::Palette;
 use ridecheck_record::{Model, Series};
-use ridecheck_record::{RecordError, RecordOptions, RecordingContent, Spectrum, write_recording};
+use ridecheck_record::{RecordError, RecordOptions, RecordingContent, SpectrumSeries, write_recording};
 
 mod common;
 
@@ -282,7 +282,7 @@ fn legends_of_spectra_sit_where_no_curve_is() {
 fn spectra_that_cannot_be_plotted_are_refused() {
     let f = fixture();
     let dir = temp_dir("spectra-refused");
-    type Edit = fn(&mut Vec<Spectrum>);
+    type Edit = fn(&mut Vec<SpectrumSeries>);
     let cases: [(&str, Edit, &str); 9] = [
         (
             "zero-frequency",

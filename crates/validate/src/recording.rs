@@ -3,7 +3,9 @@
 //! sweep curves built from the report's typed rows.
 
 use ridecheck_machine::Coord;
-use ridecheck_record::{ActuatorRun, Bars, ControlContent, ModelRun, RecordingContent, Signal, Spectrum, Sweep};
+use ridecheck_record::{
+    ActuatorRun, Bars, ControlContent, ModelRun, RecordingContent, SignalSeries, SpectrumSeries, SweepSeries,
+};
 use ridecheck_record::{Model, Quantity, QuantityGroup, Series};
 
 use crate::ScenarioReport;
@@ -144,7 +146,7 @@ pub fn content(r: &ScenarioReport) -> RecordingContent<'_> {
             };
             let series: Vec<_> = series.into_iter().filter(|(_, pts)| !pts.is_empty()).collect();
             if !series.is_empty() {
-                sweeps.push(Sweep {
+                sweeps.push(SweepSeries {
                     parameter,
                     quantity,
                     coordinate,
@@ -244,7 +246,7 @@ fn control_runs(
 /// The spectra of the first case that has a frequency-domain analysis: per channel the PSD (analytic
 /// exact, twin and unilateral twin estimated), per coordinate |H| (exact against H1) and the twin's
 /// coherence. Curves with no point (an estimate not made) are left out.
-fn spectra(r: &ScenarioReport) -> Vec<Spectrum> {
+fn spectra(r: &ScenarioReport) -> Vec<SpectrumSeries> {
     let Some(s) = r.results.iter().find_map(|c| c.spectral.as_ref()) else {
         return Vec::new();
     };
@@ -274,7 +276,7 @@ fn spectra(r: &ScenarioReport) -> Vec<Spectrum> {
         if let crate::spectral::Channel::Seat(axis) = p.channel {
             out.push(weighted_seat_psd(p, axis, &series));
         }
-        out.push(Spectrum {
+        out.push(SpectrumSeries {
             name: format!("psd/{}", p.channel.name()),
             title: format!("PSD of {what}"),
             quantity: format!("PSD of {what} ({unit})"),
@@ -295,7 +297,7 @@ fn spectra(r: &ScenarioReport) -> Vec<Spectrum> {
             Coord::Pitch => ("mean track height", "rad/m"),
             Coord::Roll => ("half track difference", "rad/m"),
         };
-        out.push(Spectrum {
+        out.push(SpectrumSeries {
             name: format!("frf/{}", f.coord.name()),
             title: format!("|H| {} per {input} at the front axle", f.coord.name()),
             quantity: format!("|H| {} ({unit})", f.coord.name()),
@@ -310,7 +312,7 @@ fn spectra(r: &ScenarioReport) -> Vec<Spectrum> {
             .collect(),
         });
         if let Some(g) = series(Model::Twin, f.coherence.as_ref()) {
-            out.push(Spectrum {
+            out.push(SpectrumSeries {
                 name: format!("coherence/{}", f.coord.name()),
                 title: format!("coherence of the twin's {} estimate", f.coord.name()),
                 quantity: "coherence (1)".to_string(),
@@ -336,7 +338,7 @@ fn seat_axes(r: &ScenarioReport) -> Vec<ridecheck_signal::SeatAxis> {
 /// The comfort signals of the picked cases (ISO 2631-1 at the seat, [`crate::comfort`]): per seat
 /// axis, each model's frequency-weighted acceleration over the comfort window and its running
 /// r.m.s. (tau 1 s), whose largest value is the MTVV.
-fn comfort_signals(r: &ScenarioReport, picked: &[usize]) -> Vec<Signal> {
+fn comfort_signals(r: &ScenarioReport, picked: &[usize]) -> Vec<SignalSeries> {
     let mut out = Vec::new();
     for axis in seat_axes(r) {
         let k = axis as usize;
@@ -366,13 +368,13 @@ fn comfort_signals(r: &ScenarioReport, picked: &[usize]) -> Vec<Signal> {
             .filter_map(|c| c.comfort.as_ref())
             .any(|c| c.window_end_s - c.window_start_s < ridecheck_signal::RUNNING_RMS_TAU_S);
         let rest = if short { ", rest before the run" } else { "" };
-        out.push(Signal {
+        out.push(SignalSeries {
             name: format!("comfort/weighted/{name}"),
             title: format!("seat {name}: a_w ({w}, m/s^2)"),
             quantity: format!("a_w{name} (m/s^2)"),
             series: weighted,
         });
-        out.push(Signal {
+        out.push(SignalSeries {
             name: format!("comfort/running_rms/{name}"),
             title: format!("seat {name}: 1 s running r.m.s. of a_w (m/s^2; max = MTVV{rest})"),
             quantity: format!("running r.m.s. a_w{name} (m/s^2)"),
@@ -391,7 +393,7 @@ fn weighted_seat_psd(
     p: &crate::spectral::ChannelPsd,
     axis: ridecheck_model::spectral::SeatAxis,
     series: &SeriesOf,
-) -> Spectrum {
+) -> SpectrumSeries {
     let weighting = axis.weighting();
     let weigh = |curve: &Vec<(f64, f64)>| -> Vec<(f64, f64)> {
         curve
@@ -400,7 +402,7 @@ fn weighted_seat_psd(
             .collect()
     };
     let name = axis.name();
-    Spectrum {
+    SpectrumSeries {
         name: format!("psd_weighted/seat_{name}"),
         title: format!("PSD of the seat's {}-weighted a_{name}", weighting.name()),
         quantity: format!("PSD of {}-weighted a_{name} ((m/s^2)^2/Hz)", weighting.name()),

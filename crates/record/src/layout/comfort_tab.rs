@@ -17,7 +17,7 @@ pub const COMFORT_TAB: &str = "Comfort";
 /// ([`super::MAX_SPECTRA_PER_ROW`]), a row's plots share the right half of the window alike.
 pub const MAX_SIGNALS_PER_ROW: usize = super::MAX_SPECTRA_PER_ROW;
 
-/// The tab of the signals: a row per axis ([`crate::Signal::axis`], in the order the axes first
+/// The tab of the signals: a row per axis ([`crate::SignalSeries::axis`], in the order the axes first
 /// appear), the signals of that axis in their order, at most [`MAX_SIGNALS_PER_ROW`] a row (one a
 /// row when there is a single axis); `None` without signals.
 pub(super) fn comfort_container(content: &RecordingContent, plots: &mut Plots) -> Option<Node> {

@@ -67,7 +67,7 @@ pub fn bars_title(name: &str, categories: &[String]) -> String {
 
 /// Title of a sweep's bar chart, which says which bar is which: `p_heave_rad_s against k_n_m
 /// (bars at each value, left to right: analytic, twin)`.
-pub fn sweep_title(sweep: &crate::Sweep) -> String {
+pub fn sweep_title(sweep: &crate::SweepSeries) -> String {
     let models: Vec<String> = sweep.series.iter().map(|(s, _)| s.label()).collect();
     let order = if models.len() > 1 { ", left to right" } else { "" };
     let scaled = match sweep_scale_exponent(sweep) {

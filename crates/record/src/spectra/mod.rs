@@ -1,4 +1,4 @@
-//! Spectra (random roads): each [`Spectrum`] as a plot of its own, drawn with static 2-D lines in a
+//! Spectra (random roads): each [`SpectrumSeries`] as a plot of its own, drawn with static 2-D lines in a
 //! 2-D view of `spectra/<name>` (frequency on a log axis, values on a log axis for PSDs and |H|,
 //! on a linear one for coherences), its series overlaid in the model colours of the rest of the
 //! recording ([`Palette`](crate::style::Palette)) with a legend in a corner their curves leave free
@@ -40,7 +40,7 @@ use rerun::blueprint::components::Corner2D;
 pub use self::axis::{Axis, LABEL_PADDING_PX, Tick, frequency_text, label_width_px, number_text};
 use self::axis::{linear_axis, log_axis};
 pub use self::write::log_spectrum;
-use crate::Spectrum;
+use crate::SpectrumSeries;
 use crate::legend::{LEGEND_MARGIN, free_corner_in, legend_box_px};
 
 /// Root of the spectra's entities.
@@ -103,7 +103,7 @@ pub struct SpectrumPlot {
     pub frame_px: [f64; 4],
     /// x: log10 of the frequency in Hz.
     pub x: Axis,
-    /// y: log10 of the value ([`Spectrum::log_values`]) or the value.
+    /// y: log10 of the value ([`SpectrumSeries::log_values`]) or the value.
     pub y: Axis,
     /// The lowest value drawn (log10), for log values: [`MAX_DECADES`] below the largest.
     pub floor: Option<f64>,
@@ -120,7 +120,7 @@ pub struct SpectrumPlot {
 pub const FREQUENCY_AXIS_TITLE: &str = "log10 f (Hz)";
 
 /// Title of the value axis of `spectrum`: `log10 <quantity>` for log values, else the quantity.
-pub fn value_axis_title(spectrum: &Spectrum) -> String {
+pub fn value_axis_title(spectrum: &SpectrumSeries) -> String {
     if spectrum.log_values {
         format!("log10 {}", spectrum.quantity)
     } else {
@@ -129,8 +129,8 @@ pub fn value_axis_title(spectrum: &Spectrum) -> String {
 }
 
 impl SpectrumPlot {
-    /// The plot of `spectrum` (checked: [`Spectrum::check`]) in a drawing of `scene_px` points.
-    pub fn new(spectrum: &Spectrum, scene_px: [f64; 2]) -> SpectrumPlot {
+    /// The plot of `spectrum` (checked: [`SpectrumSeries::check`]) in a drawing of `scene_px` points.
+    pub fn new(spectrum: &SpectrumSeries, scene_px: [f64; 2]) -> SpectrumPlot {
         let plotted: Vec<Vec<[f64; 2]>> = spectrum
             .series
             .iter()

@@ -4,8 +4,8 @@ use crate::{Model, Series};
 
 use super::*;
 
-fn spectrum(log_values: bool, points: Vec<(f64, f64)>) -> Spectrum {
-    Spectrum {
+fn spectrum(log_values: bool, points: Vec<(f64, f64)>) -> SpectrumSeries {
+    SpectrumSeries {
         name: "psd/heave".to_string(),
         title: "PSD of heave".to_string(),
         quantity: "PSD of z (m^2/Hz)".to_string(),

@@ -9,7 +9,7 @@ use super::{
 use crate::legend::{LEGEND_ENTRY_PX, LEGEND_V_PADDING_PX};
 use crate::style::Palette;
 use crate::timeseries::{LINE_WIDTH, REFERENCE_LINE_WIDTH};
-use crate::{RecordError, Spectrum};
+use crate::{RecordError, SpectrumSeries};
 
 /// Colours of the drawing (grey on the viewer's dark background).
 const FRAME_RGB: [u8; 3] = [140, 140, 140];
@@ -64,7 +64,7 @@ fn labels(centres: &[[f64; 2]], texts: Vec<String>, colors: Vec<Color>) -> Point
 /// Logs `spectrum` laid out as `plot`, its series in the colours of `palette`.
 pub fn log_spectrum(
     rec: &RecordingStream,
-    spectrum: &Spectrum,
+    spectrum: &SpectrumSeries,
     plot: &SpectrumPlot,
     palette: &Palette,
 ) -> Result<(), RecordError> {

@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 
 use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
-use ridecheck_record::{Bars, ModelRun, RecordOptions, RecordingContent, Spectrum, Sweep, resample, write_recording};
+use ridecheck_record::{
+    Bars, ModelRun, RecordOptions, RecordingContent, SpectrumSeries, SweepSeries, resample, write_recording,
+};
 use ridecheck_record::{Focus, Model, Quantity, Series, SweepParameter};
 
 /// Sim time duration of the synthetic runs, s.
@@ -121,7 +123,7 @@ pub fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
             ],
             categories: vec!["heave".into(), "pitch".into(), "roll".into()],
         }],
-        sweeps: vec![Sweep {
+        sweeps: vec![SweepSeries {
             parameter: SweepParameter::TireStiffness,
             quantity: Quantity::Pulsation(ridecheck_machine::Coord::Heave),
             coordinate: None,
@@ -145,13 +147,13 @@ pub fn content<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
 
 /// Spectra of known formulas: a PSD falling as f^-4 above 2 Hz (analytic on a log grid, twin and
 /// unilateral on linear bins), an |H| with a peak, and a coherence in [0, 1] (linear values).
-pub fn spectra() -> Vec<Spectrum> {
+pub fn spectra() -> Vec<SpectrumSeries> {
     let log_grid: Vec<f64> = (0..=200).map(|k| 10f64.powf(-1.0 + 3.0 * k as f64 / 200.0)).collect();
     let bins: Vec<f64> = (1..=1000).map(|k| k as f64 * 0.1).collect();
     let psd = |f: f64| 1e-3 / (1.0 + (f / 2.0).powi(4));
     let h = |f: f64| 1.0 / ((1.0 - (f / 1.5).powi(2)).powi(2) + (0.4 * f / 1.5).powi(2)).sqrt();
     vec![
-        Spectrum {
+        SpectrumSeries {
             name: "psd/accel_heave".to_string(),
             title: "PSD of z''".to_string(),
             quantity: "PSD of z'' (m^2/s^4/Hz)".to_string(),
@@ -171,7 +173,7 @@ pub fn spectra() -> Vec<Spectrum> {
                 ),
             ],
         },
-        Spectrum {
+        SpectrumSeries {
             name: "frf/heave".to_string(),
             title: "|H| of heave".to_string(),
             quantity: "|H| heave (m/m)".to_string(),
@@ -187,7 +189,7 @@ pub fn spectra() -> Vec<Spectrum> {
                 ),
             ],
         },
-        Spectrum {
+        SpectrumSeries {
             name: "coherence/heave".to_string(),
             title: "coherence of heave".to_string(),
             quantity: "coherence (1)".to_string(),

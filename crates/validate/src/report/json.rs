@@ -261,7 +261,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
         "machine": machine_json(machine),
         "paper": {
             "pulsations": findings.pulsations.iter().map(|(m, d, p)| json!({"mode": m.name(), "derived_rad_s": d, "printed_eq7_rad_s": p, "ratio": p / d})).collect::<Vec<_>>(),
-            "departures": findings.departures.iter().map(|d| json!({"entry": d.entry, "derived": d.derived, "printed": d.printed})).collect::<Vec<_>>(),
+            "departures": findings.departures.iter().map(|d| json!({"entry": super::paper::entry_label(d), "derived": d.derived, "printed": d.printed})).collect::<Vec<_>>(),
         },
         "scenarios": scenarios,
         "summary": {"checks": checks.len(), "failed": failed, "pass": crate::run_status(reports) == "PASS", "status": crate::run_status(reports)},

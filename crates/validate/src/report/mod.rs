@@ -25,5 +25,5 @@ pub use self::comfort::{COMFORT_HEADERS, comfort_json, comfort_note, comfort_row
 pub use self::format::{count, num};
 pub use self::json::{assumption_json, json, machine_json};
 pub use self::markdown::{assumptions_table, markdown, scenario_markdown};
-pub use self::paper::{Departure, PaperFindings, paper_findings, paper_markdown};
+pub use self::paper::{PaperFindings, paper_findings, paper_markdown};
 pub use self::terminal::{assumption_line, assumptions_terminal, terminal};

@@ -5,20 +5,10 @@
 use std::fmt::Write as _;
 
 use ridecheck_machine::{Coord, Machine};
-use ridecheck_model::{Matrices, Variant, modes::modes, plant::printed_eq7_departures};
+use ridecheck_model::plant::{Departure, printed_eq7_departures};
+use ridecheck_model::{Matrices, Variant, modes::modes};
 
 use super::format::{num, ratio};
-
-/// One entry of K, C, Kr or Cr where eq. (6)-(7) as printed differs from the derivation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Departure {
-    /// Which matrix and entry, e.g. `K[z, th1]`.
-    pub entry: String,
-    /// Derived from eq. (2)-(5).
-    pub derived: f64,
-    /// As printed in eq. (6)-(7).
-    pub printed: f64,
-}
 
 /// The paper section: printed-eq.-7 pulsations beside the derived ones, and every departure of the
 /// printed matrices from the derived ones. Findings, not failures.
@@ -39,15 +29,13 @@ pub fn paper_findings(machine: &Machine) -> PaperFindings {
         .into_iter()
         .map(|c| (c, md.undamped[c.index()].p_rad_s, mp.undamped[c.index()].p_rad_s))
         .collect();
-    let departures = printed_eq7_departures(machine)
-        .into_iter()
-        .map(|d| Departure {
-            entry: format!("{} {}", d.entry_name(), d.matrix.printed_source()),
-            derived: d.derived,
-            printed: d.printed,
-        })
-        .collect();
+    let departures = printed_eq7_departures(machine);
     PaperFindings { pulsations, departures }
+}
+
+/// The entry of a departure and where it is printed, for reports: `K[z, th1] eq. (7)`.
+pub fn entry_label(d: &Departure) -> String {
+    format!("{} {}", d.entry_name(), d.matrix.printed_source())
 }
 
 /// The paper section as text lines (terminal and markdown share it).
@@ -90,7 +78,7 @@ pub fn paper_markdown(machine: &Machine) -> String {
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {} |",
-                d.entry,
+                entry_label(d),
                 num(d.derived),
                 num(d.printed),
                 ratio(d.printed, d.derived)
