@@ -22,7 +22,7 @@ fn every_axle_scenario_runs_the_seven_dof_pair_with_its_wheels() {
         let name = &r.scenario.name;
         assert!(name.starts_with("axle-"), "{name}");
         for c in &r.results {
-            assert!(c.seven_dof.is_some(), "{name}: no 7-DOF modes");
+            assert!(c.wheel_modes.is_some(), "{name}: no 7-DOF modes");
             assert!(c.analytic.has_wheels(), "{name}: the analytic trace has no wheels");
             let twin = c.twin.as_ref().expect("the twin ran");
             assert!(twin.trace.has_wheels(), "{name}: the twin's trace has no wheels");
@@ -45,7 +45,7 @@ fn every_axle_scenario_runs_the_seven_dof_pair_with_its_wheels() {
     let hop = eigen.results[0]
         .identified_hop
         .expect("the twin's wheel hop identified");
-    let modes = eigen.results[0].seven_dof.as_ref().unwrap();
+    let modes = eigen.results[0].wheel_modes.as_ref().unwrap();
     assert!(modes.hop.iter().all(|m| m.p_rad_s > 90.0));
     for m in hop {
         assert!(m.omega_n_rad_s > 90.0 && m.omega_n_rad_s < 110.0, "{m:?}");

@@ -26,7 +26,7 @@ pub struct PoleCheck {
 /// machine with wheels) the four hop patterns, two per degree of freedom and a spare pair.
 pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Complex<f64>>, IdentifyError> {
     let channels: Vec<Vec<f64>> = if trace.has_wheels() {
-        crate::run::seven_dof_channels(trace)
+        crate::run::wheeled_channels(trace)
     } else {
         (0..3).map(|i| trace.q_series(i)).collect()
     };

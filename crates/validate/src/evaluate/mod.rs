@@ -245,7 +245,7 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
             let twin = ident.and_then(|m| nearest_pulsation(m, p));
             let mut row = Row::new(Quantity::Pulsation(c), p, twin);
             // The printed eq. (7) is the paper's 3-DOF machine: no value for one with a suspension.
-            if r.seven_dof.is_none() {
+            if r.wheel_modes.is_none() {
                 row.paper = Some(r.printed_modes.undamped[i].p_rad_s);
             }
             rows.push(row);
@@ -369,7 +369,7 @@ fn case_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
 /// modes (|lambda| and damping ratio, the twin's identified with its body modes), the largest error
 /// of a wheel's height over its peak, and the suspension travel per wheel (peak |s| and RMS).
 fn wheel_rows(scenario: &Scenario, r: &CaseResult, rows: &mut Vec<Row>) {
-    if let Some(seven) = &r.seven_dof {
+    if let Some(seven) = &r.wheel_modes {
         for (k, pattern) in HopPattern::ALL.into_iter().enumerate() {
             let d = seven.damped_hop[k];
             let tw = r.identified_hop.map(|m| m[k]);

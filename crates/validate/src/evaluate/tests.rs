@@ -84,7 +84,7 @@ fn fake_results(s: &Scenario, eps: f64) -> Vec<CaseResult> {
                     crests,
                 }),
                 identified,
-                seven_dof: None,
+                wheel_modes: None,
                 identified_hop: None,
                 assumptions: Vec::new(),
                 unilateral: None,

@@ -212,7 +212,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
                     _ => Value::Null,
                 },
                 "initial": {"q": c.case.initial.q, "qd": c.case.initial.qd, "wheel_q_m": c.case.initial.wheel_q_m, "wheel_qd_m_s": c.case.initial.wheel_qd_m_s},
-                "seven_dof_modes": c.seven_dof.as_ref().map(|m| seven_dof_modes_json(m, c.identified_hop.as_ref())),
+                "seven_dof_modes": c.wheel_modes.as_ref().map(|m| wheeled_modes_json(m, c.identified_hop.as_ref())),
                 "duration_s": c.case.duration_s,
                 "twin": c.twin.is_some(),
                 "field_error": c.twin.as_ref().map(|t| json!({
@@ -272,7 +272,7 @@ pub fn json(reports: &[ScenarioReport], machine: &Machine, assumptions: Vec<Valu
 
 /// The body and wheel-hop modes of a machine with an axle suspension (`docs/seven-dof.md`), with the
 /// twin's identified wheel-hop modes.
-fn seven_dof_modes_json(
+fn wheeled_modes_json(
     m: &ridecheck_model::modes::WheeledModes,
     twin_hop: Option<&[crate::identify::IdentifiedMode; 4]>,
 ) -> Value {

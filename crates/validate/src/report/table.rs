@@ -158,7 +158,7 @@ pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
     let ident = c.identified.as_ref().and_then(|i| i.as_ref().ok());
     // The printed eq. (7) is the paper's 3-DOF machine: no column for one with a suspension.
     let printed = |p: f64| {
-        if c.seven_dof.is_none() {
+        if c.wheel_modes.is_none() {
             num(p)
         } else {
             "–".to_string()
@@ -187,7 +187,7 @@ pub(super) fn modes_table(r: &ScenarioReport) -> Option<String> {
         );
     }
     // The wheel-hop modes of a machine with an axle suspension (docs/seven-dof.md).
-    if let Some(seven) = &c.seven_dof {
+    if let Some(seven) = &c.wheel_modes {
         for (k, pattern) in ridecheck_machine::HopPattern::ALL.into_iter().enumerate() {
             let u = seven.hop[k];
             let d = seven.damped_hop[k];

@@ -14,7 +14,7 @@ use ridecheck_twin::{TwinRun, simulate};
 use crate::control::{ControlRun, ControlSpec, ControlStudy};
 use crate::run::grid::{align, pick};
 use crate::run::plan::{JobKind, checks_assumptions};
-use crate::run::{CaseResult, RunError, RunOptions, identify_twin, identify_twin_seven_dof, twin_config};
+use crate::run::{CaseResult, RunError, RunOptions, identify_twin, identify_twin_wheeled, twin_config};
 use crate::scenario::{Case, Scenario};
 
 /// The analytic model on one case: the modes of both matrix variants and the response.
@@ -26,7 +26,7 @@ pub(crate) struct AnalyticRun {
     printed_modes: Modes,
     /// The body and wheel-hop modes of a machine with an axle suspension (`modes` holds its body
     /// modes).
-    seven_dof: Option<WheeledModes>,
+    wheel_modes: Option<WheeledModes>,
     /// The response on the twin's output grid (before alignment).
     trace: Trace,
 }
@@ -85,7 +85,7 @@ pub(crate) fn run_job(
                 // The paper's printed eq. (7) concerns the body on its tires (the rigid limit of a
                 // machine with an axle suspension: `docs/seven-dof.md`).
                 printed_modes: try_modes(&Matrices::new(m, Variant::PrintedEq7)).map_err(model_error)?,
-                seven_dof: modes.wheeled,
+                wheel_modes: modes.wheeled,
                 trace,
             })))
         }
@@ -375,7 +375,7 @@ pub(crate) fn assemble(
     let AnalyticRun {
         modes: derived,
         printed_modes,
-        seven_dof,
+        wheel_modes,
         trace: mut analytic,
     } = outputs.analytic.expect("every case has an analytic job");
     let mut twin = outputs.twin;
@@ -392,8 +392,8 @@ pub(crate) fn assemble(
             pick(&mut run.scene.wheels_m, &kept);
         }
         if scenario.wants_modes() {
-            identified = Some(match &seven_dof {
-                Some(reference) => identify_twin_seven_dof(&run.trace, output_dt_s, reference).map(|(body, hop)| {
+            identified = Some(match &wheel_modes {
+                Some(reference) => identify_twin_wheeled(&run.trace, output_dt_s, reference).map(|(body, hop)| {
                     identified_hop = Some(hop);
                     body
                 }),
@@ -545,7 +545,7 @@ pub(crate) fn assemble(
         analytic,
         twin,
         identified,
-        seven_dof,
+        wheel_modes,
         identified_hop,
         assumptions,
         unilateral,

@@ -167,7 +167,7 @@ pub struct CaseResult {
     pub identified: Option<Result<[IdentifiedMode; 3], IdentifyError>>,
     /// The full modes of a machine with an axle suspension (body and wheel-hop, `docs/seven-dof.md`);
     /// `modes` then holds its body modes.
-    pub seven_dof: Option<WheeledModes>,
+    pub wheel_modes: Option<WheeledModes>,
     /// The twin's wheel-hop modes identified with its body modes, in
     /// [`ridecheck_machine::HopPattern::ALL`] order (a machine with an axle suspension).
     pub identified_hop: Option<[IdentifiedMode; 4]>,
@@ -240,7 +240,7 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
 /// heights, but each channel led by one hop mode, so that the pencil (every channel scaled to unit
 /// peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved the
 /// identified hop pulsations by up to 4e-3 (measured on axle-eigen).
-pub fn seven_dof_channels(trace: &Trace) -> Vec<Vec<f64>> {
+pub fn wheeled_channels(trace: &Trace) -> Vec<Vec<f64>> {
     let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
     channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
         let signs = h.signs();
@@ -263,12 +263,12 @@ pub fn seven_dof_channels(trace: &Trace) -> Vec<Vec<f64>> {
 /// it: omega_n = sqrt(l_a l_b), zeta = -(l_a + l_b) / (2 omega_n), omega_d = 0. Returns the body
 /// modes (heave, pitch, roll) and the wheel-hop modes in [`ridecheck_machine::HopPattern::ALL`]
 /// order.
-pub fn identify_twin_seven_dof(
+pub fn identify_twin_wheeled(
     trace: &Trace,
     dt_s: f64,
     reference: &WheeledModes,
 ) -> Result<([IdentifiedMode; 3], [IdentifiedMode; 4]), IdentifyError> {
-    let channels = seven_dof_channels(trace);
+    let channels = wheeled_channels(trace);
     let decimate = ((IDENTIFY_DT_S / dt_s).round() as usize).max(1);
     let lambdas = pencil_eigenvalues(&channels, dt_s, decimate, 7, true)?;
     let refs: Vec<_> = reference.damped_body.iter().chain(&reference.damped_hop).collect();
@@ -391,7 +391,7 @@ mod tests {
             reference.damped_body.iter().any(|d| d.omega_d_rad_s == 0.0),
             "the file's pitch is overdamped: the test covers that path"
         );
-        let (body, hop) = identify_twin_seven_dof(&trace, dt, &reference).unwrap();
+        let (body, hop) = identify_twin_wheeled(&trace, dt, &reference).unwrap();
         let expected = reference.damped_body.iter().chain(&reference.damped_hop);
         for (k, (f, d)) in body.iter().chain(&hop).zip(expected).enumerate() {
             let ew = (f.omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
