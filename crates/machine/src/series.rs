@@ -84,13 +84,37 @@ impl std::fmt::Display for Series {
 mod tests {
     use super::*;
 
+    /// What a label is for: it names a series in reports and as an entity path segment, so no two
+    /// series of a recording (every model, single case or of any case) may share one, none may hold
+    /// a path separator or a blank, each names its model first, and `Display` prints it.
     #[test]
-    fn labels() {
-        assert_eq!(Series::of(Model::Twin).label(), "twin");
-        assert_eq!(
-            Series::with_case(Model::Analytic, Some("bump-front-right")).label(),
-            "analytic_bump-front-right"
-        );
+    fn labels_name_each_series_apart_as_an_entity_segment() {
+        let cases = [None, Some("bump-front-right"), Some("forced-sine"), Some("a")];
+        let series: Vec<Series> = Model::ALL
+            .iter()
+            .flat_map(|&m| cases.iter().map(move |c| Series::with_case(m, *c)))
+            .collect();
+        let labels: Vec<String> = series.iter().map(Series::label).collect();
+        for (i, (s, l)) in series.iter().zip(&labels).enumerate() {
+            assert!(
+                !l.is_empty() && !l.contains('/') && !l.contains(' '),
+                "`{l}`: not one entity segment"
+            );
+            assert!(l.starts_with(s.model.name()), "`{l}` does not name {}", s.model);
+            if let Some(c) = &s.case {
+                assert!(
+                    l.ends_with(c.as_str()) && l.len() > s.model.name().len() + c.len(),
+                    "`{l}`"
+                );
+            }
+            assert_eq!(s.to_string(), *l);
+            for (other, m) in series.iter().zip(&labels).skip(i + 1) {
+                assert_ne!(l, m, "{s:?} and {other:?} share a label");
+            }
+        }
+        // A single-case series is named by its model alone (the names the reports print).
+        assert_eq!(Series::of(Model::Twin).label(), Model::Twin.name());
         assert!(Model::Analytic.is_reference() && !Model::Twin.is_reference());
+        assert_eq!(Model::ALL.iter().filter(|m| m.is_reference()).count(), 1);
     }
 }
