@@ -4,8 +4,8 @@
 //! the wheel hop, wheel quantities on the paper's machine, and runs only the scenarios of a machine's
 //! kind under `--all --machine`.
 
-use crate::cli::{edited_scenario, text, validate};
-use crate::util::{every_scenario_report, temp_dir};
+use crate::cli::{text, validate};
+use crate::util::{every_scenario_report, scenario_copy, temp_dir};
 
 const AXLE_MACHINE: &str = "validation/machines/mmt45-axle-suspension.toml";
 
@@ -69,7 +69,7 @@ fn a_step_too_large_for_the_wheel_hop_is_refused_naming_dt_s() {
 #[test]
 fn wheel_quantities_are_refused_on_a_machine_without_suspension() {
     let dir = temp_dir("axle-wheels");
-    let file = edited_scenario(&dir, "free-damped", |t| {
+    let file = scenario_copy(&dir, "free-damped", "free-damped-edited", None, &|t| {
         t.replace(
             "\"max_error_over_peak\",",
             "\"max_error_over_peak\", \"peak_travel_m\",",

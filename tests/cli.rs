@@ -2,10 +2,10 @@
 //! and the key, the JSON report's fields, determinism, and the harness telling compensated from
 //! uncompensated joints. Runs the built binary (`CARGO_BIN_EXE_validate`) in temporary folders.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
-use crate::util::{root, temp_dir};
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// Runs the binary from the repository root with `--out DIR/out`.
 pub(crate) fn validate(args: &[&str], dir: &Path) -> Output {
@@ -27,20 +27,6 @@ pub(crate) fn text(o: &Output) -> String {
         String::from_utf8_lossy(&o.stdout),
         String::from_utf8_lossy(&o.stderr)
     )
-}
-
-/// A copy of a default scenario in a temporary folder, edited by `edit`, pointing at the default
-/// machine file by absolute path.
-pub(crate) fn edited_scenario(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
-    let machine = root().join("validation/machines/mmt45.toml");
-    let text = text.replace(
-        "\"../machines/mmt45.toml\"",
-        &format!("{:?}", machine.display().to_string()),
-    );
-    let path = dir.join(format!("{from}-edited.toml"));
-    std::fs::write(&path, edit(text)).unwrap();
-    path
 }
 
 #[test]
@@ -65,7 +51,7 @@ fn malformed_scenarios_exit_2_naming_file_and_key() {
         ),
     ];
     for (what, edit, key) in cases {
-        let path = edited_scenario(&dir, "bump-front-right", edit);
+        let path = scenario_copy(&dir, "bump-front-right", "bump-front-right-edited", None, &edit);
         let o = validate(&[path.to_str().unwrap(), "--no-record"], &dir);
         assert_eq!(o.status.code(), Some(2), "{what}: {}", text(&o));
         let err = String::from_utf8_lossy(&o.stderr);
@@ -120,22 +106,29 @@ fn too_large_step_is_refused_with_exit_2() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("too large"), "{}", text(&o));
 }
 
+/// `--list` names every file of `validation/scenarios` by its name (the file's stem), one scenario
+/// line each (its checks follow, indented), in the folder's order, and nothing else.
 #[test]
 fn list_names_every_scenario() {
     let dir = temp_dir("list");
     let o = validate(&["--list"], &dir);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
     let out = String::from_utf8_lossy(&o.stdout);
-    for name in [
-        "eigen",
-        "free-undamped",
-        "forced-sine",
-        "bump-rear-axle",
-        "dlc",
-        "sensitivity-stiffness",
-    ] {
-        assert!(out.contains(name), "{name} missing from --list:\n{out}");
-    }
+    let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
+    let expected: Vec<String> = files
+        .iter()
+        .map(|f| f.file_stem().unwrap().to_str().unwrap().to_string())
+        .collect();
+    let listed: Vec<&str> = out
+        .lines()
+        .filter(|l| !l.starts_with(' '))
+        .map(|l| l.split_whitespace().next().unwrap_or(""))
+        .collect();
+    assert_eq!(listed, expected, "--list:\n{out}");
+    assert!(
+        expected.len() > 30,
+        "the folder holds the shipped scenarios: {expected:?}"
+    );
 }
 
 #[test]
@@ -315,7 +308,7 @@ fn assumptions_is_a_command_and_a_scenario_of_that_name_runs_by_path() {
     let dir = temp_dir("shadow");
     let scenarios = dir.join("scenarios");
     std::fs::create_dir_all(&scenarios).unwrap();
-    let edited = edited_scenario(&dir, "free-undamped", |t| t);
+    let edited = scenario_copy(&dir, "free-undamped", "free-undamped-edited", None, &|t| t);
     std::fs::rename(&edited, scenarios.join("assumptions.toml")).unwrap();
     let thresholds = root().join("validation/assumptions.toml");
     let common = [

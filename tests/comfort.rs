@@ -5,8 +5,8 @@
 use ridecheck_machine::{Model, Terrain};
 use ridecheck_validate::comfort::ComfortAnalysis;
 
-use crate::limits::{REFUSAL_BOUND, assert_refused, edited_scenario, validate_bounded};
-use crate::util::{every_scenario_report, root, temp_dir};
+use crate::limits::{REFUSAL_BOUND, assert_refused, validate_bounded};
+use crate::util::{every_scenario_report, root, scenario_copy, temp_dir};
 
 /// A machine file: the paper's with a `[seat]` table appended.
 fn machine_with_seat(dir: &std::path::Path, name: &str, seat: [f64; 3]) -> std::path::PathBuf {
@@ -34,7 +34,7 @@ fn bad_comfort_input_is_refused_naming_the_file_and_key() {
         ("under", [0.0, 0.0, -1.5], "seat.z_m"),
     ] {
         let machine = machine_with_seat(&dir, &format!("seat-{tag}"), seat);
-        let scenario = edited_scenario(
+        let scenario = scenario_copy(
             &dir,
             "bump-front-right",
             &format!("on-{tag}"),
@@ -46,7 +46,7 @@ fn bad_comfort_input_is_refused_naming_the_file_and_key() {
     }
     // A negative daily exposure, and none at all (0 h).
     for (tag, value) in [("negative", "-1.0"), ("zero", "0.0")] {
-        let scenario = edited_scenario(&dir, "road-class-a", &format!("exposure-{tag}"), None, &|t| {
+        let scenario = scenario_copy(&dir, "road-class-a", &format!("exposure-{tag}"), None, &|t| {
             t.replace("exposure_h = 8.0", &format!("exposure_h = {value}"))
         });
         let b = validate_bounded(&[scenario.to_str().unwrap()], &dir, REFUSAL_BOUND);
@@ -58,14 +58,14 @@ fn bad_comfort_input_is_refused_naming_the_file_and_key() {
         );
     }
     // Traces at 100 Hz: the weightings' band reaches 100 Hz, so the Nyquist frequency must lie above it.
-    let scenario = edited_scenario(&dir, "bump-front-right", "coarse", None, &|t| {
+    let scenario = scenario_copy(&dir, "bump-front-right", "coarse", None, &|t| {
         t.replace("duration_s = 0.8", "duration_s = 0.8\noutput_dt_s = 0.01")
     });
     let b = validate_bounded(&[scenario.to_str().unwrap()], &dir, REFUSAL_BOUND);
     assert_refused("traces at 100 Hz", &b, "coarse.toml", "output_dt_s");
     assert!(b.stderr.contains("200 Hz"), "{}", b.text());
     // A [comfort] table on a flat road.
-    let scenario = edited_scenario(&dir, "free-damped", "flat-comfort", None, &|t| {
+    let scenario = scenario_copy(&dir, "free-damped", "flat-comfort", None, &|t| {
         let i = t.find("[[check]]").unwrap();
         format!("{}[comfort]\nexposure_h = 8.0\n\n{}", &t[..i], &t[i..])
     });
@@ -321,7 +321,7 @@ fn a_bump_given_as_a_profile_is_judged_as_the_bump() {
         lines.push(format!("{x:.3},0,{h:.12e}"));
     }
     std::fs::write(dir.join("bump.csv"), lines.join("\n") + "\n").unwrap();
-    let scenario = edited_scenario(&dir, "bump-front-right", "bump-profile", None, &|t| {
+    let scenario = scenario_copy(&dir, "bump-front-right", "bump-profile", None, &|t| {
         let terrain = t.find("[terrain]").unwrap();
         format!(
             "{}[terrain]\nkind = \"profile\"\nfile = \"bump.csv\"\n\n[[check]]\nquantity = \"seat_aw_m_s2\"\ntolerance = 5e-3\nwhy = \"as bump-front-right\"\n",
@@ -379,7 +379,7 @@ const SINE_RUNS_BOUND: std::time::Duration = std::time::Duration::from_secs(300)
 fn a_periodic_road_is_judged_over_whole_periods_of_its_steady_state() {
     let dir = temp_dir("comfort-sine");
     let json = dir.join("report.json");
-    let whole = edited_scenario(&dir, "forced-sine", "sine-from-rest", None, &|t| {
+    let whole = scenario_copy(&dir, "forced-sine", "sine-from-rest", None, &|t| {
         let i = t.find("[[check]]").unwrap();
         format!("{}[comfort]\nwindow_start_s = 0.0\n\n{}", &t[..i], &t[i..])
     });

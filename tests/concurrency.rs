@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::util::{root, temp_dir};
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// How long the second run waits after the first starts in a staggered round, s: far longer than
 /// the first run needs to load its files and lock the folder (milliseconds), far shorter than its
@@ -20,15 +20,7 @@ const SUITE_ROUNDS: usize = 8;
 
 /// The two scenario files: `eigen` and its copy `eigen-b`.
 fn scenario_files(dir: &Path) -> [PathBuf; 2] {
-    let machine = root().join("validation/machines/mmt45.toml");
-    let text = std::fs::read_to_string(root().join("validation/scenarios/eigen.toml"))
-        .unwrap()
-        .replace(
-            "\"../machines/mmt45.toml\"",
-            &format!("{:?}", machine.display().to_string()),
-        );
-    let b = dir.join("eigen-b.toml");
-    std::fs::write(&b, text).unwrap();
+    let b = scenario_copy(dir, "eigen", "eigen-b", None, &|t| t);
     [root().join("validation/scenarios/eigen.toml"), b]
 }
 

@@ -2,31 +2,13 @@
 //! run on the linear model, the twin and the unilateral twin; a bad `[controller]` is refused before
 //! any run with exit 2, naming the file and the key.
 
-use std::path::{Path, PathBuf};
-
 use crate::cli::{text, validate};
-use crate::util::{control_reports, root, temp_dir};
-
-/// A copy of a default scenario in `dir`, edited by `edit`, its machine named by absolute path.
-fn edited(dir: &Path, from: &str, edit: impl Fn(String) -> String) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
-    let mut text = text;
-    for m in ["mmt45-axle-suspension.toml", "mmt45.toml"] {
-        let machine = root().join("validation/machines").join(m);
-        text = text.replace(
-            &format!("\"../machines/{m}\""),
-            &format!("{:?}", machine.display().to_string()),
-        );
-    }
-    let path = dir.join(format!("{from}-edited.toml"));
-    std::fs::write(&path, edit(text)).unwrap();
-    path
-}
+use crate::util::{control_reports, root, scenario_copy, temp_dir};
 
 /// Runs the edited scenario and expects exit 2 with `needles` in stderr.
 fn refused(tag: &str, from: &str, edit: impl Fn(String) -> String, needles: &[&str]) {
     let dir = temp_dir(tag);
-    let file = edited(&dir, from, edit);
+    let file = scenario_copy(&dir, from, &format!("{from}-edited"), None, &edit);
     let o = validate(&[file.to_str().unwrap(), "--no-record"], &dir);
     assert_eq!(o.status.code(), Some(2), "{tag}: {}", text(&o));
     let err = String::from_utf8_lossy(&o.stderr);

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::util::{root, temp_dir};
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// Longest a refused run may take: the budget and the numerics checks are arithmetic on a few
 /// 3x3 and 14x14 matrices; 20 s leaves room for a loaded machine (before these checks, the cases
@@ -125,27 +125,6 @@ pub fn edited_machine_from(dir: &Path, from: &str, name: &str, key: &str, value:
     path
 }
 
-/// A copy of scenario `from` in `dir` as `name.toml`, edited by `edit`, on `machine` (absolute path;
-/// the default machine file when `None`).
-pub fn edited_scenario(
-    dir: &Path,
-    from: &str,
-    name: &str,
-    machine: Option<&Path>,
-    edit: &dyn Fn(String) -> String,
-) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
-    let default_machine = root().join("validation/machines/mmt45.toml");
-    let machine = machine.unwrap_or(&default_machine);
-    let text = text.replace(
-        "\"../machines/mmt45.toml\"",
-        &format!("{:?}", machine.display().to_string()),
-    );
-    let path = dir.join(format!("{name}.toml"));
-    std::fs::write(&path, edit(text)).unwrap();
-    path
-}
-
 /// Replaces the line `key = ...` of a scenario text.
 pub fn set_line(text: &str, key: &str, value: &str) -> String {
     let mut found = false;
@@ -185,7 +164,7 @@ pub fn assert_refused(what: &str, b: &Bounded, file: &str, key: &str) {
 fn runs_beyond_the_budget_are_refused_before_any_work() {
     let dir = temp_dir("budget");
     let s = |name: &str, from: &str, edit: &dyn Fn(String) -> String| {
-        edited_scenario(&dir, from, name, None, edit).display().to_string()
+        scenario_copy(&dir, from, name, None, edit).display().to_string()
     };
     // At standstill the road is short: only the budget stops the analytic run's 8e13 bytes.
     let still = |d: &'static str| {
@@ -251,7 +230,7 @@ fn runs_beyond_the_budget_are_refused_before_any_work() {
 #[test]
 fn the_limits_can_be_raised_and_lowered() {
     let dir = temp_dir("raise");
-    let file = edited_scenario(&dir, "free-damped", "short", None, &|t| {
+    let file = scenario_copy(&dir, "free-damped", "short", None, &|t| {
         set_line(&t, "duration_s", "0.5")
     });
     let file = file.to_str().unwrap();
@@ -276,7 +255,7 @@ fn the_limits_can_be_raised_and_lowered() {
 fn extreme_machine_values_are_refused_naming_the_key() {
     let dir = temp_dir("extreme");
     // k = 1e100 at an analytic-only sweep point: before, nalgebra's Matrix::exp spun forever.
-    let sweep = edited_scenario(&dir, "sensitivity-stiffness", "stiff-sweep", None, &|t| {
+    let sweep = scenario_copy(&dir, "sensitivity-stiffness", "stiff-sweep", None, &|t| {
         t.replace("from = 3.5e5\nto = 4.5e5\nstep = 1e4", "values = [3.5e5, 4.5e5, 1e100]")
             .replace("twin_at = [3.5e5, 4.0e5, 4.5e5]", "twin_at = [3.5e5, 4.5e5]")
     });
@@ -291,7 +270,7 @@ fn extreme_machine_values_are_refused_naming_the_key() {
     ] {
         let name = format!("m-{key}");
         let machine = edited_machine(&dir, &name, key, value);
-        let file = edited_scenario(&dir, "eigen", &format!("s-{key}"), Some(&machine), &|t| t);
+        let file = scenario_copy(&dir, "eigen", &format!("s-{key}"), Some(&machine), &|t| t);
         let b = validate_bounded(&[file.to_str().unwrap()], &dir, REFUSAL_BOUND);
         assert_refused(&format!("{key} = {value}"), &b, &format!("{name}.toml"), key);
         assert!(b.stderr.contains(why), "{key}: {}", b.text());
@@ -305,14 +284,14 @@ fn runs_that_measure_nothing_are_not_verdicts() {
         (
             // Before: 15 checks on traces of 1 sample, some "passed".
             "duration 1e-6 s with the default output step",
-            edited_scenario(&dir, "free-damped", "tiny", None, &|t| {
+            scenario_copy(&dir, "free-damped", "tiny", None, &|t| {
                 set_line(&t, "duration_s", "1e-6")
             }),
             "duration_s",
         ),
         (
             "duration 5 ms: fewer than 10 default output steps",
-            edited_scenario(&dir, "free-damped", "short", None, &|t| {
+            scenario_copy(&dir, "free-damped", "short", None, &|t| {
                 set_line(&t, "duration_s", "0.005")
             }),
             "duration_s",
@@ -320,7 +299,7 @@ fn runs_that_measure_nothing_are_not_verdicts() {
         (
             // The bump is met at t = 0.1 s.
             "a run that ends before the bump",
-            edited_scenario(&dir, "bump-front-right", "early", None, &|t| {
+            scenario_copy(&dir, "bump-front-right", "early", None, &|t| {
                 set_line(&t, "duration_s", "0.05")
             }),
             "duration_s",
@@ -328,14 +307,14 @@ fn runs_that_measure_nothing_are_not_verdicts() {
         (
             // Before: PASS 9/9 on less than half a heave period.
             "an identification over 0.4 periods",
-            edited_scenario(&dir, "eigen", "eigen-short", None, &|t| {
+            scenario_copy(&dir, "eigen", "eigen-short", None, &|t| {
                 set_line(&t, "duration_s", "0.05")
             }),
             "duration_s",
         ),
         (
             "a free run from rest",
-            edited_scenario(&dir, "bump-front-right", "rest", None, &|t| {
+            scenario_copy(&dir, "bump-front-right", "rest", None, &|t| {
                 t.replace(
                     "kind = \"bump\"\nheight_m = 0.2\nomega_rad_s = 11.0\naxle = \"front\"\nreach_time_s = 0.1\ntrack = \"right\"",
                     "kind = \"flat\"",
@@ -360,7 +339,7 @@ fn runs_that_measure_nothing_are_not_verdicts() {
 #[test]
 fn a_scenario_without_checks_is_not_a_pass() {
     let dir = temp_dir("no-checks");
-    let file = edited_scenario(&dir, "free-damped", "unchecked", None, &|t| {
+    let file = scenario_copy(&dir, "free-damped", "unchecked", None, &|t| {
         let cut = t.find("[[check]]").unwrap();
         t[..cut].to_string()
     });
@@ -379,7 +358,7 @@ fn a_misspelled_key_is_named_with_the_key_it_stands_for() {
     let machine = dir.join("typo-machine.toml");
     let text = std::fs::read_to_string(root().join("validation/machines/mmt45.toml")).unwrap();
     std::fs::write(&machine, text.replace("mass_kg = ", "mass_kgs = ")).unwrap();
-    let file = edited_scenario(&dir, "eigen", "typo", Some(&machine), &|t| t);
+    let file = scenario_copy(&dir, "eigen", "typo", Some(&machine), &|t| t);
     let b = validate_bounded(&[file.to_str().unwrap()], &dir, REFUSAL_BOUND);
     assert_refused("mass_kgs", &b, "typo-machine.toml", "mass_kg");
     assert!(
@@ -388,7 +367,7 @@ fn a_misspelled_key_is_named_with_the_key_it_stands_for() {
         b.text()
     );
     // An unknown key with every required one present: "did you mean" in the scenario too.
-    let file = edited_scenario(&dir, "eigen", "typo2", None, &|t| t.replace("focus = ", "focuss = "));
+    let file = scenario_copy(&dir, "eigen", "typo2", None, &|t| t.replace("focus = ", "focuss = "));
     let b = validate_bounded(&[file.to_str().unwrap()], &dir, REFUSAL_BOUND);
     assert_refused("focuss", &b, "typo2.toml", "focuss");
     assert!(b.stderr.contains("(did you mean `focus`?)"), "{}", b.text());

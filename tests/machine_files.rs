@@ -159,7 +159,7 @@ fn the_axle_suspension_machine_loads_and_wheel_states_are_refused_without_it() {
     // Wheel initial states belong to a machine with a suspension: on the paper's machine they are
     // exit 2, naming the scenario file and the key.
     let dir = crate::util::temp_dir("wheel-initial");
-    let path = crate::limits::edited_scenario(&dir, "free-damped", "wheels-on-paper", None, &|t| {
+    let path = crate::util::scenario_copy(&dir, "free-damped", "wheels-on-paper", None, &|t| {
         t.replace(
             "qd = [0.1, 0.1, 0.1]",
             "qd = [0.1, 0.1, 0.1]\nwheel_qd_m_s = [0.1, 0.0, 0.0, 0.0]",

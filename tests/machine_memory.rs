@@ -2,13 +2,13 @@
 //! naming `--max-memory-mb` and the memory the machine has, instead of aborting on the first trace
 //! buffer the allocator cannot give ("memory allocation of ... bytes failed", exit 134).
 
-use crate::limits::{REFUSAL_BOUND, edited_scenario, set_line, validate_bounded};
-use crate::util::temp_dir;
+use crate::limits::{REFUSAL_BOUND, set_line, validate_bounded};
+use crate::util::{scenario_copy, temp_dir};
 
 #[test]
 fn a_plan_larger_than_the_machine_is_refused_naming_the_limit_and_the_memory() {
     let dir = temp_dir("machine-memory");
-    let file = edited_scenario(&dir, "free-damped", "million-s", None, &|t| {
+    let file = scenario_copy(&dir, "free-damped", "million-s", None, &|t| {
         set_line(&t, "duration_s", "1e6")
     });
     let b = validate_bounded(

@@ -13,8 +13,8 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRng, TestRunner};
 use ridecheck_machine::{Machine, NUMERIC_KEYS};
 
-use crate::limits::{edited_machine, edited_scenario, set_line, validate_bounded};
-use crate::util::temp_dir;
+use crate::limits::{edited_machine, set_line, validate_bounded};
+use crate::util::{scenario_copy, temp_dir};
 
 /// Longest one case may take: a twin run of 0.5 s with its linearity run takes about 1 s; 60 s
 /// allows for the two shared cores of CI and the other tests running beside.
@@ -73,7 +73,7 @@ fn set_machine_line(text: &str, key: &str, value: &str) -> String {
 }
 
 #[test]
-fn any_machine_value_ends_with_exit_0_1_or_2_in_time() {
+fn any_machine_value_is_run_or_refused_in_time_never_a_panic_abort_or_hang() {
     let dir = temp_dir("machine-values");
     let config = Config {
         cases: CASES,
@@ -97,15 +97,23 @@ fn any_machine_value_ends_with_exit_0_1_or_2_in_time() {
             std::fs::write(&machine, set_machine_line(&text, key2, &v2)).unwrap();
             what = format!("{what}, {key2} = {v2}");
         }
-        let scenario = edited_scenario(&dir, "eigen", &format!("s{n}"), Some(&machine), &|t| {
+        let scenario = scenario_copy(&dir, "eigen", &format!("s{n}"), Some(&machine), &|t| {
             set_line(&t, "duration_s", "0.5")
         });
         let b = validate_bounded(&[scenario.to_str().unwrap()], &dir, CASE_BOUND);
+        // Killed at the bound (a hang), or ended by a signal (an abort): no exit code.
         prop_assert!(
-            matches!(b.code, Some(0..=2)) && !b.stderr.contains("panicked"),
-            "{what}: {}",
+            b.code.is_some(),
+            "{what}: no exit within {CASE_BOUND:?} (a hang, or a signal): {}",
             b.text()
         );
+        prop_assert!(
+            matches!(b.code, Some(0..=2)),
+            "{what}: exit {:?} is none of 0 (passed), 1 (a check failed), 2 (refused): {}",
+            b.code,
+            b.text()
+        );
+        prop_assert!(!b.stderr.contains("panicked"), "{what}: a panic: {}", b.text());
         codes.lock().unwrap()[b.code.unwrap() as usize] += 1;
         println!(
             "{what}: exit {:?} in {:.1} s {}",

@@ -2,10 +2,10 @@
 //! read, and prints its numbers readably (6 significant digits: `1e300`, never 300 digits). Each
 //! case edits a default machine or scenario in a temporary folder and runs the `validate` binary.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use crate::limits::{REFUSAL_BOUND, assert_refused, edited_machine_from, set_line, validate_bounded};
-use crate::util::{root, temp_dir};
+use crate::util::{scenario_copy, temp_dir};
 
 /// Most digits a number in a message may run to: 6 significant digits, plus the zeros of a plain
 /// value below 1e9 (`100000000`) and a three-digit exponent.
@@ -17,29 +17,6 @@ fn longest_digit_run(text: &str) -> usize {
         .map(str::len)
         .max()
         .unwrap_or(0)
-}
-
-/// A copy of scenario `from` in `dir` as `<name>.toml`, its machine `machine` (absolute; its own,
-/// by absolute path, when `None`), edited by `edit`.
-fn scenario_file(
-    dir: &Path,
-    from: &str,
-    name: &str,
-    machine: Option<&Path>,
-    edit: &dyn Fn(String) -> String,
-) -> PathBuf {
-    let mut text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
-    for m in ["mmt45-axle-suspension.toml", "mmt45.toml"] {
-        let default = root().join("validation/machines").join(m);
-        let to = machine.unwrap_or(&default);
-        text = text.replace(
-            &format!("\"../machines/{m}\""),
-            &format!("{:?}", to.display().to_string()),
-        );
-    }
-    let path = dir.join(format!("{name}.toml"));
-    std::fs::write(&path, edit(text)).unwrap();
-    path
 }
 
 /// Runs `file` and asserts a refusal naming `file_name` and `key`, with `shown` (the value as the
@@ -67,7 +44,7 @@ fn an_axle_value_out_of_range_is_named_not_the_half_track() {
     ] {
         let name = format!("axle-{key}-{value}");
         let machine = edited_machine_from(&dir, "mmt45-axle-suspension.toml", &name, key, value);
-        let file = scenario_file(&dir, "axle-free", &format!("s-{name}"), Some(&machine), &|t| t);
+        let file = scenario_copy(&dir, "axle-free", &format!("s-{name}"), Some(&machine), &|t| t);
         assert_blames(
             &format!("{key} = {value}"),
             &file,
@@ -85,7 +62,7 @@ fn an_lqr_force_size_out_of_range_is_named_not_the_road_cutoff() {
     // 1e-300: a weight 1 / size^2 that overflows; 1e150: one so small beside the seat's term that R
     // is not positive definite in f64. Before: both named `road_cutoff_cycles_m`.
     for (value, shown) in [("1e-300", "1e-300"), ("1e150", "1e150")] {
-        let file = scenario_file(&dir, "axle-control-road-c", &format!("lqr-{value}"), None, &|t| {
+        let file = scenario_copy(&dir, "axle-control-road-c", &format!("lqr-{value}"), None, &|t| {
             set_line(&t, "force_n", value)
         });
         assert_blames(
@@ -103,7 +80,7 @@ fn an_lqr_force_size_out_of_range_is_named_not_the_road_cutoff() {
 fn a_fade_in_longer_than_the_run_is_named_not_the_duration() {
     let dir = temp_dir("blame-fade");
     // Before: `duration_s`, though the run would hold its window with the default fade-in.
-    let file = scenario_file(&dir, "road-class-a", "fade", None, &|t| {
+    let file = scenario_copy(&dir, "road-class-a", "fade", None, &|t| {
         t.replace("length_m = 2000.0", "length_m = 2000.0\nfade_in_m = 1e9")
     });
     assert_blames("fade_in_m = 1e9", &file, &dir, "fade.toml", "terrain.fade_in_m", "1e9");
@@ -123,7 +100,7 @@ fn road_lengths_and_spacings_out_of_range_are_named_with_readable_numbers() {
         ),
     ] {
         let name = if key.ends_with("length_m") { "long" } else { "fine" };
-        let file = scenario_file(&dir, "road-class-a", name, None, &|t| {
+        let file = scenario_copy(&dir, "road-class-a", name, None, &|t| {
             t.replace("length_m = 2000.0", edit)
         });
         assert_blames(what, &file, &dir, &format!("{name}.toml"), key, shown);

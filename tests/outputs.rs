@@ -2,7 +2,7 @@
 //! another output of the run, an unwritable `--json` is refused before the run, two scenarios of one
 //! name are refused naming both files, temporaries of killed runs are removed by the next run, a
 //! full disk is said in words naming the file, a missing default folder names the working
-//! directory, and counts read "1 worker", "1 scenario". Every case runs on a copy of `validation/`
+//! directory (the singular of "1 scenario" is a unit test of `report::format::count`). Every case runs on a copy of `validation/`
 //! in a temporary folder, so that a regression cannot damage the repository's files.
 
 use std::path::{Path, PathBuf};
@@ -10,7 +10,7 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use crate::cli::{text, validate};
-use crate::util::{root, temp_dir};
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// A copy of `validation/` (machines, scenarios, thresholds) under `dir`; returns its path.
 fn copy_validation(dir: &Path) -> PathBuf {
@@ -204,14 +204,7 @@ fn two_scenarios_of_one_name_are_refused_naming_both_files() {
     let v = copy_validation(&dir);
     let other = dir.join("other");
     std::fs::create_dir(&other).unwrap();
-    let machine = v.join("machines/mmt45.toml");
-    let text_of = std::fs::read_to_string(v.join("scenarios/eigen.toml"))
-        .unwrap()
-        .replace(
-            "\"../machines/mmt45.toml\"",
-            &format!("{:?}", machine.display().to_string()),
-        );
-    std::fs::write(other.join("eigen.toml"), text_of).unwrap();
+    scenario_copy(&other, "eigen", "eigen", Some(&v.join("machines/mmt45.toml")), &|t| t);
     let first = v.join("scenarios/eigen.toml");
     let second = other.join("eigen.toml");
     let o = validate(&[first.to_str().unwrap(), second.to_str().unwrap()], &dir);
@@ -379,29 +372,5 @@ fn a_missing_default_folder_names_the_working_directory_and_what_to_do() {
             "{err}"
         );
     }
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn one_of_a_thing_is_counted_in_the_singular() {
-    let dir = temp_dir("plural");
-    let o = validate(&["eigen", "--no-record", "--jobs", "1"], &dir);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.contains(" checks, 0 failed, 1 scenario;"), "{out}");
-    let report = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
-    assert!(
-        report.contains("; 1 worker.") && report.contains("over 1 scenario."),
-        "{report}"
-    );
-    let o = validate(&["eigen", "free-undamped", "--no-record", "--jobs", "2"], &dir);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
-    assert!(
-        String::from_utf8_lossy(&o.stdout).contains(" failed, 2 scenarios;"),
-        "{}",
-        text(&o)
-    );
-    let report = std::fs::read_to_string(dir.join("out/report.md")).unwrap();
-    assert!(report.contains("; 2 workers."), "{report}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -17,18 +17,25 @@ fn every_scenario_file_parses_runs_and_passes() {
     assert!(files.len() >= 11, "expected the paper's scenarios, found {files:?}");
     let reports = crate::util::every_scenario_report();
     let controls = crate::util::control_reports();
-    // The comparisons of controllers the tests do not run are run (and passed) by `validate --all`.
-    let compared = files
-        .iter()
-        .filter(|f| {
-            std::fs::read_to_string(f)
-                .unwrap()
-                .lines()
-                .any(|l| l.trim() == "[controller]")
-        })
-        .count();
-    assert_eq!(reports.len() + compared, files.len());
-    assert!(compared >= controls.len());
+    // Every file is run once, by its name: the comparisons of controllers in `control_reports`,
+    // the others in `every_scenario_report`.
+    let stems = |compares: bool| -> Vec<String> {
+        files
+            .iter()
+            .filter(|f| crate::util::compares_controllers(f) == compares)
+            .map(|f| f.file_stem().unwrap().to_str().unwrap().to_string())
+            .collect::<std::collections::BTreeSet<_>>()
+            .into_iter()
+            .collect()
+    };
+    let names = |rs: &[ridecheck_validate::ScenarioReport]| -> Vec<String> {
+        let mut n: Vec<String> = rs.iter().map(|r| r.scenario.name.clone()).collect();
+        n.sort();
+        n
+    };
+    assert_eq!(names(reports), stems(false), "the files without a [controller] table");
+    assert_eq!(names(controls), stems(true), "the comparisons of controllers");
+    assert!(!controls.is_empty(), "the folder compares controllers");
     for r in reports.iter().chain(controls) {
         let name = &r.scenario.name;
         assert!(!r.rows.is_empty(), "{name}: no quantities");

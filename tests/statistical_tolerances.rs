@@ -7,8 +7,8 @@
 use ridecheck_validate::run::{RunOptions, TwinPerturbation};
 use ridecheck_validate::scenario::{ErrorKind, STATISTICAL_Z_LIMIT, is_statistical};
 
-use crate::cli::{edited_scenario, text, validate};
-use crate::util::{every_scenario_report, root, temp_dir};
+use crate::cli::{text, validate};
+use crate::util::{every_scenario_report, root, scenario_copy, temp_dir};
 
 #[test]
 fn every_statistical_check_is_a_z_score_against_the_spread_of_its_record() {
@@ -47,7 +47,7 @@ fn every_statistical_check_is_a_z_score_against_the_spread_of_its_record() {
 #[test]
 fn a_tolerance_typed_into_a_statistical_check_is_refused() {
     let dir = temp_dir("stat-tol");
-    let file = edited_scenario(&dir, "road-class-a", |t| {
+    let file = scenario_copy(&dir, "road-class-a", "road-class-a-edited", None, &|t| {
         t.replace(
             "quantity = \"psd_rms_pitch_rad\"\n",
             "quantity = \"psd_rms_pitch_rad\"\ntolerance = 0.12\n",
@@ -62,7 +62,7 @@ fn a_tolerance_typed_into_a_statistical_check_is_refused() {
             && err.contains("computed from the record"),
         "{err}"
     );
-    let file = edited_scenario(&dir, "road-class-a", |t| {
+    let file = scenario_copy(&dir, "road-class-a", "road-class-a-edited", None, &|t| {
         t.replace(
             "quantity = \"psd_rms_pitch_rad\"\n",
             "quantity = \"psd_rms_pitch_rad\"\nerror = \"relative\"\n",

@@ -7,7 +7,7 @@ use std::path::Path;
 use std::time::Duration;
 
 use crate::output_guards::run_in;
-use crate::util::{root, temp_dir};
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// Longest the short `eigen` run may take.
 const RUN_BOUND: Duration = Duration::from_secs(60);
@@ -15,15 +15,7 @@ const RUN_BOUND: Duration = Duration::from_secs(60);
 /// A copy of `eigen` in `folder` on the default machine (by absolute path).
 fn eigen_in(folder: &Path) -> std::path::PathBuf {
     std::fs::create_dir_all(folder).unwrap();
-    let text = std::fs::read_to_string(root().join("validation/scenarios/eigen.toml")).unwrap();
-    let machine = root().join("validation/machines/mmt45.toml");
-    let text = text.replace(
-        "\"../machines/mmt45.toml\"",
-        &format!("{:?}", machine.display().to_string()),
-    );
-    let path = folder.join("eigen.toml");
-    std::fs::write(&path, text).unwrap();
-    path
+    scenario_copy(folder, "eigen", "eigen", None, &|t| t)
 }
 
 /// The N of "assumptions N checked" in the summary.

@@ -1,7 +1,8 @@
-//! Helpers shared by the end-to-end test modules: where the repository is, and fresh temporary
-//! folders.
+//! Helpers shared by the end-to-end test modules: where the repository is, fresh temporary folders,
+//! the one way to copy a shipped scenario out of the repository, and the runs of the scenario folder
+//! that several tests share.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The repository root (the root package's folder): `validation/`, `recordings/` and the binary's
@@ -24,15 +25,44 @@ pub fn temp_dir(tag: &str) -> PathBuf {
     dir
 }
 
+/// A copy of the shipped scenario `validation/scenarios/<from>.toml`, written into `dir` as
+/// `<name>.toml` and edited by `edit`, that runs from any folder: its machine file is named by
+/// absolute path, `machine` or, when `None`, its own of `validation/machines`. The one fixture the
+/// end-to-end tests edit (a scenario file names its machine relative to itself, `../machines/`).
+pub fn scenario_copy(
+    dir: &Path,
+    from: &str,
+    name: &str,
+    machine: Option<&Path>,
+    edit: &dyn Fn(String) -> String,
+) -> PathBuf {
+    let mut text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
+    let machines = root().join("validation/machines");
+    for entry in std::fs::read_dir(&machines).unwrap() {
+        let file = entry.unwrap().file_name().into_string().unwrap();
+        let own = machines.join(&file);
+        text = text.replace(
+            &format!("\"../machines/{file}\""),
+            &format!("{:?}", machine.unwrap_or(&own).display().to_string()),
+        );
+    }
+    assert!(
+        !text.contains("\"../machines/"),
+        "{from}: a machine file outside validation/machines"
+    );
+    let path = dir.join(format!("{name}.toml"));
+    std::fs::write(&path, edit(text)).unwrap();
+    path
+}
+
 /// Whether a scenario file compares controllers (has a `[controller]` table).
-fn compares_controllers(file: &std::path::Path) -> bool {
+pub fn compares_controllers(file: &std::path::Path) -> bool {
     std::fs::read_to_string(file).is_ok_and(|t| t.lines().any(|l| l.trim() == "[controller]"))
 }
 
 /// Every scenario file of `validation/scenarios` but the comparisons of controllers, run once for
 /// the whole test binary with the default options (the tests that check every file share it: one
-/// run of the folder, not one per test). The comparisons run in [`control_reports`]; all of them
-/// run in `validate --all` (`.ci/run`).
+/// run of the folder, not one per test). The comparisons run in [`control_reports`].
 pub fn every_scenario_report() -> &'static [ridecheck_validate::ScenarioReport] {
     static REPORTS: std::sync::OnceLock<Vec<ridecheck_validate::ScenarioReport>> = std::sync::OnceLock::new();
     REPORTS.get_or_init(|| {
@@ -43,17 +73,13 @@ pub fn every_scenario_report() -> &'static [ridecheck_validate::ScenarioReport] 
     })
 }
 
-/// The comparisons of controllers the tests look into, run once: the paper's machine (its LQR runs
-/// away), a bump and the LQR's poles on the axle-suspension machine (three of the seven; the others
-/// run in `validate --all`).
+/// Every comparison of controllers of `validation/scenarios` (the files with a `[controller]`
+/// table), run once for the whole test binary with the default options.
 pub fn control_reports() -> &'static [ridecheck_validate::ScenarioReport] {
     static REPORTS: std::sync::OnceLock<Vec<ridecheck_validate::ScenarioReport>> = std::sync::OnceLock::new();
     REPORTS.get_or_init(|| {
-        let files: Vec<_> = ["control-road-c", "axle-control-bump-rear-right", "axle-control-eigen"]
-            .iter()
-            .map(|n| root().join("validation/scenarios").join(format!("{n}.toml")))
-            .collect();
-        assert!(files.iter().all(|f| compares_controllers(f)));
+        let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
+        let files: Vec<_> = files.into_iter().filter(|f| compares_controllers(f)).collect();
         let options = ridecheck_validate::run::RunOptions::default();
         ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap()
     })

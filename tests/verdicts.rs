@@ -3,23 +3,12 @@
 //! a road beyond the machine's size is refused the same way; a study is a run of its own status
 //! (STUDY, exit 0), not a validation without checks (NOT VALIDATED, exit 2).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use ridecheck_machine::LoadError;
 
 use crate::cli::{text, validate};
-use crate::util::{root, temp_dir};
-
-/// A default scenario (`validation/scenarios/<from>.toml`) copied into `dir` as `<as_name>.toml`,
-/// edited by `edit`, its machine and sibling scenarios named from the repository.
-fn edited(dir: &Path, from: &str, as_name: &str, edit: impl Fn(String) -> String) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("validation/scenarios").join(format!("{from}.toml"))).unwrap();
-    let machines = root().join("validation/machines");
-    let text = text.replace("\"../machines/", &format!("\"{}/", machines.display()));
-    let path = dir.join(format!("{as_name}.toml"));
-    std::fs::write(&path, edit(text)).unwrap();
-    path
-}
+use crate::util::{root, scenario_copy, temp_dir};
 
 /// Loads `file` and expects a refusal on `key` whose reason holds every one of `needles`.
 fn refused_at_load(file: &Path, key: &str, needles: &[&str]) -> LoadError {
@@ -46,12 +35,12 @@ fn a_controller_that_cannot_act_within_the_run_is_refused() {
     let dir = temp_dir("verdict-control");
     // A control period of 10 s in a 0.8 s run: no law ever acts (on main: PASS, 11 checks, every
     // law 0 N, 0 W, +0.0 %).
-    let file = edited(&dir, "axle-control-bump-front-axle", "period", |t| {
+    let file = scenario_copy(&dir, "axle-control-bump-front-axle", "period", None, &|t| {
         t.replace("control_dt_s = 1e-3", "control_dt_s = 10")
     });
     refused_at_load(&file, "controller.control_dt_s", &["fewer than 10", "0.08"]);
     // A lag of 1e9 s: no force is ever delivered.
-    let file = edited(&dir, "axle-control-bump-front-axle", "lag", |t| {
+    let file = scenario_copy(&dir, "axle-control-bump-front-axle", "lag", None, &|t| {
         t.replace("lag_s = 5e-3", "lag_s = 1e9")
     });
     refused_at_load(&file, "controller.lag_s", &["1/3", "0.266667"]);
@@ -77,7 +66,7 @@ fn a_study_has_its_own_status_and_exits_0() {
         ridecheck_validate::scenario::load(&root().join("validation/studies/axle-control-roads.toml"), None).unwrap();
     assert!(s.study && s.checks.is_empty());
     // A small study: a bump without checks, marked as a study.
-    let study = edited(&dir, "bump-front-right", "a-study", |t| {
+    let study = scenario_copy(&dir, "bump-front-right", "a-study", None, &|t| {
         format!("study = true\n{}", without_checks(t))
     });
     let json = dir.join("study.json");
@@ -95,7 +84,7 @@ fn a_study_has_its_own_status_and_exits_0() {
     assert!(out.contains("\nSTUDY: 0 checks, 0 failed, 1 scenario"), "{}", text(&o));
     assert!(!out.contains("NOT VALIDATED"), "{}", text(&o));
     // The same file without the mark validates nothing: exit 2.
-    let plain = edited(&dir, "bump-front-right", "no-checks", without_checks);
+    let plain = scenario_copy(&dir, "bump-front-right", "no-checks", None, &without_checks);
     let o = validate(&[plain.to_str().unwrap(), "--no-record"], &dir);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(
@@ -104,7 +93,7 @@ fn a_study_has_its_own_status_and_exits_0() {
         text(&o)
     );
     // A study with checks is a contradiction, refused at load.
-    let both = edited(&dir, "bump-front-right", "study-with-checks", |t| {
+    let both = scenario_copy(&dir, "bump-front-right", "study-with-checks", None, &|t| {
         format!("study = true\n{t}")
     });
     refused_at_load(&both, "study", &["[[check]]"]);
@@ -114,18 +103,18 @@ fn a_study_has_its_own_status_and_exits_0() {
 fn a_tolerance_that_cannot_fail_is_refused() {
     let dir = temp_dir("verdict-tolerance");
     for tolerance in ["1e308", "5000", "1.0"] {
-        let file = edited(&dir, "bump-front-right", "loose", |t| {
+        let file = scenario_copy(&dir, "bump-front-right", "loose", None, &|t| {
             t.replacen("tolerance = 2e-5", &format!("tolerance = {tolerance}"), 1)
         });
         refused_at_load(&file, "check[0].tolerance", &["cannot fail", "below 1"]);
     }
     // An error that is a metric already (max_error_over_peak) is relative whatever `error` says.
-    let file = edited(&dir, "bump-front-right", "loose-absolute", |t| {
+    let file = scenario_copy(&dir, "bump-front-right", "loose-absolute", None, &|t| {
         t.replacen("tolerance = 2e-5", "error = \"absolute\"\ntolerance = 5000", 1)
     });
     refused_at_load(&file, "check[0].tolerance", &["cannot fail"]);
     // Just below the bound is a (loose) check.
-    let file = edited(&dir, "bump-front-right", "loosest", |t| {
+    let file = scenario_copy(&dir, "bump-front-right", "loosest", None, &|t| {
         t.replacen("tolerance = 2e-5", "tolerance = 0.999", 1)
     });
     ridecheck_validate::scenario::load(&file, None).unwrap();
@@ -135,31 +124,31 @@ fn a_tolerance_that_cannot_fail_is_refused() {
 fn a_doubled_case_or_check_is_refused_at_load() {
     let dir = temp_dir("verdict-doubled");
     // `over` names its siblings beside the file: copy the one it will name.
-    edited(&dir, "forced-sine", "forced-sine", |t| t);
-    let over = edited(&dir, "dlc", "over-twice", |t| {
+    scenario_copy(&dir, "forced-sine", "forced-sine", None, &|t| t);
+    let over = scenario_copy(&dir, "dlc", "over-twice", None, &|t| {
         t.replace(
             "over = [\"forced-sine\", \"bump-front-right\", \"bump-rear-right\", \"bump-front-axle\", \"bump-rear-axle\"]",
             "over = [\"forced-sine\", \"forced-sine\"]",
         )
     });
     refused_at_load(&over, "over", &["`forced-sine` is named twice"]);
-    let values = edited(&dir, "sensitivity-damping", "values-twice", |t| {
+    let values = scenario_copy(&dir, "sensitivity-damping", "values-twice", None, &|t| {
         t.replace(
             "values = [800.0, 1500.0, 3000.0, 5000.0, 7000.0]",
             "values = [800, 800]",
         )
     });
     refused_at_load(&values, "sweep.values", &["800 is listed twice"]);
-    let classes = edited(&dir, "road-class-sweep", "classes-twice", |t| {
+    let classes = scenario_copy(&dir, "road-class-sweep", "classes-twice", None, &|t| {
         t.replace("classes = [\"A\", \"B\", \"C\"]", "classes = [\"A\", \"A\"]")
     });
     refused_at_load(&classes, "road_sweep.classes", &["class `A` is listed twice"]);
-    let speeds = edited(&dir, "road-class-sweep", "speeds-twice", |t| {
+    let speeds = scenario_copy(&dir, "road-class-sweep", "speeds-twice", None, &|t| {
         t.replace("speeds_km_h = [5.0, 10.0, 20.0, 30.0]", "speeds_km_h = [5.0, 5.0]")
     });
     refused_at_load(&speeds, "road_sweep.speeds_km_h", &["listed twice"]);
     // A second check of the same row would never judge it.
-    let checks = edited(&dir, "bump-front-right", "check-twice", |t| {
+    let checks = scenario_copy(&dir, "bump-front-right", "check-twice", None, &|t| {
         format!("{t}\n[[check]]\nquantity = \"peak_z_m\"\ntolerance = 0.5\nwhy = \"a second, looser check\"\n")
     });
     refused_at_load(&checks, "check[12]", &["both judge `peak_z_m`"]);
@@ -172,12 +161,12 @@ fn a_doubled_case_or_check_is_refused_at_load() {
 fn a_road_beyond_the_machine_size_is_refused_naming_the_key() {
     let dir = temp_dir("verdict-road");
     // ISO 8608 with an absurd roughness (on main: heave 2.2e150 m, "pass").
-    let random = edited(&dir, "road-class-a", "absurd-road", |t| {
+    let random = scenario_copy(&dir, "road-class-a", "absurd-road", None, &|t| {
         t.replace("class = \"A\"", "gd_n0_m3 = 1e300\nwaviness = 100")
     });
     refused_at_load(&random, "terrain.gd_n0_m3", &["RMS height", "size 1 m"]);
     // A bump of 5 m under a machine 1 m wide (half track).
-    let bump = edited(&dir, "bump-front-right", "tall-bump", |t| {
+    let bump = scenario_copy(&dir, "bump-front-right", "tall-bump", None, &|t| {
         t.replace("height_m = 0.2", "height_m = 5")
     });
     refused_at_load(&bump, "terrain.height_m", &["largest height is 5 m", "size 1 m"]);
@@ -190,7 +179,7 @@ fn a_road_beyond_the_machine_size_is_refused_naming_the_key() {
         .collect::<Vec<_>>()
         .join("\n");
     std::fs::write(dir.join("tall.csv"), csv).unwrap();
-    let profile = edited(&dir, "bump-front-right", "tall-profile", |t| {
+    let profile = scenario_copy(&dir, "bump-front-right", "tall-profile", None, &|t| {
         let start = t.find("[terrain]").unwrap();
         let end = start + t[start..].find("\n[[check]]").unwrap();
         format!(

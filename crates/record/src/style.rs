@@ -238,10 +238,49 @@ mod tests {
         }
     }
 
+    /// Euclidean distance of two 8-bit RGB colours.
+    fn rgb_distance(a: [u8; 4], b: [u8; 4]) -> f64 {
+        (0..3).map(|i| (a[i] as f64 - b[i] as f64).powi(2)).sum::<f64>().sqrt()
+    }
+
+    /// What the tire colours are for: a tire that would pull the ground (F < 0, or a force that is
+    /// not a number) shows one colour, far from every colour of a pushing tire; a pushing tire's
+    /// colour moves smoothly with its load, so that no load reads as a jump, and zero, the static
+    /// load and twice it are told apart.
     #[test]
     fn tire_colours_mark_negative_force() {
-        assert_eq!(tire_color(-0.1).to_array(), [230, 0, 230, 255]);
-        assert_ne!(tire_color(0.0).to_array(), tire_color(-0.1).to_array());
-        assert_eq!(tire_color(1.0).to_array(), [30, 170, 60, 255]);
+        // Apart at a glance: about 40 % of the largest RGB distance (441).
+        const DISTINCT_RGB: f64 = 180.0;
+        // Largest change of one channel for a 1 % change of load: the steepest ramp (zero to static
+        // load, 210 levels per unit) is 2.1, plus one level of rounding.
+        const SMOOTH_PER_PERCENT: i32 = 4;
+        let pulls = tire_color(-0.1).to_array();
+        for r in [-1e-9, -0.5, -1.0, -1e300, f64::NEG_INFINITY, f64::NAN, f64::INFINITY] {
+            assert_eq!(tire_color(r).to_array(), pulls, "ratio {r}: not the pulling colour");
+        }
+        let pushing: Vec<[u8; 4]> = (0..=300).map(|i| tire_color(i as f64 / 100.0).to_array()).collect();
+        for (i, c) in pushing.iter().enumerate() {
+            let d = rgb_distance(*c, pulls);
+            assert!(
+                d > DISTINCT_RGB,
+                "ratio {}: {c:?} only {d:.0} from the pulling {pulls:?}",
+                i as f64 / 100.0
+            );
+        }
+        for (i, w) in pushing.windows(2).enumerate() {
+            let step = (0..3).map(|j| (w[1][j] as i32 - w[0][j] as i32).abs()).max().unwrap();
+            assert!(
+                step <= SMOOTH_PER_PERCENT,
+                "ratio {}: jumps by {step}",
+                i as f64 / 100.0
+            );
+        }
+        let [zero, load, double] = [0.0, 1.0, 2.0].map(|r| tire_color(r).to_array());
+        for (a, b) in [(zero, load), (load, double), (zero, double)] {
+            assert!(rgb_distance(a, b) > DISTINCT_RGB, "{a:?} and {b:?} look alike");
+        }
+        // Beyond twice the static load the colour stays that of twice it.
+        assert_eq!(tire_color(5.0).to_array(), double);
+        assert_eq!(tire_color(1e300).to_array(), double);
     }
 }

@@ -9,7 +9,7 @@
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{
-    MAX_P_H, STABLE_P_H, TireModel, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
+    MAX_P_H, STABLE_P_H, Twin, TwinConfig, TwinError, TwinRun, p_max_rad_s, simulate, stiffness_matrix,
 };
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
@@ -418,6 +418,20 @@ fn sampling_decimates_and_keeps_the_trace_consistent() {
     assert!(run.trace.is_consistent());
     assert_eq!(run.scene.chassis.len(), 101);
     assert!((run.trace.t_s[1] - 1e-3).abs() < 1e-15);
+    // Decimation only samples: the kept q and q' are those of every 10th step of the full run, to
+    // the bit (sampling never feeds back into the stepping).
+    let full = simulate(
+        &m,
+        &Terrain::Flat,
+        InitialState::PAPER_FIG2,
+        0.1,
+        &TwinConfig::default(),
+    )
+    .unwrap();
+    assert_eq!(full.trace.len(), 1001);
+    for (j, (q, qd)) in run.trace.q.iter().zip(&run.trace.qd).enumerate() {
+        assert_eq!((q, qd), (&full.trace.q[10 * j], &full.trace.qd[10 * j]), "sample {j}");
+    }
     // q'' is the derivative of q': heave at p_z = 50 rad/s, z'' = -p^2 z.
     const QDD_RELATIVE: f64 = 1e-3;
     for (q, qdd) in run.trace.q.iter().zip(&run.trace.qdd).skip(1) {
@@ -428,7 +442,6 @@ fn sampling_decimates_and_keeps_the_trace_consistent() {
             q[0]
         );
     }
-    let _ = TireModel::Linear;
 }
 
 /// The seat at the centre of mass (the default): its world velocity is the centre's, differenced

@@ -86,6 +86,19 @@ mod tests {
         assert_eq!(ratio(1.0, 0.0), "-");
     }
 
+    /// One of a thing is counted in the singular, any other number (none too) in the plural; the
+    /// noun may be several words (the summaries count checks, scenarios, workers, temporary files).
+    #[test]
+    fn one_of_a_thing_is_counted_in_the_singular() {
+        assert_eq!(count(1, "scenario"), "1 scenario");
+        assert_eq!(count(1, "worker"), "1 worker");
+        assert_eq!(count(0, "check"), "0 checks");
+        assert_eq!(count(2, "scenario"), "2 scenarios");
+        assert_eq!(count(21, "worker"), "21 workers");
+        assert_eq!(count(1, "temporary file"), "1 temporary file");
+        assert_eq!(count(3, "temporary file"), "3 temporary files");
+    }
+
     #[test]
     fn tables_pad_columns_to_the_widest_cell() {
         let rows = vec![vec!["long cell".to_string(), "x".to_string()]];
