@@ -7,6 +7,7 @@ mod closed_loop;
 mod comfort;
 mod concurrency;
 mod control;
+mod exact_geometry;
 mod fuzz_inputs;
 mod limits;
 mod machine_files;

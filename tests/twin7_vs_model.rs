@@ -1,40 +1,26 @@
 //! The 7-DOF rapier twin (`ridecheck_twin::simulate_seven_dof`: a chassis on four dynamic wheels on
 //! suspension joints sliding along the chassis, tires to the road) against the exact 7-DOF model
-//! (`ridecheck_model::seven_dof_response`) on the axle-suspension machine file.
+//! (`ridecheck_model::seven_dof_response`) on the axle-suspension machine file: what only a machine
+//! with a suspension has. The behaviours both machines share (the free vibration, the paper's bump
+//! and its exact geometry) are tested once over both machine files in `twin_vs_model.rs`.
 //!
-//! At the default step (1e-4 s, 4 substeps) the twin's numerics are far below the differences its
-//! exact geometry makes: the chassis turns (a corner rises by x sin th1 - y sin th2 cos th1), the
-//! suspension acts along the chassis' tilted z axis, where the model is linear. Those differences
-//! do not move when the step shrinks (`paper_bump_difference_is_geometry_not_numerics`). The
-//! suspension joint's own convergence is measured on a heave and wheel-hop vibration, which has no
-//! rotation and so no geometric part (`suspension_joint_converges_with_compensation`).
+//! At rest the twin holds its static equilibrium; held actuator forces between body and wheel
+//! match the model's; the suspension joint's own convergence is measured on a heave and wheel-hop
+//! vibration, which has no rotation and so no geometric part
+//! (`suspension_joint_converges_with_compensation`).
 
-use ridecheck_machine::{Machine, SevenDofTrace, Terrain, TerrainSpec, Track};
+use ridecheck_machine::{Machine, SevenDofTrace, Terrain};
 use ridecheck_model::{SevenDofState, seven_dof_response};
 use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate_seven_dof};
 
-use crate::util::root;
-
-/// Names of the seven coordinates, for the messages.
-const NAMES: [&str; 7] = ["z", "th1", "th2", "z_fd", "z_fs", "z_sd", "z_ss"];
+use crate::twin_vs_model::{assert_each_below, difference_over_peak, machine_file};
 
 fn machine() -> Machine {
-    Machine::load(&root().join("validation/machines/mmt45-axle-suspension.toml")).expect("the machine file loads")
+    machine_file("mmt45-axle-suspension.toml")
 }
 
-/// Free vibration from the body's initial velocities of Fig. 2 and the paper's 0.2 m bump: largest
-/// error over peak of any coordinate. The twin's exact geometry against the linear model: measured
-/// 4.5e-4 (roll, free vibration) and 3.1e-3 (the front-left wheel, bump) at dt 1e-4 s, the same at
-/// 3e-5 s; the 3-DOF twin's checks allow 5e-3 on the same bump for the same reason.
-const GEOMETRY_TOLERANCE: f64 = 5e-3;
-
-/// Free vibration and held actuator forces: the harness's accuracy target (0.1 %); measured 4.5e-4
-/// (roll, free vibration) and 6.4e-4 (roll, the actuator case).
+/// Held actuator forces: the harness's accuracy target (0.1 %); measured 6.4e-4 (roll).
 const FREE_TOLERANCE: f64 = 1e-3;
-
-/// How much the bump's error over peak may move between dt 1e-4 s and 3e-5 s, per coordinate: a
-/// tenth of the 0.1 % target; measured <= 3.5e-5 (pitch), so the difference is not numerics.
-const STEP_INDEPENDENCE: f64 = 1e-4;
 
 /// Drift of the machine at rest over 0.5 s, absolute (m, rad): the Gauss-Seidel sweep over the
 /// joints leaves a residual of order 1e-8 (measured 1e-7 rad pitch over 0.2 s at dt 1e-4 s,
@@ -47,28 +33,9 @@ const REST_DRIFT: f64 = 1e-6;
 /// second order.
 const SECOND_ORDER_FALL: f64 = 6.0;
 
-/// The body's initial velocities of Fig. 2 (0.1 m/s, 0.1 rad/s, 0.1 rad/s), wheels at rest.
-const FREE: SevenDofInitial = SevenDofInitial {
-    q: [0.0; 7],
-    qd: [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0],
-};
-
-/// Largest |twin - model| over the largest |model| for each coordinate of q.
-fn error_over_peak(twin: &SevenDofTrace, model: &SevenDofTrace) -> [f64; 7] {
-    assert_eq!(twin.len(), model.len(), "the two traces share their sample times");
-    let mut err = [0.0f64; 7];
-    let mut peak = [0.0f64; 7];
-    for (a, b) in twin.q.iter().zip(&model.q) {
-        for i in 0..7 {
-            err[i] = err[i].max((a[i] - b[i]).abs());
-            peak[i] = peak[i].max(b[i].abs());
-        }
-    }
-    std::array::from_fn(|i| err[i] / peak[i])
-}
-
-/// Twin and model on the same case, sampled at the twin's step.
-fn compare(m: &Machine, terrain: &Terrain, initial: SevenDofInitial, duration_s: f64, config: &TwinConfig) -> [f64; 7] {
+/// Twin against model from `initial`, sampled at the twin's step: largest error over peak per
+/// coordinate.
+fn compare(m: &Machine, terrain: &Terrain, initial: SevenDofInitial, duration_s: f64, config: &TwinConfig) -> Vec<f64> {
     compare_driven(m, terrain, initial, duration_s, config, None)
 }
 
@@ -80,9 +47,10 @@ fn compare_driven(
     duration_s: f64,
     config: &TwinConfig,
     actuator: Option<&dyn Fn(f64) -> [f64; 4]>,
-) -> [f64; 7] {
+) -> Vec<f64> {
     let (twin, model) = runs(m, terrain, initial, duration_s, config, actuator);
-    error_over_peak(&twin, &model)
+    let rows = |t: &SevenDofTrace| t.q.iter().map(|q| q.to_vec()).collect::<Vec<_>>();
+    difference_over_peak(&rows(&twin), &rows(&model), &rows(&model))
 }
 
 /// The twin's and the model's traces of one case, sampled at the twin's step.
@@ -125,21 +93,9 @@ fn series_error(twin: &[[f64; 4]], model: &[[f64; 4]]) -> f64 {
     err / peak
 }
 
-fn show(case: &str, e: &[f64; 7]) -> String {
-    let parts: Vec<String> = NAMES.iter().zip(e).map(|(n, x)| format!("{n} {x:.2e}")).collect();
-    format!("{case}: error / peak {}", parts.join(", "))
-}
-
 /// Largest entry.
 fn worst(e: &[f64]) -> f64 {
     e.iter().copied().fold(0.0, f64::max)
-}
-
-fn assert_within(case: &str, e: &[f64; 7], tolerance: f64) {
-    println!("{}", show(case, e));
-    for (name, &x) in NAMES.iter().zip(e) {
-        assert!(x < tolerance, "{case}: {name} error / peak {x:.3e} >= {tolerance:.0e}");
-    }
 }
 
 /// The free vibration of the body and wheels from q' = (0.1 m/s, ...), no rotation: heave and the
@@ -176,44 +132,6 @@ fn twin7_rests_in_static_equilibrium() {
 }
 
 #[test]
-fn twin7_free_vibration_matches_the_model() {
-    let m = machine();
-    let e = compare(&m, &Terrain::Flat, FREE, 2.0, &TwinConfig::default());
-    assert_within("free vibration (Fig. 2 velocities)", &e, FREE_TOLERANCE);
-}
-
-#[test]
-fn twin7_paper_bump_matches_the_model() {
-    let m = machine();
-    let bump = TerrainSpec::paper_bump(0.2, Track::Right).resolve(&m).unwrap();
-    let e = compare(&m, &bump, SevenDofInitial::REST, 1.0, &TwinConfig::default());
-    assert_within("paper bump 0.2 m front right", &e, GEOMETRY_TOLERANCE);
-}
-
-#[test]
-fn twin7_paper_bump_difference_is_geometry_not_numerics() {
-    let m = machine();
-    let bump = TerrainSpec::paper_bump(0.2, Track::Right).resolve(&m).unwrap();
-    let coarse = compare(&m, &bump, SevenDofInitial::REST, 1.0, &TwinConfig::default());
-    let fine = compare(
-        &m,
-        &bump,
-        SevenDofInitial::REST,
-        1.0,
-        &TwinConfig {
-            dt_s: 3e-5,
-            ..TwinConfig::default()
-        },
-    );
-    println!("{}", show("bump dt 1e-4", &coarse));
-    println!("{}", show("bump dt 3e-5", &fine));
-    for i in 0..7 {
-        let moved = (coarse[i] - fine[i]).abs();
-        assert!(moved < STEP_INDEPENDENCE, "{}: {moved:e}", NAMES[i]);
-    }
-}
-
-#[test]
 fn twin7_held_actuator_forces_match_the_model() {
     let m = machine();
     // 2 kN pushing the front-right corner up and its wheel down from t = 0.05 s, released at 0.3 s:
@@ -235,7 +153,7 @@ fn twin7_held_actuator_forces_match_the_model() {
         &TwinConfig::default(),
         Some(&u),
     );
-    assert_within("held actuator force, front right", &e, FREE_TOLERANCE);
+    assert_each_below(&m, "held actuator force, front right", &e, FREE_TOLERANCE);
     // The outputs per wheel, actuator included in the suspension force, the same way as the model
     // (measured 3.5e-4 travel, 4.3e-4 suspension force, 2.8e-4 tire force).
     let (twin, model) = runs(

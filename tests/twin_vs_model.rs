@@ -1,50 +1,157 @@
-//! The rapier twin against the exact analytic model (`ridecheck_model::response`, Variant::Derived).
+//! The rapier twin against the exact analytic model, on both machine files: the paper's 3-DOF
+//! machine (`validation/machines/mmt45.toml`: `ridecheck_twin::simulate` against
+//! `ridecheck_model::response`, Variant::Derived) and the 7-DOF machine with axle suspension
+//! (`mmt45-axle-suspension.toml`: `simulate_seven_dof` against `seven_dof_response`).
 //!
-//! The twin is a rigid body stepped by rapier on four spring-damper joints; the model is the
-//! linearized 3-DOF system of eq. (2)-(8) solved exactly. At the default step they must agree within
-//! [`ACCURACY`] of the peak response, per coordinate, on the paper's free vibration (Fig. 2, with
-//! c = 0 and c = 800 N s/m), on a small half-sine bump under the front-right wheel, and for a
-//! machine whose centre of mass is off the middle of the wheelbase (heave and pitch coupled).
+//! The twin is a rigid body stepped by rapier on spring-damper joints (with a suspension, on four
+//! dynamic wheels sliding along the chassis); the model is the linear system of eq. (2)-(8) (and
+//! `docs/seven-dof.md`) solved exactly. At the default step they must agree within [`ACCURACY`] of
+//! the peak response, per coordinate, on the free vibration from the body velocities of Fig. 2
+//! (both machines; the paper's also with c = 0), on a small half-sine bump under the front-right
+//! wheel, and for a machine whose centre of mass is off the middle of the wheelbase (heave and
+//! pitch coupled).
 //!
 //! On the paper's own 0.2 m bump they differ by more, and must: the twin's geometry is exact (the
-//! corner rises by x sin th1 - y sin th2 cos th1, the springs act at the rotated corners), the model
-//! is its linearization. The test `paper_bump_difference_is_geometry_not_numerics` shows it: the
-//! difference does not move when the step shrinks, and falls as the square of the bump height.
+//! corner rises by x sin th1 - y sin th2 cos th1, the springs act at the rotated corners, a
+//! suspension slides along the tilted chassis z axis), the model is its linearization. The test
+//! `paper_bump_difference_is_the_exact_geometry` shows it on both machines: the twin-model
+//! difference is that of an exact-geometry reference with the model's forces
+//! (`exact_geometry`), it does not move when the step shrinks, and on the paper's machine it
+//! falls as the square of the bump height.
 //!
 //! A kink of the road (a jump of its slope: the start of the forced sine, both ends of a bump) must
-//! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`).
+//! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`). The tests
+//! of the suspension alone (rest, actuator forces, the joint's convergence) are in
+//! `twin7_vs_model.rs`.
 
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
-use ridecheck_model::{Variant, response};
-use ridecheck_twin::{TireModel, TwinConfig, simulate};
+use ridecheck_model::{SevenDofState, Variant, response, seven_dof_response};
+use ridecheck_twin::{SevenDofInitial, TwinConfig, simulate, simulate_seven_dof};
 
+use crate::exact_geometry::exact_geometry_response;
 use crate::util::root;
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
-const ACCURACY: f64 = 1e-3;
+pub const ACCURACY: f64 = 1e-3;
 
 /// Length of every comparison, s.
 const DURATION_S: f64 = 2.0;
 
-/// Largest |twin - model| over largest |model| for each coordinate of q.
-fn error_over_peak(twin: &Trace, model: &Trace) -> [f64; 3] {
-    assert_eq!(twin.len(), model.len(), "the two traces share their sample times");
-    let mut err = [0.0f64; 3];
-    let mut peak = [0.0f64; 3];
-    for (a, b) in twin.q.iter().zip(&model.q) {
-        for i in 0..3 {
-            err[i] = err[i].max((a[i] - b[i]).abs());
-            peak[i] = peak[i].max(b[i].abs());
-        }
-    }
-    [0, 1, 2].map(|i| err[i] / peak[i])
+/// The machine files of both kinds: the paper's machine (3-DOF) and the axle-suspension machine
+/// (7-DOF), with the length of their bump runs, s (the 7-DOF bump is measured over 1 s: the rear
+/// wheels are over the bump by 0.93 s).
+const MACHINES: [(&str, f64); 2] = [("mmt45.toml", DURATION_S), ("mmt45-axle-suspension.toml", 1.0)];
+
+/// A machine file of `validation/machines`.
+pub fn machine_file(name: &str) -> Machine {
+    Machine::load(&root().join("validation/machines").join(name)).expect("the machine file loads")
 }
 
-/// Twin and model on the same case, both sampled every twin step.
-fn compare(machine: &Machine, terrain: &Terrain, initial: InitialState, config: &TwinConfig) -> [f64; 3] {
-    let twin = simulate(machine, terrain, initial, DURATION_S, config).expect("valid twin run");
-    let model = response(machine, Variant::Derived, terrain, initial, DURATION_S, config.dt_s);
-    error_over_peak(&twin.trace, &model)
+/// Names of the coordinates of a machine (3 or 7), for the messages.
+pub fn coordinate_names(m: &Machine) -> &'static [&'static str] {
+    const NAMES: [&str; 7] = ["z", "th1", "th2", "z_fd", "z_fs", "z_sd", "z_ss"];
+    if m.suspension.is_some() { &NAMES } else { &NAMES[..3] }
+}
+
+/// The twin's and the model's q (3 or 7 coordinates a sample) of either machine from body
+/// velocities `body_qd` (everything else at rest), sampled every twin step.
+pub fn q_rows(
+    m: &Machine,
+    terrain: &Terrain,
+    body_qd: [f64; 3],
+    duration_s: f64,
+    config: &TwinConfig,
+) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    match &m.suspension {
+        None => {
+            let initial = InitialState {
+                qd: body_qd,
+                ..InitialState::REST
+            };
+            let twin = simulate(m, terrain, initial, duration_s, config).expect("valid twin run");
+            let model = response(m, Variant::Derived, terrain, initial, duration_s, config.dt_s);
+            let rows = |t: &Trace| t.q.iter().map(|q| q.to_vec()).collect();
+            (rows(&twin.trace), rows(&model))
+        }
+        Some(suspension) => {
+            let mut qd = [0.0; 7];
+            qd[..3].copy_from_slice(&body_qd);
+            let twin = simulate_seven_dof(
+                m,
+                terrain,
+                SevenDofInitial { q: [0.0; 7], qd },
+                duration_s,
+                config,
+                None,
+            )
+            .expect("valid twin run");
+            let model = seven_dof_response(
+                m,
+                suspension,
+                terrain,
+                None,
+                SevenDofState { q: [0.0; 7], qd },
+                duration_s,
+                config.dt_s,
+            )
+            .expect("valid model run");
+            let rows = |q: &[[f64; 7]]| q.iter().map(|q| q.to_vec()).collect();
+            (rows(&twin.q), rows(&model.q))
+        }
+    }
+}
+
+/// Largest |a - b| over the largest |reference| for each coordinate of rows of q.
+pub fn difference_over_peak(a: &[Vec<f64>], b: &[Vec<f64>], reference: &[Vec<f64>]) -> Vec<f64> {
+    assert!(
+        a.len() == b.len() && b.len() == reference.len(),
+        "the traces share their sample times"
+    );
+    let n = reference[0].len();
+    (0..n)
+        .map(|i| {
+            let err = a.iter().zip(b).fold(0.0f64, |e, (x, y)| e.max((x[i] - y[i]).abs()));
+            let peak = reference.iter().fold(0.0f64, |p, r| p.max(r[i].abs()));
+            err / peak
+        })
+        .collect()
+}
+
+/// Twin against model on one case of either machine: largest error over peak per coordinate.
+pub fn twin_error_over_peak(
+    m: &Machine,
+    terrain: &Terrain,
+    body_qd: [f64; 3],
+    duration_s: f64,
+    config: &TwinConfig,
+) -> Vec<f64> {
+    let (twin, model) = q_rows(m, terrain, body_qd, duration_s, config);
+    difference_over_peak(&twin, &model, &model)
+}
+
+/// "case: error / peak z 1.2e-4, th1 ..." for the coordinates of `m`.
+pub fn show(m: &Machine, case: &str, e: &[f64]) -> String {
+    let parts: Vec<String> = coordinate_names(m)
+        .iter()
+        .zip(e)
+        .map(|(n, x)| format!("{n} {x:.2e}"))
+        .collect();
+    format!("{case}: error / peak {}", parts.join(", "))
+}
+
+/// Asserts every coordinate's error over peak below `tolerance`.
+pub fn assert_each_below(m: &Machine, case: &str, e: &[f64], tolerance: f64) {
+    println!("{}", show(m, case, e));
+    for (name, &x) in coordinate_names(m).iter().zip(e) {
+        assert!(x < tolerance, "{case}: {name} error / peak {x:.3e} >= {tolerance:.0e}");
+    }
+}
+
+/// Twin and model of the paper's machine (or another without suspension) on the same case, from
+/// the body velocities of `initial`, both sampled every twin step.
+fn compare(machine: &Machine, terrain: &Terrain, initial: InitialState, config: &TwinConfig) -> Vec<f64> {
+    assert_eq!(initial.q, [0.0; 3], "the cases start at the rest position");
+    twin_error_over_peak(machine, terrain, initial.qd, DURATION_S, config)
 }
 
 fn front_right_bump(machine: &Machine, height_m: f64) -> Terrain {
@@ -53,32 +160,26 @@ fn front_right_bump(machine: &Machine, height_m: f64) -> Terrain {
         .expect("the machine moves")
 }
 
-fn assert_within(case: &str, e: [f64; 3], tolerance: f64) {
-    for c in Coord::ALL {
-        let x = e[c.index()];
-        assert!(
-            x < tolerance,
-            "{case}: {} error / peak {x:.3e} > {tolerance:.0e}",
-            c.name()
-        );
-    }
-    println!(
-        "{case}: error / peak z {:.2e}, th1 {:.2e}, th2 {:.2e}",
-        e[0], e[1], e[2]
-    );
+fn assert_within(case: &str, e: Vec<f64>, tolerance: f64) {
+    assert_each_below(&Machine::paper_mmt45(), case, &e, tolerance);
 }
 
+/// The free vibration from the body's initial velocities of Fig. 2 (0.1 m/s, 0.1 rad/s, 0.1 rad/s;
+/// the wheels at rest), 2 s, on both machines, and on the paper's also undamped (c = 0): within the
+/// accuracy target (measured on the 7-DOF machine 4.5e-4, roll).
 #[test]
 fn free_vibration_of_fig2_matches_the_model() {
-    let damped = Machine::paper_mmt45();
-    let undamped = Machine {
-        c_n_s_m: 0.0,
-        ..damped.clone()
-    };
     let config = TwinConfig::default();
-    for m in [undamped, damped] {
-        let e = compare(&m, &Terrain::Flat, InitialState::PAPER_FIG2, &config);
-        assert_within(&format!("Fig. 2, c = {}", m.c_n_s_m), e, ACCURACY);
+    for (file, _) in MACHINES {
+        let damped = machine_file(file);
+        let mut cases = vec![damped.clone()];
+        if damped.suspension.is_none() {
+            cases.insert(0, Machine { c_n_s_m: 0.0, ..damped });
+        }
+        for m in cases {
+            let e = twin_error_over_peak(&m, &Terrain::Flat, InitialState::PAPER_FIG2.qd, DURATION_S, &config);
+            assert_each_below(&m, &format!("{file}: Fig. 2, c = {}", m.c_n_s_m), &e, ACCURACY);
+        }
     }
 }
 
@@ -104,15 +205,7 @@ fn small_bump_under_the_front_right_wheel_matches_the_model() {
         unreachable!()
     };
     let config = TwinConfig::default();
-    let twin = simulate(&m, &terrain, InitialState::REST, DURATION_S, &config).unwrap();
-    let model = response(
-        &m,
-        Variant::Derived,
-        &terrain,
-        InitialState::REST,
-        DURATION_S,
-        config.dt_s,
-    );
+    let (twin, model) = rest_runs(&m, &terrain, DURATION_S, &config);
     for w in ridecheck_machine::Wheel::ALL {
         let kinks_s = [start_x_m, start_x_m + length_m].map(|x| (x - m.wheel_x_m(w)) / m.speed_m_s);
         let near_kink = |t: f64| kinks_s.iter().any(|k| (t - k).abs() < 1.5 * config.dt_s);
@@ -153,55 +246,129 @@ fn heave_and_pitch_couple_as_in_the_model_when_l1_differs_from_l2() {
         ..InitialState::REST
     };
     let e = compare(&m, &Terrain::Flat, heave_only, &config);
-    assert_within("heave-only start, l1 = 1.5 m, l2 = 2.5 m", [e[0], e[1], 0.0], ACCURACY);
+    assert_within(
+        "heave-only start, l1 = 1.5 m, l2 = 2.5 m",
+        vec![e[0], e[1], 0.0],
+        ACCURACY,
+    );
 }
 
+/// Error over peak the twin may show against the model on the paper's 0.2 m bump, either machine:
+/// the exact geometry's share (measured 1.65e-3, roll, on the paper's machine; 3.1e-3, the
+/// front-left wheel, on the 7-DOF machine; the same at dt 3e-5 s).
+const GEOMETRY_TOLERANCE: f64 = 5e-3;
+
+/// How much the bump's error over peak may move between dt 1e-4 s and 3e-5 s, per coordinate: a
+/// tenth of the accuracy target; measured <= 3.5e-5 (7-DOF pitch), so the difference is not
+/// numerics (which would shrink some tenfold at second order).
+const STEP_INDEPENDENCE: f64 = 1e-4;
+
+/// What the exact-geometry reference may leave of the twin-model difference, per coordinate, over
+/// the model's peak: the twin's own numerics and its heightfield; measured <= 2.9e-6 on the paper's
+/// machine (pitch) and <= 7.2e-6 on the 7-DOF machine (the rear-left wheel), where the twin-model
+/// difference reaches 1.66e-3 and 3.09e-3.
+const GEOMETRY_RESIDUAL: f64 = 2e-5;
+
+/// Share of the largest twin-model difference the reference may leave unexplained: measured 0.12 %
+/// (paper's machine, roll) and 0.16 % (7-DOF, the front-left wheel).
+const UNEXPLAINED_SHARE: f64 = 1e-2;
+
+/// The paper's 0.2 m bump under the front-right wheel, on both machines: the twin differs from the
+/// linear model by up to [`GEOMETRY_TOLERANCE`], beyond the accuracy target, and that difference
+/// is the exact geometry: an exact-geometry reference with the model's forces
+/// (`exact_geometry_response`: the exact rotation, and with a suspension the strut along the
+/// tilted chassis z axis) differs from the model as the twin does, leaving the twin within
+/// [`GEOMETRY_RESIDUAL`] of it; the difference does not move when the step shrinks 3.3 times; and
+/// on the paper's machine it falls as the square of the bump height.
 #[test]
-fn paper_bump_difference_is_geometry_not_numerics() {
-    // Roll and pitch of the 0.2 m bump: the twin's exact rigid-body geometry against the linear
-    // model. Numbers measured: roll 1.65e-3 at dt = 1e-4 and 3e-5; 4.1e-4 for a 0.1 m bump.
-    let m = Machine::paper_mmt45();
-    let at = |height_m: f64, dt_s: f64| {
-        let config = TwinConfig {
-            dt_s,
+fn paper_bump_difference_is_the_exact_geometry() {
+    for (file, duration_s) in MACHINES {
+        let m = machine_file(file);
+        let bump = front_right_bump(&m, 0.2);
+        let config = TwinConfig::default();
+        let (twin, model) = q_rows(&m, &bump, [0.0; 3], duration_s, &config);
+        let exact = exact_geometry_response(&m, &bump, duration_s, config.dt_s);
+        let coarse = difference_over_peak(&twin, &model, &model);
+        let geometry = difference_over_peak(&exact, &model, &model);
+        let residual = difference_over_peak(&twin, &exact, &model);
+        let fine_config = TwinConfig {
+            dt_s: 3e-5,
             ..TwinConfig::default()
         };
-        compare(&m, &front_right_bump(&m, height_m), InitialState::REST, &config)
-    };
-    let coarse = at(0.2, 1e-4);
-    let fine = at(0.2, 3e-5);
-    let half = at(0.1, 1e-4);
-    println!("0.2 m, dt 1e-4: {coarse:?}; 0.2 m, dt 3e-5: {fine:?}; 0.1 m, dt 1e-4: {half:?}");
-    for c in [Coord::Pitch, Coord::Roll] {
-        let i = c.index();
-        // It stays put as dt shrinks 3.3 times (numerics would shrink it ~10 times at second order).
-        const STAYS_PUT: f64 = 0.05;
+        let fine = twin_error_over_peak(&m, &bump, [0.0; 3], duration_s, &fine_config);
+        let half = twin_error_over_peak(&m, &front_right_bump(&m, 0.1), [0.0; 3], duration_s, &config);
+        for (what, e) in [
+            ("twin - model, dt 1e-4", &coarse),
+            ("twin - model, dt 3e-5", &fine),
+            ("twin - model, 0.1 m bump", &half),
+            ("exact geometry - model", &geometry),
+            ("twin - exact geometry", &residual),
+        ] {
+            println!("{}", show(&m, &format!("{file}, {what}"), e));
+        }
+        assert_each_below(&m, &format!("{file}: 0.2 m bump"), &coarse, GEOMETRY_TOLERANCE);
+        let names = coordinate_names(&m);
+        for (i, name) in names.iter().enumerate() {
+            let moved = (coarse[i] - fine[i]).abs();
+            assert!(
+                moved < STEP_INDEPENDENCE,
+                "{file}: {name} moved {moved:.2e} with the step"
+            );
+            assert!(
+                residual[i] < GEOMETRY_RESIDUAL,
+                "{file}: {name}: the twin is {:.2e} of peak from the exact geometry (twin - model {:.2e}, \
+                 exact geometry - model {:.2e})",
+                residual[i],
+                coarse[i],
+                geometry[i]
+            );
+        }
+        // The geometry is material: the largest difference exceeds the accuracy target, and the
+        // reference accounts for all of it but UNEXPLAINED_SHARE.
+        let worst = (0..names.len())
+            .max_by(|&a, &b| coarse[a].total_cmp(&coarse[b]))
+            .unwrap();
         assert!(
-            (fine[i] / coarse[i] - 1.0).abs() < STAYS_PUT,
-            "{}: {:.3e} at dt 1e-4 vs {:.3e} at 3e-5",
-            c.name(),
-            coarse[i],
-            fine[i]
+            coarse[worst] > ACCURACY,
+            "{file}: {} {:.2e}",
+            names[worst],
+            coarse[worst]
         );
-        // It falls as the square of the height: halving the bump divides it by about 4 (the leading
-        // nonlinearity of the geometry is cubic in the angles, sin th cos th, so the difference
-        // over the peak goes as the angle squared). The numerics and the field add a floor of
-        // about 1e-5 of peak that does not scale, which moves the ratio by up to ~20 %.
-        const SQUARE_LAW: std::ops::Range<f64> = 3.3..5.0;
-        let ratio = coarse[i] / half[i];
         assert!(
-            SQUARE_LAW.contains(&ratio),
-            "{}: ratio {ratio:.2} for half the height",
-            c.name()
+            residual[worst] < UNEXPLAINED_SHARE * coarse[worst],
+            "{file}: {} twin - model {:.2e}, twin - exact geometry {:.2e}",
+            names[worst],
+            coarse[worst],
+            residual[worst]
         );
+        if m.suspension.is_none() {
+            for c in [Coord::Pitch, Coord::Roll] {
+                let i = c.index();
+                // It stays put as dt shrinks 3.3 times (numerics would shrink it ~10 times at second
+                // order).
+                const STAYS_PUT: f64 = 0.05;
+                assert!(
+                    (fine[i] / coarse[i] - 1.0).abs() < STAYS_PUT,
+                    "{}: {:.3e} at dt 1e-4 vs {:.3e} at 3e-5",
+                    c.name(),
+                    coarse[i],
+                    fine[i]
+                );
+                // It falls as the square of the height: halving the bump divides it by about 4 (the
+                // leading nonlinearity of the geometry is cubic in the angles, sin th cos th, so the
+                // difference over the peak goes as the angle squared). The numerics and the field
+                // add a floor of about 1e-5 of peak that does not scale, which moves the ratio by up
+                // to ~20 %.
+                const SQUARE_LAW: std::ops::Range<f64> = 3.3..5.0;
+                let ratio = coarse[i] / half[i];
+                assert!(
+                    SQUARE_LAW.contains(&ratio),
+                    "{}: ratio {ratio:.2} for half the height",
+                    c.name()
+                );
+            }
+        }
     }
-    // And it is real: the roll difference exceeds the accuracy target at 0.2 m.
-    assert!(
-        coarse[Coord::Roll.index()] > ACCURACY,
-        "roll {:.3e}",
-        coarse[Coord::Roll.index()]
-    );
-    let _ = TireModel::Linear;
 }
 
 /// Relative agreement of the twin's peak |z''| with the model's: the tolerance the validate scenario
@@ -230,9 +397,14 @@ struct KinkComparison {
     force_error_over_peak: f64,
 }
 
-fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], duration_s: f64) -> KinkComparison {
-    let config = TwinConfig::default();
-    let twin = simulate(machine, terrain, InitialState::REST, duration_s, &config).expect("valid twin run");
+/// The twin's run and the model's response from rest, both sampled every twin step.
+fn rest_runs(
+    machine: &Machine,
+    terrain: &Terrain,
+    duration_s: f64,
+    config: &TwinConfig,
+) -> (ridecheck_twin::TwinRun, Trace) {
+    let twin = simulate(machine, terrain, InitialState::REST, duration_s, config).expect("valid twin run");
     let model = response(
         machine,
         Variant::Derived,
@@ -241,7 +413,12 @@ fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], dur
         duration_s,
         config.dt_s,
     );
-    assert_eq!(twin.trace.len(), model.len());
+    (twin, model)
+}
+
+/// Whether a sample time is in the window of a kink (`KINK_BEFORE_STEPS`) under any wheel, for
+/// kinks of the road at `kinks_x_m`.
+fn near_kink(machine: &Machine, kinks_x_m: &[f64], dt_s: f64) -> impl Fn(f64) -> bool {
     let kink_times: Vec<f64> = ridecheck_machine::Wheel::ALL
         .iter()
         .flat_map(|&w| {
@@ -250,11 +427,18 @@ fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], dur
                 .map(move |x| (x - machine.wheel_x_m(w)) / machine.speed_m_s)
         })
         .collect();
-    let near_kink = |t: f64| {
+    move |t: f64| {
         kink_times
             .iter()
-            .any(|k| t - k > -KINK_BEFORE_STEPS * config.dt_s && t - k < KINK_AFTER_STEPS * config.dt_s)
-    };
+            .any(|k| t - k > -KINK_BEFORE_STEPS * dt_s && t - k < KINK_AFTER_STEPS * dt_s)
+    }
+}
+
+fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], duration_s: f64) -> KinkComparison {
+    let config = TwinConfig::default();
+    let (twin, model) = rest_runs(machine, terrain, duration_s, &config);
+    assert_eq!(twin.trace.len(), model.len());
+    let near_kink = near_kink(machine, kinks_x_m, config.dt_s);
     let z = Coord::Heave.index();
     let (mut pa_t, mut pa_m, mut ea, mut pf, mut ef) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for k in 0..twin.trace.len() {
@@ -280,7 +464,7 @@ fn compare_at_kinks(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64], dur
 
 /// `linear`: the road is small enough for the model's linear geometry to hold the forces within
 /// ACCURACY (on the paper's stiff tires at 0.2 m the exact geometry moves them by up to 0.6 %,
-/// see `paper_bump_difference_is_geometry_not_numerics`), so they are compared too.
+/// see `paper_bump_difference_is_the_exact_geometry`), so they are compared too.
 fn check_kinks(case: &str, r: &KinkComparison, linear: bool) {
     println!(
         "{case}: peak |z''| twin {:.4} model {:.4} m/s^2; z'' error / peak {:.2e}, force error / peak {:.2e} (off kinks)",
@@ -362,30 +546,10 @@ fn offset_seat() -> ridecheck_machine::Seat {
 /// the same for z''; and the model's largest |th1| or |th2|, rad.
 fn seat_error_over_peak(machine: &Machine, terrain: &Terrain, kinks_x_m: &[f64]) -> ([f64; 3], f64, f64) {
     let config = TwinConfig::default();
-    let twin = simulate(machine, terrain, InitialState::REST, DURATION_S, &config).expect("valid twin run");
-    let model = response(
-        machine,
-        Variant::Derived,
-        terrain,
-        InitialState::REST,
-        DURATION_S,
-        config.dt_s,
-    );
+    let (twin, model) = rest_runs(machine, terrain, DURATION_S, &config);
     assert!(twin.trace.is_consistent() && model.is_consistent());
     assert_eq!(twin.trace.len(), model.len());
-    let kink_times: Vec<f64> = ridecheck_machine::Wheel::ALL
-        .iter()
-        .flat_map(|&w| {
-            kinks_x_m
-                .iter()
-                .map(move |x| (x - machine.wheel_x_m(w)) / machine.speed_m_s)
-        })
-        .collect();
-    let near_kink = |t: f64| {
-        kink_times
-            .iter()
-            .any(|k| t - k > -KINK_BEFORE_STEPS * config.dt_s && t - k < KINK_AFTER_STEPS * config.dt_s)
-    };
+    let near_kink = near_kink(machine, kinks_x_m, config.dt_s);
     let (mut err, mut peak) = ([0.0f64; 3], [0.0f64; 3]);
     let (mut err_z, mut peak_z) = (0.0f64, 0.0f64);
     for k in 0..model.len() {
