@@ -113,12 +113,13 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         let p = (c..n).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap();
         a.swap(c, p);
         b.swap(c, p);
-        for r in c + 1..n {
-            let f = a[r][c] / a[c][c];
-            for k in c..n {
-                a[r][k] -= f * a[c][k];
+        let (pivot, pivot_b) = (a[c].clone(), b[c]);
+        for (row, b_r) in a.iter_mut().zip(b.iter_mut()).skip(c + 1) {
+            let f = row[c] / pivot[c];
+            for (x, p) in row.iter_mut().zip(&pivot).skip(c) {
+                *x -= f * p;
             }
-            b[r] -= f * b[c];
+            *b_r -= f * pivot_b;
         }
     }
     let mut x = vec![0.0; n];
@@ -166,8 +167,8 @@ fn rate(machine: &Machine, terrain: &Terrain, t_s: f64, s: &State) -> State {
         let tire_n =
             body_load[i] + m_u * g - machine.k_n_m * deflection - machine.c_n_s_m * (velocity[2] - road_rate[i]);
         let external = [0.0, 0.0, tire_n - m_u * g];
-        for r in 0..n {
-            b[r] += dot(partial[r], external);
+        for (b_r, p) in b.iter_mut().zip(&partial) {
+            *b_r += dot(*p, external);
         }
         if let Some(u) = unsprung {
             // The strut along the chassis axis, on the wheel: it holds the body's static load at d = 0.
@@ -175,11 +176,11 @@ fn rate(machine: &Machine, terrain: &Terrain, t_s: f64, s: &State) -> State {
             // The wheel's inertia: its acceleration is the partials times the unknowns, plus the
             // centripetal and Coriolis terms.
             let bias = add(cross(s.omega, cross(s.omega, rho)), cross(s.omega, axis), 2.0 * s.dd[i]);
-            for r in 0..n {
-                for c in 0..n {
-                    a[r][c] += m_u * dot(partial[r], partial[c]);
+            for ((row, b_r), p_r) in a.iter_mut().zip(b.iter_mut()).zip(&partial) {
+                for (a_rc, p_c) in row.iter_mut().zip(&partial) {
+                    *a_rc += m_u * dot(*p_r, *p_c);
                 }
-                b[r] -= m_u * dot(partial[r], bias);
+                *b_r -= m_u * dot(*p_r, bias);
             }
         }
     }
