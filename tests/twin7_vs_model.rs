@@ -45,20 +45,13 @@ fn per_wheel(t: &Trace, channel: impl Fn(&ridecheck_machine::WheelSample) -> [f6
 /// Twin against model from `initial`, sampled at the twin's step: largest error over peak per
 /// coordinate.
 fn compare(m: &Machine, terrain: &Terrain, initial: InitialState, duration_s: f64, config: &TwinConfig) -> Vec<f64> {
-    compare_driven(m, terrain, initial, duration_s, config, None)
+    let (twin, model) = runs(m, terrain, initial, duration_s, config, None);
+    q_error_over_peak(&twin, &model)
 }
 
-/// As [`compare`], with actuator forces.
-fn compare_driven(
-    m: &Machine,
-    terrain: &Terrain,
-    initial: InitialState,
-    duration_s: f64,
-    config: &TwinConfig,
-    actuator: Option<&dyn Fn(f64) -> [f64; 4]>,
-) -> Vec<f64> {
-    let (twin, model) = runs(m, terrain, initial, duration_s, config, actuator);
-    let (twin, model) = (q_rows(&twin), q_rows(&model));
+/// Largest |twin - model| over the largest |model| of each of the seven coordinates.
+fn q_error_over_peak(twin: &Trace, model: &Trace) -> Vec<f64> {
+    let (twin, model) = (q_rows(twin), q_rows(model));
     difference_over_peak(&twin, &model, &model)
 }
 
@@ -148,17 +141,6 @@ fn twin7_held_actuator_forces_match_the_model() {
             [0.0; 4]
         }
     };
-    let e = compare_driven(
-        &m,
-        &Terrain::Flat,
-        InitialState::REST,
-        1.0,
-        &TwinConfig::default(),
-        Some(&u),
-    );
-    assert_each_below(&m, "held actuator force, front right", &e, FREE_TOLERANCE);
-    // The outputs per wheel, actuator included in the suspension force, the same way as the model
-    // (measured 3.5e-4 travel, 4.3e-4 suspension force, 2.8e-4 tire force).
     let (twin, model) = runs(
         &m,
         &Terrain::Flat,
@@ -167,6 +149,10 @@ fn twin7_held_actuator_forces_match_the_model() {
         &TwinConfig::default(),
         Some(&u),
     );
+    let e = q_error_over_peak(&twin, &model);
+    assert_each_below(&m, "held actuator force, front right", &e, FREE_TOLERANCE);
+    // The outputs per wheel, actuator included in the suspension force, the same way as the model
+    // (measured 3.5e-4 travel, 4.3e-4 suspension force, 2.8e-4 tire force).
     assert_eq!(per_wheel(&twin, |w| w.actuator_n), per_wheel(&model, |w| w.actuator_n));
     for (name, t, md) in [
         (
