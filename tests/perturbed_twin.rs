@@ -39,7 +39,12 @@ fn uncaught(p: TwinPerturbation) -> Vec<String> {
         ..RunOptions::default()
     };
     let start = Instant::now();
-    let reports = ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap();
+    let reports = ridecheck_validate::run_scenarios(
+        ridecheck_validate::load_all(&files, None).unwrap(),
+        &options,
+        &|_, _, _| {},
+    )
+    .unwrap();
     println!(
         "twin perturbed k x{} c x{}: {} scenarios in {:.1} s",
         p.k_factor,

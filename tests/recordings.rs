@@ -22,8 +22,12 @@ use crate::util::{root, temp_dir};
 /// Runs one scenario of `validation/scenarios` through the library.
 pub(crate) fn run_scenario(name: &str) -> ScenarioReport {
     let file = root().join("validation/scenarios").join(format!("{name}.toml"));
-    let mut reports = ridecheck_validate::validate(&[file], None, &RunOptions::default(), &|_, _, _| {})
-        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mut reports = ridecheck_validate::run_scenarios(
+        ridecheck_validate::load_all(&[file], None).unwrap(),
+        &RunOptions::default(),
+        &|_, _, _| {},
+    )
+    .unwrap_or_else(|e| panic!("{name}: {e}"));
     reports.remove(0)
 }
 

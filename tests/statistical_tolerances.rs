@@ -87,7 +87,12 @@ fn a_ten_percent_error_of_the_twins_tire_damping_fails_road_class_a() {
         },
         ..RunOptions::default()
     };
-    let reports = ridecheck_validate::validate(&[file], None, &options, &|_, _, _| {}).unwrap();
+    let reports = ridecheck_validate::run_scenarios(
+        ridecheck_validate::load_all(&[file], None).unwrap(),
+        &options,
+        &|_, _, _| {},
+    )
+    .unwrap();
     let r = &reports[0];
     let failed: Vec<String> = r
         .rows

@@ -69,7 +69,12 @@ pub fn every_scenario_report() -> &'static [ridecheck_validate::ScenarioReport] 
         let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
         let files: Vec<_> = files.into_iter().filter(|f| !compares_controllers(f)).collect();
         let options = ridecheck_validate::run::RunOptions::default();
-        ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap()
+        ridecheck_validate::run_scenarios(
+            ridecheck_validate::load_all(&files, None).unwrap(),
+            &options,
+            &|_, _, _| {},
+        )
+        .unwrap()
     })
 }
 
@@ -81,6 +86,11 @@ pub fn control_reports() -> &'static [ridecheck_validate::ScenarioReport] {
         let files = ridecheck_validate::scenario::list_dir(&root().join("validation/scenarios")).unwrap();
         let files: Vec<_> = files.into_iter().filter(|f| compares_controllers(f)).collect();
         let options = ridecheck_validate::run::RunOptions::default();
-        ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).unwrap()
+        ridecheck_validate::run_scenarios(
+            ridecheck_validate::load_all(&files, None).unwrap(),
+            &options,
+            &|_, _, _| {},
+        )
+        .unwrap()
     })
 }

@@ -21,7 +21,12 @@ fn main() {
             ..RunOptions::default()
         };
         let start = Instant::now();
-        let reports = ridecheck_validate::validate(&files, None, &options, &|_, _, _| {}).expect("scenarios run");
+        let reports = ridecheck_validate::run_scenarios(
+            ridecheck_validate::load_all(&files, None).unwrap(),
+            &options,
+            &|_, _, _| {},
+        )
+        .expect("scenarios run");
         let wall_s = start.elapsed().as_secs_f64();
         let cpu_s: f64 = reports.iter().map(|r| r.wall_s()).sum();
         let failed: usize = reports.iter().map(|r| r.failed_count()).sum();

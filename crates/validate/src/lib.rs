@@ -78,7 +78,5 @@ mod spectral;
 pub use entry::{EntryError, Finished, Request};
 pub use outcome::{EXIT_BAD_INPUT, EXIT_FAIL, EXIT_PASS, FailedCheck, Outcome};
 pub use output_files::{OutputError, OutputPlan};
-pub use pipeline::{
-    NOT_VALIDATED, STUDY, ScenarioReport, ValidateError, load_all, run_scenarios, run_status, validate,
-};
+pub use pipeline::{NOT_VALIDATED, STUDY, ScenarioReport, load_all, run_scenarios, run_status};
 pub use ridecheck_assumptions;

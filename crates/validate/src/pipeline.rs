@@ -98,17 +98,6 @@ pub fn run_status(reports: &[ScenarioReport]) -> &'static str {
     }
 }
 
-/// Why a validation could not be carried out (exit code 2), as opposed to a failed check.
-#[derive(Debug, thiserror::Error)]
-pub enum ValidateError {
-    /// A scenario or machine file is unusable.
-    #[error(transparent)]
-    Load(#[from] LoadError),
-    /// A run was refused (e.g. the twin's step is too large).
-    #[error(transparent)]
-    Run(#[from] RunError),
-}
-
 /// Loads every file (all before any run, so that a bad file stops the run at once), side by side on
 /// the available cores (a random road's synthesis takes a tenth of a second); the first bad file in
 /// the list's order is the one reported.
@@ -141,15 +130,4 @@ pub fn run_scenarios(
             rows,
         })
         .collect())
-}
-
-/// Loads, runs and evaluates the scenario files.
-pub fn validate(
-    files: &[PathBuf],
-    machine: Option<&Path>,
-    options: &RunOptions,
-    progress: Progress,
-) -> Result<Vec<ScenarioReport>, ValidateError> {
-    let scenarios = load_all(files, machine)?;
-    Ok(run_scenarios(scenarios, options, progress)?)
 }
