@@ -8,10 +8,10 @@
 //! and each tire's dynamic force on the machine -k delta - c delta' (eq. 2, 4-5) has the amplitude
 //! F_w = -(k + i w c) (B Q - Z)_w. No time stepping is involved: these are the exact amplitudes.
 
-use nalgebra::{Complex, Matrix3, SMatrix, Vector3, Vector4};
+use nalgebra::{Complex, SMatrix, Vector3, Vector4};
 use ridecheck_machine::Machine;
 
-use crate::plant::Matrices;
+use crate::plant::{LinearPlant, Matrices};
 
 mod wheels;
 
@@ -34,28 +34,38 @@ pub struct SteadyState {
     pub dynamic_force_n: [Complex<f64>; 4],
 }
 
-/// H(i w) = (K - w^2 M + i w C)^-1 (Kr + i w Cr): the complex amplitude of q per unit road amplitude
-/// under each wheel (columns in wheel order).
+/// H(i w) = (K - w^2 M + i w C)^-1 (Kr + i w Cr) of either plant: the complex amplitude of q per
+/// unit road amplitude under each wheel (columns in wheel order).
 ///
 /// # Panics
 /// If K - w^2 M + i w C is singular (undamped and w exactly a natural pulsation).
-pub fn frequency_response(matrices: &Matrices, omega_rad_s: f64) -> SMatrix<Complex<f64>, 3, 4> {
-    try_frequency_response(matrices, omega_rad_s)
+pub fn frequency_response<const N: usize>(
+    plant: &impl LinearPlant<N>,
+    omega_rad_s: f64,
+) -> SMatrix<Complex<f64>, N, 4> {
+    try_frequency_response(plant, omega_rad_s)
         .expect("K - w^2 M + i w C is regular for w off the undamped natural pulsations")
 }
 
 /// [`frequency_response`], or `None` where K - w^2 M + i w C is singular (undamped and w exactly a
 /// natural pulsation).
-pub fn try_frequency_response(matrices: &Matrices, omega_rad_s: f64) -> Option<SMatrix<Complex<f64>, 3, 4>> {
-    let w = omega_rad_s;
-    let cplx3 = |a: &Matrix3<f64>, b: &Matrix3<f64>| -> Matrix3<Complex<f64>> {
-        Matrix3::from_fn(|i, j| Complex::new(a[(i, j)], b[(i, j)]))
-    };
-    let dynamic = cplx3(&(matrices.stiffness - matrices.mass * (w * w)), &(matrices.damping * w));
-    let forcing = SMatrix::<Complex<f64>, 3, 4>::from_fn(|i, j| {
-        Complex::new(matrices.road_stiffness[(i, j)], w * matrices.road_damping[(i, j)])
-    });
-    dynamic.try_inverse().map(|inverse| inverse * forcing)
+pub fn try_frequency_response<const N: usize, P: LinearPlant<N>>(
+    plant: &P,
+    omega_rad_s: f64,
+) -> Option<SMatrix<Complex<f64>, N, 4>> {
+    P::solve_dynamic(dynamic_stiffness(plant, omega_rad_s), road_forcing(plant, omega_rad_s))
+}
+
+/// K - w^2 M + i w C.
+fn dynamic_stiffness<const N: usize>(plant: &impl LinearPlant<N>, w: f64) -> SMatrix<Complex<f64>, N, N> {
+    let (k, m, c) = (plant.stiffness(), plant.mass(), plant.damping());
+    SMatrix::from_fn(|i, j| Complex::new(k[(i, j)] - m[(i, j)] * (w * w), c[(i, j)] * w))
+}
+
+/// Kr + i w Cr.
+fn road_forcing<const N: usize>(plant: &impl LinearPlant<N>, w: f64) -> SMatrix<Complex<f64>, N, 4> {
+    let (kr, cr) = (plant.road_stiffness(), plant.road_damping());
+    SMatrix::from_fn(|i, j| Complex::new(kr[(i, j)], w * cr[(i, j)]))
 }
 
 /// The steady state of `matrices` (built for `machine`) at `omega_rad_s` under the road amplitudes

@@ -7,7 +7,7 @@
 
 use nalgebra::{Complex, SMatrix};
 
-use crate::plant::{WHEEL_OFFSET, WheeledMatrices};
+use crate::plant::{LinearPlant, WHEEL_OFFSET, WheeledMatrices};
 
 /// Complex 7x8 transfer matrix: rows q, columns the 4 road inputs then the 4 actuators.
 type Transfer7 = SMatrix<Complex<f64>, 7, 8>;
@@ -37,23 +37,15 @@ pub struct WheeledFrf {
 /// (undamped at a natural pulsation).
 pub fn wheeled_frequency_response(matrices: &WheeledMatrices, omega_rad_s: f64) -> Option<WheeledFrf> {
     let w = omega_rad_s;
-    let dynamic = SMatrix::<Complex<f64>, 7, 7>::from_fn(|i, j| {
-        Complex::new(
-            matrices.stiffness[(i, j)] - w * w * matrices.mass[(i, j)],
-            w * matrices.damping[(i, j)],
-        )
-    });
+    let road = super::road_forcing(matrices, w);
     let forcing = Transfer7::from_fn(|i, j| {
         if j < 4 {
-            Complex::new(matrices.road_stiffness[(i, j)], w * matrices.road_damping[(i, j)])
+            road[(i, j)]
         } else {
             Complex::new(matrices.actuator[(i, j - 4)], 0.0)
         }
     });
-    let q = dynamic.lu().solve(&forcing)?;
-    if q.iter().any(|x| !(x.re.is_finite() && x.im.is_finite())) {
-        return None;
-    }
+    let q = WheeledMatrices::solve_dynamic(super::dynamic_stiffness(matrices, w), forcing)?;
     let qdd = q * Complex::new(-w * w, 0.0);
     let b = matrices.wheel;
     let travel = Transfer4::from_fn(|i, j| {

@@ -1,19 +1,21 @@
 //! Modal analysis: the undamped eigenpulsations of eq. (8) and the damped modes of the state matrix.
 
-use nalgebra::{Complex, Matrix3, Matrix6, SymmetricEigen};
 use ridecheck_machine::Coord;
 
 use crate::bounds::{ModelError, check_matrices};
 use crate::plant::{Matrices, Plant, Variant};
 
+mod eigen;
 pub(crate) mod pairing;
 mod wheels;
+
+pub use eigen::state_matrix;
 
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
 pub(crate) use wheels::check_rates;
 pub use wheels::{
-    HopPattern, Matrix14, ModeLabel, WheeledDampedMode, WheeledMode, WheeledModes, wheeled_damped_modes, wheeled_modes,
-    wheeled_state_matrix, wheeled_undamped_modes,
+    HopPattern, ModeLabel, WheeledDampedMode, WheeledMode, WheeledModes, wheeled_damped_modes, wheeled_modes,
+    wheeled_undamped_modes,
 };
 
 /// An undamped mode (eq. 8).
@@ -139,25 +141,13 @@ pub fn try_machine_modes(machine: &ridecheck_machine::Machine) -> Result<Machine
     }
 }
 
-/// Undamped modes of eq. (8): the generalized symmetric eigenproblem K phi = p^2 M phi, solved as
-/// the symmetric eigenproblem of M^-1/2 K M^-1/2 (M = diag(m, J1, J2) of eq. 3), phi = M^-1/2 y.
-/// Shapes are mass-normalized (phi^T M phi = 1) with their dominant component positive; each mode is
-/// labelled by [`assign_labels`] and the result ordered heave, pitch, roll.
+/// Undamped modes of eq. (8): the generalized symmetric eigenproblem K phi = p^2 M phi
+/// (solved over the plant, as for the 7-DOF plant; M = diag(m, J1, J2) of eq. 3). Shapes are mass-normalized
+/// (phi^T M phi = 1) with their dominant component positive; each mode is labelled by
+/// [`assign_labels`] and the result ordered heave, pitch, roll.
 pub fn undamped_modes(matrices: &Matrices) -> [Mode; 3] {
     let md = matrices.mass_diagonal();
-    let s = md.map(|m| 1.0 / m.sqrt());
-    let s_mat = Matrix3::from_diagonal(&nalgebra::Vector3::from(s));
-    let a = s_mat * matrices.stiffness * s_mat;
-    // Symmetrize against rounding so the symmetric solver sees exactly a symmetric matrix.
-    let a = (a + a.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
-    let mut modes = [0, 1, 2].map(|j| {
-        let y = eig.eigenvectors.column(j);
-        let mut shape = [0, 1, 2].map(|i| s[i] * y[i]);
-        let norm2: f64 = (0..3).map(|i| md[i] * shape[i] * shape[i]).sum();
-        shape = shape.map(|x| x / norm2.sqrt());
-        (eig.eigenvalues[j].max(0.0).sqrt(), shape)
-    });
+    let mut modes = eigen::undamped(matrices).map(|(p, shape, norm2)| (p, shape.map(|x| x / norm2.sqrt())));
     let shares = modes.map(|(_, shape)| energy_shares(md, shape.map(|x| x * x)));
     let labels = assign_labels(&shares);
     for (m, (_, shape)) in modes.iter_mut().enumerate() {
@@ -180,46 +170,9 @@ pub fn undamped_modes(matrices: &Matrices) -> [Mode; 3] {
     out
 }
 
-/// The 6x6 state matrix of x = (q, q'): [[0, I], [-M^-1 K, -M^-1 C]].
-pub fn state_matrix(matrices: &Matrices) -> Matrix6<f64> {
-    let minv = matrices
-        .mass
-        .try_inverse()
-        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
-    let mut a = Matrix6::zeros();
-    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
-    a.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv * matrices.stiffness));
-    a.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv * matrices.damping));
-    a
-}
-
-/// An eigenvector of `a` for eigenvalue `lambda`: the right singular vector of a - lambda I with the
-/// smallest singular value (its null vector), found by the complex SVD.
-fn eigenvector(a: &Matrix6<f64>, lambda: Complex<f64>) -> [Complex<f64>; 6] {
-    let shifted = a.map(|x| Complex::new(x, 0.0)) - Matrix6::<Complex<f64>>::identity() * lambda;
-    let svd = shifted.svd(false, true);
-    let v_t = svd.v_t.expect("v_t was requested");
-    let (imin, _) = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .expect("six singular values");
-    // A = U S V^H: the null vector is column imin of V, i.e. the conjugate of row imin of V^H.
-    [0, 1, 2, 3, 4, 5].map(|i| v_t[(imin, i)].conj())
-}
-
-/// A damped-mode candidate before labelling: (omega_n, omega_d, zeta, kinetic-energy shares).
-type Candidate = (f64, f64, f64, [f64; 3]);
-
-/// Damped modes from the eigenvalues lambda of the state matrix ([`state_matrix`]).
+/// Damped modes from the eigenvalues lambda of the state matrix ([`state_matrix`], solved as for the 7-DOF plant:
+/// conjugate pairs, and pairs of real eigenvalues for an overdamped mode).
 ///
-/// - An oscillating mode is a conjugate pair: omega_n = |lambda|, omega_d = Im(lambda),
-///   zeta = -Re(lambda) / |lambda|.
-/// - An overdamped mode is a pair of real eigenvalues l_a, l_b (the roots of
-///   s^2 + 2 zeta omega_n s + omega_n^2): omega_n = sqrt(l_a l_b), zeta = -(l_a + l_b) / (2 omega_n),
-///   omega_d = 0. The real eigenvalues are paired so that the sum over pairs of the dot products of
-///   their kinetic-energy shares is largest.
 /// - Labels: the kinetic-energy shares m_i |v_i|^2 of the position part v of each eigenvector (the
 ///   null vector of A - lambda I), assigned by [`assign_labels`]. Pairing with the undamped modes is
 ///   by label: the damped mode labelled heave belongs to the undamped heave mode.
@@ -244,53 +197,20 @@ fn try_damped_modes(matrices: &Matrices, undamped: &[Mode; 3]) -> Result<[Damped
             zeta: 0.0,
         }));
     }
-    let md = matrices.mass_diagonal();
-    let a = state_matrix(matrices);
-    let eigenvalues = a.complex_eigenvalues();
-    let shares_of = |lambda: Complex<f64>| {
-        let v = eigenvector(&a, lambda);
-        energy_shares(md, [v[0].norm_sqr(), v[1].norm_sqr(), v[2].norm_sqr()])
-    };
-    let mut candidates: Vec<Candidate> = Vec::with_capacity(3);
-    let mut reals: Vec<(f64, [f64; 3])> = Vec::new();
-    // The Schur form gives real eigenvalues with Im exactly 0 and complex ones as exact conjugates.
-    for &lambda in eigenvalues.iter() {
-        if lambda.im > 0.0 {
-            let omega_n = lambda.norm();
-            candidates.push((omega_n, lambda.im, -lambda.re / omega_n, shares_of(lambda)));
-        } else if lambda.im == 0.0 {
-            reals.push((lambda.re, shares_of(lambda)));
-        }
-    }
-    if eigenvalues.iter().any(|l| !(l.re.is_finite() && l.im.is_finite()))
-        || !(reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == 3)
-    {
-        return Err(ModelError::Modes {
-            reason: format!("the state matrix's eigenvalues do not form three modes: {eigenvalues:?}"),
-        });
-    }
-    let shares: Vec<[f64; 3]> = reals.iter().map(|r| r.1).collect();
-    for (la, lb) in crate::modes::pairing::pair_by_shares(&shares) {
-        let (la, sa) = reals[la];
-        let (lb, sb) = reals[lb];
-        let omega_n = (la * lb).sqrt();
-        let shares = [0, 1, 2].map(|i| 0.5 * (sa[i] + sb[i]));
-        candidates.push((omega_n, 0.0, -(la + lb) / (2.0 * omega_n), shares));
-    }
-    let shares = [0, 1, 2].map(|m| candidates[m].3);
-    let labels = assign_labels(&shares);
+    let candidates = eigen::damped(&state_matrix::<3, 6>(matrices), &matrices.mass_diagonal())?;
+    let labels = assign_labels(&[0, 1, 2].map(|m| candidates[m].shares()));
     let mut out = [DampedMode {
         label: Coord::Heave,
         omega_n_rad_s: 0.0,
         omega_d_rad_s: 0.0,
         zeta: 0.0,
     }; 3];
-    for (m, &(omega_n, omega_d, zeta, _)) in candidates.iter().enumerate() {
+    for (m, c) in candidates.iter().enumerate() {
         out[labels[m]] = DampedMode {
             label: Coord::ALL[labels[m]],
-            omega_n_rad_s: omega_n,
-            omega_d_rad_s: omega_d,
-            zeta,
+            omega_n_rad_s: c.omega_n,
+            omega_d_rad_s: c.omega_d,
+            zeta: c.zeta,
         };
     }
     Ok(out)

@@ -2,16 +2,13 @@
 //! eq. 8 for the body) and the damped ones (eigenvalues of the 14x14 state matrix), each classified
 //! as one of three body modes or one of four wheel-hop modes.
 
-use nalgebra::{Complex, SMatrix, SymmetricEigen};
+use nalgebra::Complex;
 use ridecheck_machine::Coord;
 
+use super::eigen::{self, state_matrix};
 use crate::bounds::ModelError;
 use crate::modes::pairing::{assign_labels, energy_shares};
-
-use crate::plant::{Matrix7, WHEEL_OFFSET, WHEELED_DOF, WheeledMatrices};
-
-/// The 14x14 state matrix of x = (q, q').
-pub type Matrix14 = SMatrix<f64, 14, 14>;
+use crate::plant::{WHEEL_OFFSET, WHEELED_DOF, WheeledMatrices};
 
 pub use ridecheck_machine::HopPattern;
 
@@ -138,24 +135,13 @@ fn projections(abs2_of_sum: impl Fn(&[f64; 4]) -> f64) -> [f64; 4] {
     HopPattern::ALL.map(|p| abs2_of_sum(&p.signs()))
 }
 
-/// The undamped modes: K phi = p^2 M phi solved as the symmetric eigenproblem of M^-1/2 K M^-1/2,
-/// phi = M^-1/2 y, mass-normalized; classified by [`WheeledModes`]'s rules. Returns (body, hop).
+/// The undamped modes: K phi = p^2 M phi (solved over the plant as for the 3-DOF one), mass-normalized
+/// with the dominant component positive; classified by [`WheeledModes`]'s rules. Returns (body, hop).
 pub fn wheeled_undamped_modes(matrices: &WheeledMatrices) -> ([WheeledMode; 3], [WheeledMode; 4]) {
     let md = matrices.mass_diagonal();
-    let s = md.map(|m| 1.0 / m.sqrt());
-    let a = Matrix7::from_fn(|i, j| s[i] * matrices.stiffness[(i, j)] * s[j]);
-    let a = (a + a.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
-    let modes: [(f64, [f64; 7]); 7] = std::array::from_fn(|j| {
-        let y = eig.eigenvectors.column(j);
-        let mut shape: [f64; 7] = std::array::from_fn(|i| s[i] * y[i]);
-        let norm2: f64 = (0..WHEELED_DOF).map(|i| md[i] * shape[i] * shape[i]).sum();
-        let dominant = (0..WHEELED_DOF)
-            .max_by(|&a, &b| (md[a] * shape[a] * shape[a]).total_cmp(&(md[b] * shape[b] * shape[b])))
-            .expect("seven coordinates");
-        let sign = shape[dominant].signum() / norm2.sqrt();
-        shape = shape.map(|x| x * sign);
-        (eig.eigenvalues[j].max(0.0).sqrt(), shape)
+    let modes: [(f64, [f64; 7]); 7] = eigen::undamped(matrices).map(|(p, shape, norm2)| {
+        let sign = shape[eigen::dominant::<7>(|i| md[i] * shape[i] * shape[i])].signum() / norm2.sqrt();
+        (p, shape.map(|x| x * sign))
     });
     let energies = modes.map(|(_, shape)| std::array::from_fn(|i| md[i] * shape[i] * shape[i]));
     let proj = modes
@@ -173,121 +159,14 @@ pub fn wheeled_undamped_modes(matrices: &WheeledMatrices) -> ([WheeledMode; 3], 
     )
 }
 
-/// The 14x14 state matrix of x = (q, q'): [[0, I], [-M^-1 K, -M^-1 C]].
-pub fn wheeled_state_matrix(matrices: &WheeledMatrices) -> Matrix14 {
-    let md = matrices.mass_diagonal();
-    let mut a = Matrix14::zeros();
-    for i in 0..WHEELED_DOF {
-        a[(i, WHEELED_DOF + i)] = 1.0;
-        for j in 0..WHEELED_DOF {
-            a[(WHEELED_DOF + i, j)] = -matrices.stiffness[(i, j)] / md[i];
-            a[(WHEELED_DOF + i, WHEELED_DOF + j)] = -matrices.damping[(i, j)] / md[i];
-        }
-    }
-    a
-}
-
-/// The null vector of a - lambda I: the right singular vector of the smallest singular value.
-fn eigenvector(a: &Matrix14, lambda: Complex<f64>) -> [Complex<f64>; 14] {
-    let shifted = a.map(|x| Complex::new(x, 0.0)) - SMatrix::<Complex<f64>, 14, 14>::identity() * lambda;
-    let svd = shifted.svd(false, true);
-    let v_t = svd.v_t.expect("v_t was requested");
-    let (imin, _) = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .expect("fourteen singular values");
-    std::array::from_fn(|i| v_t[(imin, i)].conj())
-}
-
-/// A damped-mode candidate before classification: (lambda, or the pair of real eigenvalues of an
-/// overdamped mode; the position part of the eigenvector; kinetic energies per coordinate).
-struct Candidate {
-    omega_n: f64,
-    omega_d: f64,
-    zeta: f64,
-    shape: [Complex<f64>; 7],
-    energies: [f64; 7],
-}
-
-/// The position part of the eigenvector of `lambda`, scaled to unit kinetic-energy norm with its
-/// dominant component real and positive, and its kinetic energies per coordinate.
-fn position_shape(a: &Matrix14, md: &[f64; 7], lambda: Complex<f64>) -> ([Complex<f64>; 7], [f64; 7]) {
-    let v = eigenvector(a, lambda);
-    let shape: [Complex<f64>; 7] = std::array::from_fn(|i| v[i]);
-    let norm2: f64 = (0..WHEELED_DOF).map(|i| md[i] * shape[i].norm_sqr()).sum();
-    let dominant = (0..WHEELED_DOF)
-        .max_by(|&a, &b| (md[a] * shape[a].norm_sqr()).total_cmp(&(md[b] * shape[b].norm_sqr())))
-        .expect("seven coordinates");
-    let phase = shape[dominant].conj() / shape[dominant].norm() / norm2.sqrt();
-    let shape = shape.map(|x| x * phase);
-    (shape, std::array::from_fn(|i| md[i] * shape[i].norm_sqr()))
-}
-
-/// The damped modes from the eigenvalues lambda of [`wheeled_state_matrix`], as the 3-DOF
-/// [`crate::modes::damped_modes`] does:
-/// - an oscillating mode is a conjugate pair: omega_n = |lambda|, omega_d = Im(lambda),
-///   zeta = -Re(lambda) / |lambda|, its shape the position part of the eigenvector;
-/// - an overdamped mode is a pair of real eigenvalues l_a, l_b (the roots of
-///   s^2 + 2 zeta omega_n s + omega_n^2): omega_n = sqrt(l_a l_b), zeta = -(l_a + l_b) / (2 omega_n),
-///   omega_d = 0, the real eigenvalues paired by the largest summed dot products of their
-///   kinetic-energy shares; its shape is that of the slower eigenvalue (the one that lasts).
-///
-/// Classified by the same rules as the undamped modes (on the pair's mean shares for an overdamped
-/// mode). Returns (body, hop), or [`ModelError::Modes`] when the eigenvalues are not finite or do
-/// not form seven modes.
+/// The damped modes of the 7-DOF model (the 14x14 state matrix, solved as
+/// for the 3-DOF [`crate::modes::damped_modes`]), classified by the same rules as the undamped
+/// modes (on the pair's mean energies for an overdamped mode). Returns (body, hop), or
+/// [`ModelError::Modes`] when the eigenvalues are not finite or do not form seven modes.
 pub fn wheeled_damped_modes(
     matrices: &WheeledMatrices,
 ) -> Result<([WheeledDampedMode; 3], [WheeledDampedMode; 4]), ModelError> {
-    let md = matrices.mass_diagonal();
-    let a = wheeled_state_matrix(matrices);
-    let eigenvalues = a.complex_eigenvalues();
-    let mut candidates: Vec<Candidate> = Vec::with_capacity(WHEELED_DOF);
-    let mut reals: Vec<(f64, [Complex<f64>; 7], [f64; 7])> = Vec::new();
-    // The real Schur form gives real eigenvalues with Im exactly 0 and complex ones as conjugates.
-    for &lambda in eigenvalues.iter() {
-        if lambda.im > 0.0 {
-            let (shape, energies) = position_shape(&a, &md, lambda);
-            let omega_n = lambda.norm();
-            candidates.push(Candidate {
-                omega_n,
-                omega_d: lambda.im,
-                zeta: -lambda.re / omega_n,
-                shape,
-                energies,
-            });
-        } else if lambda.im == 0.0 {
-            let (shape, energies) = position_shape(&a, &md, lambda);
-            reals.push((lambda.re, shape, energies));
-        }
-    }
-    if eigenvalues.iter().any(|l| !(l.re.is_finite() && l.im.is_finite()))
-        || !(reals.len().is_multiple_of(2) && candidates.len() + reals.len() / 2 == WHEELED_DOF)
-    {
-        return Err(ModelError::Modes {
-            reason: format!("the 7-DOF state matrix's eigenvalues do not form seven modes: {eigenvalues:?}"),
-        });
-    }
-    let shares: Vec<[f64; 7]> = reals
-        .iter()
-        .map(|(_, _, e)| {
-            let total: f64 = e.iter().sum();
-            e.map(|x| x / total)
-        })
-        .collect();
-    for (i, j) in crate::modes::pairing::pair_by_shares(&shares) {
-        let (la, sa, ea) = reals[i];
-        let (lb, sb, eb) = reals[j];
-        let omega_n = (la * lb).sqrt();
-        candidates.push(Candidate {
-            omega_n,
-            omega_d: 0.0,
-            zeta: -(la + lb) / (2.0 * omega_n),
-            shape: if la.abs() <= lb.abs() { sa } else { sb },
-            energies: std::array::from_fn(|k| 0.5 * (ea[k] + eb[k])),
-        });
-    }
+    let candidates = eigen::damped(&state_matrix::<7, 14>(matrices), &matrices.mass_diagonal())?;
     let energies: [[f64; 7]; 7] = std::array::from_fn(|m| candidates[m].energies);
     let proj: [[f64; 4]; 7] = std::array::from_fn(|m| {
         projections(|signs| {
@@ -306,7 +185,7 @@ pub fn wheeled_damped_modes(
             omega_d_rad_s: c.omega_d,
             zeta: c.zeta,
             shape: c.shape,
-            body_share: c.energies[..3].iter().sum::<f64>() / c.energies.iter().sum::<f64>(),
+            body_share: c.share_of_first(3),
         }
     };
     Ok((

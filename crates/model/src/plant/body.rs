@@ -1,8 +1,10 @@
 //! The linear system of the paper: wheel matrix B (eq. 2), M, C, K (eq. 3-5 and 7) and the road
 //! forcing (eq. 6), in two variants: derived from the energies, and as printed.
 
-use nalgebra::{Matrix3, SMatrix};
+use nalgebra::{Complex, Matrix3, SMatrix};
 use ridecheck_machine::{Coord, Machine, Wheel};
+
+use super::LinearPlant;
 
 /// Which matrices to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -156,6 +158,43 @@ impl Matrices {
             .expect("K is positive definite for positive k, l1, l2, l")
             .solve(&rhs);
         [q[0], q[1], q[2]]
+    }
+}
+
+impl LinearPlant<3> for Matrices {
+    fn mass_diagonal(&self) -> [f64; 3] {
+        Matrices::mass_diagonal(self)
+    }
+    fn mass(&self) -> &Matrix3<f64> {
+        &self.mass
+    }
+    fn damping(&self) -> &Matrix3<f64> {
+        &self.damping
+    }
+    fn stiffness(&self) -> &Matrix3<f64> {
+        &self.stiffness
+    }
+    fn road_stiffness(&self) -> &SMatrix<f64, 3, 4> {
+        &self.road_stiffness
+    }
+    fn road_damping(&self) -> &SMatrix<f64, 3, 4> {
+        &self.road_damping
+    }
+    /// B: the tire sits between the body corner and the road (eq. 2).
+    fn tire_rows(&self) -> SMatrix<f64, 4, 3> {
+        self.wheel
+    }
+    /// M^-1 by the 3x3 inverse (the exact stepper forms the same products).
+    fn rates(&self) -> (Matrix3<f64>, Matrix3<f64>) {
+        let minv = self.mass.try_inverse().expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
+        (minv * self.stiffness, minv * self.damping)
+    }
+    /// By the 3x3 inverse.
+    fn solve_dynamic<const C: usize>(
+        dynamic: Matrix3<Complex<f64>>,
+        forcing: SMatrix<Complex<f64>, 3, C>,
+    ) -> Option<SMatrix<Complex<f64>, 3, C>> {
+        dynamic.try_inverse().map(|inverse| inverse * forcing)
     }
 }
 

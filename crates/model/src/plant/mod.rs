@@ -18,9 +18,41 @@ mod wheels;
 pub use body::{Departure, Matrices, SAME_ENTRY_REL_TOL, SystemMatrix, Variant, printed_eq7_departures, wheel_matrix};
 pub use wheels::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WHEELED_DOF, WheeledMatrices, rigid_limit};
 
+use nalgebra::{Complex, SMatrix};
 use ridecheck_machine::Machine;
 
 use crate::error::ModelError;
+
+/// The matrices of a plant of N coordinates as the analyses over either plant read them (modal
+/// analysis, frequency response, spectral transfer): M q'' + C q' + K q = Kr z_r + Cr z_r' + F u,
+/// and the tire rows D of the tire deflections d = D q - z_r. Implemented by [`Matrices`] (N = 3)
+/// and [`WheeledMatrices`] (N = 7). Where the two plants have formed a product in a different
+/// order of floating-point operations (M^-1 by the 3x3 inverse against 1 / m_i, the complex solve
+/// by the 3x3 inverse against LU), each keeps its own, so that every figure stays what it was.
+pub trait LinearPlant<const N: usize> {
+    /// The diagonal of M.
+    fn mass_diagonal(&self) -> [f64; N];
+    /// M.
+    fn mass(&self) -> &SMatrix<f64, N, N>;
+    /// C.
+    fn damping(&self) -> &SMatrix<f64, N, N>;
+    /// K.
+    fn stiffness(&self) -> &SMatrix<f64, N, N>;
+    /// Kr.
+    fn road_stiffness(&self) -> &SMatrix<f64, N, 4>;
+    /// Cr.
+    fn road_damping(&self) -> &SMatrix<f64, N, 4>;
+    /// D (4xN): the tire deflections d = D q - z_r (the corner rows B of eq. 2 without wheel
+    /// coordinates; with them, the wheel coordinates).
+    fn tire_rows(&self) -> SMatrix<f64, 4, N>;
+    /// (M^-1 K, M^-1 C), as this plant forms them.
+    fn rates(&self) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>);
+    /// Q of (K - w^2 M + i w C) Q = `forcing`, or `None` where the dynamic stiffness is singular.
+    fn solve_dynamic<const C: usize>(
+        dynamic: SMatrix<Complex<f64>, N, N>,
+        forcing: SMatrix<Complex<f64>, N, C>,
+    ) -> Option<SMatrix<Complex<f64>, N, C>>;
+}
 
 /// The linear plant of one machine file, of N = 3 or N = 7 coordinates.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,10 +1,10 @@
 //! The matrices of the 7-DOF full-vehicle model: M, C, K, the road input matrices Kr, Cr and the
 //! actuator input matrix F.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{Complex, SMatrix, SVector};
 use ridecheck_machine::{Machine, Suspension, Wheel};
 
-use crate::plant::wheel_matrix;
+use crate::plant::{LinearPlant, wheel_matrix};
 
 /// 7x7 matrices of the 7-DOF model.
 pub type Matrix7 = SMatrix<f64, 7, 7>;
@@ -165,6 +165,49 @@ impl WheeledMatrices {
             .expect("K is positive definite for positive k, k_s, l1, l2, l")
             .solve(&rhs);
         q.into()
+    }
+}
+
+impl LinearPlant<7> for WheeledMatrices {
+    fn mass_diagonal(&self) -> [f64; 7] {
+        WheeledMatrices::mass_diagonal(self)
+    }
+    fn mass(&self) -> &Matrix7 {
+        &self.mass
+    }
+    fn damping(&self) -> &Matrix7 {
+        &self.damping
+    }
+    fn stiffness(&self) -> &Matrix7 {
+        &self.stiffness
+    }
+    fn road_stiffness(&self) -> &Matrix7x4 {
+        &self.road_stiffness
+    }
+    fn road_damping(&self) -> &Matrix7x4 {
+        &self.road_damping
+    }
+    /// The wheel coordinates: the tire sits between the wheel and the road, d_w = z_w - h_w.
+    fn tire_rows(&self) -> SMatrix<f64, 4, 7> {
+        SMatrix::from_fn(|i, j| if j == WHEEL_OFFSET + i { 1.0 } else { 0.0 })
+    }
+    /// Row i divided by m_i.
+    fn rates(&self) -> (Matrix7, Matrix7) {
+        let md = self.mass_diagonal();
+        (
+            Matrix7::from_fn(|i, j| self.stiffness[(i, j)] / md[i]),
+            Matrix7::from_fn(|i, j| self.damping[(i, j)] / md[i]),
+        )
+    }
+    /// By LU, `None` also where the solution is not finite.
+    fn solve_dynamic<const C: usize>(
+        dynamic: SMatrix<Complex<f64>, 7, 7>,
+        forcing: SMatrix<Complex<f64>, 7, C>,
+    ) -> Option<SMatrix<Complex<f64>, 7, C>> {
+        dynamic
+            .lu()
+            .solve(&forcing)
+            .filter(|q| q.iter().all(|x| x.re.is_finite() && x.im.is_finite()))
     }
 }
 

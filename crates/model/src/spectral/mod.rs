@@ -12,8 +12,8 @@
 //! F   = -(k + i w c) (B H - I)                                (4x4, eq. 2, 4-5: dynamic tire force)
 //! ```
 //!
-//! On a machine with an axle suspension the same rows come from the 7-DOF model's frequency
-//! response ([`wheeled_transfer`]: the body's Q and Q'', the tire forces on the wheels, the
+//! On a machine with an axle suspension the same rows come from the 7-DOF plant's frequency
+//! response (the same [`wheel_transfer`]: the body's Q and Q'', the tire forces on the wheels, the
 //! seat's L Q''), and the integration grid counts its four wheel-hop poles with the body's three.
 //!
 //! # Track transfer functions and the wheelbase delay
@@ -99,6 +99,4 @@ pub use integration::{
 pub use model::SpectralModel;
 pub use output::{OUTPUT_COUNT, Output, SeatAxis, SpectralError};
 pub use road::{InputSpectrum, OutputPsd, PowerLawRoad, RoadSpectrum};
-pub use transfer::{
-    OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheel_transfer, wheelbase_notches, wheeled_transfer,
-};
+pub use transfer::{OutputMatrix, TrackTransfer, WheelTransfer, WheelbaseNotches, wheel_transfer, wheelbase_notches};

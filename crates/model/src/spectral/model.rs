@@ -8,7 +8,7 @@ use ridecheck_machine::{Machine, Wheel};
 use super::transfer::rear_delay_s;
 use super::{
     BandRms, DELAY_CELL_PHASE_RAD, InputSpectrum, IntegrationGrid, MAX_GRID_CELLS, OUTPUT_COUNT, Output, OutputPsd,
-    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheel_transfer, wheeled_transfer,
+    POLE_CELL_FRACTION, RoadSpectrum, SpectralError, TrackTransfer, WheelTransfer, wheel_transfer,
 };
 use crate::modes::{DampedMode, ModeLabel, WheeledDampedMode, try_machine_modes, try_modes};
 use crate::plant::{Matrices, Plant, Variant, WheeledMatrices};
@@ -17,8 +17,8 @@ use crate::plant::{Matrices, Plant, Variant, WheeledMatrices};
 /// of each wheel behind the front axle and the damped modes (for the integration grids).
 ///
 /// On a machine with an axle suspension (`machine.suspension`) the transfers are the 7-DOF model's
-/// ([`wheeled_transfer`]: the body's q and q'', the tire forces on the wheels, the seat's
-/// accelerations) and the grids resolve the wheel-hop modes' poles as well as the body's.
+/// ([`wheel_transfer`] of the 7-DOF plant: the body's q and q'', the tire forces on the wheels, the
+/// seat's accelerations) and the grids resolve the wheel-hop modes' poles as well as the body's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpectralModel {
     /// The 3-DOF matrices of eq. (6) of the machine's body (the model itself on the paper's machine).
@@ -72,12 +72,11 @@ impl SpectralModel {
         self.machine.wheelbase_m() / self.machine.speed_m_s
     }
 
-    /// The per-wheel transfer functions at `omega_rad_s` ([`wheel_transfer`], or
-    /// [`wheeled_transfer`] on a machine with an axle suspension).
+    /// The per-wheel transfer functions at `omega_rad_s` ([`wheel_transfer`] of the model's plant).
     pub fn wheel_transfer(&self, omega_rad_s: f64) -> Result<WheelTransfer, SpectralError> {
         match &self.wheeled {
             None => wheel_transfer(&self.machine, &self.matrices, omega_rad_s),
-            Some(seven) => wheeled_transfer(&self.machine, seven, omega_rad_s),
+            Some(seven) => wheel_transfer(&self.machine, seven, omega_rad_s),
         }
     }
 

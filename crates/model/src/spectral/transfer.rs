@@ -5,11 +5,7 @@ use ridecheck_machine::{Machine, Wheel};
 
 use super::{OUTPUT_COUNT, Output, SpectralError};
 use crate::frequency::try_frequency_response;
-use crate::plant::{Matrices, SAME_ENTRY_REL_TOL};
-use crate::{
-    frequency::wheeled_frequency_response,
-    plant::{WHEEL_OFFSET, WheeledMatrices},
-};
+use crate::plant::{LinearPlant, SAME_ENTRY_REL_TOL};
 
 /// A 13x4 complex matrix: rows are [`Output::ALL`], columns are wheels ([`Wheel::ALL`]).
 pub type OutputMatrix = SMatrix<Complex<f64>, OUTPUT_COUNT, 4>;
@@ -31,53 +27,30 @@ impl WheelTransfer {
     }
 }
 
-/// The per-wheel transfer functions of `matrices` (built for `machine`, whose k and c give the tire
-/// forces, for either variant as [`crate::frequency::steady_state`] does) at `omega_rad_s`.
-pub fn wheel_transfer(
+/// The per-wheel transfer functions of either plant (built for `machine`, whose k and c give the
+/// tire forces, for either variant as [`crate::frequency::steady_state`] does) at `omega_rad_s`:
+/// q and q'' the body's (z, th1, th2), the dynamic tire forces -(k + i w c)(D Q - Z) (eq. 2, 4-5;
+/// D the plant's [`LinearPlant::tire_rows`]: the tire between the body corner and the road, or
+/// with wheel coordinates between the wheel and the road), and the seat's accelerations L q''_body
+/// (the linearised kinematics of [`ridecheck_machine::Seat::kinematics`]). The wheels' own motions
+/// are not outputs.
+pub fn wheel_transfer<const N: usize>(
     machine: &Machine,
-    matrices: &Matrices,
+    plant: &impl LinearPlant<N>,
     omega_rad_s: f64,
 ) -> Result<WheelTransfer, SpectralError> {
     let w = omega_rad_s;
-    let q = try_frequency_response(matrices, w).ok_or(SpectralError::Singular { omega_rad_s })?;
-    let b = matrices.wheel.map(|x| Complex::new(x, 0.0));
-    // Eq. (2): deflection B Q - Z per unit Z under each wheel; eq. (4)-(5): force -(k + i w c) delta.
-    let deflection = b * q - SMatrix::<Complex<f64>, 4, 4>::identity();
+    let q = try_frequency_response(plant, w).ok_or(SpectralError::Singular { omega_rad_s })?;
+    let d = plant.tire_rows().map(|x| Complex::new(x, 0.0));
+    let deflection = d * q - SMatrix::<Complex<f64>, 4, 4>::identity();
     let tire = Complex::new(-machine.k_n_m, -w * machine.c_n_s_m);
+    let qdd = (q * Complex::new(-w * w, 0.0)).fixed_view::<3, 4>(0, 0).into_owned();
     let mut h = OutputMatrix::zeros();
-    h.fixed_view_mut::<3, 4>(0, 0).copy_from(&q);
-    h.fixed_view_mut::<3, 4>(3, 0)
-        .copy_from(&(q * Complex::new(-w * w, 0.0)));
-    h.fixed_view_mut::<4, 4>(6, 0).copy_from(&(deflection * tire));
-    // The seat: a = L q'' (the linearised kinematics of the seat point).
-    let l = SMatrix::<f64, 3, 3>::from_fn(|r, c| machine.seat.kinematics()[r][c]).map(|x| Complex::new(x, 0.0));
-    let qdd = h.fixed_view::<3, 4>(3, 0).into_owned();
-    h.fixed_view_mut::<3, 4>(10, 0).copy_from(&(l * qdd));
-    Ok(WheelTransfer { omega_rad_s, h })
-}
-
-/// The per-wheel transfer functions of the 7-DOF model of a machine with an axle suspension
-/// (`matrices` built for `machine`) at `omega_rad_s`, from the road columns of
-/// [`wheeled_frequency_response`]: rows [`Output::ALL`] as for [`wheel_transfer`], with q and q''
-/// the body's (z, th1, th2), the tire forces the dynamic force of each tire on its wheel,
-/// -(k + i w c)(Z_w - Z_r), and the seat's accelerations L q''_body (the linearised kinematics of
-/// [`ridecheck_machine::Seat::kinematics`]). The wheels' own motions are not outputs.
-pub fn wheeled_transfer(
-    machine: &Machine,
-    matrices: &WheeledMatrices,
-    omega_rad_s: f64,
-) -> Result<WheelTransfer, SpectralError> {
-    let frf = wheeled_frequency_response(matrices, omega_rad_s).ok_or(SpectralError::Singular { omega_rad_s })?;
-    let l = SMatrix::<f64, 3, 3>::from_fn(|r, c| machine.seat.kinematics()[r][c]).map(|x| Complex::new(x, 0.0));
-    let qdd = frf.qdd.fixed_view::<3, 4>(0, 0).into_owned();
-    let mut h = OutputMatrix::zeros();
-    h.fixed_view_mut::<3, 4>(0, 0)
-        .copy_from(&frf.q.fixed_view::<3, 4>(0, 0));
+    h.fixed_view_mut::<3, 4>(0, 0).copy_from(&q.fixed_view::<3, 4>(0, 0));
     h.fixed_view_mut::<3, 4>(3, 0).copy_from(&qdd);
-    h.fixed_view_mut::<4, 4>(6, 0)
-        .copy_from(&frf.tire_force_n.fixed_view::<4, 4>(0, 0));
+    h.fixed_view_mut::<4, 4>(6, 0).copy_from(&(deflection * tire));
+    let l = SMatrix::<f64, 3, 3>::from_fn(|r, c| machine.seat.kinematics()[r][c]).map(|x| Complex::new(x, 0.0));
     h.fixed_view_mut::<3, 4>(10, 0).copy_from(&(l * qdd));
-    debug_assert_eq!(WHEEL_OFFSET, 3, "the body coordinates come first in q");
     Ok(WheelTransfer { omega_rad_s, h })
 }
 
