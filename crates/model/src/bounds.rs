@@ -9,9 +9,11 @@
 //! `Matrix::exp` then squares u64::MAX times (a hang). Both are refused here, with the matrix and
 //! the value, before they reach the solvers.
 
-use nalgebra::{Matrix3, SMatrix};
+use nalgebra::{SMatrix, SVector};
 use ridecheck_machine::show;
 
+use crate::plant::LinearPlant;
+#[cfg(test)]
 use crate::plant::Matrices;
 
 /// Largest magnitude of an entry of M^-1 K (s^-2), M^-1 C (s^-1), M^-1 Kr and M^-1 Cr. The eigen
@@ -44,33 +46,36 @@ fn largest_entry<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> f64 
     largest
 }
 
-/// Checks that M is invertible with a finite inverse and that M^-1 K, M^-1 C, M^-1 Kr and M^-1 Cr
-/// have finite entries of at most [`MAX_RATE_MATRIX_ENTRY`]: what the eigen solvers of the modes and
-/// the step's exponential need. Costs a few 3x3 products.
-pub fn check_matrices(matrices: &Matrices) -> Result<(), ModelError> {
-    let variant = matrices.variant.name();
+/// Checks that M of either plant is invertible with a finite inverse and that M^-1 K, M^-1 C,
+/// M^-1 Kr and M^-1 Cr have finite entries of at most [`MAX_RATE_MATRIX_ENTRY`]: what the eigen
+/// solvers of the modes and the step's exponential need. Costs a few NxN products.
+pub fn check_matrices<const N: usize>(plant: &impl LinearPlant<N>) -> Result<(), ModelError> {
+    let variant = plant.variant_name();
     let overflow = |matrix, value| ModelError::Overflow {
         matrix,
         value,
         limit: MAX_RATE_MATRIX_ENTRY,
         variant,
     };
-    let md = matrices.mass_diagonal();
+    let md = plant.mass_diagonal();
     if let Some(&bad) = md.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
         return Err(ModelError::Modes {
-            reason: format!("M = diag(m, J1, J2) must have finite entries > 0, found {}", show(bad)),
+            reason: format!(
+                "M = diag(m, J1, J2[, m_u]) must have finite entries > 0, found {}",
+                show(bad)
+            ),
         });
     }
-    let minv = Matrix3::from_diagonal(&nalgebra::Vector3::from(md.map(|x| 1.0 / x)));
+    let minv = SMatrix::<f64, N, N>::from_diagonal(&SVector::from(md.map(|x| 1.0 / x)));
     let v = largest_entry(&minv);
     if !v.is_finite() || v > MAX_RATE_MATRIX_ENTRY {
         return Err(overflow("M^-1", v));
     }
     let products: [(&'static str, f64); 4] = [
-        ("M^-1 K", largest_entry(&(minv * matrices.stiffness))),
-        ("M^-1 C", largest_entry(&(minv * matrices.damping))),
-        ("M^-1 Kr", largest_entry(&(minv * matrices.road_stiffness))),
-        ("M^-1 Cr", largest_entry(&(minv * matrices.road_damping))),
+        ("M^-1 K", largest_entry(&(minv * plant.stiffness()))),
+        ("M^-1 C", largest_entry(&(minv * plant.damping()))),
+        ("M^-1 Kr", largest_entry(&(minv * plant.road_stiffness()))),
+        ("M^-1 Cr", largest_entry(&(minv * plant.road_damping()))),
     ];
     for (matrix, value) in products {
         if !value.is_finite() || value > MAX_RATE_MATRIX_ENTRY {

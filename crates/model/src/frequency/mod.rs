@@ -56,10 +56,11 @@ pub fn try_frequency_response<const N: usize, P: LinearPlant<N>>(
     P::solve_dynamic(dynamic_stiffness(plant, omega_rad_s), road_forcing(plant, omega_rad_s))
 }
 
-/// K - w^2 M + i w C.
+/// K - w^2 M + i w C (M diagonal in both plants).
 fn dynamic_stiffness<const N: usize>(plant: &impl LinearPlant<N>, w: f64) -> SMatrix<Complex<f64>, N, N> {
-    let (k, m, c) = (plant.stiffness(), plant.mass(), plant.damping());
-    SMatrix::from_fn(|i, j| Complex::new(k[(i, j)] - m[(i, j)] * (w * w), c[(i, j)] * w))
+    let (k, md, c) = (plant.stiffness(), plant.mass_diagonal(), plant.damping());
+    let m = |i: usize, j: usize| if i == j { md[i] } else { 0.0 };
+    SMatrix::from_fn(|i, j| Complex::new(k[(i, j)] - m(i, j) * (w * w), c[(i, j)] * w))
 }
 
 /// Kr + i w Cr.

@@ -12,7 +12,6 @@ mod wheels;
 pub use eigen::state_matrix;
 
 pub use pairing::{assign_labels, energy_shares, nearest_pulsation};
-pub(crate) use wheels::check_rates;
 pub use wheels::{
     HopPattern, ModeLabel, WheeledDampedMode, WheeledMode, WheeledModes, wheeled_damped_modes, wheeled_modes,
     wheeled_undamped_modes,

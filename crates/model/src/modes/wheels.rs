@@ -6,9 +6,9 @@ use nalgebra::Complex;
 use ridecheck_machine::Coord;
 
 use super::eigen::{self, state_matrix};
-use crate::bounds::ModelError;
+use crate::bounds::{ModelError, check_matrices};
 use crate::modes::pairing::{assign_labels, energy_shares};
-use crate::plant::{WHEEL_OFFSET, WHEELED_DOF, WheeledMatrices};
+use crate::plant::{WHEEL_OFFSET, WheeledMatrices};
 
 pub use ridecheck_machine::HopPattern;
 
@@ -195,10 +195,9 @@ pub fn wheeled_damped_modes(
 }
 
 /// Both modal analyses of the 7-DOF model ([`wheeled_undamped_modes`],
-/// [`wheeled_damped_modes`]), after checking that every entry of M^-1 K and M^-1 C is finite and
-/// within [`crate::bounds::MAX_RATE_MATRIX_ENTRY`] (as [`crate::bounds::check_matrices`] does for the 3-DOF model).
+/// [`wheeled_damped_modes`]), after [`check_matrices`] (as for the 3-DOF model).
 pub fn wheeled_modes(matrices: &WheeledMatrices) -> Result<WheeledModes, ModelError> {
-    check_rates(matrices)?;
+    check_matrices(matrices)?;
     let (body, hop) = wheeled_undamped_modes(matrices);
     let (damped_body, damped_hop) = wheeled_damped_modes(matrices)?;
     Ok(WheeledModes {
@@ -207,28 +206,4 @@ pub fn wheeled_modes(matrices: &WheeledMatrices) -> Result<WheeledModes, ModelEr
         damped_body,
         damped_hop,
     })
-}
-
-/// Every entry of M^-1 K and M^-1 C finite and within [`crate::bounds::MAX_RATE_MATRIX_ENTRY`].
-pub(crate) fn check_rates(matrices: &WheeledMatrices) -> Result<(), ModelError> {
-    let md = matrices.mass_diagonal();
-    for (name, mat) in [
-        ("M^-1 K (7-DOF)", &matrices.stiffness),
-        ("M^-1 C (7-DOF)", &matrices.damping),
-    ] {
-        for i in 0..WHEELED_DOF {
-            for j in 0..WHEELED_DOF {
-                let value = mat[(i, j)] / md[i];
-                if !value.is_finite() || value.abs() > crate::bounds::MAX_RATE_MATRIX_ENTRY {
-                    return Err(ModelError::Overflow {
-                        matrix: name,
-                        value,
-                        limit: crate::bounds::MAX_RATE_MATRIX_ENTRY,
-                        variant: "seven_dof",
-                    });
-                }
-            }
-        }
-    }
-    Ok(())
 }

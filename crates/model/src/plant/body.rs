@@ -165,8 +165,8 @@ impl LinearPlant<3> for Matrices {
     fn mass_diagonal(&self) -> [f64; 3] {
         Matrices::mass_diagonal(self)
     }
-    fn mass(&self) -> &Matrix3<f64> {
-        &self.mass
+    fn variant_name(&self) -> &'static str {
+        self.variant.name()
     }
     fn damping(&self) -> &Matrix3<f64> {
         &self.damping
@@ -184,10 +184,12 @@ impl LinearPlant<3> for Matrices {
     fn tire_rows(&self) -> SMatrix<f64, 4, 3> {
         self.wheel
     }
-    /// M^-1 by the 3x3 inverse (the exact stepper forms the same products).
-    fn rates(&self) -> (Matrix3<f64>, Matrix3<f64>) {
-        let minv = self.mass.try_inverse().expect("M = diag(m, J1, J2) with m, J1, J2 > 0");
-        (minv * self.stiffness, minv * self.damping)
+    fn actuator(&self) -> SMatrix<f64, 3, 4> {
+        Matrices::actuator(self)
+    }
+    /// By the 3x3 inverse.
+    fn inverse_mass(&self) -> Matrix3<f64> {
+        self.mass.try_inverse().expect("M = diag(m, J1, J2) with m, J1, J2 > 0")
     }
     /// By the 3x3 inverse.
     fn solve_dynamic<const C: usize>(

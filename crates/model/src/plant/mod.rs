@@ -30,10 +30,10 @@ use crate::error::ModelError;
 /// order of floating-point operations (M^-1 by the 3x3 inverse against 1 / m_i, the complex solve
 /// by the 3x3 inverse against LU), each keeps its own, so that every figure stays what it was.
 pub trait LinearPlant<const N: usize> {
+    /// The variant's name in messages: `derived`, `printed_eq7`, or `seven_dof` with wheels.
+    fn variant_name(&self) -> &'static str;
     /// The diagonal of M.
     fn mass_diagonal(&self) -> [f64; N];
-    /// M.
-    fn mass(&self) -> &SMatrix<f64, N, N>;
     /// C.
     fn damping(&self) -> &SMatrix<f64, N, N>;
     /// K.
@@ -45,8 +45,16 @@ pub trait LinearPlant<const N: usize> {
     /// D (4xN): the tire deflections d = D q - z_r (the corner rows B of eq. 2 without wheel
     /// coordinates; with them, the wheel coordinates).
     fn tire_rows(&self) -> SMatrix<f64, 4, N>;
-    /// (M^-1 K, M^-1 C), as this plant forms them.
-    fn rates(&self) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>);
+    /// F (Nx4): the actuator forces' input matrix.
+    fn actuator(&self) -> SMatrix<f64, N, 4>;
+    /// M^-1 as the exact stepper of this plant forms it.
+    fn inverse_mass(&self) -> SMatrix<f64, N, N>;
+    /// (M^-1 K, M^-1 C) as the modal analysis of this plant forms them (by default M^-1 of
+    /// [`LinearPlant::inverse_mass`] times K and C).
+    fn rates(&self) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        let minv = self.inverse_mass();
+        (minv * self.stiffness(), minv * self.damping())
+    }
     /// Q of (K - w^2 M + i w C) Q = `forcing`, or `None` where the dynamic stiffness is singular.
     fn solve_dynamic<const C: usize>(
         dynamic: SMatrix<Complex<f64>, N, N>,

@@ -172,8 +172,8 @@ impl LinearPlant<7> for WheeledMatrices {
     fn mass_diagonal(&self) -> [f64; 7] {
         WheeledMatrices::mass_diagonal(self)
     }
-    fn mass(&self) -> &Matrix7 {
-        &self.mass
+    fn variant_name(&self) -> &'static str {
+        "seven_dof"
     }
     fn damping(&self) -> &Matrix7 {
         &self.damping
@@ -190,6 +190,13 @@ impl LinearPlant<7> for WheeledMatrices {
     /// The wheel coordinates: the tire sits between the wheel and the road, d_w = z_w - h_w.
     fn tire_rows(&self) -> SMatrix<f64, 4, 7> {
         SMatrix::from_fn(|i, j| if j == WHEEL_OFFSET + i { 1.0 } else { 0.0 })
+    }
+    fn actuator(&self) -> Matrix7x4 {
+        self.actuator
+    }
+    /// diag(1 / m_i).
+    fn inverse_mass(&self) -> Matrix7 {
+        Matrix7::from_diagonal(&Vector7::from(self.mass_diagonal().map(|m| 1.0 / m)))
     }
     /// Row i divided by m_i.
     fn rates(&self) -> (Matrix7, Matrix7) {

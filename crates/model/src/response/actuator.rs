@@ -6,7 +6,6 @@ use ridecheck_control::{ActuatorTrace, Controller, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace};
 
 use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
-use crate::plant::Matrices;
 
 impl ExactStepper {
     /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
@@ -58,18 +57,13 @@ impl ExactStepper {
     }
 }
 
-/// The actuator's exact zero-order-hold input matrix Gu and M^-1 F3 (F3 = B^T: +u_i on corner i,
+/// The actuator's exact zero-order-hold input matrix Gu from M^-1 F3 (F3 = B^T: +u_i on corner i,
 /// eq. 2's rows): the top right 6x4 block of exp([[A h, Bu h], [0, 0]]) with Bu = [0; M^-1 B^T]
 /// (Van Loan 1978), A h the top left block of `aug` (whose norm [`check_exponential`] has bounded).
 /// Its own 10x10 exponential, so that Phi, Gamma1 and Gamma2 are those of the open loop to the bit.
 /// The block is linear in Bu: Bu h is scaled by a power of two to a 1-norm <= 1 (exact), so the
 /// argument's norm stays within the one checked, and the block scaled back.
-pub(super) fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt_s: f64) -> (Matrix6x4, Matrix3x4) {
-    let minv = matrices
-        .mass
-        .try_inverse()
-        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_f = minv * matrices.actuator();
+pub(super) fn actuator_input(minv_f: &Matrix3x4, aug: &SMatrix<f64, 14, 14>, dt_s: f64) -> Matrix6x4 {
     let bu = minv_f * dt_s;
     let norm_1 = (0..4)
         .map(|j| bu.column(j).iter().map(|x| x.abs()).sum::<f64>())
@@ -83,6 +77,5 @@ pub(super) fn actuator_input(matrices: &Matrices, aug: &SMatrix<f64, 14, 14>, dt
     held.fixed_view_mut::<6, 6>(0, 0)
         .copy_from(&aug.fixed_view::<6, 6>(0, 0));
     held.fixed_view_mut::<3, 4>(3, 6).copy_from(&(bu * scale));
-    let gamma_u = held.exp().fixed_view::<6, 4>(0, 6).into_owned() / scale;
-    (gamma_u, minv_f)
+    held.exp().fixed_view::<6, 4>(0, 6).into_owned() / scale
 }

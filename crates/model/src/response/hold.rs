@@ -8,6 +8,50 @@ use nalgebra::{SMatrix, SVector, Vector4};
 use ridecheck_control::{AccelerationSensor, Controller, Sensed};
 
 use super::RoadInputs;
+use crate::plant::LinearPlant;
+
+/// M^-1 K, M^-1 C, M^-1 Kr, G = M^-1 Cr and M^-1 F of a plant, with its own M^-1
+/// ([`LinearPlant::inverse_mass`]).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Rates<const N: usize> {
+    pub minv_k: SMatrix<f64, N, N>,
+    pub minv_c: SMatrix<f64, N, N>,
+    pub minv_kr: SMatrix<f64, N, 4>,
+    pub g: SMatrix<f64, N, 4>,
+    pub minv_f: SMatrix<f64, N, 4>,
+}
+
+impl<const N: usize> Rates<N> {
+    /// The products of `plant`.
+    pub fn of(plant: &impl LinearPlant<N>) -> Rates<N> {
+        let minv = plant.inverse_mass();
+        Rates {
+            minv_k: minv * plant.stiffness(),
+            minv_c: minv * plant.damping(),
+            minv_kr: minv * plant.road_stiffness(),
+            g: minv * plant.road_damping(),
+            minv_f: minv * plant.actuator(),
+        }
+    }
+
+    /// The argument of the step's exponential without the actuator (derived in
+    /// [`super::ExactStepper`]'s docs, Van Loan 1978): A h in the top left 2N x 2N block, Bz h in
+    /// the road columns 2N..2N+4 and the ramp's identity at (2N, `ramp`).
+    pub fn augmented<const A: usize>(&self, dt_s: f64, ramp: usize) -> SMatrix<f64, A, A> {
+        let mut aug = SMatrix::<f64, A, A>::zeros();
+        aug.fixed_view_mut::<N, N>(0, N)
+            .copy_from(&(SMatrix::<f64, N, N>::identity() * dt_s));
+        aug.fixed_view_mut::<N, N>(N, 0).copy_from(&(-self.minv_k * dt_s));
+        aug.fixed_view_mut::<N, N>(N, N).copy_from(&(-self.minv_c * dt_s));
+        aug.fixed_view_mut::<N, 4>(0, 2 * N).copy_from(&(self.g * dt_s));
+        aug.fixed_view_mut::<N, 4>(N, 2 * N)
+            .copy_from(&((self.minv_kr - self.minv_c * self.g) * dt_s));
+        // d(z)/d(tau) = z_n+1 - z_n
+        aug.fixed_view_mut::<4, 4>(2 * N, ramp)
+            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        aug
+    }
+}
 
 /// The forces of a step from the state at its start: `law(n, t, q, q', z_r, z_r')`.
 pub(crate) type Law<'a, const N: usize> =

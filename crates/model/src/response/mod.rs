@@ -1,12 +1,13 @@
 //! Exact response: the linear system of eq. (6) discretized exactly with the matrix exponential and a
 //! first-order hold on the road inputs.
 
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
+use nalgebra::{SMatrix, Vector3, Vector4};
 use ridecheck_control::ActuatorTrace;
 use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::plant::{Matrices, Plant, Variant};
+use hold::Rates;
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
 type Matrix3x4 = SMatrix<f64, 3, 4>;
@@ -65,12 +66,8 @@ pub struct ExactStepper {
     /// (B's rows the corner rows b_i of eq. 2, [`Machine::corner_row`]; positive u pushes the
     /// corner up, as a compressed tire does). See [`ExactStepper::run_closed_loop_every`].
     pub gamma_u: Matrix6x4,
-    /// M^-1 F3 = M^-1 B^T: the actuator's part of q''.
-    minv_f: Matrix3x4,
-    minv_k: Matrix3<f64>,
-    minv_c: Matrix3<f64>,
-    minv_kr: Matrix3x4,
-    minv_cr: Matrix3x4,
+    /// M^-1 K, M^-1 C, M^-1 Kr, M^-1 Cr and M^-1 F3 = M^-1 B^T (the actuator's part of q'').
+    rates: Rates<3>,
     wheel: SMatrix<f64, 4, 3>,
     k_n_m: f64,
     c_n_s_m: f64,
@@ -92,29 +89,18 @@ impl ExactStepper {
     /// step, the matrices ([`check_matrices`]) and the exponential's argument
     /// ([`check_exponential`]): an error instead of a hang or a panic in the solver.
     pub fn try_new(machine: &Machine, matrices: &Matrices, dt_s: f64) -> Result<ExactStepper, ModelError> {
-        let (aug, parts) = augmented(matrices, dt_s)?;
-        let Parts {
-            g,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
-        } = parts;
+        let (aug, rates) = augmented(matrices, dt_s)?;
         let e = aug.exp();
-        let (gamma_u, minv_f) = actuator::actuator_input(matrices, &aug, dt_s);
+        let gamma_u = actuator::actuator_input(&rates.minv_f, &aug, dt_s);
         Ok(ExactStepper {
             variant: matrices.variant,
             dt_s,
             phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
             gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
             gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
-            g,
+            g: rates.g,
             gamma_u,
-            minv_f,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
+            rates,
             wheel: matrices.wheel,
             k_n_m: machine.k_n_m,
             c_n_s_m: machine.c_n_s_m,
@@ -256,10 +242,11 @@ impl ExactStepper {
     ) {
         // Structured small products: measured ~3x faster here than one dense 14x14 output matrix.
         // Eq. (6): q'' = M^-1 (-K q - C q' + Kr z_r + Cr z_r').
-        let mut qdd = self.minv_kr * z + self.minv_cr * zd - self.minv_k * q - self.minv_c * qd;
+        let r = &self.rates;
+        let mut qdd = r.minv_kr * z + r.g * zd - r.minv_k * q - r.minv_c * qd;
         // The actuator in parallel with the tires: + M^-1 B^T u.
         if let Some(u) = u {
-            qdd += self.minv_f * u;
+            qdd += r.minv_f * u;
         }
         // Eq. (2): delta = B q - z_r; eq. (4)-(5): dynamic force -k delta - c delta'.
         let delta = self.wheel * q - z;
@@ -281,55 +268,17 @@ impl ExactStepper {
 /// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.
 type Law<'a> = hold::Law<'a, 3>;
 
-/// The products of M^-1 that the stepper keeps.
-struct Parts {
-    g: Matrix3x4,
-    minv_k: Matrix3<f64>,
-    minv_c: Matrix3<f64>,
-    minv_kr: Matrix3x4,
-    minv_cr: Matrix3x4,
-}
-
 /// The 14x14 argument of the step's exponential (see [`ExactStepper`]) and the products it is built
 /// from, after [`check_matrices`] and [`check_exponential`].
-fn augmented(matrices: &Matrices, dt_s: f64) -> Result<(SMatrix<f64, 14, 14>, Parts), ModelError> {
+fn augmented(matrices: &Matrices, dt_s: f64) -> Result<(SMatrix<f64, 14, 14>, Rates<3>), ModelError> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(ModelError::Step { dt_s });
     }
     check_matrices(matrices)?;
-    let minv = matrices
-        .mass
-        .try_inverse()
-        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_k = minv * matrices.stiffness;
-    let minv_c = minv * matrices.damping;
-    let minv_kr = minv * matrices.road_stiffness;
-    let minv_cr = minv * matrices.road_damping;
-    let g = minv_cr;
-    let mut aug = SMatrix::<f64, 14, 14>::zeros();
-    // A h
-    aug.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(Matrix3::identity() * dt_s));
-    aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv_k * dt_s));
-    aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv_c * dt_s));
-    // Bz h
-    aug.fixed_view_mut::<3, 4>(0, 6).copy_from(&(g * dt_s));
-    aug.fixed_view_mut::<3, 4>(3, 6)
-        .copy_from(&((minv_kr - minv_c * g) * dt_s));
-    // d(z)/d(tau) = z_n+1 - z_n
-    aug.fixed_view_mut::<4, 4>(6, 10)
-        .copy_from(&SMatrix::<f64, 4, 4>::identity());
+    let rates = Rates::of(matrices);
+    let aug = rates.augmented::<14>(dt_s, 10);
     check_exponential(&aug, dt_s)?;
-    Ok((
-        aug,
-        Parts {
-            g,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
-        },
-    ))
+    Ok((aug, rates))
 }
 
 /// Checks what [`ExactStepper::try_new`] checks, without computing the exponential: whether the

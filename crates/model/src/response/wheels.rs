@@ -6,11 +6,10 @@ use ridecheck_control::{ActuatorTrace, Controller, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace, WheelSample};
 
 use super::RoadInputs;
-use super::hold::Hold;
-use crate::bounds::{ModelError, check_exponential};
+use super::hold::{Hold, Rates};
+use crate::bounds::{ModelError, check_exponential, check_matrices};
 
-use crate::modes::check_rates;
-use crate::plant::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
+use crate::plant::{Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
 
 type Matrix14 = SMatrix<f64, 14, 14>;
 type Matrix14x4 = SMatrix<f64, 14, 4>;
@@ -104,25 +103,11 @@ impl WheeledStepper {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(ModelError::Step { dt_s });
         }
-        check_rates(matrices)?;
+        check_matrices(matrices)?;
         let md = matrices.mass_diagonal();
-        let minv = Matrix7::from_diagonal(&Vector7::from(md.map(|m| 1.0 / m)));
-        let minv_k = minv * matrices.stiffness;
-        let minv_c = minv * matrices.damping;
-        let minv_kr = minv * matrices.road_stiffness;
-        let minv_f = minv * matrices.actuator;
-        let g = minv * matrices.road_damping;
-        let mut aug = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
-        aug.fixed_view_mut::<7, 7>(0, 7)
-            .copy_from(&(Matrix7::identity() * dt_s));
-        aug.fixed_view_mut::<7, 7>(7, 0).copy_from(&(-minv_k * dt_s));
-        aug.fixed_view_mut::<7, 7>(7, 7).copy_from(&(-minv_c * dt_s));
-        aug.fixed_view_mut::<7, 4>(0, 14).copy_from(&(g * dt_s));
-        aug.fixed_view_mut::<7, 4>(7, 14)
-            .copy_from(&((minv_kr - minv_c * g) * dt_s));
-        aug.fixed_view_mut::<7, 4>(7, 18).copy_from(&(minv_f * dt_s));
-        aug.fixed_view_mut::<4, 4>(14, 22)
-            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        let rates = Rates::of(matrices);
+        let mut aug = rates.augmented::<AUGMENTED>(dt_s, 22);
+        aug.fixed_view_mut::<7, 4>(7, 18).copy_from(&(rates.minv_f * dt_s));
         check_exponential(&aug, dt_s)?;
         let e = aug.exp();
         let body_load_n = machine.static_loads_n();
@@ -133,7 +118,7 @@ impl WheeledStepper {
             gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
             gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
             gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
-            g,
+            g: rates.g,
             minv_body: std::array::from_fn(|i| 1.0 / md[i]),
             minv_wheel: std::array::from_fn(|i| 1.0 / md[WHEEL_OFFSET + i]),
             wheel: matrices.wheel,
