@@ -162,23 +162,9 @@ impl Matrices {
 }
 
 impl LinearPlant<3> for Matrices {
-    fn mass_diagonal(&self) -> [f64; 3] {
-        Matrices::mass_diagonal(self)
-    }
+    plant_fields!(3);
     fn variant_name(&self) -> &'static str {
         self.variant.name()
-    }
-    fn damping(&self) -> &Matrix3<f64> {
-        &self.damping
-    }
-    fn stiffness(&self) -> &Matrix3<f64> {
-        &self.stiffness
-    }
-    fn road_stiffness(&self) -> &SMatrix<f64, 3, 4> {
-        &self.road_stiffness
-    }
-    fn road_damping(&self) -> &SMatrix<f64, 3, 4> {
-        &self.road_damping
     }
     /// B: the tire sits between the body corner and the road (eq. 2).
     fn tire_rows(&self) -> SMatrix<f64, 4, 3> {
@@ -326,33 +312,20 @@ pub fn printed_eq7_departures(machine: &Machine) -> Vec<Departure> {
         }
     };
     // nalgebra stores column-major; compare row-major so the list reads equation by equation.
-    let rows3 = |m: &Matrix3<f64>| -> Vec<f64> { (0..3).flat_map(|i| (0..3).map(move |j| m[(i, j)])).collect() };
-    let rows34 = |m: &SMatrix<f64, 3, 4>| -> Vec<f64> { (0..3).flat_map(|i| (0..4).map(move |j| m[(i, j)])).collect() };
-    compare(SystemMatrix::Mass, &rows3(&derived.mass), &rows3(&printed.mass), 3);
-    compare(
-        SystemMatrix::Damping,
-        &rows3(&derived.damping),
-        &rows3(&printed.damping),
-        3,
-    );
-    compare(
-        SystemMatrix::Stiffness,
-        &rows3(&derived.stiffness),
-        &rows3(&printed.stiffness),
-        3,
-    );
-    compare(
-        SystemMatrix::RoadStiffness,
-        &rows34(&derived.road_stiffness),
-        &rows34(&printed.road_stiffness),
-        4,
-    );
-    compare(
-        SystemMatrix::RoadDamping,
-        &rows34(&derived.road_damping),
-        &rows34(&printed.road_damping),
-        4,
-    );
+    let rows = |m: &dyn Fn(usize, usize) -> f64, ncols: usize| -> Vec<f64> {
+        (0..3).flat_map(|i| (0..ncols).map(move |j| m(i, j))).collect()
+    };
+    let pairs: [(SystemMatrix, &dyn Fn(&Matrices, usize, usize) -> f64, usize); 5] = [
+        (SystemMatrix::Mass, &|m, i, j| m.mass[(i, j)], 3),
+        (SystemMatrix::Damping, &|m, i, j| m.damping[(i, j)], 3),
+        (SystemMatrix::Stiffness, &|m, i, j| m.stiffness[(i, j)], 3),
+        (SystemMatrix::RoadStiffness, &|m, i, j| m.road_stiffness[(i, j)], 4),
+        (SystemMatrix::RoadDamping, &|m, i, j| m.road_damping[(i, j)], 4),
+    ];
+    for (matrix, entry, ncols) in pairs {
+        let d = rows(&|i, j| entry(&derived, i, j), ncols);
+        compare(matrix, &d, &rows(&|i, j| entry(&printed, i, j), ncols), ncols);
+    }
     out
 }
 

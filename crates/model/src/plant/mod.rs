@@ -12,6 +12,28 @@
 //! is built. [`Plant::new`] reads which one a machine file describes, once for every analysis
 //! (response, modes, frequency response, spectra, closed loop).
 
+/// The accessors of [`LinearPlant`] to the fields both plants name alike (M's diagonal, C, K, Kr,
+/// Cr), for N = `$n` coordinates.
+macro_rules! plant_fields {
+    ($n:literal) => {
+        fn mass_diagonal(&self) -> [f64; $n] {
+            Self::mass_diagonal(self)
+        }
+        fn damping(&self) -> &SMatrix<f64, $n, $n> {
+            &self.damping
+        }
+        fn stiffness(&self) -> &SMatrix<f64, $n, $n> {
+            &self.stiffness
+        }
+        fn road_stiffness(&self) -> &SMatrix<f64, $n, 4> {
+            &self.road_stiffness
+        }
+        fn road_damping(&self) -> &SMatrix<f64, $n, 4> {
+            &self.road_damping
+        }
+    };
+}
+
 mod body;
 mod wheels;
 

@@ -169,23 +169,9 @@ impl WheeledMatrices {
 }
 
 impl LinearPlant<7> for WheeledMatrices {
-    fn mass_diagonal(&self) -> [f64; 7] {
-        WheeledMatrices::mass_diagonal(self)
-    }
+    plant_fields!(7);
     fn variant_name(&self) -> &'static str {
         "seven_dof"
-    }
-    fn damping(&self) -> &Matrix7 {
-        &self.damping
-    }
-    fn stiffness(&self) -> &Matrix7 {
-        &self.stiffness
-    }
-    fn road_stiffness(&self) -> &Matrix7x4 {
-        &self.road_stiffness
-    }
-    fn road_damping(&self) -> &Matrix7x4 {
-        &self.road_damping
     }
     /// The wheel coordinates: the tire sits between the wheel and the road, d_w = z_w - h_w.
     fn tire_rows(&self) -> SMatrix<f64, 4, 7> {

@@ -188,24 +188,7 @@ impl ExactStepper {
         n_steps: usize,
         every: usize,
     ) {
-        let samples = n_steps / every + 1;
-        trace.t_s.clear();
-        trace.q.clear();
-        trace.qd.clear();
-        trace.qdd.clear();
-        trace.road_m.clear();
-        trace.deflection_m.clear();
-        trace.tire_force_n.clear();
-        trace.seat_accel_m_s2.clear();
-        trace.t_s.reserve(samples);
-        trace.q.reserve(samples);
-        trace.qd.reserve(samples);
-        trace.qdd.reserve(samples);
-        trace.road_m.reserve(samples);
-        trace.deflection_m.reserve(samples);
-        trace.tire_force_n.reserve(samples);
-        trace.seat_accel_m_s2.reserve(samples);
-        trace.static_load_n = self.static_load_n;
+        prepare_trace(trace, self.static_load_n, n_steps / every + 1, false);
         let hold = hold::Hold {
             dt_s: self.dt_s,
             phi: &self.phi,
@@ -263,6 +246,20 @@ impl ExactStepper {
             .tire_force_n
             .push([0, 1, 2, 3].map(|i| self.static_load_n[i] - self.k_n_m * delta[i] - self.c_n_s_m * delta_d[i]));
     }
+}
+
+/// Clears `trace` and reserves `samples` in every buffer (the wheels' only `with_wheels`), the
+/// static tire loads `static_load_n`: the trace of either plant, its buffers reused.
+fn prepare_trace(trace: &mut Trace, static_load_n: [f64; 4], samples: usize, with_wheels: bool) {
+    macro_rules! each {
+        ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
+    }
+    each!(t_s, q, qd, qdd, road_m, deflection_m, tire_force_n, seat_accel_m_s2);
+    trace.wheels.clear();
+    if with_wheels {
+        trace.wheels.reserve_exact(samples);
+    }
+    trace.static_load_n = static_load_n;
 }
 
 /// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.

@@ -5,8 +5,8 @@ use nalgebra::{SMatrix, Vector4};
 use ridecheck_control::{ActuatorTrace, Controller, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace, WheelSample};
 
-use super::RoadInputs;
 use super::hold::{Hold, Rates};
+use super::{RoadInputs, prepare_trace};
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 
 use crate::plant::{Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
@@ -179,7 +179,7 @@ impl WheeledStepper {
         every: usize,
     ) {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        prepare_trace(trace, machine, n_steps / every + 1);
+        prepare_trace(trace, machine.tire_static_loads_n(), n_steps / every + 1, true);
         let seat = machine.seat;
         self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
     }
@@ -209,7 +209,7 @@ impl WheeledStepper {
         let samples = n_steps / every + 1;
         let mut trace = Trace::with_capacity(machine, samples);
         let mut actuators = ActuatorTrace::with_capacity(samples);
-        prepare_trace(&mut trace, machine, samples);
+        prepare_trace(&mut trace, machine.tire_static_loads_n(), samples, true);
         let seat = machine.seat;
         let rates = |qd: &Vector7, _: &Vector4<f64>| (*qd).into();
         let sensed = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
@@ -335,25 +335,6 @@ struct Sample {
     /// The suspension's extension rate s' = b_i . q_b' - z_w', m/s.
     travel_rate_m_s: [f64; 4],
     suspension_force_n: [f64; 4],
-}
-
-/// Clears `trace` and reserves `samples` in every buffer, for the general trace of `machine`.
-fn prepare_trace(trace: &mut Trace, machine: &Machine, samples: usize) {
-    macro_rules! each {
-        ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
-    }
-    each!(
-        t_s,
-        q,
-        qd,
-        qdd,
-        road_m,
-        deflection_m,
-        tire_force_n,
-        seat_accel_m_s2,
-        wheels
-    );
-    trace.static_load_n = machine.tire_static_loads_n();
 }
 
 impl Sample {
