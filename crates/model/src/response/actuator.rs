@@ -2,58 +2,38 @@
 //! matrix and the closed loop (the actuator in parallel with each tire, the massless-wheel limit).
 
 use nalgebra::{SMatrix, Vector3, Vector4};
-use ridecheck_control::{ActuatorTrace, Controller, Sensed};
-use ridecheck_machine::{InitialState, Machine, Trace};
+use ridecheck_control::{ActuatorTrace, Sensed};
+use ridecheck_machine::{InitialState, Trace};
 
+use super::hold::Feedback;
 use super::{ExactStepper, Matrix3x4, Matrix6x4, RoadInputs};
 
 impl ExactStepper {
-    /// The closed loop on the paper's 3-DOF machine: runs `n_steps` steps from `initial` as
-    /// [`ExactStepper::run_every`] does, with actuator forces u_i in parallel with each tire
-    /// (between body corner i and the road: the limit of a massless wheel, generalized force
-    /// F3 u = B^T u, [`ExactStepper::gamma_u`]). The forces are `controller.force_n(sensed)` from
-    /// the model's own state, [`Sensed::from_body_state`] of q, q' and the road heights and rates
-    /// at the start of every `control_every`-th step (`corner_rows` the rows b_i of eq. 2,
-    /// [`Machine::corner_row`]), held until the next call (zero-order hold; `control_every` >= 1,
-    /// see [`ridecheck_machine::control_every`]). The trace is the one `run_every` writes, its q''
-    /// with the actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone. The
-    /// [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and the
-    /// tire deflection rate delta' = B q' - z_r' (the actuator's extension rate). A force that is
-    /// zero adds nothing, so the passive controller gives `run_every`'s trace to the bit.
-    ///
-    /// # Panics
-    /// If `every` or `control_every` is 0.
-    #[allow(clippy::too_many_arguments)]
-    pub fn run_closed_loop_every(
+    /// The closed loop of [`super::Stepper::run_closed_loop_every`] on the paper's 3-DOF machine,
+    /// into `trace` and `actuators`: the actuator forces u_i in parallel with each tire (between
+    /// body corner i and the road: the limit of a massless wheel, generalized force F3 u = B^T u,
+    /// [`ExactStepper::gamma_u`]), sensed by [`Sensed::from_body_state`] of q, q' and the road
+    /// heights and rates. The trace is the one [`ExactStepper::run_every`] writes, its q'' with the
+    /// actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone; the actuator's
+    /// extension rate is the tire deflection rate delta' = B q' - z_r'. A force that is zero adds
+    /// nothing, so the passive controller gives `run_every`'s trace to the bit.
+    pub(super) fn closed_loop_into(
         &self,
-        machine: &Machine,
+        trace: &mut Trace,
+        actuators: &mut ActuatorTrace,
         inputs: &dyn Fn(f64) -> RoadInputs,
-        controller: &mut dyn Controller,
-        control_every: usize,
-        corner_rows: &[[f64; 3]; 4],
+        feedback: Feedback<'_>,
         initial: InitialState,
         n_steps: usize,
         every: usize,
-    ) -> (Trace, ActuatorTrace) {
-        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        assert!(control_every > 0, "a control period of at least one step");
-        let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
-        let mut actuators = ActuatorTrace::with_capacity(n_steps / every + 1);
+    ) {
+        let rows = feedback.corner_rows;
         let rates = |qd: &Vector3<f64>, zd: &Vector4<f64>| [qd[0], qd[1], qd[2], zd[0], zd[1], zd[2], zd[3]];
-        let sensed = |t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
-            Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), corner_rows)
+        let sensed = move |t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
+            Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), rows)
         };
-        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
-        self.drive(
-            &mut trace,
-            Some(&mut actuators),
-            inputs,
-            Some(&mut law),
-            initial,
-            n_steps,
-            every,
-        );
-        (trace, actuators)
+        let mut law = feedback.law(self.dt_s, rates, sensed);
+        self.drive(trace, Some(actuators), inputs, Some(&mut law), initial, n_steps, every);
     }
 }
 

@@ -13,12 +13,12 @@ use crate::response::{Stepper, output_steps, road_inputs};
 /// control period `control_dt_s` (a whole number >= 1 of steps, [`control_every`]) and held until
 /// the next (zero-order hold), for either kind of machine:
 /// - a machine with an axle suspension (`machine.suspension`): the 7-DOF model, the actuator
-///   between body corner i and wheel i ([`WheeledStepper::run_closed_loop_trace_every`]; initial
-///   state [`WheeledState::from_body`], sensed by [`ridecheck_control::Sensed::from_state`]); the
-///   trace as [`WheeledStepper::run_trace_every`] writes it;
+///   between body corner i and wheel i ([`Stepper::run_closed_loop_every`]; initial
+///   state [`WheeledState::from_body`](crate::response::WheeledState::from_body), sensed by [`ridecheck_control::Sensed::from_state`]); the
+///   trace as [`WheeledStepper::run_trace_every`](crate::response::WheeledStepper::run_trace_every) writes it;
 /// - the paper's machine (no suspension): the derived 3-DOF model, the actuator in parallel with
 ///   tire i between the body corner and the road (the limit of a massless wheel; generalized force
-///   B^T u with B's rows the corner rows of eq. 2, [`ExactStepper::run_closed_loop_every`]; sensed
+///   B^T u with B's rows the corner rows of eq. 2, [`ExactStepper::gamma_u`](crate::response::ExactStepper::gamma_u); sensed
 ///   by [`ridecheck_control::Sensed::from_body_state`]); the trace as [`crate::try_response_every`]
 ///   writes it.
 ///

@@ -125,31 +125,43 @@ impl<const N: usize, const S: usize> Hold<'_, N, S> {
     }
 }
 
-/// The feedback law of the closed loop of either plant: `controller` on the state sensed at the
-/// start of every `control_every`-th step, its forces held until the next (zero-order hold).
-/// `rates(q', z_r')` are the seven rates the acceleration sensor differentiates (the body's q' and
-/// the wheels' or, without wheel coordinates, the road's rates under them), `sensed(t, q, q', z_r,
-/// z_r')` the state the controller is given, to which the sensed accelerations are added
-/// ([`Sensed::with_accelerations`] with `corner_rows`, the rows b_i of eq. 2).
-#[allow(clippy::type_complexity)]
-pub(crate) fn feedback<'a, const N: usize>(
-    controller: &'a mut dyn Controller,
-    control_every: usize,
-    dt_s: f64,
-    corner_rows: &'a [[f64; 3]; 4],
-    rates: impl Fn(&SVector<f64, N>, &Vector4<f64>) -> [f64; 7] + 'a,
-    sensed: impl Fn(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> Sensed + 'a,
-) -> impl FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
-    let mut held = [0.0; 4];
-    let mut sensor = AccelerationSensor::new(control_every, dt_s);
-    move |n, t, q, qd, z, zd| {
-        if sensor.wants(n) {
-            let qdd = sensor.observe(n, &rates(qd, zd));
-            if n.is_multiple_of(control_every) {
-                let state = sensed(t, q, qd, z, zd).with_accelerations(qdd, corner_rows);
-                held = controller.force_n(&state);
+/// The controller of a closed loop: `controller` on the state sensed at the start of every
+/// `control_every`-th step, its forces held until the next (zero-order hold); `corner_rows` are
+/// the rows b_i of eq. (2).
+pub(crate) struct Feedback<'a> {
+    pub controller: &'a mut dyn Controller,
+    pub control_every: usize,
+    pub corner_rows: &'a [[f64; 3]; 4],
+}
+
+impl<'a> Feedback<'a> {
+    /// The law of either plant: `rates(q', z_r')` are the seven rates the acceleration sensor
+    /// differentiates (the body's q' and the wheels' or, without wheel coordinates, the road's
+    /// rates under them), `sensed(t, q, q', z_r, z_r')` the state the controller is given, to
+    /// which the sensed accelerations are added ([`Sensed::with_accelerations`]).
+    #[allow(clippy::type_complexity)]
+    pub fn law<const N: usize>(
+        self,
+        dt_s: f64,
+        rates: impl Fn(&SVector<f64, N>, &Vector4<f64>) -> [f64; 7] + 'a,
+        sensed: impl Fn(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> Sensed + 'a,
+    ) -> impl FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
+        let Feedback {
+            controller,
+            control_every,
+            corner_rows,
+        } = self;
+        let mut held = [0.0; 4];
+        let mut sensor = AccelerationSensor::new(control_every, dt_s);
+        move |n, t, q, qd, z, zd| {
+            if sensor.wants(n) {
+                let qdd = sensor.observe(n, &rates(qd, zd));
+                if n.is_multiple_of(control_every) {
+                    let state = sensed(t, q, qd, z, zd).with_accelerations(qdd, corner_rows);
+                    held = controller.force_n(&state);
+                }
             }
+            held
         }
-        held
     }
 }

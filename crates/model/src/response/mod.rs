@@ -64,7 +64,7 @@ pub struct ExactStepper {
     /// of the paper's machine acts in parallel with each tire, between the body corner and the road
     /// (the limit of a massless wheel): +u_i on corner i is the generalized force F3 u, F3 = B^T
     /// (B's rows the corner rows b_i of eq. 2, [`Machine::corner_row`]; positive u pushes the
-    /// corner up, as a compressed tire does). See [`ExactStepper::run_closed_loop_every`].
+    /// corner up, as a compressed tire does). See [`Stepper::run_closed_loop_every`].
     pub gamma_u: Matrix6x4,
     /// M^-1 K, M^-1 C, M^-1 Kr, M^-1 Cr and M^-1 F3 = M^-1 B^T (the actuator's part of q'').
     rates: Rates<3>,
@@ -109,8 +109,10 @@ impl ExactStepper {
         })
     }
 
-    /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), returning
-    /// n_steps + 1 samples at t = n h. `inputs(t)` gives the road heights and rates at t; the heights
+    /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), keeping
+    /// every `every`-th sample at t = n h (from the first; the last one is kept when `n_steps` is a
+    /// multiple of `every`): the road is still interpolated every step h, while the trace holds
+    /// n_steps / every + 1 samples. `inputs(t)` gives the road heights and rates at t; the heights
     /// drive the state, the rates only the outputs q'' and delta'.
     ///
     /// Per sample: q'' = M^-1 (-C q' - K q + Kr z_r + Cr z_r') (eq. 6), delta = B q - z_r (eq. 2) and
@@ -119,21 +121,6 @@ impl ExactStepper {
     /// ([`Seat::linear_accel_m_s2`] of `machine.seat`).
     /// For [`Variant::PrintedEq7`] the motion comes from the printed matrices but the tire force is
     /// still -k delta - c delta' of eq. (2), the only per-tire force the paper defines.
-    pub fn run(
-        &self,
-        machine: &Machine,
-        inputs: &dyn Fn(f64) -> RoadInputs,
-        initial: InitialState,
-        n_steps: usize,
-    ) -> Trace {
-        let mut trace = Trace::with_capacity(machine, n_steps + 1);
-        self.run_into(&mut trace, inputs, initial, n_steps);
-        trace
-    }
-
-    /// As [`ExactStepper::run`], keeping every `every`-th sample (from the first; the last one is
-    /// kept when `n_steps` is a multiple of `every`): the road is still interpolated every step h,
-    /// while the trace holds n_steps / every + 1 samples.
     ///
     /// # Panics
     /// If `every` is 0.
@@ -147,12 +134,13 @@ impl ExactStepper {
     ) -> Trace {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
-        self.run_into_every(&mut trace, inputs, initial, n_steps, every);
+        self.drive(&mut trace, None, inputs, None, initial, n_steps, every);
         trace
     }
 
-    /// As [`ExactStepper::run`], but into `trace`, whose buffers are cleared and reused (so repeated
-    /// runs of the same length allocate nothing and touch no fresh memory).
+    /// As [`ExactStepper::run_every`] with every sample, but into `trace`, whose buffers are
+    /// cleared and reused (so repeated runs of the same length allocate nothing and touch no fresh
+    /// memory).
     pub fn run_into(
         &self,
         trace: &mut Trace,
@@ -160,18 +148,7 @@ impl ExactStepper {
         initial: InitialState,
         n_steps: usize,
     ) {
-        self.run_into_every(trace, inputs, initial, n_steps, 1);
-    }
-
-    fn run_into_every(
-        &self,
-        trace: &mut Trace,
-        inputs: &dyn Fn(f64) -> RoadInputs,
-        initial: InitialState,
-        n_steps: usize,
-        every: usize,
-    ) {
-        self.drive(trace, None, inputs, None, initial, n_steps, every);
+        self.drive(trace, None, inputs, None, initial, n_steps, 1);
     }
 
     /// The one loop behind every run: steps from `initial`, the forces of each step `law(n, t, q,

@@ -5,6 +5,7 @@
 use ridecheck_control::{ActuatorTrace, Controller};
 use ridecheck_machine::{InitialState, Machine, Trace};
 
+use super::hold::Feedback;
 use super::{ExactStepper, RoadInputs, WheeledState, WheeledStepper, check_step};
 use crate::bounds::ModelError;
 use crate::plant::Plant;
@@ -69,10 +70,12 @@ impl Stepper {
     }
 
     /// The closed loop: as [`Stepper::run_every`], the actuator forces `controller.force_n(sensed)`
-    /// from the model's own state at the start of every `control_every`-th step, held until the
-    /// next ([`ExactStepper::run_closed_loop_every`]: in parallel with each tire;
-    /// [`WheeledStepper::run_closed_loop_trace_every`]: between corner and wheel), with the
-    /// [`ActuatorTrace`] of the same samples. `corner_rows` are the rows b_i of eq. (2).
+    /// from the model's own state at the start of every `control_every`-th step (`control_every`
+    /// >= 1, see [`ridecheck_control::control_every`]), held until the next (zero-order hold): in
+    /// parallel with each tire without wheel coordinates, between corner and wheel with them.
+    /// The [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and
+    /// the actuator's extension rate. `corner_rows` are the rows b_i of eq. (2)
+    /// ([`Machine::corner_row`]).
     ///
     /// # Panics
     /// If `every` or `control_every` is 0.
@@ -88,27 +91,30 @@ impl Stepper {
         n_steps: usize,
         every: usize,
     ) -> (Trace, ActuatorTrace) {
+        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
+        assert!(control_every > 0, "a control period of at least one step");
+        let samples = n_steps / every + 1;
+        let mut trace = Trace::with_capacity(machine, samples);
+        let mut actuators = ActuatorTrace::with_capacity(samples);
+        let feedback = Feedback {
+            controller,
+            control_every,
+            corner_rows,
+        };
+        let (t, a) = (&mut trace, &mut actuators);
         match self {
-            Stepper::Body(s) => s.run_closed_loop_every(
+            Stepper::Body(s) => s.closed_loop_into(t, a, inputs, feedback, initial, n_steps, every),
+            Stepper::Wheeled(s) => s.closed_loop_into(
+                t,
+                a,
                 machine,
                 inputs,
-                controller,
-                control_every,
-                corner_rows,
-                initial,
-                n_steps,
-                every,
-            ),
-            Stepper::Wheeled(s) => s.run_closed_loop_trace_every(
-                machine,
-                inputs,
-                controller,
-                control_every,
-                corner_rows,
+                feedback,
                 WheeledState::from_body(initial),
                 n_steps,
                 every,
             ),
         }
+        (trace, actuators)
     }
 }

@@ -2,10 +2,10 @@
 //! [`crate::response::ExactStepper`]) and to actuator forces (zero-order hold), as the general [`Trace`] with its `wheels`.
 
 use nalgebra::{SMatrix, Vector4};
-use ridecheck_control::{ActuatorTrace, Controller, Sensed};
+use ridecheck_control::{ActuatorTrace, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace, WheelSample};
 
-use super::hold::{Hold, Rates};
+use super::hold::{Feedback, Hold, Rates};
 use super::{RoadInputs, prepare_trace};
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 
@@ -184,43 +184,34 @@ impl WheeledStepper {
         self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
     }
 
-    /// The closed loop ([`WheeledStepper::run_closed_loop`]: the forces from the model's own state
-    /// every `control_every`-th step, held in between) written as the general [`Trace`] of
-    /// `machine` as [`WheeledStepper::run_trace_every`] writes it, every `every`-th sample, with
-    /// the [`ActuatorTrace`] of the same samples: the force held from each sample on and the
-    /// suspension's extension rate s' = b_i . q_b' - z_w' (`corner_rows` the rows b_i of eq. 2).
-    ///
-    /// # Panics
-    /// If `every` or `control_every` is 0.
+    /// The closed loop of [`super::Stepper::run_closed_loop_every`] on the 7-DOF plant, into
+    /// `trace` (as [`WheeledStepper::run_trace_every`] writes it) and `actuators`: the actuator
+    /// between body corner i and wheel i, sensed by [`Sensed::from_state`]; the actuator's
+    /// extension rate is the suspension's, s' = b_i . q_b' - z_w'.
     #[allow(clippy::too_many_arguments)]
-    pub fn run_closed_loop_trace_every(
+    pub(super) fn closed_loop_into(
         &self,
+        trace: &mut Trace,
+        actuators: &mut ActuatorTrace,
         machine: &Machine,
         road: &dyn Fn(f64) -> RoadInputs,
-        controller: &mut dyn Controller,
-        control_every: usize,
-        corner_rows: &[[f64; 3]; 4],
+        feedback: Feedback<'_>,
         initial: WheeledState,
         n_steps: usize,
         every: usize,
-    ) -> (Trace, ActuatorTrace) {
-        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        assert!(control_every > 0, "a control period of at least one step");
-        let samples = n_steps / every + 1;
-        let mut trace = Trace::with_capacity(machine, samples);
-        let mut actuators = ActuatorTrace::with_capacity(samples);
-        prepare_trace(&mut trace, machine.tire_static_loads_n(), samples, true);
+    ) {
+        prepare_trace(trace, machine.tire_static_loads_n(), n_steps / every + 1, true);
         let seat = machine.seat;
+        let rows = feedback.corner_rows;
         let rates = |qd: &Vector7, _: &Vector4<f64>| (*qd).into();
-        let sensed = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
-            Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), corner_rows)
+        let sensed = move |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
+            Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), rows)
         };
-        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
+        let mut law = feedback.law(self.dt_s, rates, sensed);
         self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
-            s.push_trace(&mut trace, &seat);
+            s.push_trace(trace, &seat);
             actuators.push(s.actuator_n, s.travel_rate_m_s);
         });
-        (trace, actuators)
     }
 
     /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
