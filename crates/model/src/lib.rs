@@ -26,7 +26,9 @@
 //!
 //! # Which module answers which question
 //! - [`plant`]: the matrices of a machine ([`Plant`], [`Matrices`], [`plant::WheeledMatrices`]) and
-//!   the printed eq. (6)-(7) against the derived system.
+//!   the printed eq. (6)-(7) against the derived system; [`plant::LinearPlant`] is what the modal
+//!   analysis, the frequency response, the spectral transfers, the stepper's products and the
+//!   LQR read of either plant, each written once, generic in N.
 //! - [`response`]: the exact response in time ([`Stepper`]: the matrix exponential with a
 //!   first-order hold on the road heights and a zero-order hold on the actuator forces), open loop
 //!   ([`response()`], [`try_response_every`]) and closed loop ([`try_closed_loop_response_every`]: a

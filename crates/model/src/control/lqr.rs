@@ -44,6 +44,7 @@ use ridecheck_machine::{Machine, Wheel, show};
 
 use crate::Variant;
 use crate::control::riccati::{Care, RiccatiError, solve_care};
+use crate::plant::LinearPlant;
 
 /// The lowest spatial frequency of ISO 8608's band, cycles/m (wavelength 91 m): the default road
 /// cut-off n0 of the disturbance model.
@@ -127,36 +128,40 @@ struct Plant {
     c_d: DMatrix<f64>,
 }
 
+/// n_dof, M's diagonal, C, K, Kr, Cr and F of either plant as dense matrices of n_dof rows.
+#[allow(clippy::type_complexity)]
+fn dense<const N: usize>(
+    p: &impl LinearPlant<N>,
+) -> (
+    usize,
+    Vec<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+    DMatrix<f64>,
+) {
+    let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(N, cols, x);
+    let f = p.actuator();
+    (
+        N,
+        p.mass_diagonal().to_vec(),
+        d(&|i, j| p.damping()[(i, j)], N),
+        d(&|i, j| p.stiffness()[(i, j)], N),
+        d(&|i, j| p.road_stiffness()[(i, j)], 4),
+        d(&|i, j| p.road_damping()[(i, j)], 4),
+        d(&|i, j| f[(i, j)], 4),
+    )
+}
+
 impl Plant {
     fn new(machine: &Machine, w0: f64) -> Plant {
         // M (diagonal), C, K, Kr, Cr and the actuator's F, as dense matrices of n_dof rows.
         let plant = crate::Plant::new(machine, Variant::Derived).expect("every machine has the derived plant");
         let (n_dof, md, c, k, kr, cr, f) = match plant {
-            crate::Plant::Wheeled(m) => {
-                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(7, cols, x);
-                (
-                    7,
-                    m.mass_diagonal().to_vec(),
-                    d(&|i, j| m.damping[(i, j)], 7),
-                    d(&|i, j| m.stiffness[(i, j)], 7),
-                    d(&|i, j| m.road_stiffness[(i, j)], 4),
-                    d(&|i, j| m.road_damping[(i, j)], 4),
-                    d(&|i, j| m.actuator[(i, j)], 4),
-                )
-            }
-            crate::Plant::Body(m) => {
-                let d = |x: &dyn Fn(usize, usize) -> f64, cols: usize| DMatrix::from_fn(3, cols, x);
-                (
-                    3,
-                    m.mass_diagonal().to_vec(),
-                    d(&|i, j| m.damping[(i, j)], 3),
-                    d(&|i, j| m.stiffness[(i, j)], 3),
-                    d(&|i, j| m.road_stiffness[(i, j)], 4),
-                    d(&|i, j| m.road_damping[(i, j)], 4),
-                    // The actuator in parallel with the tire: a force at the corner, B^T u (eq. 2).
-                    d(&|i, j| m.actuator()[(i, j)], 4),
-                )
-            }
+            crate::Plant::Wheeled(m) => dense(&m),
+            // The actuator in parallel with the tire: a force at the corner, B^T u (eq. 2).
+            crate::Plant::Body(m) => dense(&m),
         };
         let nd = n_dof;
         let n = 2 * nd + 4;
