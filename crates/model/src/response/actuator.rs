@@ -12,7 +12,7 @@ impl ExactStepper {
     /// The closed loop of [`super::Stepper::run_closed_loop_every`] on the paper's 3-DOF machine,
     /// into `trace` and `actuators`: the actuator forces u_i in parallel with each tire (between
     /// body corner i and the road: the limit of a massless wheel, generalized force F3 u = B^T u,
-    /// [`ExactStepper::gamma_u`]), sensed by [`Sensed::from_body_state`] of q, q' and the road
+    /// [`Hold::gamma_u`](super::Hold::gamma_u) of [`ExactStepper::hold`]), sensed by [`Sensed::from_body_state`] of q, q' and the road
     /// heights and rates. The trace is the one [`ExactStepper::run_every`] writes, its q'' with the
     /// actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone; the actuator's
     /// extension rate is the tire deflection rate delta' = B q' - z_r'. A force that is zero adds
@@ -32,7 +32,7 @@ impl ExactStepper {
         let sensed = move |t: f64, q: &Vector3<f64>, qd: &Vector3<f64>, z: &Vector4<f64>, zd: &Vector4<f64>| {
             Sensed::from_body_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), &(*zd).into(), rows)
         };
-        let mut law = feedback.law(self.dt_s, rates, sensed);
+        let mut law = feedback.law(self.hold.dt_s, rates, sensed);
         self.drive(trace, Some(actuators), inputs, Some(&mut law), initial, n_steps, every);
     }
 }

@@ -18,7 +18,7 @@ use crate::response::{Stepper, output_steps, road_inputs};
 ///   trace as [`WheeledStepper::run_trace_every`](crate::response::WheeledStepper::run_trace_every) writes it;
 /// - the paper's machine (no suspension): the derived 3-DOF model, the actuator in parallel with
 ///   tire i between the body corner and the road (the limit of a massless wheel; generalized force
-///   B^T u with B's rows the corner rows of eq. 2, [`ExactStepper::gamma_u`](crate::response::ExactStepper::gamma_u); sensed
+///   B^T u with B's rows the corner rows of eq. 2, [`Hold::gamma_u`](crate::response::Hold::gamma_u); sensed
 ///   by [`ridecheck_control::Sensed::from_body_state`]); the trace as [`crate::try_response_every`]
 ///   writes it.
 ///

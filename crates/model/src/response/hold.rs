@@ -57,23 +57,25 @@ impl<const N: usize> Rates<N> {
 pub(crate) type Law<'a, const N: usize> =
     dyn FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
 
-/// The discrete-time plant at one step h: x = (q, w), w = q' - G z_r.
-pub(crate) struct Hold<'a, const N: usize, const S: usize> {
-    /// h, s.
+/// The exact discrete-time plant at one step h, N coordinates and S = 2N states x = (q, w),
+/// w = q' - G z_r (derived in [`super::ExactStepper`]'s docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hold<const N: usize, const S: usize> {
+    /// The output step h, s.
     pub dt_s: f64,
     /// Phi = exp(A h).
-    pub phi: &'a SMatrix<f64, S, S>,
-    /// Gamma1: a unit road height held over the step.
-    pub gamma1: &'a SMatrix<f64, S, 4>,
-    /// Gamma2: a unit road height ramping from 0 to 1 over the step.
-    pub gamma2: &'a SMatrix<f64, S, 4>,
-    /// Gu: a unit actuator force held over the step.
-    pub gamma_u: &'a SMatrix<f64, S, 4>,
+    pub phi: SMatrix<f64, S, S>,
+    /// Gamma1: the response at t_n+1 to a unit road height held from t_n.
+    pub gamma1: SMatrix<f64, S, 4>,
+    /// Gamma2: the response at t_n+1 to a unit road height ramping from 0 at t_n to 1 at t_n+1.
+    pub gamma2: SMatrix<f64, S, 4>,
+    /// Gu: the response at t_n+1 to a unit actuator force held from t_n (zero-order hold).
+    pub gamma_u: SMatrix<f64, S, 4>,
     /// G = M^-1 Cr: q' = w + G z_r.
-    pub g: &'a SMatrix<f64, N, 4>,
+    pub g: SMatrix<f64, N, 4>,
 }
 
-impl<const N: usize, const S: usize> Hold<'_, N, S> {
+impl<const N: usize, const S: usize> Hold<N, S> {
     /// Steps `n_steps` from (q0, q0') at t = 0 with the road at `road(0)`, the forces of each step
     /// `law` at its start (none: passive, no actuator term), and hands every `every`-th sample (from
     /// the first) to `sink`. A force of exactly zero adds nothing to the state, so the passive

@@ -7,6 +7,7 @@ use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::plant::{Matrices, Plant, Variant};
+pub use hold::Hold;
 use hold::Rates;
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
@@ -50,22 +51,14 @@ pub type RoadInputs = ([f64; 4], [f64; 4]);
 pub struct ExactStepper {
     /// Which variant the matrices are.
     pub variant: Variant,
-    /// The output step h, s.
-    pub dt_s: f64,
-    /// Phi = exp(A h).
-    pub phi: SMatrix<f64, 6, 6>,
-    /// Gamma1: response at t_n+1 to a unit input held from t_n.
-    pub gamma1: Matrix6x4,
-    /// Gamma2: response at t_n+1 to a unit input ramping from 0 at t_n to 1 at t_n+1.
-    pub gamma2: Matrix6x4,
-    /// G = M^-1 Cr: q' = w + G z_r.
-    pub g: Matrix3x4,
-    /// Gu: response at t_n+1 to a unit actuator force held from t_n (zero-order hold). The actuator
+    /// Phi, Gamma1 (the response at t_n+1 to a unit input held from t_n), Gamma2 (to a unit input
+    /// ramping from 0 at t_n to 1 at t_n+1), G = M^-1 Cr (q' = w + G z_r) at the output step h;
+    /// and Gu, the response at t_n+1 to a unit actuator force held from t_n (zero-order hold). The actuator
     /// of the paper's machine acts in parallel with each tire, between the body corner and the road
     /// (the limit of a massless wheel): +u_i on corner i is the generalized force F3 u, F3 = B^T
     /// (B's rows the corner rows b_i of eq. 2, [`Machine::corner_row`]; positive u pushes the
     /// corner up, as a compressed tire does). See [`Stepper::run_closed_loop_every`].
-    pub gamma_u: Matrix6x4,
+    pub hold: Hold<3, 6>,
     /// M^-1 K, M^-1 C, M^-1 Kr, M^-1 Cr and M^-1 F3 = M^-1 B^T (the actuator's part of q'').
     rates: Rates<3>,
     wheel: SMatrix<f64, 4, 3>,
@@ -94,12 +87,14 @@ impl ExactStepper {
         let gamma_u = actuator::actuator_input(&rates.minv_f, &aug, dt_s);
         Ok(ExactStepper {
             variant: matrices.variant,
-            dt_s,
-            phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
-            gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
-            gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
-            g: rates.g,
-            gamma_u,
+            hold: Hold {
+                dt_s,
+                phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
+                gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
+                gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
+                gamma_u,
+                g: rates.g,
+            },
             rates,
             wheel: matrices.wheel,
             k_n_m: machine.k_n_m,
@@ -166,14 +161,6 @@ impl ExactStepper {
         every: usize,
     ) {
         prepare_trace(trace, self.static_load_n, n_steps / every + 1, false);
-        let hold = hold::Hold {
-            dt_s: self.dt_s,
-            phi: &self.phi,
-            gamma1: &self.gamma1,
-            gamma2: &self.gamma2,
-            gamma_u: &self.gamma_u,
-            g: &self.g,
-        };
         let sink = |t: f64,
                     q: &Vector3<f64>,
                     qd: &Vector3<f64>,
@@ -186,7 +173,8 @@ impl ExactStepper {
             // A force of exactly zero adds nothing (the passive controller gives the open loop).
             self.push_sample(trace, t, q, qd, z, zd, u.filter(|u| **u != Vector4::zeros()));
         };
-        hold.run(inputs, &initial.q, &initial.qd, law, n_steps, every, sink);
+        self.hold
+            .run(inputs, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -42,8 +42,8 @@ impl Stepper {
     /// The step h, s.
     pub fn dt_s(&self) -> f64 {
         match self {
-            Stepper::Body(s) => s.dt_s,
-            Stepper::Wheeled(s) => s.dt_s,
+            Stepper::Body(s) => s.hold.dt_s,
+            Stepper::Wheeled(s) => s.hold.dt_s,
         }
     }
 

@@ -24,7 +24,10 @@ fn transition_matrix_matches_closed_form_at_any_step() {
             [-e * p * p / omega_d * s, e * (c - zeta * p / omega_d * s)],
         ];
         // Heave rows/columns of Phi in x = (q, w): z at 0, w_z at 3 (w = q' on a flat road).
-        let got = [[st.phi[(0, 0)], st.phi[(0, 3)]], [st.phi[(3, 0)], st.phi[(3, 3)]]];
+        let got = [
+            [st.hold.phi[(0, 0)], st.hold.phi[(0, 3)]],
+            [st.hold.phi[(3, 0)], st.hold.phi[(3, 3)]],
+        ];
         let scale = [[1.0, 1.0 / p], [p, 1.0]];
         for i in 0..2 {
             for j in 0..2 {
@@ -52,7 +55,7 @@ fn the_actuator_input_matrix_is_the_held_force_response_of_the_closed_form() {
     let force = 4.0 / machine.mass_kg;
     for h in [1e-4, 1e-2, 0.1, 0.5] {
         let st = ExactStepper::new(&machine, &mats, h);
-        let x = st.gamma_u * Vector4::from([1.0; 4]);
+        let x = st.hold.gamma_u * Vector4::from([1.0; 4]);
         let (e, s, c) = ((-zeta * p * h).exp(), (omega_d * h).sin(), (omega_d * h).cos());
         let z = force / (p * p) * (1.0 - e * (c + zeta * p / omega_d * s));
         let zd = force / omega_d * e * s;
@@ -68,7 +71,7 @@ fn the_actuator_input_matrix_is_the_held_force_response_of_the_closed_form() {
     // A positive force at one corner lifts it, as a compressed tire does: B^T's column of the
     // front-right corner is its corner row (1, l1, l).
     let st = ExactStepper::new(&machine, &mats, 1e-3);
-    let x = st.gamma_u * Vector4::new(1.0, 0.0, 0.0, 0.0);
+    let x = st.hold.gamma_u * Vector4::new(1.0, 0.0, 0.0, 0.0);
     let corner = Vector3::from(machine.corner_row(Wheel::FrontRight));
     assert!(corner.dot(&Vector3::new(x[0], x[1], x[2])) > 0.0);
     assert!(corner.dot(&Vector3::new(x[3], x[4], x[5])) > 0.0);

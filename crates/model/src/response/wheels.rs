@@ -9,10 +9,8 @@ use super::hold::{Feedback, Hold, Rates};
 use super::{RoadInputs, prepare_trace};
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 
-use crate::plant::{Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
+use crate::plant::{Vector7, WHEEL_OFFSET, WheeledMatrices};
 
-type Matrix14 = SMatrix<f64, 14, 14>;
-type Matrix14x4 = SMatrix<f64, 14, 4>;
 /// Size of the step's augmented exponential: 14 states, the held heights, the held actuator forces
 /// and the heights' ramp.
 const AUGMENTED: usize = 14 + 4 + 4 + 4;
@@ -73,18 +71,9 @@ impl WheeledState {
 /// Al-Mohy & Higham 2009). Each sample then costs a 14x14 and three 14x4 matrix-vector products.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheeledStepper {
-    /// The output step h, s.
-    pub dt_s: f64,
-    /// Phi = exp(A h).
-    pub phi: Matrix14,
-    /// Gamma1: response to a unit road height held over the step.
-    pub gamma1: Matrix14x4,
-    /// Gamma2: response to a unit road height ramping from 0 to 1 over the step.
-    pub gamma2: Matrix14x4,
-    /// Gu: response to a unit actuator force held over the step.
-    pub gamma_u: Matrix14x4,
-    /// G = M^-1 Cr: q' = w + G h_r.
-    pub g: Matrix7x4,
+    /// Phi, Gamma1, Gamma2, Gu (the response to a unit actuator force held over the step) and
+    /// G = M^-1 Cr at the step h.
+    pub hold: Hold<7, 14>,
     minv_body: [f64; 3],
     minv_wheel: [f64; 4],
     wheel: SMatrix<f64, 4, 3>,
@@ -113,12 +102,14 @@ impl WheeledStepper {
         let body_load_n = machine.static_loads_n();
         let tire_load_n = std::array::from_fn(|i| body_load_n[i] + md[WHEEL_OFFSET + i] * machine.g_m_s2);
         Ok(WheeledStepper {
-            dt_s,
-            phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
-            gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
-            gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
-            gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
-            g: rates.g,
+            hold: Hold {
+                dt_s,
+                phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
+                gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
+                gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
+                gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
+                g: rates.g,
+            },
             minv_body: std::array::from_fn(|i| 1.0 / md[i]),
             minv_wheel: std::array::from_fn(|i| 1.0 / md[WHEEL_OFFSET + i]),
             wheel: matrices.wheel,
@@ -207,7 +198,7 @@ impl WheeledStepper {
         let sensed = move |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
             Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), rows)
         };
-        let mut law = feedback.law(self.dt_s, rates, sensed);
+        let mut law = feedback.law(self.hold.dt_s, rates, sensed);
         self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
             s.push_trace(trace, &seat);
             actuators.push(s.actuator_n, s.travel_rate_m_s);
@@ -243,20 +234,12 @@ impl WheeledStepper {
         every: usize,
         mut sink: impl FnMut(&Sample),
     ) {
-        let hold = Hold {
-            dt_s: self.dt_s,
-            phi: &self.phi,
-            gamma1: &self.gamma1,
-            gamma2: &self.gamma2,
-            gamma_u: &self.gamma_u,
-            g: &self.g,
-        };
         let zero = Vector4::zeros();
         let sink =
             |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
                 sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
             };
-        hold.run(road, &initial.q, &initial.qd, law, n_steps, every, sink);
+        self.hold.run(road, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     fn sample(
