@@ -6,8 +6,6 @@
 //! Run by hand: `cargo run --release -p ridecheck-model --example frf_bench`.
 
 use std::f64::consts::TAU;
-use std::hint::black_box;
-use std::time::Instant;
 
 use ridecheck_machine::Machine;
 use ridecheck_model::{
@@ -22,19 +20,11 @@ const FREQUENCIES: usize = 2000;
 /// The goal for the per-wheel transfer matrices at all frequencies, ms.
 const GOAL_MS: f64 = 5.0;
 
-/// (median, fastest) of the timed runs, ms. The fastest run is the one least disturbed by other
-/// processes on a shared machine.
-fn median_ms(mut f: impl FnMut() -> f64) -> (f64, f64) {
-    black_box(f());
-    let mut times: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            black_box(f());
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    (times[RUNS / 2], times[0])
+mod timing;
+
+/// [`timing::median_ms`] over [`RUNS`] runs.
+fn median_ms<T>(f: impl FnMut() -> T) -> (f64, f64) {
+    timing::median_ms(RUNS, f)
 }
 
 fn main() {
@@ -56,7 +46,7 @@ fn main() {
         freq_hz
             .iter()
             .map(|f| wheel_transfer(&machine, &matrices, TAU * f).unwrap().h[(0, 0)].re)
-            .sum()
+            .sum::<f64>()
     });
     let verdict = if median < GOAL_MS { "ok" } else { "SLOWER THAN GOAL" };
     println!(
@@ -67,7 +57,7 @@ fn main() {
         freq_hz
             .iter()
             .map(|f| model.track_transfer(TAU * f).unwrap().left[0].re)
-            .sum()
+            .sum::<f64>()
     });
     println!(
         "  + track sums with delay     {median:7.3} ({fastest:7.3}) ms  {:6.1} ns/frequency",

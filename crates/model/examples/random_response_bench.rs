@@ -13,7 +13,6 @@
 use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::sync::Arc;
-use std::time::Instant;
 
 use ridecheck_machine::{InitialState, Machine, RoadProfile, Terrain, Trace};
 use ridecheck_model::{
@@ -37,19 +36,11 @@ const BAND_CYCLES_M: (f64, f64) = (0.05, 5.0);
 /// The goal per response, ms.
 const GOAL_MS: f64 = 60.0;
 
-/// (median, fastest) of the timed runs, ms. The fastest run is the one least disturbed by other
-/// processes on a shared machine.
-fn median_ms(mut f: impl FnMut() -> usize) -> (f64, f64) {
-    black_box(f());
-    let mut times: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            black_box(f());
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    (times[RUNS / 2], times[0])
+mod timing;
+
+/// [`timing::median_ms`] over [`RUNS`] runs.
+fn median_ms<T>(f: impl FnMut() -> T) -> (f64, f64) {
+    timing::median_ms(RUNS, f)
 }
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a portable seeded generator for the phases.

@@ -20,7 +20,6 @@
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
-use std::time::Instant;
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Suspension, Trace, WheelSample};
 use ridecheck_model::{
@@ -39,18 +38,11 @@ const DT_S: f64 = 1e-4;
 /// The goal per response, ms.
 const GOAL_MS: f64 = 20.0;
 
-/// (median, fastest) of the timed runs, ms.
-fn median_ms(mut f: impl FnMut() -> f64) -> (f64, f64) {
-    black_box(f());
-    let mut times: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            black_box(f());
-            start.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    (times[RUNS / 2], times[0])
+mod timing;
+
+/// [`timing::median_ms`] over [`RUNS`] runs.
+fn median_ms<T>(f: impl FnMut() -> T) -> (f64, f64) {
+    timing::median_ms(RUNS, f)
 }
 
 fn label(l: ModeLabel) -> String {
@@ -116,6 +108,7 @@ fn main() {
     let (median, fastest) = median_ms(|| {
         WheeledStepper::try_new(&machine, &matrices, DT_S)
             .expect("the step's exponential is in range")
+            .hold
             .dt_s
     });
     println!("  discretization (26x26 exp)  {median:8.3} ({fastest:8.3}) ms");
