@@ -315,7 +315,8 @@ pub fn printed_eq7_departures(machine: &Machine) -> Vec<Departure> {
     let rows = |m: &dyn Fn(usize, usize) -> f64, ncols: usize| -> Vec<f64> {
         (0..3).flat_map(|i| (0..ncols).map(move |j| m(i, j))).collect()
     };
-    let pairs: [(SystemMatrix, &dyn Fn(&Matrices, usize, usize) -> f64, usize); 5] = [
+    type Entry = dyn Fn(&Matrices, usize, usize) -> f64;
+    let pairs: [(SystemMatrix, &Entry, usize); 5] = [
         (SystemMatrix::Mass, &|m, i, j| m.mass[(i, j)], 3),
         (SystemMatrix::Damping, &|m, i, j| m.damping[(i, j)], 3),
         (SystemMatrix::Stiffness, &|m, i, j| m.stiffness[(i, j)], 3),

@@ -17,6 +17,7 @@ impl ExactStepper {
     /// actuator's share M^-1 B^T u; `tire_force_n` stays the tire's alone; the actuator's
     /// extension rate is the tire deflection rate delta' = B q' - z_r'. A force that is zero adds
     /// nothing, so the passive controller gives `run_every`'s trace to the bit.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn closed_loop_into(
         &self,
         trace: &mut Trace,

@@ -70,8 +70,8 @@ impl Stepper {
     }
 
     /// The closed loop: as [`Stepper::run_every`], the actuator forces `controller.force_n(sensed)`
-    /// from the model's own state at the start of every `control_every`-th step (`control_every`
-    /// >= 1, see [`ridecheck_control::control_every`]), held until the next (zero-order hold): in
+    /// from the model's own state at the start of every `control_every`-th step (at least one
+    /// step, see [`ridecheck_control::control_every`]), held until the next (zero-order hold): in
     /// parallel with each tire without wheel coordinates, between corner and wheel with them.
     /// The [`ActuatorTrace`] holds, at the same samples, the force held from each sample on and
     /// the actuator's extension rate. `corner_rows` are the rows b_i of eq. (2)
