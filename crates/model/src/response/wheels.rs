@@ -172,7 +172,11 @@ impl WheeledStepper {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
         prepare_trace(trace, machine.tire_static_loads_n(), n_steps / every + 1, true);
         let seat = machine.seat;
-        self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
+        let sink = |s: &Sample| s.push_trace(trace, &seat);
+        match actuator {
+            Some(f) => self.for_each_sample(road, Some(&mut |_, t, _, _, _, _| f(t)), initial, n_steps, every, sink),
+            None => self.for_each_sample(road, None, initial, n_steps, every, sink),
+        }
     }
 
     /// The closed loop of [`super::Stepper::run_closed_loop_every`] on the 7-DOF plant, into
@@ -205,26 +209,9 @@ impl WheeledStepper {
         });
     }
 
-    /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
-    /// the one loop behind every writer.
-    /// [`WheeledStepper::for_each_sample`] with the forces `actuator(t)` (none: passive).
-    fn for_each_open_loop_sample(
-        &self,
-        road: &dyn Fn(f64) -> RoadInputs,
-        actuator: Option<ActuatorInputs<'_>>,
-        initial: WheeledState,
-        n_steps: usize,
-        every: usize,
-        sink: impl FnMut(&Sample),
-    ) {
-        match actuator {
-            Some(f) => self.for_each_sample(road, Some(&mut |_, t, _, _, _, _| f(t)), initial, n_steps, every, sink),
-            None => self.for_each_sample(road, None, initial, n_steps, every, sink),
-        }
-    }
-
-    /// Steps from `initial` and hands every `every`-th sample to `sink`; the forces of each step are
-    /// `law(t, x, h)` at its start (x = (q, w), h the road heights; none: passive).
+    /// Steps from `initial` and hands every `every`-th sample (from the first) to `sink`: the one
+    /// loop behind every writer; the forces of each step are `law(n, t, q, q', h, h')` at its start
+    /// (none: passive).
     fn for_each_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
