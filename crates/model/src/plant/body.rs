@@ -1,8 +1,10 @@
 //! The linear system of the paper: wheel matrix B (eq. 2), M, C, K (eq. 3-5 and 7) and the road
 //! forcing (eq. 6), in two variants: derived from the energies, and as printed.
 
-use nalgebra::{Matrix3, SMatrix};
+use nalgebra::{Complex, Matrix3, SMatrix};
 use ridecheck_machine::{Coord, Machine, Wheel};
+
+use super::LinearPlant;
 
 /// Which matrices to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -159,6 +161,31 @@ impl Matrices {
     }
 }
 
+impl LinearPlant<3> for Matrices {
+    plant_fields!(3);
+    fn variant_name(&self) -> &'static str {
+        self.variant.name()
+    }
+    /// B: the tire sits between the body corner and the road (eq. 2).
+    fn tire_rows(&self) -> SMatrix<f64, 4, 3> {
+        self.wheel
+    }
+    fn actuator(&self) -> SMatrix<f64, 3, 4> {
+        Matrices::actuator(self)
+    }
+    /// By the 3x3 inverse.
+    fn inverse_mass(&self) -> Matrix3<f64> {
+        self.mass.try_inverse().expect("M = diag(m, J1, J2) with m, J1, J2 > 0")
+    }
+    /// By the 3x3 inverse.
+    fn solve_dynamic<const C: usize>(
+        dynamic: Matrix3<Complex<f64>>,
+        forcing: SMatrix<Complex<f64>, 3, C>,
+    ) -> Option<SMatrix<Complex<f64>, 3, C>> {
+        dynamic.try_inverse().map(|inverse| inverse * forcing)
+    }
+}
+
 /// B of eq. (2), 4x3: row w is `machine.corner_row(w)`, so that delta = B q - z_r.
 pub fn wheel_matrix(machine: &Machine) -> SMatrix<f64, 4, 3> {
     let mut b = SMatrix::<f64, 4, 3>::zeros();
@@ -285,33 +312,21 @@ pub fn printed_eq7_departures(machine: &Machine) -> Vec<Departure> {
         }
     };
     // nalgebra stores column-major; compare row-major so the list reads equation by equation.
-    let rows3 = |m: &Matrix3<f64>| -> Vec<f64> { (0..3).flat_map(|i| (0..3).map(move |j| m[(i, j)])).collect() };
-    let rows34 = |m: &SMatrix<f64, 3, 4>| -> Vec<f64> { (0..3).flat_map(|i| (0..4).map(move |j| m[(i, j)])).collect() };
-    compare(SystemMatrix::Mass, &rows3(&derived.mass), &rows3(&printed.mass), 3);
-    compare(
-        SystemMatrix::Damping,
-        &rows3(&derived.damping),
-        &rows3(&printed.damping),
-        3,
-    );
-    compare(
-        SystemMatrix::Stiffness,
-        &rows3(&derived.stiffness),
-        &rows3(&printed.stiffness),
-        3,
-    );
-    compare(
-        SystemMatrix::RoadStiffness,
-        &rows34(&derived.road_stiffness),
-        &rows34(&printed.road_stiffness),
-        4,
-    );
-    compare(
-        SystemMatrix::RoadDamping,
-        &rows34(&derived.road_damping),
-        &rows34(&printed.road_damping),
-        4,
-    );
+    let rows = |m: &dyn Fn(usize, usize) -> f64, ncols: usize| -> Vec<f64> {
+        (0..3).flat_map(|i| (0..ncols).map(move |j| m(i, j))).collect()
+    };
+    type Entry = dyn Fn(&Matrices, usize, usize) -> f64;
+    let pairs: [(SystemMatrix, &Entry, usize); 5] = [
+        (SystemMatrix::Mass, &|m, i, j| m.mass[(i, j)], 3),
+        (SystemMatrix::Damping, &|m, i, j| m.damping[(i, j)], 3),
+        (SystemMatrix::Stiffness, &|m, i, j| m.stiffness[(i, j)], 3),
+        (SystemMatrix::RoadStiffness, &|m, i, j| m.road_stiffness[(i, j)], 4),
+        (SystemMatrix::RoadDamping, &|m, i, j| m.road_damping[(i, j)], 4),
+    ];
+    for (matrix, entry, ncols) in pairs {
+        let d = rows(&|i, j| entry(&derived, i, j), ncols);
+        compare(matrix, &d, &rows(&|i, j| entry(&printed, i, j), ncols), ncols);
+    }
     out
 }
 

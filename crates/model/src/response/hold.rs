@@ -8,28 +8,74 @@ use nalgebra::{SMatrix, SVector, Vector4};
 use ridecheck_control::{AccelerationSensor, Controller, Sensed};
 
 use super::RoadInputs;
+use crate::plant::LinearPlant;
+
+/// M^-1 K, M^-1 C, M^-1 Kr, G = M^-1 Cr and M^-1 F of a plant, with its own M^-1
+/// ([`LinearPlant::inverse_mass`]).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Rates<const N: usize> {
+    pub minv_k: SMatrix<f64, N, N>,
+    pub minv_c: SMatrix<f64, N, N>,
+    pub minv_kr: SMatrix<f64, N, 4>,
+    pub g: SMatrix<f64, N, 4>,
+    pub minv_f: SMatrix<f64, N, 4>,
+}
+
+impl<const N: usize> Rates<N> {
+    /// The products of `plant`.
+    pub fn of(plant: &impl LinearPlant<N>) -> Rates<N> {
+        let minv = plant.inverse_mass();
+        Rates {
+            minv_k: minv * plant.stiffness(),
+            minv_c: minv * plant.damping(),
+            minv_kr: minv * plant.road_stiffness(),
+            g: minv * plant.road_damping(),
+            minv_f: minv * plant.actuator(),
+        }
+    }
+
+    /// The argument of the step's exponential without the actuator (derived in
+    /// [`super::ExactStepper`]'s docs, Van Loan 1978): A h in the top left 2N x 2N block, Bz h in
+    /// the road columns 2N..2N+4 and the ramp's identity at (2N, `ramp`).
+    pub fn augmented<const A: usize>(&self, dt_s: f64, ramp: usize) -> SMatrix<f64, A, A> {
+        let mut aug = SMatrix::<f64, A, A>::zeros();
+        aug.fixed_view_mut::<N, N>(0, N)
+            .copy_from(&(SMatrix::<f64, N, N>::identity() * dt_s));
+        aug.fixed_view_mut::<N, N>(N, 0).copy_from(&(-self.minv_k * dt_s));
+        aug.fixed_view_mut::<N, N>(N, N).copy_from(&(-self.minv_c * dt_s));
+        aug.fixed_view_mut::<N, 4>(0, 2 * N).copy_from(&(self.g * dt_s));
+        aug.fixed_view_mut::<N, 4>(N, 2 * N)
+            .copy_from(&((self.minv_kr - self.minv_c * self.g) * dt_s));
+        // d(z)/d(tau) = z_n+1 - z_n
+        aug.fixed_view_mut::<4, 4>(2 * N, ramp)
+            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        aug
+    }
+}
 
 /// The forces of a step from the state at its start: `law(n, t, q, q', z_r, z_r')`.
 pub(crate) type Law<'a, const N: usize> =
     dyn FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a;
 
-/// The discrete-time plant at one step h: x = (q, w), w = q' - G z_r.
-pub(crate) struct Hold<'a, const N: usize, const S: usize> {
-    /// h, s.
+/// The exact discrete-time plant at one step h, N coordinates and S = 2N states x = (q, w),
+/// w = q' - G z_r (derived in [`super::ExactStepper`]'s docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hold<const N: usize, const S: usize> {
+    /// The output step h, s.
     pub dt_s: f64,
     /// Phi = exp(A h).
-    pub phi: &'a SMatrix<f64, S, S>,
-    /// Gamma1: a unit road height held over the step.
-    pub gamma1: &'a SMatrix<f64, S, 4>,
-    /// Gamma2: a unit road height ramping from 0 to 1 over the step.
-    pub gamma2: &'a SMatrix<f64, S, 4>,
-    /// Gu: a unit actuator force held over the step.
-    pub gamma_u: &'a SMatrix<f64, S, 4>,
+    pub phi: SMatrix<f64, S, S>,
+    /// Gamma1: the response at t_n+1 to a unit road height held from t_n.
+    pub gamma1: SMatrix<f64, S, 4>,
+    /// Gamma2: the response at t_n+1 to a unit road height ramping from 0 at t_n to 1 at t_n+1.
+    pub gamma2: SMatrix<f64, S, 4>,
+    /// Gu: the response at t_n+1 to a unit actuator force held from t_n (zero-order hold).
+    pub gamma_u: SMatrix<f64, S, 4>,
     /// G = M^-1 Cr: q' = w + G z_r.
-    pub g: &'a SMatrix<f64, N, 4>,
+    pub g: SMatrix<f64, N, 4>,
 }
 
-impl<const N: usize, const S: usize> Hold<'_, N, S> {
+impl<const N: usize, const S: usize> Hold<N, S> {
     /// Steps `n_steps` from (q0, q0') at t = 0 with the road at `road(0)`, the forces of each step
     /// `law` at its start (none: passive, no actuator term), and hands every `every`-th sample (from
     /// the first) to `sink`. A force of exactly zero adds nothing to the state, so the passive
@@ -81,31 +127,43 @@ impl<const N: usize, const S: usize> Hold<'_, N, S> {
     }
 }
 
-/// The feedback law of the closed loop of either plant: `controller` on the state sensed at the
-/// start of every `control_every`-th step, its forces held until the next (zero-order hold).
-/// `rates(q', z_r')` are the seven rates the acceleration sensor differentiates (the body's q' and
-/// the wheels' or, without wheel coordinates, the road's rates under them), `sensed(t, q, q', z_r,
-/// z_r')` the state the controller is given, to which the sensed accelerations are added
-/// ([`Sensed::with_accelerations`] with `corner_rows`, the rows b_i of eq. 2).
-#[allow(clippy::type_complexity)]
-pub(crate) fn feedback<'a, const N: usize>(
-    controller: &'a mut dyn Controller,
-    control_every: usize,
-    dt_s: f64,
-    corner_rows: &'a [[f64; 3]; 4],
-    rates: impl Fn(&SVector<f64, N>, &Vector4<f64>) -> [f64; 7] + 'a,
-    sensed: impl Fn(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> Sensed + 'a,
-) -> impl FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
-    let mut held = [0.0; 4];
-    let mut sensor = AccelerationSensor::new(control_every, dt_s);
-    move |n, t, q, qd, z, zd| {
-        if sensor.wants(n) {
-            let qdd = sensor.observe(n, &rates(qd, zd));
-            if n.is_multiple_of(control_every) {
-                let state = sensed(t, q, qd, z, zd).with_accelerations(qdd, corner_rows);
-                held = controller.force_n(&state);
+/// The controller of a closed loop: `controller` on the state sensed at the start of every
+/// `control_every`-th step, its forces held until the next (zero-order hold); `corner_rows` are
+/// the rows b_i of eq. (2).
+pub(crate) struct Feedback<'a> {
+    pub controller: &'a mut dyn Controller,
+    pub control_every: usize,
+    pub corner_rows: &'a [[f64; 3]; 4],
+}
+
+impl<'a> Feedback<'a> {
+    /// The law of either plant: `rates(q', z_r')` are the seven rates the acceleration sensor
+    /// differentiates (the body's q' and the wheels' or, without wheel coordinates, the road's
+    /// rates under them), `sensed(t, q, q', z_r, z_r')` the state the controller is given, to
+    /// which the sensed accelerations are added ([`Sensed::with_accelerations`]).
+    #[allow(clippy::type_complexity)]
+    pub fn law<const N: usize>(
+        self,
+        dt_s: f64,
+        rates: impl Fn(&SVector<f64, N>, &Vector4<f64>) -> [f64; 7] + 'a,
+        sensed: impl Fn(f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> Sensed + 'a,
+    ) -> impl FnMut(usize, f64, &SVector<f64, N>, &SVector<f64, N>, &Vector4<f64>, &Vector4<f64>) -> [f64; 4] + 'a {
+        let Feedback {
+            controller,
+            control_every,
+            corner_rows,
+        } = self;
+        let mut held = [0.0; 4];
+        let mut sensor = AccelerationSensor::new(control_every, dt_s);
+        move |n, t, q, qd, z, zd| {
+            if sensor.wants(n) {
+                let qdd = sensor.observe(n, &rates(qd, zd));
+                if n.is_multiple_of(control_every) {
+                    let state = sensed(t, q, qd, z, zd).with_accelerations(qdd, corner_rows);
+                    held = controller.force_n(&state);
+                }
             }
+            held
         }
-        held
     }
 }

@@ -1,12 +1,14 @@
 //! Exact response: the linear system of eq. (6) discretized exactly with the matrix exponential and a
 //! first-order hold on the road inputs.
 
-use nalgebra::{Matrix3, SMatrix, Vector3, Vector4};
+use nalgebra::{SMatrix, Vector3, Vector4};
 use ridecheck_control::ActuatorTrace;
 use ridecheck_machine::{InitialState, Machine, Seat, Terrain, Trace, Wheel};
 
 use crate::bounds::{ModelError, check_exponential, check_matrices};
 use crate::plant::{Matrices, Plant, Variant};
+pub use hold::Hold;
+use hold::Rates;
 
 type Matrix6x4 = SMatrix<f64, 6, 4>;
 type Matrix3x4 = SMatrix<f64, 3, 4>;
@@ -49,28 +51,16 @@ pub type RoadInputs = ([f64; 4], [f64; 4]);
 pub struct ExactStepper {
     /// Which variant the matrices are.
     pub variant: Variant,
-    /// The output step h, s.
-    pub dt_s: f64,
-    /// Phi = exp(A h).
-    pub phi: SMatrix<f64, 6, 6>,
-    /// Gamma1: response at t_n+1 to a unit input held from t_n.
-    pub gamma1: Matrix6x4,
-    /// Gamma2: response at t_n+1 to a unit input ramping from 0 at t_n to 1 at t_n+1.
-    pub gamma2: Matrix6x4,
-    /// G = M^-1 Cr: q' = w + G z_r.
-    pub g: Matrix3x4,
-    /// Gu: response at t_n+1 to a unit actuator force held from t_n (zero-order hold). The actuator
+    /// Phi, Gamma1 (the response at t_n+1 to a unit input held from t_n), Gamma2 (to a unit input
+    /// ramping from 0 at t_n to 1 at t_n+1), G = M^-1 Cr (q' = w + G z_r) at the output step h;
+    /// and Gu, the response at t_n+1 to a unit actuator force held from t_n (zero-order hold). The actuator
     /// of the paper's machine acts in parallel with each tire, between the body corner and the road
     /// (the limit of a massless wheel): +u_i on corner i is the generalized force F3 u, F3 = B^T
     /// (B's rows the corner rows b_i of eq. 2, [`Machine::corner_row`]; positive u pushes the
-    /// corner up, as a compressed tire does). See [`ExactStepper::run_closed_loop_every`].
-    pub gamma_u: Matrix6x4,
-    /// M^-1 F3 = M^-1 B^T: the actuator's part of q''.
-    minv_f: Matrix3x4,
-    minv_k: Matrix3<f64>,
-    minv_c: Matrix3<f64>,
-    minv_kr: Matrix3x4,
-    minv_cr: Matrix3x4,
+    /// corner up, as a compressed tire does). See [`Stepper::run_closed_loop_every`].
+    pub hold: Hold<3, 6>,
+    /// M^-1 K, M^-1 C, M^-1 Kr, M^-1 Cr and M^-1 F3 = M^-1 B^T (the actuator's part of q'').
+    rates: Rates<3>,
     wheel: SMatrix<f64, 4, 3>,
     k_n_m: f64,
     c_n_s_m: f64,
@@ -92,29 +82,20 @@ impl ExactStepper {
     /// step, the matrices ([`check_matrices`]) and the exponential's argument
     /// ([`check_exponential`]): an error instead of a hang or a panic in the solver.
     pub fn try_new(machine: &Machine, matrices: &Matrices, dt_s: f64) -> Result<ExactStepper, ModelError> {
-        let (aug, parts) = augmented(matrices, dt_s)?;
-        let Parts {
-            g,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
-        } = parts;
+        let (aug, rates) = augmented(matrices, dt_s)?;
         let e = aug.exp();
-        let (gamma_u, minv_f) = actuator::actuator_input(matrices, &aug, dt_s);
+        let gamma_u = actuator::actuator_input(&rates.minv_f, &aug, dt_s);
         Ok(ExactStepper {
             variant: matrices.variant,
-            dt_s,
-            phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
-            gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
-            gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
-            g,
-            gamma_u,
-            minv_f,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
+            hold: Hold {
+                dt_s,
+                phi: e.fixed_view::<6, 6>(0, 0).into_owned(),
+                gamma1: e.fixed_view::<6, 4>(0, 6).into_owned(),
+                gamma2: e.fixed_view::<6, 4>(0, 10).into_owned(),
+                gamma_u,
+                g: rates.g,
+            },
+            rates,
             wheel: matrices.wheel,
             k_n_m: machine.k_n_m,
             c_n_s_m: machine.c_n_s_m,
@@ -123,8 +104,10 @@ impl ExactStepper {
         })
     }
 
-    /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), returning
-    /// n_steps + 1 samples at t = n h. `inputs(t)` gives the road heights and rates at t; the heights
+    /// Runs `n_steps` steps from `initial` (given at t = 0 with the road at `inputs(0)`), keeping
+    /// every `every`-th sample at t = n h (from the first; the last one is kept when `n_steps` is a
+    /// multiple of `every`): the road is still interpolated every step h, while the trace holds
+    /// n_steps / every + 1 samples. `inputs(t)` gives the road heights and rates at t; the heights
     /// drive the state, the rates only the outputs q'' and delta'.
     ///
     /// Per sample: q'' = M^-1 (-C q' - K q + Kr z_r + Cr z_r') (eq. 6), delta = B q - z_r (eq. 2) and
@@ -133,21 +116,6 @@ impl ExactStepper {
     /// ([`Seat::linear_accel_m_s2`] of `machine.seat`).
     /// For [`Variant::PrintedEq7`] the motion comes from the printed matrices but the tire force is
     /// still -k delta - c delta' of eq. (2), the only per-tire force the paper defines.
-    pub fn run(
-        &self,
-        machine: &Machine,
-        inputs: &dyn Fn(f64) -> RoadInputs,
-        initial: InitialState,
-        n_steps: usize,
-    ) -> Trace {
-        let mut trace = Trace::with_capacity(machine, n_steps + 1);
-        self.run_into(&mut trace, inputs, initial, n_steps);
-        trace
-    }
-
-    /// As [`ExactStepper::run`], keeping every `every`-th sample (from the first; the last one is
-    /// kept when `n_steps` is a multiple of `every`): the road is still interpolated every step h,
-    /// while the trace holds n_steps / every + 1 samples.
     ///
     /// # Panics
     /// If `every` is 0.
@@ -161,12 +129,13 @@ impl ExactStepper {
     ) -> Trace {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
         let mut trace = Trace::with_capacity(machine, n_steps / every + 1);
-        self.run_into_every(&mut trace, inputs, initial, n_steps, every);
+        self.drive(&mut trace, None, inputs, None, initial, n_steps, every);
         trace
     }
 
-    /// As [`ExactStepper::run`], but into `trace`, whose buffers are cleared and reused (so repeated
-    /// runs of the same length allocate nothing and touch no fresh memory).
+    /// As [`ExactStepper::run_every`] with every sample, but into `trace`, whose buffers are
+    /// cleared and reused (so repeated runs of the same length allocate nothing and touch no fresh
+    /// memory).
     pub fn run_into(
         &self,
         trace: &mut Trace,
@@ -174,18 +143,7 @@ impl ExactStepper {
         initial: InitialState,
         n_steps: usize,
     ) {
-        self.run_into_every(trace, inputs, initial, n_steps, 1);
-    }
-
-    fn run_into_every(
-        &self,
-        trace: &mut Trace,
-        inputs: &dyn Fn(f64) -> RoadInputs,
-        initial: InitialState,
-        n_steps: usize,
-        every: usize,
-    ) {
-        self.drive(trace, None, inputs, None, initial, n_steps, every);
+        self.drive(trace, None, inputs, None, initial, n_steps, 1);
     }
 
     /// The one loop behind every run: steps from `initial`, the forces of each step `law(n, t, q,
@@ -202,32 +160,7 @@ impl ExactStepper {
         n_steps: usize,
         every: usize,
     ) {
-        let samples = n_steps / every + 1;
-        trace.t_s.clear();
-        trace.q.clear();
-        trace.qd.clear();
-        trace.qdd.clear();
-        trace.road_m.clear();
-        trace.deflection_m.clear();
-        trace.tire_force_n.clear();
-        trace.seat_accel_m_s2.clear();
-        trace.t_s.reserve(samples);
-        trace.q.reserve(samples);
-        trace.qd.reserve(samples);
-        trace.qdd.reserve(samples);
-        trace.road_m.reserve(samples);
-        trace.deflection_m.reserve(samples);
-        trace.tire_force_n.reserve(samples);
-        trace.seat_accel_m_s2.reserve(samples);
-        trace.static_load_n = self.static_load_n;
-        let hold = hold::Hold {
-            dt_s: self.dt_s,
-            phi: &self.phi,
-            gamma1: &self.gamma1,
-            gamma2: &self.gamma2,
-            gamma_u: &self.gamma_u,
-            g: &self.g,
-        };
+        prepare_trace(trace, self.static_load_n, n_steps / every + 1, false);
         let sink = |t: f64,
                     q: &Vector3<f64>,
                     qd: &Vector3<f64>,
@@ -240,7 +173,8 @@ impl ExactStepper {
             // A force of exactly zero adds nothing (the passive controller gives the open loop).
             self.push_sample(trace, t, q, qd, z, zd, u.filter(|u| **u != Vector4::zeros()));
         };
-        hold.run(inputs, &initial.q, &initial.qd, law, n_steps, every, sink);
+        self.hold
+            .run(inputs, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -256,10 +190,11 @@ impl ExactStepper {
     ) {
         // Structured small products: measured ~3x faster here than one dense 14x14 output matrix.
         // Eq. (6): q'' = M^-1 (-K q - C q' + Kr z_r + Cr z_r').
-        let mut qdd = self.minv_kr * z + self.minv_cr * zd - self.minv_k * q - self.minv_c * qd;
+        let r = &self.rates;
+        let mut qdd = r.minv_kr * z + r.g * zd - r.minv_k * q - r.minv_c * qd;
         // The actuator in parallel with the tires: + M^-1 B^T u.
         if let Some(u) = u {
-            qdd += self.minv_f * u;
+            qdd += r.minv_f * u;
         }
         // Eq. (2): delta = B q - z_r; eq. (4)-(5): dynamic force -k delta - c delta'.
         let delta = self.wheel * q - z;
@@ -278,58 +213,34 @@ impl ExactStepper {
     }
 }
 
+/// Clears `trace` and reserves `samples` in every buffer (the wheels' only `with_wheels`), the
+/// static tire loads `static_load_n`: the trace of either plant, its buffers reused.
+fn prepare_trace(trace: &mut Trace, static_load_n: [f64; 4], samples: usize, with_wheels: bool) {
+    macro_rules! each {
+        ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
+    }
+    each!(t_s, q, qd, qdd, road_m, deflection_m, tire_force_n, seat_accel_m_s2);
+    trace.wheels.clear();
+    if with_wheels {
+        trace.wheels.reserve_exact(samples);
+    }
+    trace.static_load_n = static_load_n;
+}
+
 /// The forces of a closed-loop step from its start: `law(n, t, q, q', z_r, z_r')`.
 type Law<'a> = hold::Law<'a, 3>;
 
-/// The products of M^-1 that the stepper keeps.
-struct Parts {
-    g: Matrix3x4,
-    minv_k: Matrix3<f64>,
-    minv_c: Matrix3<f64>,
-    minv_kr: Matrix3x4,
-    minv_cr: Matrix3x4,
-}
-
 /// The 14x14 argument of the step's exponential (see [`ExactStepper`]) and the products it is built
 /// from, after [`check_matrices`] and [`check_exponential`].
-fn augmented(matrices: &Matrices, dt_s: f64) -> Result<(SMatrix<f64, 14, 14>, Parts), ModelError> {
+fn augmented(matrices: &Matrices, dt_s: f64) -> Result<(SMatrix<f64, 14, 14>, Rates<3>), ModelError> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(ModelError::Step { dt_s });
     }
     check_matrices(matrices)?;
-    let minv = matrices
-        .mass
-        .try_inverse()
-        .expect("M = diag(m, J1, J2) with m, J1, J2 > 0 (checked)");
-    let minv_k = minv * matrices.stiffness;
-    let minv_c = minv * matrices.damping;
-    let minv_kr = minv * matrices.road_stiffness;
-    let minv_cr = minv * matrices.road_damping;
-    let g = minv_cr;
-    let mut aug = SMatrix::<f64, 14, 14>::zeros();
-    // A h
-    aug.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(Matrix3::identity() * dt_s));
-    aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-minv_k * dt_s));
-    aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-minv_c * dt_s));
-    // Bz h
-    aug.fixed_view_mut::<3, 4>(0, 6).copy_from(&(g * dt_s));
-    aug.fixed_view_mut::<3, 4>(3, 6)
-        .copy_from(&((minv_kr - minv_c * g) * dt_s));
-    // d(z)/d(tau) = z_n+1 - z_n
-    aug.fixed_view_mut::<4, 4>(6, 10)
-        .copy_from(&SMatrix::<f64, 4, 4>::identity());
+    let rates = Rates::of(matrices);
+    let aug = rates.augmented::<14>(dt_s, 10);
     check_exponential(&aug, dt_s)?;
-    Ok((
-        aug,
-        Parts {
-            g,
-            minv_k,
-            minv_c,
-            minv_kr,
-            minv_cr,
-        },
-    ))
+    Ok((aug, rates))
 }
 
 /// Checks what [`ExactStepper::try_new`] checks, without computing the exponential: whether the

@@ -2,18 +2,15 @@
 //! [`crate::response::ExactStepper`]) and to actuator forces (zero-order hold), as the general [`Trace`] with its `wheels`.
 
 use nalgebra::{SMatrix, Vector4};
-use ridecheck_control::{ActuatorTrace, Controller, Sensed};
+use ridecheck_control::{ActuatorTrace, Sensed};
 use ridecheck_machine::{InitialState, Machine, Trace, WheelSample};
 
-use super::RoadInputs;
-use super::hold::Hold;
-use crate::bounds::{ModelError, check_exponential};
+use super::hold::{Feedback, Hold, Rates};
+use super::{RoadInputs, prepare_trace};
+use crate::bounds::{ModelError, check_exponential, check_matrices};
 
-use crate::modes::check_rates;
-use crate::plant::{Matrix7, Matrix7x4, Vector7, WHEEL_OFFSET, WheeledMatrices};
+use crate::plant::{Vector7, WHEEL_OFFSET, WheeledMatrices};
 
-type Matrix14 = SMatrix<f64, 14, 14>;
-type Matrix14x4 = SMatrix<f64, 14, 4>;
 /// Size of the step's augmented exponential: 14 states, the held heights, the held actuator forces
 /// and the heights' ramp.
 const AUGMENTED: usize = 14 + 4 + 4 + 4;
@@ -74,18 +71,9 @@ impl WheeledState {
 /// Al-Mohy & Higham 2009). Each sample then costs a 14x14 and three 14x4 matrix-vector products.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheeledStepper {
-    /// The output step h, s.
-    pub dt_s: f64,
-    /// Phi = exp(A h).
-    pub phi: Matrix14,
-    /// Gamma1: response to a unit road height held over the step.
-    pub gamma1: Matrix14x4,
-    /// Gamma2: response to a unit road height ramping from 0 to 1 over the step.
-    pub gamma2: Matrix14x4,
-    /// Gu: response to a unit actuator force held over the step.
-    pub gamma_u: Matrix14x4,
-    /// G = M^-1 Cr: q' = w + G h_r.
-    pub g: Matrix7x4,
+    /// Phi, Gamma1, Gamma2, Gu (the response to a unit actuator force held over the step) and
+    /// G = M^-1 Cr at the step h.
+    pub hold: Hold<7, 14>,
     minv_body: [f64; 3],
     minv_wheel: [f64; 4],
     wheel: SMatrix<f64, 4, 3>,
@@ -104,36 +92,24 @@ impl WheeledStepper {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(ModelError::Step { dt_s });
         }
-        check_rates(matrices)?;
+        check_matrices(matrices)?;
         let md = matrices.mass_diagonal();
-        let minv = Matrix7::from_diagonal(&Vector7::from(md.map(|m| 1.0 / m)));
-        let minv_k = minv * matrices.stiffness;
-        let minv_c = minv * matrices.damping;
-        let minv_kr = minv * matrices.road_stiffness;
-        let minv_f = minv * matrices.actuator;
-        let g = minv * matrices.road_damping;
-        let mut aug = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
-        aug.fixed_view_mut::<7, 7>(0, 7)
-            .copy_from(&(Matrix7::identity() * dt_s));
-        aug.fixed_view_mut::<7, 7>(7, 0).copy_from(&(-minv_k * dt_s));
-        aug.fixed_view_mut::<7, 7>(7, 7).copy_from(&(-minv_c * dt_s));
-        aug.fixed_view_mut::<7, 4>(0, 14).copy_from(&(g * dt_s));
-        aug.fixed_view_mut::<7, 4>(7, 14)
-            .copy_from(&((minv_kr - minv_c * g) * dt_s));
-        aug.fixed_view_mut::<7, 4>(7, 18).copy_from(&(minv_f * dt_s));
-        aug.fixed_view_mut::<4, 4>(14, 22)
-            .copy_from(&SMatrix::<f64, 4, 4>::identity());
+        let rates = Rates::of(matrices);
+        let mut aug = rates.augmented::<AUGMENTED>(dt_s, 22);
+        aug.fixed_view_mut::<7, 4>(7, 18).copy_from(&(rates.minv_f * dt_s));
         check_exponential(&aug, dt_s)?;
         let e = aug.exp();
         let body_load_n = machine.static_loads_n();
         let tire_load_n = std::array::from_fn(|i| body_load_n[i] + md[WHEEL_OFFSET + i] * machine.g_m_s2);
         Ok(WheeledStepper {
-            dt_s,
-            phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
-            gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
-            gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
-            gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
-            g,
+            hold: Hold {
+                dt_s,
+                phi: e.fixed_view::<14, 14>(0, 0).into_owned(),
+                gamma1: e.fixed_view::<14, 4>(0, 14).into_owned(),
+                gamma_u: e.fixed_view::<14, 4>(0, 18).into_owned(),
+                gamma2: e.fixed_view::<14, 4>(0, 22).into_owned(),
+                g: rates.g,
+            },
             minv_body: std::array::from_fn(|i| 1.0 / md[i]),
             minv_wheel: std::array::from_fn(|i| 1.0 / md[WHEEL_OFFSET + i]),
             wheel: matrices.wheel,
@@ -194,70 +170,48 @@ impl WheeledStepper {
         every: usize,
     ) {
         assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        prepare_trace(trace, machine, n_steps / every + 1);
+        prepare_trace(trace, machine.tire_static_loads_n(), n_steps / every + 1, true);
         let seat = machine.seat;
-        self.for_each_open_loop_sample(road, actuator, initial, n_steps, every, |s| s.push_trace(trace, &seat));
-    }
-
-    /// The closed loop ([`WheeledStepper::run_closed_loop`]: the forces from the model's own state
-    /// every `control_every`-th step, held in between) written as the general [`Trace`] of
-    /// `machine` as [`WheeledStepper::run_trace_every`] writes it, every `every`-th sample, with
-    /// the [`ActuatorTrace`] of the same samples: the force held from each sample on and the
-    /// suspension's extension rate s' = b_i . q_b' - z_w' (`corner_rows` the rows b_i of eq. 2).
-    ///
-    /// # Panics
-    /// If `every` or `control_every` is 0.
-    #[allow(clippy::too_many_arguments)]
-    pub fn run_closed_loop_trace_every(
-        &self,
-        machine: &Machine,
-        road: &dyn Fn(f64) -> RoadInputs,
-        controller: &mut dyn Controller,
-        control_every: usize,
-        corner_rows: &[[f64; 3]; 4],
-        initial: WheeledState,
-        n_steps: usize,
-        every: usize,
-    ) -> (Trace, ActuatorTrace) {
-        assert!(every > 0, "keep every n-th sample with n >= 1, found 0");
-        assert!(control_every > 0, "a control period of at least one step");
-        let samples = n_steps / every + 1;
-        let mut trace = Trace::with_capacity(machine, samples);
-        let mut actuators = ActuatorTrace::with_capacity(samples);
-        prepare_trace(&mut trace, machine, samples);
-        let seat = machine.seat;
-        let rates = |qd: &Vector7, _: &Vector4<f64>| (*qd).into();
-        let sensed = |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
-            Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), corner_rows)
-        };
-        let mut law = super::hold::feedback(controller, control_every, self.dt_s, corner_rows, rates, sensed);
-        self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
-            s.push_trace(&mut trace, &seat);
-            actuators.push(s.actuator_n, s.travel_rate_m_s);
-        });
-        (trace, actuators)
-    }
-
-    /// Steps `n_steps` from `initial` and hands every `every`-th sample (from the first) to `sink`:
-    /// the one loop behind every writer.
-    /// [`WheeledStepper::for_each_sample`] with the forces `actuator(t)` (none: passive).
-    fn for_each_open_loop_sample(
-        &self,
-        road: &dyn Fn(f64) -> RoadInputs,
-        actuator: Option<ActuatorInputs<'_>>,
-        initial: WheeledState,
-        n_steps: usize,
-        every: usize,
-        sink: impl FnMut(&Sample),
-    ) {
+        let sink = |s: &Sample| s.push_trace(trace, &seat);
         match actuator {
             Some(f) => self.for_each_sample(road, Some(&mut |_, t, _, _, _, _| f(t)), initial, n_steps, every, sink),
             None => self.for_each_sample(road, None, initial, n_steps, every, sink),
         }
     }
 
-    /// Steps from `initial` and hands every `every`-th sample to `sink`; the forces of each step are
-    /// `law(t, x, h)` at its start (x = (q, w), h the road heights; none: passive).
+    /// The closed loop of [`super::Stepper::run_closed_loop_every`] on the 7-DOF plant, into
+    /// `trace` (as [`WheeledStepper::run_trace_every`] writes it) and `actuators`: the actuator
+    /// between body corner i and wheel i, sensed by [`Sensed::from_state`]; the actuator's
+    /// extension rate is the suspension's, s' = b_i . q_b' - z_w'.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn closed_loop_into(
+        &self,
+        trace: &mut Trace,
+        actuators: &mut ActuatorTrace,
+        machine: &Machine,
+        road: &dyn Fn(f64) -> RoadInputs,
+        feedback: Feedback<'_>,
+        initial: WheeledState,
+        n_steps: usize,
+        every: usize,
+    ) {
+        prepare_trace(trace, machine.tire_static_loads_n(), n_steps / every + 1, true);
+        let seat = machine.seat;
+        let rows = feedback.corner_rows;
+        let rates = |qd: &Vector7, _: &Vector4<f64>| (*qd).into();
+        let sensed = move |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, _: &Vector4<f64>| {
+            Sensed::from_state(t, &(*q).into(), &(*qd).into(), &(*z).into(), rows)
+        };
+        let mut law = feedback.law(self.hold.dt_s, rates, sensed);
+        self.for_each_sample(road, Some(&mut law), initial, n_steps, every, |s| {
+            s.push_trace(trace, &seat);
+            actuators.push(s.actuator_n, s.travel_rate_m_s);
+        });
+    }
+
+    /// Steps from `initial` and hands every `every`-th sample (from the first) to `sink`: the one
+    /// loop behind every writer; the forces of each step are `law(n, t, q, q', h, h')` at its start
+    /// (none: passive).
     fn for_each_sample(
         &self,
         road: &dyn Fn(f64) -> RoadInputs,
@@ -267,20 +221,12 @@ impl WheeledStepper {
         every: usize,
         mut sink: impl FnMut(&Sample),
     ) {
-        let hold = Hold {
-            dt_s: self.dt_s,
-            phi: &self.phi,
-            gamma1: &self.gamma1,
-            gamma2: &self.gamma2,
-            gamma_u: &self.gamma_u,
-            g: &self.g,
-        };
         let zero = Vector4::zeros();
         let sink =
             |t: f64, q: &Vector7, qd: &Vector7, z: &Vector4<f64>, zd: &Vector4<f64>, u: Option<&Vector4<f64>>| {
                 sink(&self.sample(t, q, qd, z, zd, u.unwrap_or(&zero)))
             };
-        hold.run(road, &initial.q, &initial.qd, law, n_steps, every, sink);
+        self.hold.run(road, &initial.q, &initial.qd, law, n_steps, every, sink);
     }
 
     fn sample(
@@ -350,25 +296,6 @@ struct Sample {
     /// The suspension's extension rate s' = b_i . q_b' - z_w', m/s.
     travel_rate_m_s: [f64; 4],
     suspension_force_n: [f64; 4],
-}
-
-/// Clears `trace` and reserves `samples` in every buffer, for the general trace of `machine`.
-fn prepare_trace(trace: &mut Trace, machine: &Machine, samples: usize) {
-    macro_rules! each {
-        ($($field:ident),*) => {$(trace.$field.clear(); trace.$field.reserve_exact(samples);)*};
-    }
-    each!(
-        t_s,
-        q,
-        qd,
-        qdd,
-        road_m,
-        deflection_m,
-        tire_force_n,
-        seat_accel_m_s2,
-        wheels
-    );
-    trace.static_load_n = machine.tire_static_loads_n();
 }
 
 impl Sample {
