@@ -9,7 +9,7 @@
 //! and two regimes ([`Regime`]): the steady state (exact, from the frequency response,
 //! [`crate::frequency::steady_state`]) or the whole run from rest with the road starting at zero height
 //! (exact response, crests refined by [`crate::CrestFinder`]). Eq. (9), DLC = F_d / G = k (z - delta)
-//! / m g, admits several measures, all computed ([`Section4Response`]): per tire, peak total force
+//! / m g, admits several measures, all computed ([`SineLoadResponse`]): per tire, peak total force
 //! over the static load and peak |dynamic force| over the static load; per machine, the resultant
 //! dynamic force m z'' over the weight m g; and eq. (9) as printed, k |z - delta_w| / (m g) with
 //! delta_w of eq. (2).
@@ -22,10 +22,8 @@ use crate::frequency::steady_state;
 use crate::plant::{Matrices, Variant};
 use crate::response::{ExactStepper, RoadInputs, output_steps};
 
-/// Section 4: the road amplitude of z_i = 0.2 sin(5,5 t), m.
-pub const SECTION4_AMPLITUDE_M: f64 = ridecheck_machine::PAPER_SINE_AMPLITUDE_M;
-/// Section 4: the pulsation of z_i = 0.2 sin(5,5 t), rad/s.
-pub const SECTION4_OMEGA_RAD_S: f64 = ridecheck_machine::PAPER_SINE_OMEGA_RAD_S;
+// Section 4's road z_i = 0.2 sin(5,5 t): the machine crate's constants, one copy.
+pub use ridecheck_machine::{PAPER_SINE_AMPLITUDE_M, PAPER_SINE_OMEGA_RAD_S};
 /// Section 4: "for c = 800 Ns/m results the dynamic loads coefficient DLC = 1.6".
 pub const PAPER_DLC: f64 = 1.6;
 /// The paper prints the DLC to two digits: a reading reproduces 1.6 when it rounds to it.
@@ -153,7 +151,7 @@ impl Regime {
 /// Per-tire arrays are in wheel order; "peak" is the largest value over the run (steady state: over
 /// a period).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Section4Response {
+pub struct SineLoadResponse {
     /// Which wheels the road reaches.
     pub road: RoadReading,
     /// Steady state or from rest.
@@ -177,7 +175,7 @@ pub struct Section4Response {
     pub accel_m_s2: f64,
 }
 
-impl Section4Response {
+impl SineLoadResponse {
     /// The largest per-tire value of `values` and its wheel.
     pub fn worst_tire(values: &[f64; 4]) -> (Wheel, f64) {
         Wheel::ALL
@@ -192,19 +190,19 @@ impl Section4Response {
 
 /// The response of `machine` under one reading of section 4's road (amplitude, pulsation) with the
 /// matrices of `variant`.
-pub fn section4_response(
+pub fn sine_load_response(
     machine: &Machine,
     road: RoadReading,
     regime: Regime,
     variant: Variant,
     amplitude_m: f64,
     omega_rad_s: f64,
-) -> Section4Response {
+) -> SineLoadResponse {
     let mats = Matrices::new(machine, variant);
     let static_n = machine.static_loads_n();
     let weight_n = machine.mass_kg * machine.g_m_s2;
     let k = machine.k_n_m;
-    let mut out = Section4Response {
+    let mut out = SineLoadResponse {
         road,
         regime,
         variant,
@@ -267,18 +265,18 @@ pub fn section4_response(
 }
 
 /// Every reading of section 4 for `machine` (its own c): roads x regimes x variants, in that order.
-pub fn section4_readings(machine: &Machine) -> Vec<Section4Response> {
+pub fn sine_load_readings(machine: &Machine) -> Vec<SineLoadResponse> {
     let mut out = Vec::new();
     for road in RoadReading::ALL {
         for regime in Regime::ALL {
             for variant in Variant::ALL {
-                out.push(section4_response(
+                out.push(sine_load_response(
                     machine,
                     road,
                     regime,
                     variant,
-                    SECTION4_AMPLITUDE_M,
-                    SECTION4_OMEGA_RAD_S,
+                    PAPER_SINE_AMPLITUDE_M,
+                    PAPER_SINE_OMEGA_RAD_S,
                 ));
             }
         }
@@ -315,7 +313,7 @@ impl Amplitude {
     }
 
     /// The measure of a response.
-    pub fn of(self, r: &Section4Response) -> f64 {
+    pub fn of(self, r: &SineLoadResponse) -> f64 {
         match self {
             Amplitude::Heave => r.heave_m,
             Amplitude::Accel => r.accel_m_s2,
@@ -377,7 +375,7 @@ pub fn damping_readings(machine: &Machine, c_low_n_s_m: f64, c_high_n_s_m: f64) 
             c_n_s_m: c,
             ..machine.clone()
         };
-        section4_readings(&m)
+        sine_load_readings(&m)
     };
     let (lo, hi) = (at(c_low_n_s_m), at(c_high_n_s_m));
     let mut out = Vec::new();

@@ -9,8 +9,8 @@ use ridecheck_machine::{Machine, Wheel};
 use ridecheck_model::{
     Variant,
     load_coefficient::{
-        PAPER_DLC, PAPER_DLC_ROUNDING, Regime, RoadReading, SECTION4_AMPLITUDE_M as A, SECTION4_OMEGA_RAD_S as W,
-        Section4Response, damping_readings, section4_readings, section4_response,
+        PAPER_DLC, PAPER_DLC_ROUNDING, PAPER_SINE_AMPLITUDE_M as A, PAPER_SINE_OMEGA_RAD_S as W, Regime, RoadReading,
+        SineLoadResponse, damping_readings, sine_load_readings, sine_load_response,
     },
 };
 
@@ -126,7 +126,7 @@ fn steady_states_are_one_degree_of_freedom_transmissibilities() {
     let m = paper();
     let g = m.static_loads_n();
     for road in RoadReading::ALL {
-        let r = section4_response(&m, road, Regime::SteadyState, Variant::Derived, A, W);
+        let r = sine_load_response(&m, road, Regime::SteadyState, Variant::Derived, A, W);
         let want = tire_force_amplitudes(&m, road);
         for i in 0..4 {
             let f = want[i] / g[i];
@@ -141,7 +141,7 @@ fn steady_states_are_one_degree_of_freedom_transmissibilities() {
     // All four in phase: heave alone, |F_d| / G = w^2 A |T| / g per tire and per machine (m z'' is
     // the sum of the four dynamic forces).
     let t = transmissibility(4.0 * m.k_n_m, 4.0 * m.c_n_s_m, m.mass_kg).norm();
-    let r = section4_response(&m, RoadReading::AllInPhase, Regime::SteadyState, Variant::Derived, A, W);
+    let r = sine_load_response(&m, RoadReading::AllInPhase, Regime::SteadyState, Variant::Derived, A, W);
     let want = W * W * A * t / m.g_m_s2;
     assert!((r.machine_dynamic_over_weight / want - 1.0).abs() < STEADY_REL_TOL);
     assert!((r.heave_m / (A * t) - 1.0).abs() < STEADY_REL_TOL);
@@ -158,7 +158,7 @@ fn steady_states_are_one_degree_of_freedom_transmissibilities() {
 fn printed_in_phase_heave_is_its_own_transmissibility() {
     let m = paper();
     let t = transmissibility(16.0 * m.k_n_m, 16.0 * m.c_n_s_m, m.mass_kg).norm();
-    let r = section4_response(
+    let r = sine_load_response(
         &m,
         RoadReading::AllInPhase,
         Regime::SteadyState,
@@ -184,7 +184,7 @@ fn in_phase_run_from_rest_matches_the_closed_form() {
     let z_max = peak_abs(&|t| osc.z(t));
     let acc = peak_abs(&|t| osc.zdd(t));
     let a_max = peak_abs(&|t| osc.zdd(t).max(0.0));
-    let r = section4_response(&m, RoadReading::AllInPhase, Regime::FromRest, Variant::Derived, A, W);
+    let r = sine_load_response(&m, RoadReading::AllInPhase, Regime::FromRest, Variant::Derived, A, W);
     let g = m.g_m_s2;
     let close = |x: f64, y: f64| (x / y - 1.0).abs() < FROM_REST_REL_TOL;
     assert!(close(r.heave_m, z_max), "heave {} vs {z_max}", r.heave_m);
@@ -273,12 +273,12 @@ fn only_the_steady_in_phase_peak_tire_force_rounds_to_the_papers_dlc() {
     let m = paper();
     let mut hits = Vec::new();
     let mut nearest_miss = f64::INFINITY;
-    for r in section4_readings(&m) {
+    for r in sine_load_readings(&m) {
         let measures = [
-            ("peak F / G", Section4Response::worst_tire(&r.peak_force_over_static).1),
-            ("|F_d| / G", Section4Response::worst_tire(&r.dynamic_over_static).1),
+            ("peak F / G", SineLoadResponse::worst_tire(&r.peak_force_over_static).1),
+            ("|F_d| / G", SineLoadResponse::worst_tire(&r.dynamic_over_static).1),
             ("F_d / m g", r.machine_dynamic_over_weight),
-            ("eq. 9 as printed", Section4Response::worst_tire(&r.eq9_as_printed).1),
+            ("eq. 9 as printed", SineLoadResponse::worst_tire(&r.eq9_as_printed).1),
         ];
         for (name, v) in measures {
             if (v - PAPER_DLC).abs() < PAPER_DLC_ROUNDING {

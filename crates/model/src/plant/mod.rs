@@ -52,7 +52,7 @@ use crate::error::ModelError;
 /// order of floating-point operations (M^-1 by the 3x3 inverse against 1 / m_i, the complex solve
 /// by the 3x3 inverse against LU), each keeps its own, so that every figure stays what it was.
 pub trait LinearPlant<const N: usize> {
-    /// The variant's name in messages: `derived`, `printed_eq7`, or `seven_dof` with wheels.
+    /// The variant's name in messages: `derived`, `printed_eq7`, or `wheeled` with wheels.
     fn variant_name(&self) -> &'static str;
     /// The diagonal of M.
     fn mass_diagonal(&self) -> [f64; N];

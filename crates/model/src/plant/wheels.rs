@@ -171,7 +171,7 @@ impl WheeledMatrices {
 impl LinearPlant<7> for WheeledMatrices {
     plant_fields!(7);
     fn variant_name(&self) -> &'static str {
-        "seven_dof"
+        "wheeled"
     }
     /// The wheel coordinates: the tire sits between the wheel and the road, d_w = z_w - h_w.
     fn tire_rows(&self) -> SMatrix<f64, 4, 7> {

@@ -36,9 +36,7 @@ pub use budget::Limits;
 pub use perturb::TwinPerturbation;
 pub use queue::run_all;
 
-/// Sample step of the signals the matrix pencil sees, s. Decimating the 1 ms traces to 2 ms keeps
-/// 15 samples per period of the stiffest (200 rad/s) mode and a small SVD.
-pub const IDENTIFY_DT_S: f64 = 2e-3;
+use crate::identify::{IDENTIFY_DT_S, wheeled_channels};
 
 /// Settings of a run that come from the command line.
 #[derive(Debug, Clone, PartialEq)]
@@ -235,24 +233,6 @@ pub fn identify_twin(trace: &Trace, dt_s: f64, reference: &Modes) -> Result<[Ide
     Ok([found[idx[0]], found[idx[1]], found[idx[2]]])
 }
 
-/// The signals the matrix pencil sees of a machine with an axle suspension: z, th1, th2 and the
-/// wheels as their four hop patterns (sum_w sign_w z_w). The same signal space as the four
-/// heights, but each channel led by one hop mode, so that the pencil (every channel scaled to unit
-/// peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved the
-/// identified hop pulsations by up to 4e-3 (measured on axle-eigen).
-pub fn wheeled_channels(trace: &Trace) -> Vec<Vec<f64>> {
-    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
-    channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
-        let signs = h.signs();
-        trace
-            .wheels
-            .iter()
-            .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
-            .collect::<Vec<f64>>()
-    }));
-    channels
-}
-
 /// The twin's modes of a machine with an axle suspension from its free response, as a black box:
 /// the matrix pencil on the seven coordinates (z, th1, th2 and the four wheels' heights, taken as
 /// their hop patterns). The
@@ -397,7 +377,7 @@ mod tests {
             let ew = (f.omega_n_rad_s - d.omega_n_rad_s).abs() / d.omega_n_rad_s;
             let ez = (f.zeta - d.zeta).abs() / d.zeta;
             assert!(
-                ew < SEVEN_DOF_EXACT_RELATIVE_TOL && ez < SEVEN_DOF_EXACT_RELATIVE_TOL,
+                ew < WHEELED_EXACT_RELATIVE_TOL && ez < WHEELED_EXACT_RELATIVE_TOL,
                 "mode {k}: found {f:?}, expected {d:?} ({ew:e}, {ez:e})"
             );
         }
@@ -405,7 +385,7 @@ mod tests {
 
     /// Seven modes from seven channels of an exact response, the hop modes 1% apart and decayed
     /// within 0.4 s of a 3 s record: the pencil's conditioning, still far below the twin's checks.
-    const SEVEN_DOF_EXACT_RELATIVE_TOL: f64 = 1e-5;
+    const WHEELED_EXACT_RELATIVE_TOL: f64 = 1e-5;
 
     #[test]
     fn the_queue_runs_the_plan_as_one_case_after_the_other_would() {

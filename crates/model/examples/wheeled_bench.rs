@@ -16,7 +16,7 @@
 //! in the environment, glibc >= 2.35, THP in `madvise` mode): every = 1 then took ~26 ms instead of
 //! ~66 ms (measured on two shared cores).
 //!
-//! Run by hand: `cargo run --release -p ridecheck-model --example seven_dof_bench`.
+//! Run by hand: `cargo run --release -p ridecheck-model --example wheeled_bench`.
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
