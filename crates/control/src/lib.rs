@@ -138,7 +138,7 @@ impl ActuatorTrace {
         }
     }
 
-    /// Bytes one sample takes (destructured, as [`Trace::bytes_per_sample`](crate::Trace::bytes_per_sample)).
+    /// Bytes one sample takes (destructured, as [`Trace::bytes_per_sample`](ridecheck_machine::Trace::bytes_per_sample)).
     pub fn bytes_per_sample() -> usize {
         fn element<T>(_: &[T]) -> usize {
             std::mem::size_of::<T>()

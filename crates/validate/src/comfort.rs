@@ -244,9 +244,9 @@ pub fn analyse(
             },
             reason: format!(
                 "the comfort window opens at {} s ({}), at or after the end of the run ({} s)",
-                crate::report::num(window_start_s),
+                crate::format::num(window_start_s),
                 rule.describe(),
-                crate::report::num(t[t.len() - 1])
+                crate::format::num(t[t.len() - 1])
             ),
         });
     }

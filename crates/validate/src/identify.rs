@@ -12,6 +12,11 @@
 //! From lambda_i: omega_n = |lambda|, zeta = -Re(lambda) / |lambda|, omega_d = Im(lambda).
 
 use nalgebra::{Complex, DMatrix, SVD};
+use ridecheck_machine::Trace;
+
+/// Sample step of the signals the matrix pencil sees, s. Decimating the 1 ms traces to 2 ms keeps
+/// 15 samples per period of the stiffest (200 rad/s) mode and a small SVD.
+pub const IDENTIFY_DT_S: f64 = 2e-3;
 
 /// Largest pencil parameter L (columns of the Hankel matrix - 1). Exact data need only L >= model
 /// order; a cap keeps the SVD small (rows ~ channels x samples, columns L + 1) and fast.
@@ -220,6 +225,24 @@ pub fn match_to_reference(modes: &[IdentifiedMode], reference_rad_s: &[f64]) -> 
         modes.len(),
     );
     best.1
+}
+
+/// The signals the matrix pencil sees of a machine with an axle suspension: z, th1, th2 and the
+/// wheels as their four hop patterns (sum_w sign_w z_w). The same signal space as the four
+/// heights, but each channel led by one hop mode, so that the pencil (every channel scaled to unit
+/// peak) separates hop modes 1% apart; on the four heights the twin's 1e-4 errors moved the
+/// identified hop pulsations by up to 4e-3 (measured on axle-eigen).
+pub fn wheeled_channels(trace: &Trace) -> Vec<Vec<f64>> {
+    let mut channels: Vec<Vec<f64>> = (0..3).map(|i| trace.q_series(i)).collect();
+    channels.extend(ridecheck_machine::HopPattern::ALL.map(|h| {
+        let signs = h.signs();
+        trace
+            .wheels
+            .iter()
+            .map(|s| (0..4).map(|w| signs[w] * s.z_m[w]).sum::<f64>())
+            .collect::<Vec<f64>>()
+    }));
+    channels
 }
 
 #[cfg(test)]

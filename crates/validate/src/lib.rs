@@ -64,6 +64,7 @@ mod compare;
 mod control;
 pub mod entry;
 mod evaluate;
+mod format;
 mod identify;
 mod outcome;
 pub mod output_files;

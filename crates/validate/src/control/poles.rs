@@ -26,7 +26,7 @@ pub struct PoleCheck {
 /// machine with wheels) the four hop patterns, two per degree of freedom and a spare pair.
 pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Complex<f64>>, IdentifyError> {
     let channels: Vec<Vec<f64>> = if trace.has_wheels() {
-        crate::run::wheeled_channels(trace)
+        crate::identify::wheeled_channels(trace)
     } else {
         (0..3).map(|i| trace.q_series(i)).collect()
     };
@@ -36,7 +36,7 @@ pub fn identified_poles(trace: &Trace, dt_s: f64) -> Result<Vec<nalgebra::Comple
     // model's (its drift at rest). Measured on axle-control-eigen.toml (1 ms samples), the twin's
     // largest pole error: every sample 0.76 (the heave pair lost), every second sample 2.0e-3,
     // and with the spare pair 6.4e-4, the linear model's own.
-    let decimate = ((crate::run::IDENTIFY_DT_S / dt_s).round() as usize).max(1);
+    let decimate = ((crate::identify::IDENTIFY_DT_S / dt_s).round() as usize).max(1);
     crate::identify::pencil_eigenvalues(&channels, dt_s, decimate, n_dof + 1, true)
         .map(|l| l.into_iter().filter(|l| l.im >= 0.0).collect())
 }

@@ -19,8 +19,8 @@ pub(super) fn rms_spread(bandwidth_hz: Option<f64>, record_s: f64) -> Spread {
         bias: 0.0,
         basis: format!(
             "B_s {} Hz x T {} s: 1/(2 sqrt(B_s T))",
-            bandwidth_hz.map_or("unknown".to_string(), crate::report::num),
-            crate::report::num(record_s)
+            bandwidth_hz.map_or("unknown".to_string(), crate::format::num),
+            crate::format::num(record_s)
         ),
     }
 }
@@ -41,7 +41,7 @@ pub(super) fn seat_aw_spread(s: &SpectralAnalysis) -> Spread {
                 "{} B_s {} Hz",
                 axis.name(),
                 p.weighted_statistical_bandwidth_hz
-                    .map_or("unknown".to_string(), crate::report::num)
+                    .map_or("unknown".to_string(), crate::format::num)
             ));
         }
     }
@@ -52,7 +52,7 @@ pub(super) fn seat_aw_spread(s: &SpectralAnalysis) -> Spread {
         basis: format!(
             "weighted {}, T {} s: 1/(2 sqrt(B_s T)) per axis",
             parts.join(", "),
-            crate::report::num(t)
+            crate::format::num(t)
         ),
     }
 }
@@ -75,11 +75,11 @@ pub(super) fn peak_gain_spread(f: &Frf, s: &SpectralAnalysis) -> Spread {
         bias,
         basis: format!(
             "coherence {} over n_d {}: sqrt(1 - g^2)/(g sqrt(2 n_d)); bias -(B_e/B_r)^2/3 = {} (B_e {} Hz, B_r {} Hz)",
-            f.twin_coherence_min.map_or("unknown".to_string(), crate::report::num),
-            crate::report::num(n_d),
-            crate::report::num(bias),
-            crate::report::num(b_e),
-            b_r.map_or("unknown".to_string(), crate::report::num)
+            f.twin_coherence_min.map_or("unknown".to_string(), crate::format::num),
+            crate::format::num(n_d),
+            crate::format::num(bias),
+            crate::format::num(b_e),
+            b_r.map_or("unknown".to_string(), crate::format::num)
         ),
     }
 }

@@ -60,7 +60,7 @@ impl Verdict {
             Some(format!(
                 "the absolute tolerance is at least the analytic value's magnitude {}: a twin of 0 would pass, \
                  so the check cannot fail for a twin that measured nothing",
-                crate::report::num(analytic.abs())
+                crate::format::num(analytic.abs())
             ))
         } else {
             None
@@ -86,12 +86,12 @@ impl Verdict {
         match &self.fails_because {
             Some(reason) => format!(
                 "error {}, tolerance {:e}: {reason}",
-                crate::report::num(self.error),
+                crate::format::num(self.error),
                 self.tolerance
             ),
             None => format!(
                 "error {} > tolerance {:e}",
-                crate::report::num(self.error),
+                crate::format::num(self.error),
                 self.tolerance
             ),
         }

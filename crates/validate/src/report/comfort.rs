@@ -4,9 +4,9 @@
 use ridecheck_signal::{EuVerdict, SeatComfort};
 use serde_json::{Value, json};
 
-use super::format::num;
 use crate::ScenarioReport;
 use crate::comfort::{ComfortAnalysis, governing_vdv, largest_mtvv};
+use crate::format::num;
 
 /// Headers of the comfort table.
 pub const COMFORT_HEADERS: [&str; 13] = [

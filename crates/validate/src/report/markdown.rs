@@ -7,11 +7,11 @@ use ridecheck_assumptions::Assumption;
 use ridecheck_machine::Machine;
 
 use super::comfort::{COMFORT_HEADERS, comfort_note, comfort_rows};
-use super::format::{count, num};
 use super::paper::paper_markdown;
 use super::readings::readings_text;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
+use crate::format::{count, num};
 
 /// The markdown report of a whole run.
 pub fn markdown(reports: &[ScenarioReport], machine: &Machine, header: &str) -> String {

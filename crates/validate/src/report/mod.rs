@@ -13,7 +13,6 @@
 //!   of the text, for scenarios that ask (`readings` in the file).
 
 mod comfort;
-mod format;
 mod json;
 mod markdown;
 mod paper;
@@ -22,8 +21,8 @@ mod table;
 mod terminal;
 
 pub use self::comfort::{COMFORT_HEADERS, comfort_json, comfort_note, comfort_rows, verdict_name};
-pub use self::format::{count, num};
 pub use self::json::{assumption_json, json, machine_json};
 pub use self::markdown::{assumptions_table, markdown, scenario_markdown};
 pub use self::paper::{PaperFindings, paper_findings, paper_markdown};
 pub use self::terminal::{assumption_line, assumptions_terminal, terminal};
+pub use crate::format::{count, num};

@@ -8,7 +8,7 @@ use ridecheck_machine::{Coord, Machine};
 use ridecheck_model::plant::{Departure, printed_eq7_departures};
 use ridecheck_model::{Matrices, Variant, modes::modes};
 
-use super::format::{num, ratio};
+use crate::format::{num, ratio};
 
 /// The paper section: printed-eq.-7 pulsations beside the derived ones, and every departure of the
 /// printed matrices from the derived ones. Findings, not failures.

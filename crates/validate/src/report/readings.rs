@@ -1,25 +1,25 @@
 //! The section-4 sentences under every reading of the text (a scenario's `readings`): the tables of
 //! DLC = 1.6 (eq. 9) and of "the amplitude of motion decreases by only 128 %" (Fig. 4), which
 //! reading reproduces the paper's number, and their JSON. The numbers are the analytic model's
-//! ([`ridecheck_model::load_coefficient::section4_readings`], [`ridecheck_model::load_coefficient::damping_readings`]).
+//! ([`ridecheck_model::load_coefficient::sine_load_readings`], [`ridecheck_model::load_coefficient::damping_readings`]).
 
 use std::fmt::Write as _;
 
 use ridecheck_machine::{C_N_S_M, K_N_M, Machine};
 use ridecheck_model::load_coefficient::{
-    DampingReading, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, SECTION4_AMPLITUDE_M, SECTION4_OMEGA_RAD_S,
-    Section4Response,
+    DampingReading, PAPER_DAMPING_DECREASE, PAPER_DLC, PAPER_DLC_ROUNDING, PAPER_SINE_AMPLITUDE_M,
+    PAPER_SINE_OMEGA_RAD_S, SineLoadResponse,
 };
 use serde_json::{Value, json};
 
-use super::format::num;
 use crate::ScenarioReport;
+use crate::format::num;
 use crate::scenario::ReadingTables;
 
 /// The four measures of eq. (9) of a reading, (name, value, tire for per-tire measures).
-fn dlc_measures(r: &Section4Response) -> [(&'static str, f64, Option<&'static str>); 4] {
+fn dlc_measures(r: &SineLoadResponse) -> [(&'static str, f64, Option<&'static str>); 4] {
     let tire = |v: &[f64; 4]| {
-        let (w, x) = Section4Response::worst_tire(v);
+        let (w, x) = SineLoadResponse::worst_tire(v);
         (x, Some(w.name()))
     };
     let (peak, peak_w) = tire(&r.peak_force_over_static);
@@ -34,18 +34,18 @@ fn dlc_measures(r: &Section4Response) -> [(&'static str, f64, Option<&'static st
 }
 
 /// `road regime model` of a reading.
-fn reading_name(r: &Section4Response) -> String {
+fn reading_name(r: &SineLoadResponse) -> String {
     format!("{} {} {}", r.road.name(), r.regime.name(), r.variant.name())
 }
 
 /// The DLC table (markdown) and the line naming the readings that reproduce 1.6.
-fn dlc_text(machine: &Machine, list: &[Section4Response]) -> String {
+fn dlc_text(machine: &Machine, list: &[SineLoadResponse]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
         "DLC (eq. 9) under every reading of section 4 (road z_i = {} sin({} t), c = {} N s/m; analytic model; the paper: DLC = {}). Road: front wheels only; both axles, rear (l1 + l2) / v = {:.4} s later; all four in phase. Regime: steady state (frequency response, exact) or from rest over 10 s (start transient included). Model: derived from eq. (2)-(5) or the printed eq. (6)-(7). Per tire: the worst tire.\n",
-        SECTION4_AMPLITUDE_M,
-        SECTION4_OMEGA_RAD_S,
+        PAPER_SINE_AMPLITUDE_M,
+        PAPER_SINE_OMEGA_RAD_S,
         machine.c_n_s_m,
         PAPER_DLC,
         (machine.l1_m + machine.l2_m) / machine.speed_m_s
@@ -85,7 +85,7 @@ fn dlc_text(machine: &Machine, list: &[Section4Response]) -> String {
 }
 
 /// The readings whose measure rounds to the paper's DLC, and the nearest one that does not.
-fn dlc_hits(list: &[Section4Response]) -> (Vec<String>, String) {
+fn dlc_hits(list: &[SineLoadResponse]) -> (Vec<String>, String) {
     let mut hits = Vec::new();
     let mut nearest = (f64::INFINITY, String::from("-"));
     for r in list {
@@ -138,8 +138,8 @@ fn damping_text(list: &[DampingReading], full: bool) -> String {
         num(lo),
         num(hi),
         num(hi / lo),
-        SECTION4_AMPLITUDE_M,
-        SECTION4_OMEGA_RAD_S
+        PAPER_SINE_AMPLITUDE_M,
+        PAPER_SINE_OMEGA_RAD_S
     );
     let _ = writeln!(
         s,
@@ -235,8 +235,8 @@ pub(super) fn readings_json(r: &ScenarioReport) -> Option<Value> {
             json!({
                 "paper": PAPER_DLC,
                 "rounding": PAPER_DLC_ROUNDING,
-                "road_amplitude_m": SECTION4_AMPLITUDE_M,
-                "omega_rad_s": SECTION4_OMEGA_RAD_S,
+                "road_amplitude_m": PAPER_SINE_AMPLITUDE_M,
+                "omega_rad_s": PAPER_SINE_OMEGA_RAD_S,
                 C_N_S_M: sc.machine.c_n_s_m,
                 "readings": t.dlc.iter().map(|x| json!({
                     "road": x.road.name(),

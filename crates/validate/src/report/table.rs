@@ -5,9 +5,9 @@ use std::fmt::Write as _;
 
 use ridecheck_machine::Coord;
 
-use super::format::{num, opt};
 use crate::ScenarioReport;
 use crate::evaluate::Row;
+use crate::format::{num, opt};
 use crate::scenario::{ErrorKind, Scenario};
 
 /// Columns of the tables; `at (s)` is the time of the peaks (analytic / twin) or of the largest error.

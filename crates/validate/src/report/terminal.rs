@@ -6,10 +6,10 @@ use std::fmt::Write as _;
 use ridecheck_assumptions::Assumption;
 
 use super::comfort::{COMFORT_HEADERS, comfort_rows, comfort_window};
-use super::format::{count, num, pad_table};
 use super::readings::readings_text;
 use super::table::{HEADERS, case_lines, modes_table, row_cells, setup};
 use crate::ScenarioReport;
+use crate::format::{count, num, pad_table};
 
 /// The terminal text of one scenario.
 pub fn terminal(r: &ScenarioReport) -> String {

@@ -267,7 +267,7 @@ fn steps_key(scenario: &Scenario, case: &Case, kind: JobKind, options: &RunOptio
 
 /// Megabytes, for messages (6 significant digits).
 fn mb(bytes: u64) -> String {
-    format!("{} MB", crate::report::num(bytes as f64 / 1e6))
+    format!("{} MB", crate::format::num(bytes as f64 / 1e6))
 }
 
 /// Estimates every job of every scenario and refuses what exceeds `options.limits`: a run's

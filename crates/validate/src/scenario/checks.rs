@@ -123,7 +123,7 @@ fn read_check(mut c: TomlTable, outputs: &[Quantity]) -> Result<CheckSpec, LoadE
                  {MAX_RELATIVE_TOLERANCE} is that of a twin (or an estimate) of 0 against any reference \
                  (|0 - a| / |a| = 1; a history at rest has max_error_over_peak = 1), so {MAX_RELATIVE_TOLERANCE} or more \
                  passes it: give a tolerance below {MAX_RELATIVE_TOLERANCE}",
-                crate::report::num(tolerance)
+                crate::format::num(tolerance)
             ),
         ));
     }

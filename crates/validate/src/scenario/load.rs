@@ -85,7 +85,7 @@ pub(super) fn load_depth(path: &Path, machine_override: Option<&Path>, depth: us
     let road_sweep = cases::read_road_sweep(&mut t, &road, sweep.as_ref())?;
     let readings = readings::read_readings(&mut t, sweep.as_ref())?;
     let twin_dt_s = timing.dt_s.unwrap_or(ridecheck_twin::TwinConfig::default().dt_s);
-    let control = crate::control::read_control(&mut t, &machine, twin_dt_s)?;
+    let control = crate::scenario::controller::read_control(&mut t, &machine, twin_dt_s)?;
     outputs::check_control_outputs(&t, &outputs, control.as_ref(), sweep.is_some())?;
     let reference = outputs::read_reference(&mut t, &outputs)?;
     let checks = checks::read_checks(&mut t, &outputs)?;

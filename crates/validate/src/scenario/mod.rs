@@ -72,6 +72,7 @@
 mod build;
 mod cases;
 mod checks;
+pub(crate) mod controller;
 pub mod coverage;
 mod load;
 mod outputs;

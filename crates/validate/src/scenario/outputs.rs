@@ -161,7 +161,7 @@ pub(super) fn check_runs_give_outputs(
 pub(super) fn check_control_outputs(
     t: &TomlTable,
     outputs: &[Quantity],
-    control: Option<&crate::control::ControlSpec>,
+    control: Option<&crate::scenario::controller::ControlSpec>,
     swept: bool,
 ) -> Result<(), LoadError> {
     let wants = wants_group(outputs, QuantityGroup::Control);

@@ -1,6 +1,6 @@
 //! `readings`: the sentences of the paper's section 4 a scenario reports beside its rows, each
-//! computed under every reading of the text with the analytic model ([`ridecheck_model::section4`
-//! functions](ridecheck_model::load_coefficient::section4_readings)), once, on first use.
+//! computed under every reading of the text with the analytic model ([`ridecheck_model::load_coefficient`
+//! functions](ridecheck_model::load_coefficient::sine_load_readings)), once, on first use.
 //!
 //! - `"dlc"`: "for c = 800 Ns/m results the dynamic loads coefficient DLC = 1.6" (eq. 9), on the
 //!   scenario's machine (its overrides applied: the `dlc` scenario sets c = 800 N s/m).
@@ -14,7 +14,7 @@ use std::sync::OnceLock;
 use ridecheck_machine::toml_table::TomlTable;
 use ridecheck_machine::{LoadError, Machine};
 use ridecheck_model::load_coefficient::{
-    DampingReading, FIG3_CENTRE_K_N_M, Section4Response, damping_readings, section4_readings,
+    DampingReading, FIG3_CENTRE_K_N_M, SineLoadResponse, damping_readings, sine_load_readings,
 };
 use ridecheck_record::SweepParameter;
 
@@ -51,7 +51,7 @@ impl PaperReading {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ReadingTables {
     /// Every reading of DLC = 1.6, on the scenario's machine (empty unless asked).
-    pub dlc: Vec<Section4Response>,
+    pub dlc: Vec<SineLoadResponse>,
     /// Every reading of the damping sentence: the scenario's machine first, then at
     /// [`FIG3_CENTRE_K_N_M`] (empty unless asked).
     pub damping: Vec<DampingReading>,
@@ -86,7 +86,7 @@ impl Readings {
         self.tables.get_or_init(|| {
             let mut t = ReadingTables::default();
             if self.kinds.contains(&PaperReading::Dlc) {
-                t.dlc = section4_readings(machine);
+                t.dlc = sine_load_readings(machine);
             }
             if self.kinds.contains(&PaperReading::DampingAmplitude)
                 && let Some((lo, hi)) = self.damping_range_n_s_m
