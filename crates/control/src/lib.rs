@@ -307,11 +307,10 @@ impl ActuatorSettings {
                 format!("must be a number >= 0 s, found {}", show(lag_s)),
             ));
         }
+        // The period's own rule is control_every's, with its message; its step is checked there.
         if !(period_s.is_finite() && period_s > 0.0) {
-            return Err(KeyError::new(
-                "control_dt_s",
-                format!("must be a number > 0 s, found {}", show(period_s)),
-            ));
+            let why = ControlPeriodError::NotPositive { control_dt_s: period_s };
+            return Err(KeyError::new("control_dt_s", why.to_string()));
         }
         Ok(ActuatorSettings {
             force_limit_n,

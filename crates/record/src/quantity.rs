@@ -427,8 +427,8 @@ impl SweepParameter {
     /// The machine key it sets, as in machine files: `k_n_m`, `c_n_s_m`.
     pub fn key(self) -> &'static str {
         match self {
-            SweepParameter::TireStiffness => "k_n_m",
-            SweepParameter::TireDamping => "c_n_s_m",
+            SweepParameter::TireStiffness => ridecheck_machine::K_N_M,
+            SweepParameter::TireDamping => ridecheck_machine::C_N_S_M,
         }
     }
 
