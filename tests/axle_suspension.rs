@@ -10,7 +10,7 @@ use crate::util::{every_scenario_report, scenario_copy, temp_dir};
 const AXLE_MACHINE: &str = "validation/machines/mmt45-axle-suspension.toml";
 
 #[test]
-fn every_axle_scenario_runs_the_seven_dof_pair_with_its_wheels() {
+fn every_axle_scenario_runs_model_and_twin_with_their_wheels() {
     let axle: Vec<_> = every_scenario_report()
         .iter()
         .filter(|r| r.scenario.cases[0].machine.suspension.is_some())

@@ -67,7 +67,7 @@ fn bump() -> Terrain {
 }
 
 #[test]
-fn ordinary_response_of_a_suspended_machine_is_the_seven_dof_response() {
+fn ordinary_response_of_a_suspended_machine_is_the_wheeled_response() {
     let machine = uneven();
     let suspension = machine.suspension.unwrap();
     let initial = InitialState::PAPER_FIG2;
@@ -122,7 +122,7 @@ fn ordinary_response_of_a_suspended_machine_is_the_seven_dof_response() {
 }
 
 #[test]
-fn the_seven_dof_model_has_no_printed_variant() {
+fn the_wheeled_plant_has_no_printed_variant() {
     let machine = suspended();
     assert_eq!(
         check_machine_step(&machine, Variant::PrintedEq7, 1e-3),
@@ -222,7 +222,7 @@ const OMEGA_STEP_RAD: f64 = TAU * 2.0 * 1e-4;
 const SAME_ARITHMETIC_REL_TOL: f64 = 1e-12;
 
 #[test]
-fn seven_dof_spectral_transfer_is_the_steady_state_of_the_ordinary_response() {
+fn wheeled_spectral_transfer_is_the_steady_state_of_the_ordinary_response() {
     let machine = uneven();
     let model = SpectralModel::new(&machine, Variant::Derived).unwrap();
     let matrices = WheeledMatrices::new(&machine, machine.suspension.as_ref().unwrap());
@@ -300,7 +300,7 @@ const RIGID_LIMIT_REL_TOL: f64 = 1e-3;
 const RIGID_LIMIT_STEP_RATIO: f64 = 5.0;
 
 #[test]
-fn seven_dof_spectral_transfer_tends_to_the_three_dof_one() {
+fn wheeled_spectral_transfer_tends_to_the_one_without_wheels() {
     let base = Machine {
         l1_m: 1.5,
         l2_m: 2.5,
@@ -430,7 +430,7 @@ fn wheelbase_notches_are_zeros_of_a_fore_aft_symmetric_suspended_machine_only() 
 const CREST_REL_TOL: f64 = 1e-6;
 
 #[test]
-fn crests_of_a_suspended_machine_are_found_by_the_seven_dof_model() {
+fn crests_of_a_suspended_machine_are_found_on_its_wheeled_plant() {
     use ridecheck_machine::{Side, parabola_vertex};
     use ridecheck_model::{CrestFinder, crest::Signal};
     let machine = uneven();

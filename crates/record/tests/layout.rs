@@ -354,7 +354,7 @@ fn a_suspended_machine_has_suspension_views_with_data_in_each_cases_tab() {
     // A machine with an axle suspension, in one case and in two: every view (the suspension tabs
     // included) shows data on the opening timeline, and each case's suspension views show its own
     // runs and its own reference lines.
-    let f = seven_dof_fixture();
+    let f = wheeled_fixture();
     let dir = temp_dir("layout-suspension");
     let d = write(&content(&f, "suspended-one"), &dir);
     assert_every_view_has_data_on_the_opening_timeline(&d, "suspended, one case");

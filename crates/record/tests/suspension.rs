@@ -44,7 +44,7 @@ fn assert_point(got: [f32; 3], want: [f64; 3], what: &str) {
 
 #[test]
 fn suspension_series_hold_travel_and_force_with_the_stop_and_the_static_load() {
-    let f = seven_dof_fixture();
+    let f = wheeled_fixture();
     let dir = temp_dir("suspension-series");
     let d = write_and_read(&f, &dir, "suspended");
     for (label, tr) in [("analytic", &f.analytic), ("twin", &f.twin)] {
@@ -93,7 +93,7 @@ fn suspension_series_hold_travel_and_force_with_the_stop_and_the_static_load() {
 
 #[test]
 fn each_wheel_is_a_body_between_its_suspension_and_its_tire() {
-    let f = seven_dof_fixture();
+    let f = wheeled_fixture();
     let dir = temp_dir("suspension-scene");
     let d = write_and_read(&f, &dir, "suspended");
     let kept_t = resample::decimate(&f.twin.t_s, MAX_SCENE_RATE_HZ);
@@ -148,7 +148,7 @@ fn each_wheel_is_a_body_between_its_suspension_and_its_tire() {
 
 #[test]
 fn each_corner_has_a_suspension_tab_whose_views_show_its_series() {
-    let f = seven_dof_fixture();
+    let f = wheeled_fixture();
     let c = content(&f, "suspended");
     let mut names = Vec::new();
     container_names(&layout(&c).0, &mut names);
@@ -205,7 +205,7 @@ fn a_three_dof_recording_holds_no_wheel_and_no_suspension() {
     let i = resample::decimate(&f.twin.t_s, MAX_SCENE_RATE_HZ)[10];
     assert_point(tires.strips[10].2[0], f.scene.corners_m[i][0], "tire top");
     // The suspended fixture, for contrast, has them all.
-    let s = seven_dof_fixture();
+    let s = wheeled_fixture();
     let d = write_and_read(&s, &dir, "suspended");
     // 4 wheels x 2 runs, the twin's suspension lines, 4 corners x (2 runs x 2 quantities + a
     // static load) and the front's two bump stops.
@@ -220,7 +220,7 @@ fn a_three_dof_recording_holds_no_wheel_and_no_suspension() {
 
 #[test]
 fn a_scene_whose_wheel_centres_miss_samples_is_refused() {
-    let mut f = seven_dof_fixture();
+    let mut f = wheeled_fixture();
     f.scene.wheels_m.pop();
     let dir = temp_dir("suspension-refused");
     let path = dir.join("bad.rrd");

@@ -252,7 +252,7 @@ pub fn suspended_machine() -> Machine {
     machine
 }
 
-/// The wheels of a 7-DOF trace as known formulas of time and wheel index, for [`seven_dof_trace`].
+/// The wheels of a 7-DOF trace as known formulas of time and wheel index, for [`wheeled_trace`].
 pub fn wheel_sample(machine: &Machine, t: f64, phase: f64) -> ridecheck_machine::WheelSample {
     let s = (30.0 * t + phase).sin();
     let k = |w: usize| (w + 1) as f64;
@@ -267,7 +267,7 @@ pub fn wheel_sample(machine: &Machine, t: f64, phase: f64) -> ridecheck_machine:
 }
 
 /// A synthetic trace of a machine with an axle suspension: [`trace`] with [`wheel_sample`]s.
-pub fn seven_dof_trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
+pub fn wheeled_trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
     let mut tr = trace(machine, dt_s, phase);
     tr.wheels = tr.t_s.iter().map(|&t| wheel_sample(machine, t, phase)).collect();
     tr
@@ -276,7 +276,7 @@ pub fn seven_dof_trace(machine: &Machine, dt_s: f64, phase: f64) -> Trace {
 /// The scene of a 7-DOF twin trace: [`scene_of`] with the wheel centres under the corners at
 /// [`ridecheck_machine::RIDE_HEIGHT_M`] + z_w, shifted 1 cm outwards so that they differ from what
 /// the recorder would draw from the trace alone.
-pub fn seven_dof_scene_of(machine: &Machine, tr: &Trace) -> Scene {
+pub fn wheeled_scene_of(machine: &Machine, tr: &Trace) -> Scene {
     let mut scene = scene_of(machine, tr);
     scene.wheels_m = scene
         .corners_m
@@ -296,11 +296,11 @@ pub fn seven_dof_scene_of(machine: &Machine, tr: &Trace) -> Scene {
 }
 
 /// The fixture with the machine of [`suspended_machine`] and traces with wheels.
-pub fn seven_dof_fixture() -> Fixture {
+pub fn wheeled_fixture() -> Fixture {
     let machine = suspended_machine();
-    let analytic = seven_dof_trace(&machine, 1e-3, 0.0);
-    let twin = seven_dof_trace(&machine, 1e-4, 0.05);
-    let scene = seven_dof_scene_of(&machine, &twin);
+    let analytic = wheeled_trace(&machine, 1e-3, 0.0);
+    let twin = wheeled_trace(&machine, 1e-4, 0.05);
+    let scene = wheeled_scene_of(&machine, &twin);
     Fixture {
         machine,
         analytic,
