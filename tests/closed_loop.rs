@@ -1,12 +1,13 @@
 //! The actuator channel in feedback: a controller (`ridecheck_control::Controller`) closes the loop
-//! on each model's own sensed state, the 7-DOF model (`try_closed_loop_response_every`) and its
-//! twin (`simulate_closed_loop`), on the axle-suspension machine: the passive controller
-//! is the open-loop passive run to the bit, the two closed loops agree as the open loops do, the
-//! classical laws do what they are for, and an impossible control period is refused in both.
-//!
-//! The same on the paper's 3-DOF machine, through the one entry point per model for both machines
-//! (`try_closed_loop_response_every`, `simulate_closed_loop`): the actuator acts in parallel with
-//! each tire, between the body corner and the road (the limit of a massless wheel).
+//! on each model's own sensed state, the plant (`try_closed_loop_response_every`) and the twin
+//! (`simulate_closed_loop`), one entry point per model for both machine files: on the paper's 3-DOF
+//! machine (`validation/machines/mmt45.toml`) the actuator acts in parallel with each tire, between
+//! the body corner and the road (the limit of a massless wheel); on the axle-suspension machine
+//! (`mmt45-axle-suspension.toml`) between the body corner and its wheel. On both the passive
+//! controller is the open-loop passive run to the bit, the two closed loops agree as the open loops
+//! do, the classical laws do what they are for, and an impossible control period is refused by
+//! both models. The actuator's saturation, lag and power, and the sensed accelerations, are checked
+//! on the axle machine; the actuator trace (held command, extension rate) on the paper's.
 
 use ridecheck_control::{
     ActuatorChannel, ActuatorPower, ActuatorTrace, Controller, Groundhook, Passive, Sensed, Skyhook,
@@ -15,18 +16,36 @@ use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Trace, Trac
 use ridecheck_model::{ModelError, Variant, try_closed_loop_response_every, try_response_every};
 use ridecheck_twin::{TireModel, TwinConfig, TwinError, TwinRun, simulate, simulate_closed_loop};
 
-use crate::util::root;
+use crate::twin_vs_model::{difference_over_peak, machine_file, q_rows, show};
+
+/// The machine files of both kinds: the paper's machine (3-DOF) and the axle-suspension machine
+/// (7-DOF).
+const MACHINES: [&str; 2] = ["mmt45.toml", AXLE_MACHINE];
+
+/// The machine file with an axle suspension, for what only wheels have.
+const AXLE_MACHINE: &str = "mmt45-axle-suspension.toml";
 
 /// The default control period: 1 kHz, a common rate of suspension controllers, ten twin steps.
 const CONTROL_DT_S: f64 = 1e-3;
 
 /// Twin against model in closed loop on a 0.02 m bump (a tenth of the paper's: the linear regime,
 /// so that the agreement measures the loop, not the geometry), largest error over peak of any
-/// coordinate: measured 3.1e-4 (skyhook, pitch) and 3.8e-4 (groundhook, heave). On the paper's
-/// 0.2 m bump the same comparison gives 3.5e-2 (skyhook, the rear-left wheel, whose peak is small)
-/// and 7.7e-3 on the body: a hundred times more for ten times the bump, the twin's exact geometry
-/// (second order in the amplitude), made larger beside the response skyhook has shrunk.
+/// coordinate. On the axle machine: measured 3.1e-4 (skyhook, pitch) and 3.8e-4 (groundhook,
+/// heave); on the paper's 0.2 m bump the same comparison gives 3.5e-2 (skyhook, the rear-left
+/// wheel, whose peak is small) and 7.7e-3 on the body: a hundred times more for ten times the bump,
+/// the twin's exact geometry (second order in the amplitude), made larger beside the response
+/// skyhook has shrunk. On the paper's machine: measured 6.4e-6 (skyhook, roll; heave and pitch
+/// 1.3e-6): the rigid body on its four tire joints is the twin's most accurate world (no suspension
+/// joint between two dynamic bodies).
 const CLOSED_LOOP_TOLERANCE: f64 = 1e-3;
+
+/// The actuator forces of the two closed loops, largest difference over the largest force: the
+/// forces follow the motion, so they agree as it does (CLOSED_LOOP_TOLERANCE) but for the control
+/// instants, at which a force jumps and a difference of the sensed state shows whole.
+const FORCE_TOLERANCE: f64 = 1e-2;
+
+/// A force that shows the law acts, N: a tenth of the saturated skyhook's FORCE_LIMIT_N.
+const VISIBLE_FORCE_N: f64 = 100.0;
 
 /// The bump of the closed-loop comparison, m.
 const SMALL_BUMP_M: f64 = 0.02;
@@ -38,37 +57,33 @@ const C_SKY_N_S_M: f64 = 2e4;
 /// The groundhook damper, N s/m per wheel: the passive one's.
 const C_GROUND_N_S_M: f64 = 5.8e3;
 
-fn machine() -> Machine {
-    Machine::load(&root().join("validation/machines/mmt45-axle-suspension.toml")).unwrap()
-}
-
 fn bump(m: &Machine) -> Terrain {
     TerrainSpec::paper_bump(SMALL_BUMP_M, Track::Right).resolve(m).unwrap()
 }
 
-fn closed_loops(m: &Machine, terrain: &Terrain, controller: &dyn Fn() -> Box<dyn Controller>) -> (Trace, Trace) {
-    closed_loops_from(m, terrain, InitialState::REST, controller)
+fn skyhook() -> Box<dyn Controller> {
+    Box::new(Skyhook {
+        c_sky_n_s_m: [C_SKY_N_S_M; 4],
+    })
 }
 
-/// The seven coordinates of each sample of a trace: the body's q, then the wheels' z_w.
-fn q7(t: &Trace) -> Vec<[f64; 7]> {
-    t.q.iter()
-        .zip(&t.wheels)
-        .map(|(b, w)| [b[0], b[1], b[2], w.z_m[0], w.z_m[1], w.z_m[2], w.z_m[3]])
-        .collect()
+fn groundhook() -> Box<dyn Controller> {
+    Box::new(Groundhook {
+        c_ground_n_s_m: [C_GROUND_N_S_M; 4],
+    })
 }
 
-/// The twin's and the model's closed loops of one case, 1 s, sampled at the twin's step.
+/// The twin's and the model's closed loops of one case from `initial`, 1 s, at the twin's step,
+/// sampled every `config.sample_every` steps, each with its actuator trace.
 fn closed_loops_from(
     m: &Machine,
     terrain: &Terrain,
     initial: InitialState,
+    config: &TwinConfig,
     controller: &dyn Fn() -> Box<dyn Controller>,
-) -> (Trace, Trace) {
-    let config = TwinConfig::default();
-    let (twin, _) =
-        simulate_closed_loop(m, terrain, initial, 1.0, &config, controller().as_mut(), CONTROL_DT_S).unwrap();
-    let (model, _) = try_closed_loop_response_every(
+) -> ((TwinRun, ActuatorTrace), (Trace, ActuatorTrace)) {
+    let twin = simulate_closed_loop(m, terrain, initial, 1.0, config, controller().as_mut(), CONTROL_DT_S).unwrap();
+    let model = try_closed_loop_response_every(
         m,
         terrain,
         controller().as_mut(),
@@ -76,30 +91,25 @@ fn closed_loops_from(
         initial,
         1.0,
         config.dt_s,
-        1,
+        config.sample_every,
     )
     .unwrap();
+    (twin, model)
+}
+
+/// The twin's and the model's traces of the closed loop from rest at the default settings.
+fn closed_loops(m: &Machine, terrain: &Terrain, controller: &dyn Fn() -> Box<dyn Controller>) -> (Trace, Trace) {
+    let ((twin, _), (model, _)) = closed_loops_from(m, terrain, InitialState::REST, &TwinConfig::default(), controller);
     (twin.trace, model)
 }
 
-fn error_over_peak(twin: &Trace, model: &Trace) -> f64 {
+/// Largest |twin - model| over the model's peak of any coordinate of the machine (the body's q, and
+/// with wheels the wheels' z_w), each printed.
+fn error_over_peak(m: &Machine, case: &str, twin: &Trace, model: &Trace) -> f64 {
     assert_eq!(twin.len(), model.len());
-    let (twin, model) = (q7(twin), q7(model));
-    let each: Vec<f64> = (0..7)
-        .map(|i| {
-            let err = twin
-                .iter()
-                .zip(&model)
-                .map(|(a, b)| (a[i] - b[i]).abs())
-                .fold(0.0, f64::max);
-            let peak = model.iter().map(|b| b[i].abs()).fold(0.0, f64::max);
-            err / peak
-        })
-        .collect();
-    println!(
-        "  per coordinate (z, th1, th2, wheels): {:?}",
-        each.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>()
-    );
+    let (twin, model) = (q_rows(twin), q_rows(model));
+    let each = difference_over_peak(&twin, &model, &model);
+    println!("  {}", show(m, case, &each));
     each.into_iter().fold(0.0, f64::max)
 }
 
@@ -108,77 +118,189 @@ fn rms(v: impl Iterator<Item = f64>) -> f64 {
     (s / n as f64).sqrt()
 }
 
+/// The passive controller's closed loop is the open-loop passive run to the bit, in both models, on
+/// both machines: with linear tires sampled every step and every 10th, and with unilateral tires;
+/// its actuator trace is one zero force per sample.
 #[test]
 fn the_passive_controller_is_the_passive_run_to_the_bit() {
-    let m = machine();
-    let terrain = bump(&m);
-    let (twin, model) = closed_loops(&m, &terrain, &|| Box::new(Passive));
-    let config = TwinConfig::default();
-    let open_twin = simulate(&m, &terrain, InitialState::REST, 1.0, &config).unwrap().trace;
-    let open_model =
-        try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 1).unwrap();
-    assert_eq!(twin, open_twin);
-    assert_eq!(model, open_model);
+    for file in MACHINES {
+        let m = machine_file(file);
+        assert_eq!(m.suspension.is_some(), file == AXLE_MACHINE, "{file}");
+        let terrain = bump(&m);
+        for (tires, every) in [
+            (TireModel::Linear, 1),
+            (TireModel::Linear, 10),
+            (TireModel::Unilateral, 10),
+        ] {
+            let case = format!("{file}, {tires:?} tires, every {every}");
+            let config = TwinConfig {
+                tires,
+                sample_every: every,
+                ..TwinConfig::default()
+            };
+            let ((twin, twin_u), (model, model_u)) =
+                closed_loops_from(&m, &terrain, InitialState::REST, &config, &|| Box::new(Passive));
+            let open_twin = simulate(&m, &terrain, InitialState::REST, 1.0, &config).unwrap();
+            assert!(
+                twin == open_twin,
+                "{case}: the passive closed loop is not the open loop"
+            );
+            let open_model = try_response_every(
+                &m,
+                Variant::Derived,
+                &terrain,
+                InitialState::REST,
+                1.0,
+                config.dt_s,
+                every,
+            )
+            .unwrap();
+            assert_eq!(model, open_model, "{case}");
+            assert_eq!(model.len(), twin.trace.len(), "{case}");
+            for u in [&twin_u, &model_u] {
+                assert_eq!(u.len(), twin.trace.len(), "{case}");
+                assert!(u.force_n.iter().all(|f| *f == [0.0; 4]), "{case}");
+            }
+        }
+    }
 }
 
+/// On both machines the closed loops of twin and model agree within CLOSED_LOOP_TOLERANCE, their
+/// forces within FORCE_TOLERANCE, and skyhook calms the heave in both; on the paper's stiff tires the
+/// unilateral twin agrees until a tire would pull, and one lifts off; with wheels, groundhook agrees
+/// too and damps the wheel hop.
 #[test]
 fn the_closed_loops_agree_and_the_laws_do_what_they_are_for() {
-    let m = machine();
-    let terrain = bump(&m);
-    let (passive_twin, passive_model) = closed_loops(&m, &terrain, &|| Box::new(Passive));
-    let sky = || -> Box<dyn Controller> {
-        Box::new(Skyhook {
-            c_sky_n_s_m: [C_SKY_N_S_M; 4],
-        })
-    };
-    let ground = || -> Box<dyn Controller> {
-        Box::new(Groundhook {
-            c_ground_n_s_m: [C_GROUND_N_S_M; 4],
-        })
-    };
-    let (sky_twin, sky_model) = closed_loops(&m, &terrain, &sky);
-    let (ground_twin, ground_model) = closed_loops(&m, &terrain, &ground);
-    for (name, twin, model) in [
-        ("skyhook", &sky_twin, &sky_model),
-        ("groundhook", &ground_twin, &ground_model),
-    ] {
-        let e = error_over_peak(twin, model);
-        println!("{name}: twin vs model, closed loop, error over peak {e:.2e}");
-        assert!(e < CLOSED_LOOP_TOLERANCE, "{name}: {e:e}");
-        assert!(
-            twin.wheels
+    for file in MACHINES {
+        let m = machine_file(file);
+        let terrain = bump(&m);
+        let config = TwinConfig::default();
+        let ((passive_twin, _), (passive_model, _)) =
+            closed_loops_from(&m, &terrain, InitialState::REST, &config, &|| Box::new(Passive));
+        let sky = closed_loops_from(&m, &terrain, InitialState::REST, &config, &skyhook);
+        let mut laws = vec![("skyhook", &sky)];
+        let ground;
+        if m.suspension.is_some() {
+            ground = closed_loops_from(&m, &terrain, InitialState::REST, &config, &groundhook);
+            laws.push(("groundhook", &ground));
+        }
+        for (name, ((twin, twin_u), (model, model_u))) in laws {
+            let case = format!("{file}, {name}");
+            let e = error_over_peak(&m, &case, &twin.trace, model);
+            println!("{case}: twin vs model, closed loop, error over peak {e:.2e}");
+            assert!(e < CLOSED_LOOP_TOLERANCE, "{case}: {e:e}");
+            assert!(
+                twin_u
+                    .force_n
+                    .iter()
+                    .any(|u| u.iter().any(|&x| x.abs() > VISIBLE_FORCE_N)),
+                "{case}: no force"
+            );
+            if m.suspension.is_some() {
+                assert!(
+                    twin.trace
+                        .wheels
+                        .iter()
+                        .any(|w| w.actuator_n.iter().any(|&x| x.abs() > VISIBLE_FORCE_N)),
+                    "{case}: no force in the wheels' trace"
+                );
+            }
+            // The forces agree as the motion does (the largest difference over the largest force).
+            let peak_u = model_u.force_n.iter().flatten().fold(0.0f64, |a, u| a.max(u.abs()));
+            let du = twin_u
+                .force_n
                 .iter()
-                .any(|w| w.actuator_n.iter().any(|&x| x.abs() > 100.0)),
-            "{name}: no force"
-        );
+                .flatten()
+                .zip(model_u.force_n.iter().flatten())
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            println!(
+                "{case}: actuator force, twin vs model, {:.2e} of the peak {peak_u:.1} N",
+                du / peak_u
+            );
+            assert!(du / peak_u < FORCE_TOLERANCE, "{case}: {:e}", du / peak_u);
+        }
+        // Skyhook calms the body: RMS heave velocity below the passive's.
+        let ((sky_twin, _), (sky_model, _)) = &sky;
+        let heave_vel = |t: &Trace| rms(t.qd.iter().map(|v| v[0]));
+        let heave_acc = |t: &Trace| rms(t.qdd.iter().map(|a| a[0]));
+        for (model, sky, passive) in [
+            ("twin", &sky_twin.trace, &passive_twin.trace),
+            ("model", sky_model, &passive_model),
+        ] {
+            println!(
+                "{file}, {model}: RMS heave velocity passive {:.5} / skyhook {:.5} m/s ({:.1} % less), RMS z'' {:.4} / {:.4} m/s^2",
+                heave_vel(passive),
+                heave_vel(sky),
+                100.0 * (1.0 - heave_vel(sky) / heave_vel(passive)),
+                heave_acc(passive),
+                heave_acc(sky)
+            );
+            assert!(heave_vel(sky) < 0.8 * heave_vel(passive), "{file}, {model}");
+        }
+        if m.suspension.is_none() {
+            unilateral_tires_agree_until_the_first_pull(&m, &terrain, sky_model);
+        } else {
+            groundhook_damps_the_wheel_hop(&m);
+        }
     }
-    // Skyhook calms the body: RMS heave acceleration and heave velocity below the passive's.
-    let heave_acc = |t: &Trace| rms(t.qdd.iter().map(|a| a[0]));
-    let heave_vel = |t: &Trace| rms(t.qd.iter().map(|v| v[0]));
-    for (model, sky, passive) in [
-        ("twin", &sky_twin, &passive_twin),
-        ("model", &sky_model, &passive_model),
-    ] {
-        println!(
-            "{model}: RMS heave velocity passive {:.4} / skyhook {:.4} m/s, RMS z'' {:.3} / {:.3} m/s^2",
-            heave_vel(passive),
-            heave_vel(sky),
-            heave_acc(passive),
-            heave_acc(sky)
-        );
-        assert!(heave_vel(sky) < 0.8 * heave_vel(passive), "{model}");
-    }
-    // Groundhook damps the wheel hop: after a kick of the front-right wheel (0.3 m/s, flat road),
-    // its RMS velocity over the run is below the passive's.
+}
+
+/// Unilateral tires: the stiff tires of the paper's machine (k 0.02 m = 50 kN against a static
+/// load of 9.8 kN) lift off even on the small bump, so the closed loop is the linear model's only
+/// until the linear tire force first turns negative; after that the twin's tires carry no pull.
+fn unilateral_tires_agree_until_the_first_pull(m: &Machine, terrain: &Terrain, sky_model: &Trace) {
+    let unilateral = TwinConfig {
+        tires: TireModel::Unilateral,
+        ..TwinConfig::default()
+    };
+    let (uni, uni_u) = simulate_closed_loop(
+        m,
+        terrain,
+        InitialState::REST,
+        1.0,
+        &unilateral,
+        skyhook().as_mut(),
+        CONTROL_DT_S,
+    )
+    .unwrap();
+    assert_eq!(uni_u.len(), uni.trace.len());
+    assert!(uni.trace.tire_force_n.iter().flatten().all(|&f| f >= 0.0));
+    let contact = sky_model
+        .tire_force_n
+        .iter()
+        .position(|f| f.iter().any(|&x| x < 0.0))
+        .expect("the linear tire pulls on this bump");
+    let window = |t: &Trace| Trace {
+        q: t.q[..contact].to_vec(),
+        ..Trace::default()
+    };
+    let e = error_over_peak(m, "unilateral tires, skyhook", &window(&uni.trace), &window(sky_model));
+    println!(
+        "3-DOF skyhook, unilateral tires: twin vs linear model {e:.2e} until the first pull at t = {:.4} s",
+        sky_model.t_s[contact]
+    );
+    assert!(e < CLOSED_LOOP_TOLERANCE, "{e:e}");
+    assert!(
+        uni.trace.tire_force_n.iter().flatten().any(|&f| f == 0.0),
+        "a tire lifts off"
+    );
+}
+
+/// Groundhook damps the wheel hop: after a kick of the front-right wheel (0.3 m/s, flat road), its
+/// RMS velocity over the run is below the passive's, in both models.
+fn groundhook_damps_the_wheel_hop(m: &Machine) {
     let kick = InitialState {
         wheel_qd_m_s: [0.3, 0.0, 0.0, 0.0],
         ..InitialState::REST
     };
-    let (passive_twin, passive_model) = closed_loops_from(&m, &Terrain::Flat, kick, &|| Box::new(Passive));
-    let (ground_twin, ground_model) = closed_loops_from(&m, &Terrain::Flat, kick, &ground);
+    let config = TwinConfig::default();
+    let ((passive_twin, _), (passive_model, _)) =
+        closed_loops_from(m, &Terrain::Flat, kick, &config, &|| Box::new(Passive));
+    let ((ground_twin, _), (ground_model, _)) = closed_loops_from(m, &Terrain::Flat, kick, &config, &groundhook);
     let wheel_vel = |t: &Trace| rms(t.wheels.iter().map(|w| w.zd_m_s[0]));
     for (model, g, passive) in [
-        ("twin", &ground_twin, &passive_twin),
+        ("twin", &ground_twin.trace, &passive_twin.trace),
         ("model", &ground_model, &passive_model),
     ] {
         println!(
@@ -215,7 +337,7 @@ fn power(m: &Machine, t: &Trace) -> [ActuatorPower; 4] {
 
 #[test]
 fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agrees() {
-    let m = machine();
+    let m = machine_file(AXLE_MACHINE);
     let terrain = bump(&m);
     let channel = || -> Box<dyn Controller> {
         Box::new(
@@ -240,7 +362,7 @@ fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agr
         println!("{name}: peak actuator force {peak:.1} N (limit {FORCE_LIMIT_N} N)");
         assert!(peak <= FORCE_LIMIT_N && peak > 0.9 * FORCE_LIMIT_N, "{name}: {peak}");
     }
-    let e = error_over_peak(&twin, &model);
+    let e = error_over_peak(&m, "saturated skyhook", &twin, &model);
     assert!(e < CLOSED_LOOP_TOLERANCE, "saturated skyhook: {e:e}");
     let (pt, pm) = (power(&m, &twin), power(&m, &model));
     for w in 0..4 {
@@ -255,230 +377,38 @@ fn a_saturated_lagging_actuator_holds_its_limit_in_both_models_and_its_power_agr
     assert!(rel < POWER_TOLERANCE, "mean power, front right: {rel:e}");
 }
 
+/// A control period that is no whole number of steps, or shorter than one, is refused by both models
+/// on both machines, naming its key.
 #[test]
 fn a_control_rate_above_the_step_rate_is_refused_by_both_models() {
-    let m = machine();
-    let config = TwinConfig::default();
-    let twin = simulate_closed_loop(&m, &Terrain::Flat, InitialState::REST, 0.1, &config, &mut Passive, 5e-5);
-    match twin {
-        Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s"),
-        other => panic!("{:?}", other.map(|_| ())),
-    }
-    let model = try_closed_loop_response_every(
-        &m,
-        &Terrain::Flat,
-        &mut Passive,
-        1.5e-4,
-        InitialState::REST,
-        0.1,
-        config.dt_s,
-        1,
-    );
-    match model {
-        Err(ModelError::Invalid { key, reason }) => {
-            assert_eq!(key, "control_dt_s");
-            assert!(reason.contains("whole number"), "{reason}");
+    for file in MACHINES {
+        let m = machine_file(file);
+        let config = TwinConfig::default();
+        let twin = simulate_closed_loop(&m, &Terrain::Flat, InitialState::REST, 0.1, &config, &mut Passive, 5e-5);
+        match twin {
+            Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s", "{file}"),
+            other => panic!("{file}: {:?}", other.map(|_| ())),
         }
-        other => panic!("{:?}", other.map(|_| ())),
-    }
-}
-
-// The paper's 3-DOF machine: the actuator in parallel with each tire (the massless-wheel limit).
-
-/// Twin against model in closed loop on the 3-DOF machine, 0.02 m bump, largest error over peak
-/// of z, th1, th2 (skyhook, `C_SKY_N_S_M` per corner, 1 kHz): measured 6.4e-6 (roll; heave and
-/// pitch 1.3e-6), the bound the same as the 7-DOF machine's. The rigid body on its four tire joints
-/// is the twin's most accurate world (no suspension joint between two dynamic bodies).
-const THREE_DOF_CLOSED_LOOP_TOLERANCE: f64 = 1e-3;
-
-fn paper_machine() -> Machine {
-    Machine::load(&root().join("validation/machines/mmt45.toml")).unwrap()
-}
-
-fn skyhook() -> Box<dyn Controller> {
-    Box::new(Skyhook {
-        c_sky_n_s_m: [C_SKY_N_S_M; 4],
-    })
-}
-
-/// The twin's and the model's closed loops on a machine, 1 s from rest, at the twin's step.
-fn closed_loops_3dof(
-    m: &Machine,
-    terrain: &Terrain,
-    config: &TwinConfig,
-    controller: &dyn Fn() -> Box<dyn Controller>,
-) -> ((TwinRun, ActuatorTrace), (Trace, ActuatorTrace)) {
-    let twin = simulate_closed_loop(
-        m,
-        terrain,
-        InitialState::REST,
-        1.0,
-        config,
-        controller().as_mut(),
-        CONTROL_DT_S,
-    )
-    .unwrap();
-    let model = try_closed_loop_response_every(
-        m,
-        terrain,
-        controller().as_mut(),
-        CONTROL_DT_S,
-        InitialState::REST,
-        1.0,
-        config.dt_s,
-        config.sample_every,
-    )
-    .unwrap();
-    (twin, model)
-}
-
-fn body_error_over_peak(twin: &Trace, model: &Trace) -> f64 {
-    assert_eq!(twin.len(), model.len());
-    let each: Vec<f64> = (0..3)
-        .map(|i| {
-            let err = twin
-                .q
-                .iter()
-                .zip(&model.q)
-                .map(|(a, b)| (a[i] - b[i]).abs())
-                .fold(0.0, f64::max);
-            let peak = model.q.iter().map(|b| b[i].abs()).fold(0.0, f64::max);
-            err / peak
-        })
-        .collect();
-    println!(
-        "  per coordinate (z, th1, th2): {:?}",
-        each.iter().map(|e| format!("{e:.2e}")).collect::<Vec<_>>()
-    );
-    each.into_iter().fold(0.0, f64::max)
-}
-
-#[test]
-fn three_dof_passive_closed_loop_is_the_open_loop_to_the_bit_in_both_models() {
-    let m = paper_machine();
-    assert!(m.suspension.is_none());
-    let terrain = bump(&m);
-    for tires in [TireModel::Linear, TireModel::Unilateral] {
-        let config = TwinConfig {
-            tires,
-            sample_every: 10,
-            ..TwinConfig::default()
-        };
-        let ((twin, twin_u), (model, model_u)) = closed_loops_3dof(&m, &terrain, &config, &|| Box::new(Passive));
-        let open_twin = simulate(&m, &terrain, InitialState::REST, 1.0, &config).unwrap();
-        assert!(
-            twin == open_twin,
-            "{tires:?}: the passive closed loop is not the open loop"
-        );
-        let open_model =
-            try_response_every(&m, Variant::Derived, &terrain, InitialState::REST, 1.0, config.dt_s, 10).unwrap();
-        assert_eq!(model, open_model);
-        for u in [&twin_u, &model_u] {
-            assert_eq!(u.len(), twin.trace.len());
-            assert!(u.force_n.iter().all(|f| *f == [0.0; 4]));
+        for control_dt_s in [5e-5, 1.5e-4] {
+            let model = try_closed_loop_response_every(
+                &m,
+                &Terrain::Flat,
+                &mut Passive,
+                control_dt_s,
+                InitialState::REST,
+                0.1,
+                config.dt_s,
+                1,
+            );
+            match model {
+                Err(ModelError::Invalid { key, reason }) => {
+                    assert_eq!(key, "control_dt_s", "{file}");
+                    assert!(reason.contains("whole number"), "{file}: {reason}");
+                }
+                other => panic!("{file}: {:?}", other.map(|_| ())),
+            }
         }
     }
-    // The one entry point serves the 7-DOF machine too: the same runs as its open loops.
-    let m7 = machine();
-    let config = TwinConfig::default();
-    let ((twin, twin_u), (model, model_u)) = closed_loops_3dof(&m7, &bump(&m7), &config, &|| Box::new(Passive));
-    assert!(twin == simulate(&m7, &bump(&m7), InitialState::REST, 1.0, &config).unwrap());
-    let open = try_response_every(
-        &m7,
-        Variant::Derived,
-        &bump(&m7),
-        InitialState::REST,
-        1.0,
-        config.dt_s,
-        1,
-    )
-    .unwrap();
-    assert_eq!(model, open);
-    assert_eq!((twin_u.len(), model_u.len()), (twin.trace.len(), model.len()));
-}
-
-#[test]
-fn three_dof_closed_loops_agree_and_skyhook_calms_the_heave() {
-    let m = paper_machine();
-    let terrain = bump(&m);
-    let config = TwinConfig::default();
-    let ((passive_twin, _), (passive_model, _)) = closed_loops_3dof(&m, &terrain, &config, &|| Box::new(Passive));
-    let ((sky_twin, sky_twin_u), (sky_model, sky_model_u)) = closed_loops_3dof(&m, &terrain, &config, &skyhook);
-    let e = body_error_over_peak(&sky_twin.trace, &sky_model);
-    println!("3-DOF skyhook: twin vs model, closed loop, error over peak {e:.2e}");
-    assert!(e < THREE_DOF_CLOSED_LOOP_TOLERANCE, "{e:e}");
-    assert!(
-        sky_twin_u.force_n.iter().any(|u| u.iter().any(|&x| x.abs() > 100.0)),
-        "no force"
-    );
-    // The forces agree as the motion does (the largest difference over the largest force).
-    let peak_u = sky_model_u.force_n.iter().flatten().fold(0.0f64, |a, u| a.max(u.abs()));
-    let du = sky_twin_u
-        .force_n
-        .iter()
-        .flatten()
-        .zip(sky_model_u.force_n.iter().flatten())
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    println!(
-        "3-DOF skyhook: actuator force, twin vs model, {:.2e} of the peak {peak_u:.1} N",
-        du / peak_u
-    );
-    assert!(du / peak_u < 1e-2, "{:e}", du / peak_u);
-    let heave_vel = |t: &Trace| rms(t.qd.iter().map(|v| v[0]));
-    let heave_acc = |t: &Trace| rms(t.qdd.iter().map(|a| a[0]));
-    for (model, sky, passive) in [
-        ("twin", &sky_twin.trace, &passive_twin.trace),
-        ("model", &sky_model, &passive_model),
-    ] {
-        println!(
-            "3-DOF {model}: RMS heave velocity passive {:.5} / skyhook {:.5} m/s ({:.1} % less), RMS z'' {:.4} / {:.4} m/s^2",
-            heave_vel(passive),
-            heave_vel(sky),
-            100.0 * (1.0 - heave_vel(sky) / heave_vel(passive)),
-            heave_acc(passive),
-            heave_acc(sky)
-        );
-        assert!(heave_vel(sky) < 0.8 * heave_vel(passive), "{model}");
-    }
-    // Unilateral tires: the stiff tires of the paper's machine (k 0.02 m = 50 kN against a static
-    // load of 9.8 kN) lift off even on the small bump, so the closed loop is the linear model's only
-    // until the linear tire force first turns negative; after that the twin's tires carry no pull.
-    let unilateral = TwinConfig {
-        tires: TireModel::Unilateral,
-        ..config
-    };
-    let (uni, uni_u) = simulate_closed_loop(
-        &m,
-        &terrain,
-        InitialState::REST,
-        1.0,
-        &unilateral,
-        skyhook().as_mut(),
-        CONTROL_DT_S,
-    )
-    .unwrap();
-    assert_eq!(uni_u.len(), uni.trace.len());
-    assert!(uni.trace.tire_force_n.iter().flatten().all(|&f| f >= 0.0));
-    let contact = sky_model
-        .tire_force_n
-        .iter()
-        .position(|f| f.iter().any(|&x| x < 0.0))
-        .expect("the linear tire pulls on this bump");
-    let window = |t: &Trace| Trace {
-        q: t.q[..contact].to_vec(),
-        ..Trace::default()
-    };
-    let e = body_error_over_peak(&window(&uni.trace), &window(&sky_model));
-    println!(
-        "3-DOF skyhook, unilateral tires: twin vs linear model {e:.2e} until the first pull at t = {:.4} s",
-        sky_model.t_s[contact]
-    );
-    assert!(e < THREE_DOF_CLOSED_LOOP_TOLERANCE, "{e:e}");
-    assert!(
-        uni.trace.tire_force_n.iter().flatten().any(|&f| f == 0.0),
-        "a tire lifts off"
-    );
 }
 
 /// A skyhook that records every force it commands.
@@ -500,7 +430,7 @@ impl Controller for Recording {
 
 #[test]
 fn three_dof_actuator_trace_is_the_held_command_and_the_deflection_rate() {
-    let m = paper_machine();
+    let m = machine_file("mmt45.toml");
     let terrain = bump(&m);
     // Control every 10 steps (1 kHz), samples every 5 (one sample in two is inside a period).
     let config = TwinConfig {
@@ -615,36 +545,6 @@ fn three_dof_actuator_trace_is_the_held_command_and_the_deflection_rate() {
     }
 }
 
-#[test]
-fn a_control_rate_above_the_step_rate_is_refused_on_the_3dof_machine() {
-    let m = paper_machine();
-    let config = TwinConfig::default();
-    let twin = simulate_closed_loop(&m, &Terrain::Flat, InitialState::REST, 0.1, &config, &mut Passive, 5e-5);
-    match twin {
-        Err(TwinError::InvalidConfig { key, .. }) => assert_eq!(key, "control_dt_s"),
-        other => panic!("{:?}", other.map(|_| ())),
-    }
-    for control_dt_s in [5e-5, 1.5e-4] {
-        let model = try_closed_loop_response_every(
-            &m,
-            &Terrain::Flat,
-            &mut Passive,
-            control_dt_s,
-            InitialState::REST,
-            0.1,
-            config.dt_s,
-            1,
-        );
-        match model {
-            Err(ModelError::Invalid { key, reason }) => {
-                assert_eq!(key, "control_dt_s");
-                assert!(reason.contains("whole number"), "{reason}");
-            }
-            other => panic!("{:?}", other.map(|_| ())),
-        }
-    }
-}
-
 /// A law that records what it senses (and pushes with skyhook, so that the forces jump).
 struct Recorder {
     sky: Skyhook,
@@ -668,7 +568,7 @@ const SENSED_ACCEL_TOLERANCE: f64 = 1e-3;
 
 #[test]
 fn both_models_sense_the_same_accelerations() {
-    let m = machine();
+    let m = machine_file(AXLE_MACHINE);
     let terrain = bump(&m);
     let record = || {
         let seen = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
