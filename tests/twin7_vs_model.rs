@@ -5,8 +5,8 @@
 //! machines share (the free vibration, the paper's bump and its exact geometry) are tested once over
 //! both machine files in `twin_vs_model.rs`.
 //!
-//! At rest the twin holds its static equilibrium; held actuator forces between body and wheel
-//! match the model's; the suspension joint's own convergence is measured on a heave and wheel-hop
+//! Held actuator forces between body and wheel match the model's (the rest of both machines is
+//! tested once in `twin_vs_model.rs`); the suspension joint's own convergence is measured on a heave and wheel-hop
 //! vibration, which has no rotation and so no geometric part
 //! (`suspension_joint_converges_with_compensation`).
 
@@ -15,7 +15,7 @@ use ridecheck_model::{
     plant::WheeledMatrices,
     response::{WheeledState, WheeledStepper, output_steps, road_inputs},
 };
-use ridecheck_twin::{TwinConfig, simulate, simulate_driven};
+use ridecheck_twin::{TwinConfig, simulate_driven};
 
 use crate::twin_vs_model::{assert_each_below, difference_over_peak, machine_file, q_rows};
 
@@ -25,12 +25,6 @@ fn machine() -> Machine {
 
 /// Held actuator forces: the harness's accuracy target (0.1 %); measured 6.4e-4 (roll).
 const FREE_TOLERANCE: f64 = 1e-3;
-
-/// Drift of the machine at rest over 0.5 s, absolute (m, rad): the Gauss-Seidel sweep over the
-/// joints leaves a residual of order 1e-8 (measured 1e-7 rad pitch over 0.2 s at dt 1e-4 s,
-/// falling as dt^2); 1e-6 is a thousandth of the free vibration's millimetre and milliradian
-/// amplitudes.
-const REST_DRIFT: f64 = 1e-6;
 
 /// Heave and hop vibration, compensated joints: the error over peak must fall at least this much
 /// per step ratio of 10/3 (second order gives 11; first order 3.3): the compensated scheme is
@@ -106,26 +100,6 @@ const HEAVE_HOP: InitialState = InitialState {
     wheel_q_m: [0.0; 4],
     wheel_qd_m_s: [-0.3; 4],
 };
-
-#[test]
-fn twin7_rests_in_static_equilibrium() {
-    let m = machine();
-    let run = simulate(&m, &Terrain::Flat, InitialState::REST, 0.5, &TwinConfig::default())
-        .unwrap()
-        .trace;
-    let drift = q_rows(&run).iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
-    println!("rest: largest |q| over 0.5 s {drift:.2e}");
-    assert!(drift < REST_DRIFT, "drift {drift:e}");
-    // The static loads: each tire carries its corner's share of the body and its wheel.
-    let last = run.tire_force_n.last().unwrap();
-    let body = m.static_loads_n();
-    let s = m.suspension.unwrap();
-    for (i, w) in ridecheck_machine::Wheel::ALL.iter().enumerate() {
-        let expected = body[i] + s.of(*w).m_u_kg * m.g_m_s2;
-        assert!((last[i] - expected).abs() < 1e-6 * expected, "{} {expected}", last[i]);
-        assert!((run.wheels.last().unwrap().suspension_force_n[i] - body[i]).abs() < 1e-6 * body[i]);
-    }
-}
 
 #[test]
 fn twin7_held_actuator_forces_match_the_model() {

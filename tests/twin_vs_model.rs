@@ -22,8 +22,8 @@
 //!
 //! A kink of the road (a jump of its slope: the start of the forced sine, both ends of a bump) must
 //! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`). The tests
-//! of the suspension alone (rest, actuator forces, the joint's convergence) are in
-//! `twin7_vs_model.rs`.
+//! of the suspension alone (actuator forces, the joint's convergence) are in `twin7_vs_model.rs`;
+//! the rest of either machine under gravity is here (`the_twin_rests_in_static_equilibrium`).
 
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{Variant, response};
@@ -158,6 +158,72 @@ fn free_vibration_of_fig2_matches_the_model() {
             let e = twin_error_over_peak(&m, &Terrain::Flat, InitialState::PAPER_FIG2.qd, DURATION_S, &config);
             assert_each_below(&m, &format!("{file}: Fig. 2, c = {}", m.c_n_s_m), &e, ACCURACY);
         }
+    }
+}
+
+/// Drift of the paper's machine at rest over 1 s, absolute (m, rad): static equilibrium is exact up
+/// to the Gauss-Seidel sweep over four implicit dampers, which leaves motion of order g h^2 c / m_eff
+/// per step: nanometres.
+const REST_DRIFT: f64 = 1e-8;
+
+/// Drift of the machine with wheels at rest over 1 s, absolute (m, rad): the sweep over the tire and
+/// suspension joints between two dynamic bodies leaves a residual of order 1e-8 per step (measured
+/// 1e-7 rad pitch over 0.2 s at dt 1e-4 s, falling as dt^2); 1e-6 is a thousandth of the free
+/// vibration's millimetre and milliradian amplitudes.
+const REST_DRIFT_WHEELED: f64 = 1e-6;
+
+/// Static forces at rest, relative to the static load, at the end of the run (both machines) and at
+/// every sample on the paper's machine: the drift above times a stiffness (measured 4.3e-7 at worst
+/// on the paper's machine, 7.2e-7 at the end with wheels).
+const STATIC_FORCE_RELATIVE: f64 = 1e-6;
+
+/// The same at every sample of the machine with wheels: the tire and suspension joints between two
+/// dynamic bodies settle over the first steps (measured 2.2e-6; 1e-6 is passed at 4 ms).
+const STATIC_FORCE_RELATIVE_WHEELED: f64 = 1e-5;
+
+/// At rest on flat ground the twin of either machine holds its static equilibrium for 1 s: every
+/// coordinate (with wheels, the wheels' too) within its drift bound, and each tire carries its
+/// corner's static load (with wheels, plus its wheel's weight) and each suspension the corner's share
+/// of the body, at every sample and, settled, at the end.
+#[test]
+fn the_twin_rests_in_static_equilibrium() {
+    for (file, _) in MACHINES {
+        let m = machine_file(file);
+        let run = simulate(&m, &Terrain::Flat, InitialState::REST, 1.0, &TwinConfig::default())
+            .expect("valid twin run")
+            .trace;
+        let drift = q_rows(&run).iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+        let (drift_bound, force_bound) = match m.suspension {
+            None => (REST_DRIFT, STATIC_FORCE_RELATIVE),
+            Some(_) => (REST_DRIFT_WHEELED, STATIC_FORCE_RELATIVE_WHEELED),
+        };
+        assert!(drift < drift_bound, "{file}: drift {drift:e}");
+        // Relative deviations from the static loads of each sample: tires, then suspensions.
+        let body = m.static_loads_n();
+        let deviations: Vec<f64> = (0..run.len())
+            .map(|k| {
+                let mut worst = 0.0f64;
+                for (i, w) in ridecheck_machine::Wheel::ALL.iter().enumerate() {
+                    let wheel_weight = m.suspension.map_or(0.0, |s| s.of(*w).m_u_kg * m.g_m_s2);
+                    let tire = body[i] + wheel_weight;
+                    worst = worst.max((run.tire_force_n[k][i] - tire).abs() / tire);
+                    if m.suspension.is_some() {
+                        worst = worst.max((run.wheels[k].suspension_force_n[i] - body[i]).abs() / body[i]);
+                    }
+                }
+                worst
+            })
+            .collect();
+        let every = deviations.iter().copied().fold(0.0f64, f64::max);
+        let last = *deviations.last().unwrap();
+        println!(
+            "{file}: at rest over 1 s, largest |q| {drift:.2e}, static forces off by {every:.2e} of the load (at the end {last:.2e})"
+        );
+        assert!(every < force_bound, "{file}: static forces off by {every:e}");
+        assert!(
+            last < STATIC_FORCE_RELATIVE,
+            "{file}: static forces off by {last:e} at the end"
+        );
     }
 }
 
