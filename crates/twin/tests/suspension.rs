@@ -1,10 +1,9 @@
 //! The twin with wheels through the ordinary API: `simulate` on a machine with an axle suspension gives
 //! the general trace (the body, the tire under each wheel, the wheels); unilateral tires; the bump
-//! stops; the step limit of the wheel hop.
+//! stops. (The step limit of the wheel hop is tested with the paper's machine's in `twin.rs`.)
 
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::numerics::{MAX_P_H, p_max_bound_rad_s};
-use ridecheck_twin::{TireModel, TwinConfig, TwinError, TwinRun, simulate};
+use ridecheck_twin::{TireModel, TwinConfig, TwinRun, simulate};
 
 #[path = "support/axle.rs"]
 mod axle;
@@ -146,30 +145,4 @@ fn the_bump_stops_hold_the_travel_and_do_nothing_far_from_them() {
     assert!(largest_travel(&gentle) < 0.5 * travel);
     let gentle_free = simulate(&free, &paper_bump(&m, 0.02), InitialState::PAPER_FIG2, 1.0, &config).unwrap();
     assert_eq!(gentle.trace, gentle_free.trace);
-}
-
-#[test]
-fn simulate_refuses_a_step_too_large_for_the_wheel_hop() {
-    let m = with_suspension(AXLE);
-    let bound = p_max_bound_rad_s(&m, &m.suspension.unwrap());
-    let substeps = TwinConfig::default().substeps;
-    let dt_limit = MAX_P_H * substeps as f64 / bound;
-    let at = |dt_s: f64| TwinConfig {
-        dt_s,
-        ..TwinConfig::default()
-    };
-    assert!(simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.05, &at(0.9 * dt_limit)).is_ok());
-    let refused = simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.05, &at(1.1 * dt_limit));
-    match &refused {
-        Err(e @ TwinError::StepTooLarge { p_h, limit, mode, .. }) => {
-            assert!(*p_h > *limit && *limit == MAX_P_H);
-            assert!(mode.contains("wheel hop"), "{mode}");
-            let text = e.to_string();
-            assert!(text.contains("`dt_s`") && text.contains("wheel hop"), "{text}");
-        }
-        other => panic!("expected StepTooLarge, got {other:?}"),
-    }
-    // check_run, the planner's check, refuses it the same way.
-    let planned = ridecheck_twin::check_run(&m, &Terrain::Flat, &InitialState::PAPER_FIG2, 0.05, &at(1.1 * dt_limit));
-    assert_eq!(planned.map(|_| ()).unwrap_err(), refused.unwrap_err());
 }

@@ -1,16 +1,24 @@
-//! The rapier twin against closed forms it must reproduce without the analytic model: rest under
-//! gravity, travel at speed, decoupled free vibrations (v0 / p) sin(p t) and their damped form, the
-//! coupled heave-pitch modes of a machine with l1 != l2, the engine's numerical damping c + k h and
-//! its compensation, the joint impulse against the motor law, the heightfield, and the refusals.
+//! The rapier twin against closed forms it must reproduce without the analytic model: travel at
+//! speed, decoupled free vibrations (v0 / p) sin(p t) and their damped form, the coupled
+//! heave-pitch modes of a machine with l1 != l2, the engine's numerical damping c + k h and its
+//! compensation, the joint impulse against the motor law, the heightfield, and the refusals. The
+//! compensation and the step limit are tested once over both machine files (the paper's and the
+//! one with an axle suspension); rest under gravity in the root `tests/twin_vs_model.rs`.
 //!
 //! The paper's machine has l1 = l2, so heave, pitch and roll are decoupled modes of pulsation
 //! p_z = sqrt(4 k / m) = 50, p_th1 = sqrt(4 k l1^2 / J1) = 200, p_th2 = sqrt(4 k l^2 / J2) = 100 rad/s.
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
-use ridecheck_machine::{Axle, Coord, InitialState, Machine, RIDE_HEIGHT_M, Terrain, TerrainSpec, Track, Wheel};
-use ridecheck_twin::numerics::{MAX_P_H, STABLE_P_H, p_max_rad_s, stiffness_matrix};
-use ridecheck_twin::world::Twin;
-use ridecheck_twin::{TwinConfig, TwinError, TwinRun, simulate};
+use ridecheck_machine::{
+    Axle, AxleSuspension, Coord, InitialState, Machine, RIDE_HEIGHT_M, Suspension, Terrain, TerrainSpec, Track, Wheel,
+};
+use ridecheck_twin::numerics::{MAX_P_H, STABLE_P_H, p_max_bound_rad_s, p_max_rad_s, stiffness_matrix};
+use ridecheck_twin::world::{Twin, TwinSample};
+use ridecheck_twin::{TwinConfig, TwinError, TwinRun, check_run, simulate};
+
+#[path = "support/machine_files.rs"]
+mod machine_files;
+use machine_files::{MACHINE_FILES, machine_file};
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
 const ACCURACY: f64 = 1e-3;
@@ -98,25 +106,6 @@ fn linear_stiffness_about_rest_is_the_corner_springs() {
     // The paper's machine: the closed forms give 50, 200 and 100 rad/s.
     let p = decoupled_modes(&Machine::paper_mmt45()).map(|(p, _)| p);
     assert_eq!(p, [50.0, 200.0, 100.0]);
-}
-
-#[test]
-fn rest_stays_at_rest_under_gravity() {
-    let m = Machine::paper_mmt45();
-    let run = simulate(&m, &Terrain::Flat, InitialState::REST, 1.0, &TwinConfig::default()).unwrap();
-    // Static equilibrium is exact up to the Gauss-Seidel sweep over four implicit dampers, which
-    // leaves motion of order g h^2 c / m_eff per step: nanometres.
-    const REST_DRIFT: f64 = 1e-8;
-    let drift = run.trace.q.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
-    assert!(drift < REST_DRIFT, "drift {drift}");
-    // Each tire carries its static load.
-    const FORCE_RELATIVE: f64 = 1e-6;
-    for f in &run.trace.tire_force_n {
-        for (w, f) in Wheel::ALL.iter().zip(f) {
-            let s = m.static_load_n(*w);
-            assert!((f - s).abs() < FORCE_RELATIVE * s, "{f} vs {s}");
-        }
-    }
 }
 
 #[test]
@@ -222,20 +211,111 @@ fn heave_envelope(config: &TwinConfig) -> (f64, f64, Vec<f64>) {
     (peak(&z[..window]), peak(&z[z.len() - window..]), run.trace.t_s)
 }
 
-#[test]
-fn compensation_keeps_the_amplitude_of_an_undamped_vibration() {
-    // Pins rapier's implicit motor (`docs/twin-numerics.md`): with motor damping c - k h the spring is
-    // explicit and the damper is c = 0, so nothing decays.
+/// An undamped free vibration of either machine (c = 0, and c_s = 0 with a suspension) from a heave
+/// of 0.1 m/s, with wheels also a hop of -0.3 m/s: no rotation, so the springs stay vertical and
+/// the energy about rest is exactly the quadratic form of [`energy_j`].
+fn undamped_vibration(file: &str) -> (Machine, InitialState) {
+    let m = machine_file(file);
+    let undamped_axle = |a: AxleSuspension| AxleSuspension { c_s_n_s_m: 0.0, ..a };
+    let suspension = m.suspension.map(|s| Suspension {
+        front: undamped_axle(s.front),
+        rear: undamped_axle(s.rear),
+    });
+    let start = InitialState {
+        q: [0.0; 3],
+        qd: [0.1, 0.0, 0.0],
+        wheel_q_m: [0.0; 4],
+        wheel_qd_m_s: if suspension.is_some() { [-0.3; 4] } else { [0.0; 4] },
+    };
+    (
+        Machine {
+            c_n_s_m: 0.0,
+            suspension,
+            ..m
+        },
+        start,
+    )
+}
+
+/// Kinetic energy plus the springs' energy about the static equilibrium, J (linear springs and
+/// gravity: the preloads and the weights cancel in it): the body, each tire, and with a suspension
+/// each wheel and its suspension spring.
+fn energy_j(m: &Machine, s: &TwinSample) -> f64 {
+    let mut e =
+        0.5 * (m.mass_kg * s.qd[0].powi(2) + m.j1_pitch_kg_m2 * s.qd[1].powi(2) + m.j2_roll_kg_m2 * s.qd[2].powi(2));
+    for w in Wheel::ALL {
+        let i = w.index();
+        e += 0.5 * m.k_n_m * s.deflection_m[i].powi(2);
+        if let (Some(susp), Some(wheels)) = (m.suspension, s.wheels) {
+            let a = susp.of(w);
+            e += 0.5 * a.m_u_kg * wheels.zd_m_s[i].powi(2);
+            e += 0.5 * a.k_s_n_m * wheels.travel_m[i].powi(2);
+        }
+    }
+    e
+}
+
+/// Relative change of the energy after 1 s of the undamped vibration at the default step.
+fn energy_change(m: &Machine, start: InitialState, compensate_damping: bool) -> f64 {
     let config = TwinConfig {
-        dt_s: 1e-3,
+        compensate_damping,
         ..TwinConfig::default()
     };
-    let (first, last, _) = heave_envelope(&config);
-    // Symplectic Euler keeps a modified energy: the amplitude wobbles by O(p h) = 1e-2, sampled
-    // peaks by less; the floor damping 1e-3 N s/m takes 1e-6.
-    const AMPLITUDE_KEPT: f64 = 1e-3;
-    println!("compensated, c = 0: amplitude {first:.6e} -> {last:.6e} m over 2 s");
-    assert!((last / first - 1.0).abs() < AMPLITUDE_KEPT, "{first} -> {last}");
+    let mut twin = Twin::new(m, &Terrain::Flat, start, 1.0, &config).unwrap();
+    let e0 = energy_j(m, &twin.sample());
+    for _ in 0..twin.n_steps() {
+        twin.step();
+    }
+    (energy_j(m, &twin.sample()) - e0) / e0
+}
+
+/// Largest relative energy change allowed of the compensated undamped run over 1 s, either machine:
+/// no numerical damping is left (the floor MIN_IMPLICIT_DAMPING_N_S_M takes 1e-8 of it); measured
+/// 5.0e-6 on the paper's machine and 2.8e-6 with wheels, the second-order error of the sampled state.
+const COMPENSATED_ENERGY_DRIFT: f64 = 1e-4;
+
+/// Smallest energy loss of the uncompensated undamped run over 1 s on the paper's machine: the tire's
+/// numerical damper k h on the heave, 4 k h on m, takes 1 - exp(-4 k h t / m) = 6.1 % at h = 2.5e-5 s
+/// (measured 6.06 %); the bound is half that and far above the compensated drift.
+const UNCOMPENSATED_ENERGY_LOSS: f64 = 0.03;
+
+/// Smallest energy loss of the uncompensated undamped run over 1 s with wheels: the tire's numerical
+/// damper k h = 62.5 N s/m on a 250 kg wheel on 2.6e6 N/m (zeta 1.2e-3 at 102 rad/s) takes
+/// 1 - exp(-2 zeta p t) = 22 % of the hop energy (measured: 16.3 % of the total, heave included); the
+/// bound is well below that and far above the compensated drift.
+const UNCOMPENSATED_ENERGY_LOSS_WHEELED: f64 = 0.1;
+
+/// Pins rapier's implicit motor (`docs/twin-numerics.md`): with motor damping c - k h the spring is
+/// explicit and the damper is c = 0, so nothing decays; uncompensated the engine's k h takes energy.
+/// On both machine files, every joint (tire, and with wheels suspension); on the paper's machine,
+/// whose heave is decoupled (l1 = l2), also the amplitude of the heave over 2 s at dt 1e-3 s.
+#[test]
+fn compensation_removes_the_numerical_damping_of_every_joint() {
+    for file in MACHINE_FILES {
+        let (m, start) = undamped_vibration(file);
+        let compensated = energy_change(&m, start, true);
+        let plain = energy_change(&m, start, false);
+        println!("{file}: energy change over 1 s: compensated {compensated:.2e}, uncompensated {plain:.2e}");
+        assert!(compensated.abs() < COMPENSATED_ENERGY_DRIFT, "{file}: {compensated:e}");
+        let loss = if m.suspension.is_some() {
+            UNCOMPENSATED_ENERGY_LOSS_WHEELED
+        } else {
+            UNCOMPENSATED_ENERGY_LOSS
+        };
+        assert!(plain < -loss, "{file}: {plain:e}");
+        if m.suspension.is_none() {
+            let config = TwinConfig {
+                dt_s: 1e-3,
+                ..TwinConfig::default()
+            };
+            let (first, last, _) = heave_envelope(&config);
+            // Symplectic Euler keeps a modified energy: the amplitude wobbles by O(p h) = 1e-2,
+            // sampled peaks by less; the floor damping 1e-3 N s/m takes 1e-6.
+            const AMPLITUDE_KEPT: f64 = 1e-3;
+            println!("{file}: compensated, c = 0: amplitude {first:.6e} -> {last:.6e} m over 2 s");
+            assert!((last / first - 1.0).abs() < AMPLITUDE_KEPT, "{first} -> {last}");
+        }
+    }
 }
 
 #[test]
@@ -338,26 +418,67 @@ fn heightfield_follows_the_terrain() {
     assert!((d - (corner - RIDE_HEIGHT_M - run.trace.road_m[k][0])).abs() < 1e-12);
 }
 
+/// The stiffest mode's pulsation, rad/s, and the words that name it in the refusal: the body's
+/// largest eigenpulsation on its tires, or with a suspension the bound of the wheel hop.
+fn stiffest_mode(m: &Machine) -> (f64, &'static str) {
+    match &m.suspension {
+        None => (p_max_rad_s(m), "body on its tires"),
+        Some(s) => (p_max_bound_rad_s(m, s), "wheel hop"),
+    }
+}
+
+/// On both machine files a step just below the stiffest mode's limit (p h = MAX_P_H at the
+/// default substeps) runs, one just above it is refused by `simulate` and by the planner's
+/// `check_run` alike, naming `dt_s` and the mode; so is a coarse single-substep 1e-2 s step.
 #[test]
 fn too_large_a_step_is_refused() {
-    let m = Machine::paper_mmt45();
-    // p_max = 200 rad/s (pitch); 4 substeps: h = dt / 4, refused above dt = 4 MAX_P_H / 200.
-    assert!((p_max_rad_s(&m) - 200.0).abs() < 1e-9);
-    let dt_limit = MAX_P_H * 4.0 / p_max_rad_s(&m);
-    let ok = TwinConfig {
-        dt_s: 0.9 * dt_limit,
-        ..TwinConfig::default()
-    };
-    assert!(simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &ok).is_ok());
-    let too_large = TwinConfig {
-        dt_s: 1.1 * dt_limit,
-        ..TwinConfig::default()
-    };
-    match simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.1, &too_large) {
-        Err(TwinError::StepTooLarge { p_h, limit, .. }) => {
-            assert!(p_h > limit && limit == MAX_P_H && limit < STABLE_P_H);
+    for file in MACHINE_FILES {
+        let m = machine_file(file);
+        let (p, mode_words) = stiffest_mode(&m);
+        match &m.suspension {
+            // p_max = 200 rad/s (pitch), the closed form of `decoupled_modes`.
+            None => assert!((p - 200.0).abs() < 1e-9, "{p}"),
+            // sqrt((k + k_s) / m_u) = 102 rad/s is a lower bound of the largest pulsation.
+            Some(s) => {
+                let a = s.front;
+                assert!(p >= ((m.k_n_m + a.k_s_n_m) / a.m_u_kg).sqrt(), "{p}");
+            }
         }
-        other => panic!("expected StepTooLarge, got {other:?}"),
+        let substeps = TwinConfig::default().substeps;
+        let dt_limit = MAX_P_H * substeps as f64 / p;
+        let at = |dt_s: f64| TwinConfig {
+            dt_s,
+            ..TwinConfig::default()
+        };
+        assert!(
+            simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.05, &at(0.9 * dt_limit)).is_ok(),
+            "{file}"
+        );
+        let refused = simulate(&m, &Terrain::Flat, InitialState::PAPER_FIG2, 0.05, &at(1.1 * dt_limit));
+        match &refused {
+            Err(e @ TwinError::StepTooLarge { p_h, limit, mode, .. }) => {
+                assert!(*p_h > *limit && *limit == MAX_P_H && *limit < STABLE_P_H, "{file}");
+                assert!(mode.contains(mode_words), "{file}: {mode}");
+                let text = e.to_string();
+                assert!(text.contains("`dt_s`") && text.contains(mode_words), "{file}: {text}");
+            }
+            other => panic!("{file}: expected StepTooLarge, got {other:?}"),
+        }
+        // check_run, the planner's check, refuses it the same way.
+        let planned = check_run(&m, &Terrain::Flat, &InitialState::PAPER_FIG2, 0.05, &at(1.1 * dt_limit));
+        assert_eq!(planned.map(|_| ()).unwrap_err(), refused.unwrap_err(), "{file}");
+        let coarse = TwinConfig {
+            dt_s: 1e-2,
+            substeps: 1,
+            ..TwinConfig::default()
+        };
+        assert!(
+            matches!(
+                simulate(&m, &Terrain::Flat, InitialState::REST, 0.1, &coarse),
+                Err(TwinError::StepTooLarge { .. })
+            ),
+            "{file}"
+        );
     }
 }
 

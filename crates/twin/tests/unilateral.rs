@@ -8,6 +8,10 @@ use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Track, Whee
 use ridecheck_twin::world::Twin;
 use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
+#[path = "support/machine_files.rs"]
+mod machine_files;
+use machine_files::{MACHINE_FILES, machine_file};
+
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
     TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()
 }
@@ -101,8 +105,7 @@ fn linear_tire_pulls_on_the_paper_bump_and_unilateral_never_does() {
 /// The machine files, the paper's and the one with an axle suspension: each behaviour below holds
 /// on both, the tires joined to the chassis corners or to the wheels.
 fn machine_files() -> [Machine; 2] {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/machines");
-    ["mmt45.toml", "mmt45-axle-suspension.toml"].map(|f| Machine::load(&dir.join(f)).expect("the machine file loads"))
+    MACHINE_FILES.map(machine_file)
 }
 
 #[test]
