@@ -1,14 +1,10 @@
 //! The rapier twin of a machine with an axle suspension (`ridecheck_twin::simulate_driven`: a
 //! chassis on four dynamic wheels on suspension joints sliding along the chassis, tires to the road)
 //! against the exact 7-DOF model (`ridecheck_model::response::WheeledStepper`) on the
-//! axle-suspension machine file: what only a machine with a suspension has. The behaviours both
-//! machines share (the free vibration, the paper's bump and its exact geometry) are tested once over
-//! both machine files in `twin_vs_model.rs`.
-//!
-//! Held actuator forces between body and wheel match the model's (the rest of both machines is
-//! tested once in `twin_vs_model.rs`); the suspension joint's own convergence is measured on a heave and wheel-hop
-//! vibration, which has no rotation and so no geometric part
-//! (`suspension_joint_converges_with_compensation`).
+//! axle-suspension machine file: what only a machine with a suspension has, held actuator forces
+//! between body and wheel against the model's. The behaviours both machines share (the free
+//! vibration, the paper's bump and its exact geometry, rest, the second-order convergence with
+//! compensation) are tested once over both machine files in `twin_vs_model.rs`.
 
 use ridecheck_machine::{InitialState, Machine, Terrain, Trace};
 use ridecheck_model::{
@@ -26,21 +22,9 @@ fn machine() -> Machine {
 /// Held actuator forces: the harness's accuracy target (0.1 %); measured 6.4e-4 (roll).
 const FREE_TOLERANCE: f64 = 1e-3;
 
-/// Heave and hop vibration, compensated joints: the error over peak must fall at least this much
-/// per step ratio of 10/3 (second order gives 11; first order 3.3): the compensated scheme is
-/// second order.
-const SECOND_ORDER_FALL: f64 = 6.0;
-
 /// A wheel channel of every sample of a trace.
 fn per_wheel(t: &Trace, channel: impl Fn(&ridecheck_machine::WheelSample) -> [f64; 4]) -> Vec<[f64; 4]> {
     t.wheels.iter().map(channel).collect()
-}
-
-/// Twin against model from `initial`, sampled at the twin's step: largest error over peak per
-/// coordinate.
-fn compare(m: &Machine, terrain: &Terrain, initial: InitialState, duration_s: f64, config: &TwinConfig) -> Vec<f64> {
-    let (twin, model) = runs(m, terrain, initial, duration_s, config, None);
-    q_error_over_peak(&twin, &model)
 }
 
 /// Largest |twin - model| over the largest |model| of each of the seven coordinates.
@@ -87,20 +71,6 @@ fn series_error(twin: &[[f64; 4]], model: &[[f64; 4]]) -> f64 {
     err / peak
 }
 
-/// Largest entry.
-fn worst(e: &[f64]) -> f64 {
-    e.iter().copied().fold(0.0, f64::max)
-}
-
-/// The free vibration of the body and wheels from q' = (0.1 m/s, ...), no rotation: heave and the
-/// four wheel-hop modes only.
-const HEAVE_HOP: InitialState = InitialState {
-    q: [0.0; 3],
-    qd: [0.1, 0.0, 0.0],
-    wheel_q_m: [0.0; 4],
-    wheel_qd_m_s: [-0.3; 4],
-};
-
 #[test]
 fn twin7_held_actuator_forces_match_the_model() {
     let m = machine();
@@ -144,35 +114,5 @@ fn twin7_held_actuator_forces_match_the_model() {
         let e = series_error(t, md);
         println!("held actuator force: {name} error / peak {e:.2e}");
         assert!(e < FREE_TOLERANCE, "{name}: {e:e}");
-    }
-}
-
-#[test]
-fn twin7_suspension_joint_converges_with_compensation() {
-    let m = machine();
-    println!("heave and hop vibration, 1 s: largest error / peak of z and the four wheels");
-    println!("| dt s | motor damping c (engine adds k h) | c - k h + second-order repairs |");
-    println!("|---|---|---|");
-    let mut last: Option<f64> = None;
-    for dt in [1e-3, 3e-4, 1e-4, 3e-5] {
-        let run = |compensate_damping| {
-            let config = TwinConfig {
-                dt_s: dt,
-                compensate_damping,
-                ..TwinConfig::default()
-            };
-            let e = compare(&m, &Terrain::Flat, HEAVE_HOP, 1.0, &config);
-            worst(&[e[0], e[3], e[4], e[5], e[6]])
-        };
-        let (plain, compensated) = (run(false), run(true));
-        println!("| {dt:e} | {plain:.2e} | {compensated:.2e} |");
-        assert!(compensated < plain, "dt {dt}: {compensated:e} >= {plain:e}");
-        if let Some(before) = last {
-            assert!(
-                compensated * SECOND_ORDER_FALL < before,
-                "dt {dt}: {compensated:e} is not {SECOND_ORDER_FALL} times below {before:e}"
-            );
-        }
-        last = Some(compensated);
     }
 }

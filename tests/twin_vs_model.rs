@@ -22,8 +22,9 @@
 //!
 //! A kink of the road (a jump of its slope: the start of the forced sine, both ends of a bump) must
 //! not give a one-step spike of acceleration (`road_kinks_give_no_acceleration_spike`). The tests
-//! of the suspension alone (actuator forces, the joint's convergence) are in `twin7_vs_model.rs`;
-//! the rest of either machine under gravity is here (`the_twin_rests_in_static_equilibrium`).
+//! of the suspension alone (held actuator forces) are in `twin7_vs_model.rs`; the rest of either
+//! machine under gravity (`the_twin_rests_in_static_equilibrium`) and the second-order convergence
+//! of the compensated joints (`compensation_makes_the_twin_second_order`) are here.
 
 use ridecheck_machine::{Coord, InitialState, Machine, Terrain, TerrainSpec, Trace, Track};
 use ridecheck_model::{Variant, response};
@@ -73,6 +74,17 @@ fn runs(m: &Machine, terrain: &Terrain, body_qd: [f64; 3], duration_s: f64, conf
         qd: body_qd,
         ..InitialState::REST
     };
+    runs_from(m, terrain, initial, duration_s, config)
+}
+
+/// The twin's and the model's traces of either machine from `initial`, sampled every twin step.
+fn runs_from(
+    m: &Machine,
+    terrain: &Terrain,
+    initial: InitialState,
+    duration_s: f64,
+    config: &TwinConfig,
+) -> (Trace, Trace) {
     let twin = simulate(m, terrain, initial, duration_s, config).expect("valid twin run");
     let model = response(m, Variant::Derived, terrain, initial, duration_s, config.dt_s);
     (twin.trace, model)
@@ -224,6 +236,63 @@ fn the_twin_rests_in_static_equilibrium() {
             last < STATIC_FORCE_RELATIVE,
             "{file}: static forces off by {last:e} at the end"
         );
+    }
+}
+
+/// Heave (and with wheels the wheel hop) vibration, compensated joints: the error over peak must
+/// fall at least this much per step ratio of 10/3 (second order gives 11; first order 3.3): the
+/// compensated scheme is second order. Measured 11.1 and 9.0 per step on the paper's machine, 11.0,
+/// 9.0 and 11.1 with wheels; the plain twin falls as first order (3.0 to 3.4).
+const SECOND_ORDER_FALL: f64 = 6.0;
+
+/// Compensation makes the twin second order, on both machine files: the free vibration from a heave
+/// of 0.1 m/s (with wheels also a hop of -0.3 m/s), which has no rotation and so no geometric part,
+/// 1 s against the model at dt 1e-3 to 3e-5 s; the compensated twin (motor damping c - k h and the
+/// second-order repairs) errs less than the plain one (the engine adds k h to c) at every step, and
+/// its error falls by SECOND_ORDER_FALL per step ratio of 10/3. The largest error over peak of the
+/// moving coordinates: z, and with wheels the four z_w.
+#[test]
+fn compensation_makes_the_twin_second_order() {
+    for (file, _) in MACHINES {
+        let m = machine_file(file);
+        let wheeled = m.suspension.is_some();
+        let start = InitialState {
+            q: [0.0; 3],
+            qd: [0.1, 0.0, 0.0],
+            wheel_q_m: [0.0; 4],
+            wheel_qd_m_s: if wheeled { [-0.3; 4] } else { [0.0; 4] },
+        };
+        println!("{file}: heave (and hop) vibration, 1 s: largest error / peak of z (and the four wheels)");
+        println!("| dt s | motor damping c (engine adds k h) | c - k h + second-order repairs |");
+        println!("|---|---|---|");
+        let mut last: Option<f64> = None;
+        for dt in [1e-3, 3e-4, 1e-4, 3e-5] {
+            let run = |compensate_damping| {
+                let config = TwinConfig {
+                    dt_s: dt,
+                    compensate_damping,
+                    ..TwinConfig::default()
+                };
+                let (twin, model) = runs_from(&m, &Terrain::Flat, start, 1.0, &config);
+                let (twin, model) = (q_rows(&twin), q_rows(&model));
+                let e = difference_over_peak(&twin, &model, &model);
+                // th1 and th2 stay at rest (l1 = l2, equal sides): no peak to measure against.
+                e.iter()
+                    .enumerate()
+                    .filter(|(i, _)| *i == Coord::Heave.index() || *i >= 3)
+                    .fold(0.0f64, |a, (_, x)| a.max(*x))
+            };
+            let (plain, compensated) = (run(false), run(true));
+            println!("| {dt:e} | {plain:.2e} | {compensated:.2e} |");
+            assert!(compensated < plain, "{file}, dt {dt}: {compensated:e} >= {plain:e}");
+            if let Some(before) = last {
+                assert!(
+                    compensated * SECOND_ORDER_FALL < before,
+                    "{file}, dt {dt}: {compensated:e} is not {SECOND_ORDER_FALL} times below {before:e}"
+                );
+            }
+            last = Some(compensated);
+        }
     }
 }
 
