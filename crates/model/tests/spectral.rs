@@ -2,15 +2,19 @@
 //! functions against the steady state and the exact time-domain response, its limits and symmetries,
 //! the wheelbase notches, and the band RMS against closed forms and a long time-domain run.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
 
 use nalgebra::Complex;
-use ridecheck_machine::{Coord, InitialState, Machine, RoadProfile, Terrain, Trace, Wheel};
+use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, RoadProfile, Suspension, Terrain, Trace, Wheel};
 use ridecheck_model::{
     Matrices, SpectralModel, Variant,
-    frequency::steady_state,
+    frequency::{steady_state, wheeled_frequency_response},
+    plant::{WHEEL_OFFSET, WheeledMatrices},
     response,
+    response::{RoadInputs, WheeledState, WheeledStepper},
     spectral::{
         OUTPUT_COUNT, Output, PowerLawRoad, RoadSpectrum, SpectralError, TrackTransfer, wheel_transfer,
         wheelbase_notches,
@@ -21,7 +25,8 @@ use ridecheck_model::{
 /// The same products and sums as `steady_state`, possibly in another order: rounding only.
 const SAME_ARITHMETIC_REL_TOL: f64 = 1e-12;
 /// Quantities that vanish in exact arithmetic (a decoupled coordinate, a notch), relative to the
-/// size of the transfer functions they are built from: rounding of a 3x3 complex inverse.
+/// size of the transfer functions they are built from: rounding of a 3x3 (or, with wheels, 7x7)
+/// complex inverse.
 const ZERO_REL_TOL: f64 = 1e-12;
 
 fn paper() -> Machine {
@@ -213,9 +218,35 @@ fn track_transfer_is_the_time_domain_steady_state() {
     }
 }
 
+/// The machine of [`coupled`] on two unequal axle suspensions: nothing symmetric front to rear.
+fn coupled_on_unequal_axles() -> Machine {
+    let axle = |m_u_kg, k_s_n_m, c_s_n_s_m| AxleSuspension {
+        m_u_kg,
+        k_s_n_m,
+        c_s_n_s_m,
+        travel_m: None,
+    };
+    Machine {
+        suspension: Some(Suspension {
+            front: axle(150.0, 1.5e5, 8e3),
+            rear: axle(120.0, 2.2e5, 6e3),
+        }),
+        ..coupled()
+    }
+}
+
+/// At w = 0 every machine follows the road: the paper's, the coupled one, every machine file and the
+/// coupled one on unequal axles. The track transfers (with the wheelbase delay) of a raised road s
+/// and a tilted one a: the body rises or rolls with it, no pitch, no tire force, no acceleration, and
+/// the limit is continuous; with wheels, also the per-wheel and actuator columns of the frequency
+/// response ([`wheeled_static_limit`]).
 #[test]
 fn static_limit_follows_the_road() {
-    for machine in [paper(), coupled()] {
+    let machines = [paper(), coupled()]
+        .into_iter()
+        .chain(machine_files())
+        .chain([coupled_on_unequal_axles()]);
+    for machine in machines {
         let m = model(&machine);
         let t = m.track_transfer(0.0).unwrap();
         let one = |x: Complex<f64>, expect: f64, what: &str| {
@@ -252,7 +283,79 @@ fn static_limit_follows_the_road() {
         let quasi_static = (Complex::from_polar(machine.l1_m, -omega * tau) + machine.l2_m) / machine.wheelbase_m();
         let near = m.track_transfer(omega).unwrap().symmetric_of(Output::Q(Coord::Heave));
         assert!((near - quasi_static).norm() < 1e-9, "{near} vs {quasi_static}");
+        if let Some(suspension) = machine.suspension {
+            wheeled_static_limit(&machine, &suspension);
+        }
     }
+}
+
+/// The static solve and a step held for 20 s (the slowest mode decays as e^-3.6 t): rounding, and
+/// the transient at e^-70.
+const STATIC_REL_TOL: f64 = 1e-9;
+
+/// The frequency response of a machine with wheels at w = 0 (`wheeled_frequency_response`): a
+/// raised or tilted road moves body and wheels rigidly with it and no tire force; actuator forces are
+/// internal and each column is the static solve K^-1 F, on which a held force settles.
+fn wheeled_static_limit(machine: &Machine, suspension: &Suspension) {
+    let m = WheeledMatrices::new(machine, suspension);
+    let frf = wheeled_frequency_response(&m, 0.0).unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() < STATIC_REL_TOL;
+    // A road raised everywhere by 1 m: body and wheels rise by 1 m, no pitch, no roll, no force.
+    // A road tilted (h_w = x_w, pitch 1 rad; h_w = s_w l, roll 1 rad): the body follows rigidly.
+    for (body, pattern) in [
+        ([1.0, 0.0, 0.0], Wheel::ALL.map(|_| 1.0)),
+        ([0.0, 1.0, 0.0], Wheel::ALL.map(|w| machine.wheel_x_m(w))),
+        ([0.0, 0.0, 1.0], Wheel::ALL.map(|w| machine.corner_row(w)[2])),
+    ] {
+        let q: [f64; 7] = std::array::from_fn(|i| (0..4).map(|j| frf.q[(i, j)].re * pattern[j]).sum());
+        for c in 0..3 {
+            assert!(near(q[c], body[c]), "{pattern:?}: {q:?}");
+        }
+        for w in 0..4 {
+            assert!(near(q[WHEEL_OFFSET + w], pattern[w]), "{pattern:?}: {q:?}");
+            let tire: f64 = (0..4).map(|j| frf.tire_force_n[(w, j)].re * pattern[j]).sum();
+            assert!(tire.abs() < STATIC_REL_TOL * machine.k_n_m, "tire {w}: {tire}");
+        }
+    }
+    for x in frf.q.iter().chain(frf.tire_force_n.iter()) {
+        assert_eq!(x.im, 0.0);
+    }
+    // Actuator forces are internal: the tire forces balance them to zero in sum; and each column is
+    // the static solve K^-1 F.
+    for j in 0..4 {
+        let sum: f64 = (0..4).map(|w| frf.tire_force_n[(w, 4 + j)].re).sum();
+        assert!(sum.abs() < STATIC_REL_TOL, "actuator {j}: net tire force {sum}");
+        let mut u = [0.0; 4];
+        u[j] = 1.0;
+        let q = m.static_response([0.0; 4], u);
+        let scale = q.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        for (i, &qi) in q.iter().enumerate() {
+            assert!(
+                (frf.q[(i, 4 + j)].re - qi).abs() <= STATIC_REL_TOL * scale,
+                "actuator {j}, q[{i}]"
+            );
+        }
+    }
+    // A constant actuator force held (zero-order hold is exact for it): the response settles on the
+    // static solve.
+    let u = [1000.0, -400.0, 250.0, 0.0];
+    let stepper = WheeledStepper::try_new(machine, &m, 1e-3).unwrap();
+    let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
+    let trace = common::run7(&stepper, machine, &flat, Some(&|_t| u), WheeledState::REST, 20_000);
+    let expect = m.static_response([0.0; 4], u);
+    let last = trace.q.last().unwrap();
+    let scale = expect.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    for i in 0..7 {
+        assert!(
+            (last[i] - expect[i]).abs() < STATIC_REL_TOL * scale,
+            "q[{i}] {} vs {}",
+            last[i],
+            expect[i]
+        );
+    }
+    let tires: f64 = trace.tire_force_n.last().unwrap().iter().sum();
+    let weight = (machine.mass_kg + 2.0 * (suspension.front.m_u_kg + suspension.rear.m_u_kg)) * machine.g_m_s2;
+    assert!((tires - weight).abs() < STATIC_REL_TOL * weight, "{tires} vs {weight}");
 }
 
 #[test]

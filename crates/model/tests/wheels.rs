@@ -1,6 +1,6 @@
 //! The 7-DOF full-vehicle model (groundwork): its reduction to the paper's 3-DOF model, symmetry and
-//! static equilibrium, the exact response against the frequency response's steady state, and the
-//! frequency response at w = 0.
+//! static equilibrium, and the exact response against the frequency response's steady state. (The
+//! frequency response at w = 0 is tested with the paper's machine's static limit in `spectral.rs`.)
 
 mod common;
 
@@ -330,74 +330,6 @@ fn exact_response_matches_the_steady_state_of_the_frequency_response() {
         }
     }
     println!("worst relative error against the steady state: {worst:e} (q alone: {worst_q:e})");
-}
-
-/// The static solve and a step held for 20 s (the slowest mode decays as e^-3.6 t): rounding, and
-/// the transient at e^-70.
-const STATIC_REL_TOL: f64 = 1e-9;
-
-#[test]
-fn frequency_response_at_zero_is_static() {
-    let (machine, suspension) = uneven();
-    let m = WheeledMatrices::new(&machine, &suspension);
-    let frf = wheeled_frequency_response(&m, 0.0).unwrap();
-    let near = |a: f64, b: f64| (a - b).abs() < STATIC_REL_TOL;
-    // A road raised everywhere by 1 m: body and wheels rise by 1 m, no pitch, no roll, no force.
-    // A road tilted (h_w = x_w, pitch 1 rad; h_w = s_w l, roll 1 rad): the body follows rigidly.
-    for (body, pattern) in [
-        ([1.0, 0.0, 0.0], Wheel::ALL.map(|_| 1.0)),
-        ([0.0, 1.0, 0.0], Wheel::ALL.map(|w| machine.wheel_x_m(w))),
-        ([0.0, 0.0, 1.0], Wheel::ALL.map(|w| machine.corner_row(w)[2])),
-    ] {
-        let q: [f64; 7] = std::array::from_fn(|i| (0..4).map(|j| frf.q[(i, j)].re * pattern[j]).sum());
-        for c in 0..3 {
-            assert!(near(q[c], body[c]), "{pattern:?}: {q:?}");
-        }
-        for w in 0..4 {
-            assert!(near(q[WHEEL_OFFSET + w], pattern[w]), "{pattern:?}: {q:?}");
-            let tire: f64 = (0..4).map(|j| frf.tire_force_n[(w, j)].re * pattern[j]).sum();
-            assert!(tire.abs() < STATIC_REL_TOL * machine.k_n_m, "tire {w}: {tire}");
-        }
-    }
-    for x in frf.q.iter().chain(frf.tire_force_n.iter()) {
-        assert_eq!(x.im, 0.0);
-    }
-    // Actuator forces are internal: the tire forces balance them to zero in sum; and each column is
-    // the static solve K^-1 F.
-    for j in 0..4 {
-        let sum: f64 = (0..4).map(|w| frf.tire_force_n[(w, 4 + j)].re).sum();
-        assert!(sum.abs() < STATIC_REL_TOL, "actuator {j}: net tire force {sum}");
-        let mut u = [0.0; 4];
-        u[j] = 1.0;
-        let q = m.static_response([0.0; 4], u);
-        let scale = q.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        for (i, &qi) in q.iter().enumerate() {
-            assert!(
-                (frf.q[(i, 4 + j)].re - qi).abs() <= STATIC_REL_TOL * scale,
-                "actuator {j}, q[{i}]"
-            );
-        }
-    }
-    // A constant actuator force held (zero-order hold is exact for it): the response settles on the
-    // static solve.
-    let u = [1000.0, -400.0, 250.0, 0.0];
-    let stepper = WheeledStepper::try_new(&machine, &m, 1e-3).unwrap();
-    let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
-    let trace = common::run7(&stepper, &machine, &flat, Some(&|_t| u), WheeledState::REST, 20_000);
-    let expect = m.static_response([0.0; 4], u);
-    let last = trace.q.last().unwrap();
-    let scale = expect.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    for i in 0..7 {
-        assert!(
-            (last[i] - expect[i]).abs() < STATIC_REL_TOL * scale,
-            "q[{i}] {} vs {}",
-            last[i],
-            expect[i]
-        );
-    }
-    let tires: f64 = trace.tire_force_n.last().unwrap().iter().sum();
-    let weight = (machine.mass_kg + 2.0 * (suspension.front.m_u_kg + suspension.rear.m_u_kg)) * machine.g_m_s2;
-    assert!((tires - weight).abs() < STATIC_REL_TOL * weight, "{tires} vs {weight}");
 }
 
 /// The exact response (FOH on the road, ZOH on the actuators, h = 5e-4 s) against RK4 at h / 10 of

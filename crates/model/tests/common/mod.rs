@@ -43,6 +43,8 @@ impl Seven {
         }
     }
 
+    // Not every including test reads it.
+    #[allow(dead_code)]
     pub fn len(&self) -> usize {
         self.t_s.len()
     }
