@@ -36,8 +36,8 @@ use ridecheck_model::{
 /// Exact model (FOH, dt = 1e-4 s) vs RK4 at 1e-5 s on a terrain, as a fraction of the peak: on a
 /// bump the FOH interpolates z_r linearly, an O(dt^2) input error (h^2/8 max|z_r''| ~ 3e-8 m on
 /// 0.2 m); measured 1.0e-7 at dt = 1e-4 s and 2.6e-8 at 5e-5 s without wheels; over q and q',
-/// 1.25e-7 without wheels and 1.05e-7 with them (RK4's own error is ~1e-12 here: the free
-/// vibrations agree to 1.1e-12 and 3.0e-12).
+/// 1.25e-7 on the coupled machine without wheels, 1.06e-7 on the machine files and 1.05e-7 with
+/// wheels (RK4's own error is ~1e-12 here: the free vibrations agree to 3.9e-12 or better).
 const RK4_REL_TOL: f64 = 1e-6;
 
 /// The exact response with wheels (FOH on the road, ZOH on the actuators, h = 5e-4 s) against RK4 at
@@ -50,7 +50,7 @@ const HELD_RK4_REL_TOL: f64 = 1e-4;
 /// A coordinate the input does not excite, with wheels, relative to the largest peak of the others:
 /// the reference keeps it exactly zero (its left and right sums cancel to the bit); the model's
 /// exponential of the wheeled plant mixes the sides at rounding: measured 6.1e-14 rad of roll on the
-/// axle bump, beside peaks of 0.2 m. Without wheels the model holds it exactly zero.
+/// axle bump on unequal axles (2.0e-16 on the machine file), beside peaks of 0.2 m. Without wheels the model holds it exactly zero.
 const UNEXCITED_WHEELED_REL: f64 = 1e-12;
 
 /// Fraction of an RK4 step by which the end stages move inside it (the road is evaluated at the
@@ -236,23 +236,28 @@ fn compare_with_rk4(m: &Machine, terrain: &Terrain, initial: InitialState, what:
     compare(&states(&trace), &reference, RK4_REL_TOL, what)
 }
 
-/// Both machines: without and with wheel coordinates.
-fn machines() -> [Machine; 2] {
-    [coupled(), coupled_on_unequal_axles()]
-}
-
-fn name(m: &Machine) -> &'static str {
-    if m.suspension.is_some() {
-        "with wheels"
-    } else {
-        "body on its tires"
-    }
+/// The machines, each without and with wheel coordinates: the machine files (the paper's machine and
+/// the axle-suspension machine, l1 = l2) and the coupled machine on its tires and on unequal axles.
+fn machines() -> [(String, Machine); 4] {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/machines");
+    let file = |name: &str| {
+        (
+            name.to_string(),
+            Machine::load(&dir.join(name)).expect("the machine file loads"),
+        )
+    };
+    [
+        file("mmt45.toml"),
+        file("mmt45-axle-suspension.toml"),
+        ("coupled, body on its tires".to_string(), coupled()),
+        ("coupled, on unequal axles".to_string(), coupled_on_unequal_axles()),
+    ]
 }
 
 #[test]
-fn coupled_free_response_matches_rk4() {
-    for m in machines() {
-        let what = format!("{}, coupled free", name(&m));
+fn free_response_matches_rk4() {
+    for (name, m) in machines() {
+        let what = format!("{name}, free (Fig. 2 start)");
         let peaks = compare_with_rk4(&m, &Terrain::Flat, InitialState::PAPER_FIG2, &what);
         assert!(
             peaks.iter().all(|&p| p > 0.0),
@@ -262,8 +267,8 @@ fn coupled_free_response_matches_rk4() {
 }
 
 #[test]
-fn coupled_bump_response_matches_rk4() {
-    for m in machines() {
+fn bump_response_matches_rk4() {
+    for (name, m) in machines() {
         // Section 4: z = 0.2 sin(w t) under the front-right wheel with w ~ 11 rad/s, the passage made
         // exactly 0.28 s (w = 11.22 rad/s) so that the four kinks of the road (front at 0.1 s and
         // 0.38 s, rear at 0.82 s and 1.10 s: l1 + l2 = 4 m at 20 km/h takes 0.72 s) fall on RK4 steps.
@@ -273,7 +278,7 @@ fn coupled_bump_response_matches_rk4() {
             start_x_m: m.l1_m + m.speed_m_s * 0.1,
             track: Track::Right,
         };
-        let what = format!("{}, coupled bump", name(&m));
+        let what = format!("{name}, one-track bump");
         let peaks = compare_with_rk4(&m, &terrain, InitialState::REST, &what);
         assert!(
             peaks.iter().all(|&p| p > 0.0),
@@ -283,8 +288,8 @@ fn coupled_bump_response_matches_rk4() {
 }
 
 #[test]
-fn coupled_axle_bump_response_matches_rk4_and_does_not_roll() {
-    for m in machines() {
+fn axle_bump_response_matches_rk4_and_does_not_roll() {
+    for (name, m) in machines() {
         // A bump across both tracks met by the front axle at 0.1 s, lasting 0.28 s (w = pi / 0.28),
         // the kinks on RK4 steps as above: heave and pitch are excited and coupled, roll is not.
         let terrain = TerrainSpec::Bump {
@@ -297,7 +302,7 @@ fn coupled_axle_bump_response_matches_rk4_and_does_not_roll() {
         .resolve(&m)
         .unwrap();
         // Roll: the reference stays exactly zero, so `compare` holds the model to exactly zero.
-        let what = format!("{}, coupled axle bump", name(&m));
+        let what = format!("{name}, axle bump");
         let peaks = compare_with_rk4(&m, &terrain, InitialState::REST, &what);
         assert!(
             peaks[0] > 0.0 && peaks[1] > 0.0,
