@@ -23,9 +23,9 @@
 //! J2 th2'' = sum_w s_w l P_w
 //! ```
 
-use ridecheck_machine::{
-    Axle, AxleSuspension, InitialState, Machine, Suspension, Terrain, TerrainSpec, Trace, Track, Wheel,
-};
+mod common;
+
+use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{
     Variant,
     plant::WheeledMatrices,
@@ -63,23 +63,6 @@ fn coupled() -> Machine {
         l1_m: 1.5,
         l2_m: 2.5,
         ..Machine::paper_mmt45()
-    }
-}
-
-/// [`coupled`] on two unequal axle suspensions: nothing symmetric front to rear.
-fn coupled_on_unequal_axles() -> Machine {
-    let axle = |m_u_kg, k_s_n_m, c_s_n_s_m| AxleSuspension {
-        m_u_kg,
-        k_s_n_m,
-        c_s_n_s_m,
-        travel_m: None,
-    };
-    Machine {
-        suspension: Some(Suspension {
-            front: axle(150.0, 1.5e5, 8e3),
-            rear: axle(120.0, 2.2e5, 6e3),
-        }),
-        ..coupled()
     }
 }
 
@@ -188,9 +171,8 @@ fn compare(model: &[Vec<f64>], reference: &[Vec<f64>], tolerance: f64, what: &st
         0.0
     };
     let mut worst = 0.0f64;
-    for i in 0..n {
+    for (i, &peak) in peaks.iter().enumerate() {
         let (exact, rk) = (series(model, i), series(reference, i));
-        let peak = peaks[i];
         if peak == 0.0 {
             let moved = peak_of(&exact);
             println!("{what}, coord {i}: not excited, the model moves {moved:.2e}");
@@ -250,7 +232,10 @@ fn machines() -> [(String, Machine); 4] {
         file("mmt45.toml"),
         file("mmt45-axle-suspension.toml"),
         ("coupled, body on its tires".to_string(), coupled()),
-        ("coupled, on unequal axles".to_string(), coupled_on_unequal_axles()),
+        (
+            "coupled, on unequal axles".to_string(),
+            common::on_unequal_axles(coupled()),
+        ),
     ]
 }
 
@@ -329,7 +314,7 @@ fn smooth_bump(a: f64, d: f64, t0: f64, t: f64) -> (f64, f64) {
 /// h = 5e-4 s against RK4 at h / 10 within [`HELD_RK4_REL_TOL`]; every coordinate moves.
 #[test]
 fn held_actuator_forces_with_wheels_match_rk4() {
-    let m = coupled_on_unequal_axles();
+    let m = common::on_unequal_axles(coupled());
     let road = |t: f64| -> RoadInputs {
         let parts = [
             smooth_bump(0.05, 0.2, 0.1, t),

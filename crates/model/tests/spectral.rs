@@ -8,7 +8,7 @@ use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
 
 use nalgebra::Complex;
-use ridecheck_machine::{AxleSuspension, Coord, InitialState, Machine, RoadProfile, Suspension, Terrain, Trace, Wheel};
+use ridecheck_machine::{Coord, InitialState, Machine, RoadProfile, Suspension, Terrain, Trace, Wheel};
 use ridecheck_model::{
     Matrices, SpectralModel, Variant,
     frequency::{steady_state, wheeled_frequency_response},
@@ -218,23 +218,6 @@ fn track_transfer_is_the_time_domain_steady_state() {
     }
 }
 
-/// The machine of [`coupled`] on two unequal axle suspensions: nothing symmetric front to rear.
-fn coupled_on_unequal_axles() -> Machine {
-    let axle = |m_u_kg, k_s_n_m, c_s_n_s_m| AxleSuspension {
-        m_u_kg,
-        k_s_n_m,
-        c_s_n_s_m,
-        travel_m: None,
-    };
-    Machine {
-        suspension: Some(Suspension {
-            front: axle(150.0, 1.5e5, 8e3),
-            rear: axle(120.0, 2.2e5, 6e3),
-        }),
-        ..coupled()
-    }
-}
-
 /// At w = 0 every machine follows the road: the paper's, the coupled one, every machine file and the
 /// coupled one on unequal axles. The track transfers (with the wheelbase delay) of a raised road s
 /// and a tilted one a: the body rises or rolls with it, no pitch, no tire force, no acceleration, and
@@ -245,7 +228,7 @@ fn static_limit_follows_the_road() {
     let machines = [paper(), coupled()]
         .into_iter()
         .chain(machine_files())
-        .chain([coupled_on_unequal_axles()]);
+        .chain([common::on_unequal_axles(coupled())]);
     for machine in machines {
         let m = model(&machine);
         let t = m.track_transfer(0.0).unwrap();

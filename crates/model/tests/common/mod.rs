@@ -1,7 +1,11 @@
 //! The 7-DOF plant's response with all seven coordinates side by side (the body's q and the wheels'
-//! z_w of the general `Trace`), for the tests that check the equations of motion row by row.
+//! z_w of the general `Trace`), for the tests that check the equations of motion row by row, and a
+//! test machine with nothing symmetric front to rear.
 
-use ridecheck_machine::{Machine, Suspension, Terrain, Trace};
+// Each including test uses a part of it.
+#![allow(dead_code)]
+
+use ridecheck_machine::{AxleSuspension, Machine, Suspension, Terrain, Trace};
 use ridecheck_model::{
     ModelError,
     plant::WheeledMatrices,
@@ -43,8 +47,6 @@ impl Seven {
         }
     }
 
-    // Not every including test reads it.
-    #[allow(dead_code)]
     pub fn len(&self) -> usize {
         self.t_s.len()
     }
@@ -63,7 +65,6 @@ pub fn run7(
 }
 
 /// The exact response of `machine` on `suspension` over `terrain`, `duration_s` at `dt_s`.
-#[allow(dead_code)]
 pub fn response7(
     machine: &Machine,
     suspension: &Suspension,
@@ -83,4 +84,22 @@ pub fn response7(
         state,
         output_steps(duration_s, dt_s),
     ))
+}
+
+/// `machine` on two unequal axle suspensions (front m_u 150 kg, k_s 1.5e5 N/m, c_s 8e3 N s/m; rear
+/// 120 kg, 2.2e5 N/m, 6e3 N s/m; no stops): with l1 != l2 nothing is symmetric front to rear.
+pub fn on_unequal_axles(machine: Machine) -> Machine {
+    let axle = |m_u_kg, k_s_n_m, c_s_n_s_m| AxleSuspension {
+        m_u_kg,
+        k_s_n_m,
+        c_s_n_s_m,
+        travel_m: None,
+    };
+    Machine {
+        suspension: Some(Suspension {
+            front: axle(150.0, 1.5e5, 8e3),
+            rear: axle(120.0, 2.2e5, 6e3),
+        }),
+        ..machine
+    }
 }
