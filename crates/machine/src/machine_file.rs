@@ -279,11 +279,12 @@ impl Suspension {
         for axle in SUSPENSION_AXLES {
             let mut a = t.table(axle)?;
             a.declare(&SUSPENSION_KEYS);
+            let [m_u, k_s, c_s, travel] = SUSPENSION_KEYS;
             let values = AxleSuspension {
-                m_u_kg: a.positive("m_u_kg")?,
-                k_s_n_m: a.positive("k_s_n_m")?,
-                c_s_n_s_m: a.non_negative("c_s_n_s_m")?,
-                travel_m: a.opt_f64("travel_m")?,
+                m_u_kg: a.positive(m_u)?,
+                k_s_n_m: a.positive(k_s)?,
+                c_s_n_s_m: a.non_negative(c_s)?,
+                travel_m: a.opt_f64(travel)?,
             };
             a.finish()?;
             axles.push(values);

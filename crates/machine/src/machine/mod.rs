@@ -125,5 +125,13 @@ impl Machine {
     }
 }
 
+/// The paper's machine file (`validation/machines/mmt45.toml`) without its `[assumed]` table, with
+/// `extra` appended, read as `m.toml`: the one machine fixture of the crate's tests.
+#[cfg(test)]
+pub(crate) fn load_paper_file_with(extra: &str) -> Result<Machine, crate::toml_table::LoadError> {
+    let keys = PAPER_MMT45_TOML.split("\n[assumed]").next().unwrap_or(PAPER_MMT45_TOML);
+    Machine::from_toml_str(Path::new("m.toml"), &format!("{keys}\n{extra}"))
+}
+
 #[cfg(test)]
 mod tests;

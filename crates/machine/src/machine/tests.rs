@@ -3,21 +3,16 @@ use std::path::Path;
 
 use crate::toml_table::LoadError;
 
-const GOOD: &str = r#"
-name = "t"
-mass_kg = 4000
-j1_pitch_kg_m2 = 1000.0
-j2_roll_kg_m2 = 1000.0
-k_n_m = 2.5e6
-c_n_s_m = 800.0
-l1_m = 2.0
-l2_m = 2.0
-half_track_m = 1.0
-speed_km_h = 20.0
-g_m_s2 = 9.81
-[assumed]
-half_track_m = "guess"
-"#;
+/// The one machine fixture: the paper's file as it is.
+const GOOD: &str = PAPER_MMT45_TOML;
+
+/// `text` without the line of `key`.
+fn without(text: &str, key: &str) -> String {
+    text.lines()
+        .filter(|l| !l.starts_with(&format!("{key} =")))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
 
 fn load(text: &str) -> Result<Machine, LoadError> {
     Machine::from_toml_str(Path::new("m.toml"), text)
@@ -61,8 +56,14 @@ half_track_m = "guess"
         source: Some(PathBuf::from("m.toml")),
     };
     assert_eq!(load(DISTINCT).unwrap(), expected);
-    // The shared text (an integer where a float is expected) loads too.
+    // The paper's file loads, and so does an integer where a float is expected.
     assert_eq!(load(GOOD).unwrap().mass_kg, 4000.0);
+    assert_eq!(
+        load(&GOOD.replace("mass_kg = 4000.0", "mass_kg = 4000"))
+            .unwrap()
+            .mass_kg,
+        4000.0
+    );
 }
 
 #[test]
@@ -94,12 +95,12 @@ fn impossible_values_name_the_key() {
 
 #[test]
 fn unknown_and_missing_keys_are_rejected() {
-    let err = load(&GOOD.replace("name = \"t\"", "nme = \"t\"")).unwrap_err();
+    let err = load(&GOOD.replace("\nname = ", "\nnme = ")).unwrap_err();
     assert_eq!(err.key(), Some("nme"));
-    let err = load(&GOOD.replace("k_n_m = 2.5e6\n", "")).unwrap_err();
+    let err = load(&without(GOOD, "k_n_m")).unwrap_err();
     assert_eq!(err.key(), Some("k_n_m"));
     assert!(err.to_string().contains("missing"));
-    let err = load(&GOOD.replace("half_track_m = \"guess\"", "track = \"guess\"")).unwrap_err();
+    let err = load(&GOOD.replace("[assumed]\nhalf_track_m =", "[assumed]\ntrack =")).unwrap_err();
     assert_eq!(err.key(), Some("assumed.track"));
 }
 
@@ -113,7 +114,7 @@ fn a_misspelled_key_is_named_with_the_key_it_stands_for() {
         "{err}"
     );
     // A present key near a missing one is not a typo when it is a key of its own.
-    let err = load(&GOOD.replace("l1_m = 2.0\n", "")).unwrap_err();
+    let err = load(&without(GOOD, "l1_m")).unwrap_err();
     assert_eq!(err.key(), Some("l1_m"));
     assert!(!err.to_string().contains("did you mean"), "{err}");
     let mut m = Machine::paper_mmt45();

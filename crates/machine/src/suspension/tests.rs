@@ -1,5 +1,3 @@
-use std::path::Path;
-
 use super::*;
 use crate::machine::Machine;
 use crate::toml_table::LoadError;
@@ -7,11 +5,7 @@ use crate::toml_table::LoadError;
 /// The paper's machine (m = 4000 kg, l1 = l2 = 2 m, g = 9.81: a static load of 9810 N per
 /// corner) with `extra` appended.
 fn load(extra: &str) -> Result<Machine, LoadError> {
-    let text = format!(
-        "mass_kg = 4000\nj1_pitch_kg_m2 = 1000.0\nj2_roll_kg_m2 = 1000.0\nk_n_m = 2.5e6\nc_n_s_m = 800.0\n\
-         l1_m = 2.0\nl2_m = 2.0\nhalf_track_m = 1.0\nspeed_km_h = 20.0\ng_m_s2 = 9.81\n{extra}"
-    );
-    Machine::from_toml_str(Path::new("m.toml"), &text)
+    crate::machine::load_paper_file_with(extra)
 }
 
 /// A `[suspension]` table: front with a travel of 0.1 m, rear without a stop. The sag is

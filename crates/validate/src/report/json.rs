@@ -41,7 +41,12 @@ pub fn machine_json(m: &Machine) -> Value {
         "seat".into(),
         json!({"x_m": m.seat.x_m, "y_m": m.seat.y_m, "z_m": m.seat.z_m, "from_file": m.seat_from_file}),
     );
-    let axle = |a: &ridecheck_machine::AxleSuspension| json!({"m_u_kg": a.m_u_kg, "k_s_n_m": a.k_s_n_m, "c_s_n_s_m": a.c_s_n_s_m, "travel_m": a.travel_m});
+    // The axle's keys from the key table, in its order.
+    let axle = |a: &ridecheck_machine::AxleSuspension| {
+        let values = [json!(a.m_u_kg), json!(a.k_s_n_m), json!(a.c_s_n_s_m), json!(a.travel_m)];
+        let keys = ridecheck_machine::SUSPENSION_KEYS.map(str::to_string);
+        Value::Object(keys.into_iter().zip(values).collect())
+    };
     map.insert(
         "suspension".into(),
         json!(

@@ -9,19 +9,8 @@ use ridecheck_record::{Focus, Quantity, SweepParameter};
 use super::load;
 use super::load::lexically_normal;
 
-const MACHINE: &str = r#"
-name = "t"
-mass_kg = 4000
-j1_pitch_kg_m2 = 1000.0
-j2_roll_kg_m2 = 1000.0
-k_n_m = 2.5e6
-c_n_s_m = 800.0
-l1_m = 2.0
-l2_m = 2.0
-half_track_m = 1.0
-speed_km_h = 20.0
-g_m_s2 = 9.81
-"#;
+/// The machine file of the scenarios written here: the paper's.
+const MACHINE: &str = ridecheck_machine::PAPER_MMT45_TOML;
 
 const GOOD: &str = r#"
 description = "free"
