@@ -1,15 +1,14 @@
 //! The LQR design of `ridecheck_model::control::design_lqr` on both machines: the 7-DOF axle-suspension
 //! machine with its four road states (18 states, 4 inputs) and the paper's 3-DOF machine with the
 //! actuator in parallel with each tire (10 states): prints the gains, the Riccati solution's
-//! residual, the passive and closed-loop modes, and the design time (median of 21; the goal for the
-//! 7-DOF design is < 50 ms).
+//! residual, and the passive and closed-loop modes. The design's time: the `lqr` benches of
+//! `cargo bench -p ridecheck-model --bench model` (docs/benchmarks.md).
 //!
 //! `cargo run --release -p ridecheck-model --example lqr_design`
 //!
 //! The sizes of the cost's terms are those of `validation/scenarios/axle-control-road-c.toml`.
 
 use std::path::Path;
-use std::time::Instant;
 
 use ridecheck_machine::Machine;
 use ridecheck_model::control::{DEFAULT_ROAD_CUTOFF_CYCLES_M, LqrWeights, design_lqr};
@@ -25,20 +24,8 @@ fn main() {
     };
     for file in ["mmt45-axle-suspension.toml", "mmt45.toml"] {
         let machine = Machine::load(&dir.join(file)).expect("the machine file");
-        let mut times = vec![];
-        let mut design = None;
-        for _ in 0..21 {
-            let start = Instant::now();
-            design = Some(design_lqr(&machine, &weights).expect("a stabilising solution"));
-            times.push(start.elapsed().as_secs_f64() * 1e3);
-        }
-        times.sort_by(f64::total_cmp);
-        let design = design.expect("21 designs");
-        println!(
-            "== {file}: {} states, design {:.3} ms (median of 21)",
-            design.gain.ncols(),
-            times[10]
-        );
+        let design = design_lqr(&machine, &weights).expect("a stabilising solution");
+        println!("== {file}: {} states", design.gain.ncols());
         for line in design.describe() {
             println!("{line}");
         }
