@@ -5,6 +5,7 @@
 //! (or `cargo bench -- --include-ignored` for every bench with it). The throughput column (`itm/s`)
 //! counts scenarios per second.
 
+use std::fmt;
 use std::path::Path;
 
 use divan::Bencher;
@@ -16,15 +17,26 @@ fn main() {
     divan::main();
 }
 
+/// The worker threads of a run, named in the bench's id.
+#[derive(Clone, Copy)]
+struct Workers(usize);
+
+impl fmt::Display for Workers {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = if self.0 == 1 { "" } else { "s" };
+        write!(f, "{} worker{s}", self.0)
+    }
+}
+
 /// 1 worker and the available parallelism (the default of `--jobs`).
-fn workers() -> Vec<usize> {
+fn workers() -> Vec<Workers> {
     let mut workers = vec![1, RunOptions::default().workers];
     workers.dedup();
-    workers
+    workers.into_iter().map(Workers).collect()
 }
 
 #[divan::bench(ignore, args = workers(), sample_count = 1, sample_size = 1)]
-fn all_scenarios_no_record(bencher: Bencher, workers: usize) {
+fn all_scenarios_no_record(bencher: Bencher, Workers(workers): Workers) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../validation/scenarios");
     let files = list_dir(&dir).expect("the scenario folder");
     let options = RunOptions {
