@@ -2,9 +2,9 @@
 //! long at the road's 1 cm samples, tracks 2 m apart, 4 m of lead: `first_run` plans the inverse FFT
 //! (the one plan kept is replaced by a short road's before each run, untimed), `planned` reuses the
 //! plan kept from the previous road of the same length. The goal was below 50 ms, first run included.
-//! The throughput column (`itm/s`) counts samples per track per second.
+//! The throughput column (`item/s`) counts samples per track per second.
 //!
-//! `cargo bench -p ridecheck-machine --bench road`
+//! `cargo bench --bench road`
 
 use divan::Bencher;
 use divan::counter::ItemsCount;

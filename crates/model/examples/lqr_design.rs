@@ -2,9 +2,9 @@
 //! machine with its four road states (18 states, 4 inputs) and the paper's 3-DOF machine with the
 //! actuator in parallel with each tire (10 states): prints the gains, the Riccati solution's
 //! residual, and the passive and closed-loop modes. The design's time: the `lqr` benches of
-//! `cargo bench -p ridecheck-model --bench model` (docs/benchmarks.md).
+//! `cargo bench --bench model` (docs/benchmarks.md).
 //!
-//! `cargo run --release -p ridecheck-model --example lqr_design`
+//! `cargo run --release --example lqr_design` (from the workspace root)
 //!
 //! The sizes of the cost's terms are those of `validation/scenarios/axle-control-road-c.toml`.
 

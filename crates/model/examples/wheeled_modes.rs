@@ -1,9 +1,9 @@
 //! The modes of the 7-DOF plant of the paper's machine on a test suspension (m_u 150 kg, k_s 1.5e5
 //! N/m, c_s 8e3 N s/m per wheel): undamped and damped frequency, damping ratio, the body's share of
 //! the kinetic energy and the mass-normalized shape of each. Its speed: the `wheeled` benches of
-//! `cargo bench -p ridecheck-model --bench model` (docs/benchmarks.md).
+//! `cargo bench --bench model` (docs/benchmarks.md).
 //!
-//! `cargo run --release -p ridecheck-model --example wheeled_modes`
+//! `cargo run --release --example wheeled_modes` (from the workspace root)
 
 use ridecheck_machine::{AxleSuspension, Machine, Suspension};
 use ridecheck_model::{

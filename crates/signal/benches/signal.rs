@@ -4,9 +4,9 @@
 //! a_w, running RMS and MTVV with tau = 1 s, VDV, crest factor, the method ratios) by the recursive
 //! and by the exact frequency-domain weighting, and the three-axis `seat_comfort` (Wd, Wd, Wk) by both.
 //!
-//! Each bench's id names its input; the throughput column (`itm/s`) counts input samples per second.
+//! Each bench's id names its input; the throughput column (`item/s`) counts input samples per second.
 //!
-//! `cargo bench -p ridecheck-signal --bench signal` (filters: `-- welch`, `-- comfort`).
+//! `cargo bench --bench signal` (filters: `-- welch`, `-- comfort`).
 
 use std::sync::LazyLock;
 

@@ -5,9 +5,9 @@
 //! same run open loop. Every run is 10 s over the paper's 0.2 m bump under the front-right wheel.
 //!
 //! Each bench's id names its run (machine, start, duration, step x substeps, as the config has them);
-//! the throughput column (`itm/s`) is in twin steps per second.
+//! the throughput column (`item/s`) is in twin steps per second.
 //!
-//! `cargo bench -p ridecheck-twin --bench twin` (filters: `-- three_dof`, `-- seven_dof`, `-- closed_loop`).
+//! `cargo bench --bench twin` (filters: `-- three_dof`, `-- seven_dof`, `-- closed_loop`).
 
 use std::path::{Path, PathBuf};
 

@@ -1,8 +1,8 @@
 //! Wall time of every default scenario (the files of `validation/scenarios/`, as `validate --all`
 //! runs them, loading included, without recordings or output files) on 1 worker and on the available parallelism:
 //! the work queue's speed-up is the ratio of the two. One run each (the suite takes tens of
-//! seconds), ignored by default: `cargo bench -p ridecheck-validate --bench suite -- --include-ignored`
-//! (or `cargo bench -- --include-ignored` for every bench with it). The throughput column (`itm/s`)
+//! seconds), ignored by default: `cargo bench --bench suite -- --include-ignored`
+//! (or `cargo bench -- --include-ignored` for every bench with it). The throughput column (`item/s`)
 //! counts scenarios per second.
 
 use std::fmt;

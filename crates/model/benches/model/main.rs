@@ -3,11 +3,11 @@
 //! two-track road at 1e-4 s, every sample kept), `frequency` (transfer functions and PSDs at 2,000
 //! frequencies), `wheeled` (the 7-DOF plant), `lqr` (the LQR design of both machines).
 //!
-//! Each bench's id names its run; the throughput column (`itm/s`) counts output samples (or
+//! Each bench's id names its run; the throughput column (`item/s`) counts output samples (or
 //! frequencies) per second. The allocation columns (divan's `AllocProfiler`) count the bytes each
 //! run allocates: a machine-independent figure of the trace's memory.
 //!
-//! `cargo bench -p ridecheck-model --bench model` (a filter selects a module: `-- random_road`).
+//! `cargo bench --bench model` (a filter selects a module: `-- random_road`).
 
 mod frequency;
 mod lqr;
