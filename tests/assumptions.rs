@@ -285,8 +285,7 @@ fn paper_coefficients_and_coupling() {
 #[test]
 fn assumptions_command_on_soft_tires_reports_where_assumptions_break() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let dir = std::env::temp_dir().join(format!("ridecheck-soft-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::util::temp_dir("soft");
     let json = dir.join("soft.json");
     // A scenarios folder of those files, beside the machine files and the thresholds, as in
     // validation/.

@@ -11,15 +11,31 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// A new, empty folder under the system's temporary folder, unique to this test process and call:
-/// `ridecheck-<tag>-<process id>-<call number>`.
+/// A new, empty folder for one test, unique to this test process and call:
+/// `<cargo's tmp folder for tests>/ridecheck/<process id>/<tag>-<call number>`. The first call of a
+/// process removes the folders of earlier test processes that have ended (a process's folder is
+/// kept while `/proc/<id>` exists), so runs do not pile up folders, and a failed test's files stay
+/// for a look until the next run.
 pub fn temp_dir(tag: &str) -> PathBuf {
     static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!(
-        "ridecheck-{tag}-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
+    static SWEPT: std::sync::Once = std::sync::Once::new();
+    let base = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("ridecheck");
+    SWEPT.call_once(|| {
+        let Ok(entries) = std::fs::read_dir(&base) else { return };
+        for entry in entries.flatten() {
+            let ended = entry
+                .file_name()
+                .to_str()
+                .and_then(|pid| pid.parse::<u32>().ok())
+                .is_some_and(|pid| pid != std::process::id() && !Path::new(&format!("/proc/{pid}")).exists());
+            if ended && Path::new("/proc/self").exists() {
+                let _ = std::fs::remove_dir_all(entry.path());
+            }
+        }
+    });
+    let dir = base
+        .join(std::process::id().to_string())
+        .join(format!("{tag}-{}", N.fetch_add(1, Ordering::SeqCst)));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir

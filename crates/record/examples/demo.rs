@@ -2,7 +2,7 @@
 //! the forced sinusoid, straight from the model and twin crates (without the validate crate), and
 //! measures writing against simulating:
 //!
-//! `cargo run --release -p ridecheck-record --example demo -- [OUT.rrd] [RATE_HZ] [DURATION_S] [bump|sine]`
+//! `cargo run --release --example demo -- [OUT.rrd] [RATE_HZ] [DURATION_S] [bump|sine]`
 //!
 //! The `analytic` run is `ridecheck_model::response` (exact, sampled every 1 ms) and the `twin` run is
 //! `ridecheck_twin::simulate` with its default settings (rapier, dt = 0.1 ms, every step kept), so the

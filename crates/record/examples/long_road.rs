@@ -4,7 +4,7 @@
 //! over the whole road (1 cm columns, 5 rows half a track apart, as the twin builds it), and the
 //! spectra such a scenario records (PSDs, |H| and coherences of the three coordinates):
 //!
-//! `[RATE_HZ=400] cargo run --release -p ridecheck-record --example long_road -- [OUT.rrd] [DURATION_S] [ROAD_M]`
+//! `[RATE_HZ=400] cargo run --release --example long_road -- [OUT.rrd] [DURATION_S] [ROAD_M]`
 //!
 //! (default 180 s over 1000 m, the time series at the default recording rate). Prints the file size, the write time and the size of each part.
 //! The values are sums of sines with scrambled phases, so that the series compress as poorly as

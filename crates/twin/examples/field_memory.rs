@@ -10,7 +10,7 @@
 //! counted by this example's global allocator, so exact and independent of the system's allocator),
 //! and the wall time of `Twin::new` (best of a few).
 //!
-//! `cargo run --release -p ridecheck-twin --example field_memory`
+//! `cargo run --release --example field_memory`
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::mem::{size_of, size_of_val};

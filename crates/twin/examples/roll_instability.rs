@@ -15,7 +15,7 @@
 //!   lifts);
 //! - the rate against the roll inertia J2 (p_roll = 2 l sqrt(k / J2)), which moves p_roll off 2 p_z.
 //!
-//! `cargo run --release -p ridecheck-twin --example roll_instability` (from the repository root).
+//! `cargo run --release --example roll_instability` (from the repository root).
 
 #[path = "../tests/support/roll.rs"]
 mod roll;

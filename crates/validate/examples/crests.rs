@@ -10,7 +10,7 @@
 //!   against the largest 1 ms sample and the parabola through the 1 ms samples. The twin is stepped
 //!   at dt, so the parabola on its steps is the reference: it leaves about (p dt)^4 / 43 = 4e-9.
 //!
-//! `cargo run --release -p ridecheck-validate --example crests` (from the repository root).
+//! `cargo run --release --example crests` (from the repository root).
 
 use std::path::Path;
 

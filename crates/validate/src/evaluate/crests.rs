@@ -8,7 +8,7 @@
 //! 1e-5 s grid); the twin's, by the parabola through its step of largest value and the two around
 //! it, to about (p dt)^4 / 43 = 4e-9 at dt = 1e-4 s. The parabola on the 1 ms output samples would
 //! leave up to 4.0e-5 (free-damped pitch), above the 1e-5 asked of every reported peak (measured
-//! by `cargo run --release -p ridecheck-validate --example crests`).
+//! by `cargo run --release --example crests`).
 
 use ridecheck_machine::{Crest, Extremes, Side, Trace, TraceCrests};
 use ridecheck_model::{

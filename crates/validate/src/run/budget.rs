@@ -55,7 +55,7 @@ pub const DEFAULT_MAX_MEMORY_MB: u64 = 2_000;
 /// Bytes per height of a twin run's heightfield while the world steps: the grid the run returns,
 /// the field's parry shape and the collider's clone of it (8 bytes per height each, plus parry's
 /// cell statuses), measured 25.6-25.7 bytes per height by a counting allocator
-/// (`cargo run --release -p ridecheck-twin --example field_memory`); rounded up.
+/// (`cargo run --release --example field_memory`); rounded up.
 pub const FIELD_SAMPLE_BYTES: u64 = 26;
 
 /// The limits a plan is held to.
