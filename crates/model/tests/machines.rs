@@ -2,8 +2,6 @@
 //! and the spectral model dispatch to the 7-DOF model (and the paper's machine keeps its 3-DOF path,
 //! to the bit).
 
-mod common;
-
 use std::f64::consts::TAU;
 
 use nalgebra::Complex;
@@ -76,7 +74,7 @@ fn ordinary_response_of_a_suspended_machine_is_the_wheeled_response() {
     let state = WheeledState::from_body(initial);
     assert_eq!(state.q, [0.0; 7]);
     assert_eq!(state.qd, [0.1, 0.1, 0.1, 0.0, 0.0, 0.0, 0.0]);
-    let seven = common::response7(&machine, &suspension, &bump(), None, state, duration, dt).unwrap();
+    let seven = crate::common::response7(&machine, &suspension, &bump(), None, state, duration, dt).unwrap();
     assert!(trace.is_consistent());
     assert_eq!(trace.len(), seven.len());
     assert_eq!(trace.wheels.len(), seven.len());

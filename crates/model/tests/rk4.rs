@@ -23,8 +23,6 @@
 //! J2 th2'' = sum_w s_w l P_w
 //! ```
 
-mod common;
-
 use ridecheck_machine::{Axle, InitialState, Machine, Terrain, TerrainSpec, Trace, Track, Wheel};
 use ridecheck_model::{
     Variant,
@@ -234,7 +232,7 @@ fn machines() -> [(String, Machine); 4] {
         ("coupled, body on its tires".to_string(), coupled()),
         (
             "coupled, on unequal axles".to_string(),
-            common::on_unequal_axles(coupled()),
+            crate::common::on_unequal_axles(coupled()),
         ),
     ]
 }
@@ -314,7 +312,7 @@ fn smooth_bump(a: f64, d: f64, t0: f64, t: f64) -> (f64, f64) {
 /// h = 5e-4 s against RK4 at h / 10 within [`HELD_RK4_REL_TOL`]; every coordinate moves.
 #[test]
 fn held_actuator_forces_with_wheels_match_rk4() {
-    let m = common::on_unequal_axles(coupled());
+    let m = crate::common::on_unequal_axles(coupled());
     let road = |t: f64| -> RoadInputs {
         let parts = [
             smooth_bump(0.05, 0.2, 0.1, t),

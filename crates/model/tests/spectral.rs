@@ -2,8 +2,6 @@
 //! functions against the steady state and the exact time-domain response, its limits and symmetries,
 //! the wheelbase notches, and the band RMS against closed forms and a long time-domain run.
 
-mod common;
-
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
 
@@ -228,7 +226,7 @@ fn static_limit_follows_the_road() {
     let machines = [paper(), coupled()]
         .into_iter()
         .chain(machine_files())
-        .chain([common::on_unequal_axles(coupled())]);
+        .chain([crate::common::on_unequal_axles(coupled())]);
     for machine in machines {
         let m = model(&machine);
         let t = m.track_transfer(0.0).unwrap();
@@ -324,7 +322,7 @@ fn wheeled_static_limit(machine: &Machine, suspension: &Suspension) {
     let u = [1000.0, -400.0, 250.0, 0.0];
     let stepper = WheeledStepper::try_new(machine, &m, 1e-3).unwrap();
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
-    let trace = common::run7(&stepper, machine, &flat, Some(&|_t| u), WheeledState::REST, 20_000);
+    let trace = crate::common::run7(&stepper, machine, &flat, Some(&|_t| u), WheeledState::REST, 20_000);
     let expect = m.static_response([0.0; 4], u);
     let last = trace.q.last().unwrap();
     let scale = expect.iter().fold(0.0f64, |a, x| a.max(x.abs()));

@@ -2,8 +2,6 @@
 //! static equilibrium, and the exact response against the frequency response's steady state. (The
 //! frequency response at w = 0 is tested with the paper's machine's static limit in `spectral.rs`.)
 
-mod common;
-
 use std::f64::consts::TAU;
 
 use nalgebra::Complex;
@@ -200,7 +198,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         start_x_m: 3.0,
         track,
     };
-    let trace = common::response7(
+    let trace = crate::common::response7(
         &machine,
         &suspension,
         &bump(Track::Both),
@@ -226,7 +224,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
         assert!(max(&|n| trace.q[n][r] - trace.q[n][l]) < SYMMETRY_TOL * heave);
     }
     // The same bump under one track rolls the body.
-    let one = common::response7(
+    let one = crate::common::response7(
         &machine,
         &suspension,
         &bump(Track::Left),
@@ -239,7 +237,7 @@ fn symmetric_road_gives_no_roll_and_the_rest_state_stays() {
     let roll = (0..one.len()).map(|n| one.q[n][2].abs()).fold(0.0, f64::max);
     assert!(roll > 1e3 * SYMMETRY_TOL * pitch, "roll {roll}");
     // At rest on a flat road: nothing moves, the forces are the static loads, exactly.
-    let rest = common::response7(
+    let rest = crate::common::response7(
         &machine,
         &suspension,
         &Terrain::Flat,
@@ -289,7 +287,7 @@ fn exact_response_matches_the_steady_state_of_the_frequency_response() {
     };
     let dt = 1e-4;
     let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
-    let trace = common::run7(&stepper, &machine, &road, None, WheeledState::REST, 130_000);
+    let trace = crate::common::run7(&stepper, &machine, &road, None, WheeledState::REST, 130_000);
     let frf = wheeled_frequency_response(&m, omega).unwrap();
     let z: [Complex<f64>; 4] = std::array::from_fn(|w| Complex::from_polar(amplitude[w], phase[w]));
     let steady = |h: &dyn Fn(usize) -> Complex<f64>| (0..4).map(|j| h(j) * z[j]).sum::<Complex<f64>>();
@@ -350,7 +348,7 @@ fn held_actuator_forces_match_the_frequency_response() {
     let dt = 1e-4;
     let flat = |_t: f64| -> RoadInputs { ([0.0; 4], [0.0; 4]) };
     let stepper = WheeledStepper::try_new(&machine, &m, dt).unwrap();
-    let trace = common::run7(&stepper, &machine, &flat, Some(&actuator), WheeledState::REST, 130_000);
+    let trace = crate::common::run7(&stepper, &machine, &flat, Some(&actuator), WheeledState::REST, 130_000);
     let frf = wheeled_frequency_response(&m, omega).unwrap();
     let hold = (0.5 * omega * dt).sin() / (0.5 * omega * dt) * Complex::from_polar(1.0, -0.5 * omega * dt);
     let mut worst = 0.0f64;

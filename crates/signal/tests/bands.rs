@@ -1,9 +1,7 @@
 //! Band integrals, fractional-octave bands and logarithmic grids, and band powers of an estimate
 //! against the exact integral of the model density with their statistical tolerance.
 
-mod common;
-
-use common::Rng;
+use crate::common::Rng;
 use ridecheck_signal::{Welch, fractional_octave_bands, integrate, integration_weights, log_spaced, welch_psd};
 
 /// Round-off of a handful of products and sums of numbers of order 10.

@@ -1,9 +1,7 @@
 //! The seat evaluation of ISO 2631-1:1997 ([`seat_comfort`]) against closed forms on sines, and
 //! its refusals.
 
-mod common;
-
-use common::Rng;
+use crate::common::Rng;
 use ridecheck_signal::{
     ComfortError, EU_ACTION_A8_M_S2, EU_LIMIT_A8_M_S2, EuVerdict, ExposureError, SeatAxis, Weighting, WeightingError,
     WeightingFilter, WeightingMethod, axis_comfort, comfort_reaction, crest_factor, running_rms, seat_comfort, vdv,

@@ -1,9 +1,7 @@
 //! Cross spectra against known linear relations: a delay, an FIR filter, independent output noise
 //! of known level; H1, the coherence and their random errors.
 
-mod common;
-
-use common::{Rng, mean};
+use crate::common::{Rng, mean};
 use ridecheck_signal::{Complex, CrossSpectra, SpectrumError, Welch, random_error_h1, welch_cross, welch_psd};
 
 const DT: f64 = 1e-3;

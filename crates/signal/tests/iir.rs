@@ -2,9 +2,7 @@
 //! rate, the effect of prewarping, and the time-domain output against the exact frequency-domain
 //! application.
 
-mod common;
-
-use common::Rng;
+use crate::common::Rng;
 use ridecheck_signal::{Complex, Discretisation, SectionKind, Weighting, WeightingError, WeightingFilter};
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 

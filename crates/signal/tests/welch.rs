@@ -1,9 +1,7 @@
 //! Welch densities against closed forms: Parseval, sine lines, white noise, the statistics of
 //! overlapped segments, and the refusals.
 
-mod common;
-
-use common::{Rng, mean, variance};
+use crate::common::{Rng, mean, variance};
 use ridecheck_signal::{SpectrumError, Welch, Window, integrate, peak_near, random_error_psd, welch_psd};
 
 /// Round-off of sums over 1e5 samples and of a length-512 transform: the identities below are

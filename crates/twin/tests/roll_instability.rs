@@ -6,13 +6,10 @@
 //! the solver or of round-off. The start of the growth is what round-off set before; a seed
 //! ([`TwinConfig::roll_seed_rad`]) far above the solver's own asymmetry makes it a known value.
 
-#[path = "support/roll.rs"]
-mod roll;
-
 use ridecheck_machine::{InitialState, Machine};
 use ridecheck_twin::{SYMMETRIC_ROLL_SEED_RAD, TireModel, TwinConfig, simulate};
 
-use roll::{envelope, envelope_at, growth_rate, rk4_unilateral_roll, road};
+use crate::roll::{envelope, envelope_at, growth_rate, rk4_unilateral_roll, road};
 
 /// Windows of the envelope max |th2|, s: longer than a roll period on the ground (63 ms).
 const WINDOW_S: f64 = 0.1;

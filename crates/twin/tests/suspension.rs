@@ -5,9 +5,7 @@
 use ridecheck_machine::{AxleSuspension, InitialState, Machine, Terrain, TerrainSpec, Track, Wheel};
 use ridecheck_twin::{TireModel, TwinConfig, TwinRun, simulate};
 
-#[path = "support/axle.rs"]
-mod axle;
-use axle::{AXLE, with_suspension};
+use crate::axle::{AXLE, with_suspension};
 
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
     TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()

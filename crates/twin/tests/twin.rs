@@ -16,9 +16,7 @@ use ridecheck_twin::numerics::{MAX_P_H, STABLE_P_H, p_max_bound_rad_s, p_max_rad
 use ridecheck_twin::world::{Twin, TwinSample};
 use ridecheck_twin::{TwinConfig, TwinError, TwinRun, check_run, simulate};
 
-#[path = "support/machine_files.rs"]
-mod machine_files;
-use machine_files::{MACHINE_FILES, machine_file};
+use crate::machine_files::{MACHINE_FILES, machine_file};
 
 /// The harness's accuracy target (0.1 %): largest error over largest response, per coordinate.
 const ACCURACY: f64 = 1e-3;

@@ -8,9 +8,7 @@ use ridecheck_machine::{InitialState, Machine, Terrain, TerrainSpec, Track, Whee
 use ridecheck_twin::world::Twin;
 use ridecheck_twin::{TireModel, TwinConfig, simulate};
 
-#[path = "support/machine_files.rs"]
-mod machine_files;
-use machine_files::{MACHINE_FILES, machine_file};
+use crate::machine_files::{MACHINE_FILES, machine_file};
 
 fn paper_bump(m: &Machine, height_m: f64) -> Terrain {
     TerrainSpec::paper_bump(height_m, Track::Right).resolve(m).unwrap()

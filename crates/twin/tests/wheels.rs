@@ -7,9 +7,7 @@ use ridecheck_machine::{InitialState, Machine, Terrain};
 use ridecheck_twin::world::Twin;
 use ridecheck_twin::{TwinConfig, TwinError, simulate};
 
-#[path = "support/axle.rs"]
-mod axle;
-use axle::{AXLE, with_suspension};
+use crate::axle::{AXLE, with_suspension};
 
 #[test]
 fn the_twin_with_wheels_refuses_what_it_cannot_run() {
