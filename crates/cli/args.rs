@@ -108,6 +108,13 @@ pub struct Options {
     #[arg(long, global = true)]
     pub no_record: bool,
 
+    /// Recordings with every sample of every time series. By default the series are decimated for
+    /// display: the first, min, max and last sample of each bucket of a run, one bucket per pixel
+    /// column of the widest plot (the report's recordings line gives the number), so every peak
+    /// shows and a long run's file stays small.
+    #[arg(long, conflicts_with = "no_record", global = true)]
+    pub record_full: bool,
+
     /// Thresholds of the assumption checks of the linear model (tires push only, small angles,
     /// linearity, roll decoupling, engine damping, step margin, the paper's coefficients). Default:
     /// assumptions.toml beside the scenario files' folder (FOLDER/../assumptions.toml), else beside
@@ -181,6 +188,7 @@ impl Args {
             out_dir: o.out.clone(),
             json: o.json.clone(),
             record: !o.no_record,
+            record_full: o.record_full,
             options: RunOptions {
                 dt_s: o.dt,
                 compensate_damping: !o.uncompensated,

@@ -2,7 +2,9 @@
 //! the forced sinusoid, straight from the model and twin crates (without the validate crate), and
 //! measures writing against simulating:
 //!
-//! `cargo run --release -p ridecheck-record --example demo -- [OUT.rrd] [RATE_HZ] [DURATION_S] [bump|sine]`
+//! `cargo run --release -p ridecheck-record --example demo -- [OUT.rrd] [display|full] [DURATION_S] [bump|sine]`
+//!
+//! (`display`, the default: the series decimated for display; `full`: every sample, `--record-full`.)
 //!
 //! The `analytic` run is `ridecheck_model::response` (exact, sampled every 1 ms) and the `twin` run is
 //! `ridecheck_twin::simulate` with its default settings (rapier, dt = 0.1 ms, every step kept), so the
@@ -26,10 +28,11 @@ use ridecheck_twin::{TwinConfig, simulate};
 fn main() {
     let mut args = std::env::args().skip(1);
     let out = PathBuf::from(args.next().unwrap_or_else(|| "recordings/demo.rrd".to_string()));
-    let rate_hz: f64 = args
-        .next()
-        .map(|s| s.parse().expect("RATE_HZ must be a number"))
-        .unwrap_or(RecordOptions::default().rate_hz);
+    let full_rate = match args.next().as_deref() {
+        None | Some("display") => false,
+        Some("full") => true,
+        Some(other) => panic!("the second argument is `display` or `full`, not `{other}`"),
+    };
     let duration_s: f64 = args.next().map(|s| s.parse().expect("DURATION_S")).unwrap_or(0.8);
     let road = args.next().unwrap_or_else(|| "bump".to_string());
 
@@ -109,9 +112,9 @@ fn main() {
     if let Some(dir) = out.parent() {
         ridecheck_record::check_output_dir(dir).unwrap_or_else(|e| panic!("{e}"));
     }
-    let stats = write_recording(&out, &content, &RecordOptions { rate_hz }).unwrap_or_else(|e| panic!("{e}"));
+    let stats = write_recording(&out, &content, &RecordOptions { full_rate }).unwrap_or_else(|e| panic!("{e}"));
     println!(
-        "{}: {} bytes ({:.2} MB), written in {:.3} s; {:.1} s simulated at rate {rate_hz} Hz ({} + {} samples), \
+        "{}: {} bytes ({:.2} MB), written in {:.3} s; {:.1} s simulated ({} + {} samples; series {}), \
          simulation took {:.3} s",
         out.display(),
         stats.bytes,
@@ -120,6 +123,7 @@ fn main() {
         duration_s,
         analytic.len(),
         twin.len(),
+        RecordOptions { full_rate }.describe(),
         sim_secs
     );
 }

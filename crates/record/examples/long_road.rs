@@ -4,9 +4,9 @@
 //! over the whole road (1 cm columns, 5 rows half a track apart, as the twin builds it), and the
 //! spectra such a scenario records (PSDs, |H| and coherences of the three coordinates):
 //!
-//! `[RATE_HZ=400] cargo run --release -p ridecheck-record --example long_road -- [OUT.rrd] [DURATION_S] [ROAD_M]`
+//! `[FULL=1] cargo run --release -p ridecheck-record --example long_road -- [OUT.rrd] [DURATION_S] [ROAD_M]`
 //!
-//! (default 180 s over 1000 m, the time series at the default recording rate). Prints the file size, the write time and the size of each part.
+//! (default 180 s over 1000 m, the time series decimated for display; `FULL=1`: every sample, as `--record-full`). Prints the file size, the write time and the size of each part.
 //! The values are sums of sines with scrambled phases, so that the series compress as poorly as
 //! real responses do.
 use std::path::PathBuf;
@@ -14,8 +14,8 @@ use std::time::Instant;
 
 use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace};
 use ridecheck_record::terrain::terrain_stride;
-use ridecheck_record::{DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent, SpectrumSeries, write_recording};
 use ridecheck_record::{Focus, Model, Series};
+use ridecheck_record::{ModelRun, RecordOptions, RecordingContent, SpectrumSeries, write_recording};
 
 /// Output step of the runs, s (the scenarios' default `output_dt_s`).
 const DT_S: f64 = 1e-3;
@@ -212,19 +212,19 @@ fn main() {
     let _ = ridecheck_record::layout::layout(&content);
     let layout_s = layout_start.elapsed().as_secs_f64();
     let options = RecordOptions {
-        rate_hz: std::env::var("RATE_HZ").map_or(DEFAULT_RATE_HZ, |s| s.parse().expect("RATE_HZ")),
+        full_rate: std::env::var_os("FULL").is_some_and(|v| v == "1"),
     };
     let stats = write_recording(&out, &content, &options).unwrap_or_else(|e| panic!("{e}"));
     let (sx, sy) = terrain_stride(&field);
     println!(
-        "{}: {:.2} MB, written in {:.2} s ({duration_s} s, 3 runs of {} samples at rate {} Hz; heightfield {} x {} \
+        "{}: {:.2} MB, written in {:.2} s ({duration_s} s, 3 runs of {} samples, series {}; heightfield {} x {} \
          drawn every {sx} x {sy}; {} spectra of {} points; synthetic data built in {build_s:.2} s; the layout alone \
          takes {layout_s:.2} s)",
         out.display(),
         stats.bytes as f64 / 1e6,
         stats.write_s,
         analytic.len(),
-        options.rate_hz,
+        options.describe(),
         field.nx,
         field.ny,
         content.spectra.len(),

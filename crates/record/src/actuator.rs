@@ -1,5 +1,5 @@
 //! A control scenario's own series ([`crate::ControlContent`]), on the timeline
-//! [`crate::timeseries::TIMELINE`] at [`crate::RecordOptions::rate_hz`]: per active run and corner
+//! [`crate::timeseries::TIMELINE`], decimated for display ([`crate::minmax`]): per active run and corner
 //! the actuator's force `actuator/<wheel>/force_n/<label>` and power
 //! `actuator/<wheel>/power_w/<label>` (force times extension rate, > 0: it does work on the
 //! machine), the force limit as two grey lines `actuator/<wheel>/force_n/{limit_push,limit_pull}`
@@ -11,9 +11,9 @@ use ridecheck_machine::Wheel;
 
 use crate::style::{self, Palette};
 use crate::timeseries::{
-    LINE_WIDTH, REFERENCE_LINE_WIDTH, STATIC_LOAD_LINE_WIDTH, log_series_style, send_scalars, time_column,
+    LINE_WIDTH, REFERENCE_LINE_WIDTH, STATIC_LOAD_LINE_WIDTH, log_series_style, send_scalars, send_series, time_column,
 };
-use crate::{ControlContent, RecordError, RecordingContent, resample};
+use crate::{ControlContent, RecordError, RecordingContent};
 
 /// Entity leaf of the actuator force.
 pub const FORCE_LEAF: &str = "force_n";
@@ -52,7 +52,7 @@ fn width(series: &crate::Series) -> f32 {
 pub fn log_control(
     rec: &RecordingStream,
     content: &RecordingContent,
-    rate_hz: f64,
+    full_rate: bool,
     palette: &Palette,
 ) -> Result<(), RecordError> {
     let Some(control) = &content.control else {
@@ -66,27 +66,22 @@ pub fn log_control(
         let path = seat_accel_path(&run.series.label());
         let name = ControlContent::legend_name(&run.series);
         log_series_style(rec, &path, &name, palette.color(&run.series), width(&run.series))?;
-        let kept = resample::decimate(&trace.t_s, rate_hz);
-        let values = kept.iter().map(|&i| trace.seat_accel_m_s2[i][2]).collect();
-        send_scalars(rec, &path, time_column(kept.iter().map(|&i| trace.t_s[i])), values)?;
+        send_series(rec, &path, &trace.t_s, |i| trace.seat_accel_m_s2[i][2], full_rate)?;
     }
     for a in &control.actuators {
         let label = a.series.label();
         let name = ControlContent::legend_name(&a.series);
         let color = palette.color(&a.series);
-        let kept = resample::decimate(a.t_s, rate_hz);
         for w in Wheel::ALL {
             let k = w.index();
-            let force = kept.iter().map(|&i| a.actuator.force_n[i][k]).collect();
-            let power = kept
-                .iter()
-                .map(|&i| a.actuator.force_n[i][k] * a.actuator.extension_rate_m_s[i][k])
-                .collect();
-            for (leaf, values) in [(FORCE_LEAF, force), (POWER_LEAF, power)] {
-                let path = actuator_path(w, leaf, &label);
-                log_series_style(rec, &path, &name, color, width(&a.series))?;
-                send_scalars(rec, &path, time_column(kept.iter().map(|&i| a.t_s[i])), values)?;
-            }
+            let force = |i: usize| a.actuator.force_n[i][k];
+            let power = |i: usize| a.actuator.force_n[i][k] * a.actuator.extension_rate_m_s[i][k];
+            let path = actuator_path(w, FORCE_LEAF, &label);
+            log_series_style(rec, &path, &name, color, width(&a.series))?;
+            send_series(rec, &path, a.t_s, force, full_rate)?;
+            let path = actuator_path(w, POWER_LEAF, &label);
+            log_series_style(rec, &path, &name, color, width(&a.series))?;
+            send_series(rec, &path, a.t_s, power, full_rate)?;
         }
     }
     if let Some((t0, t1)) = limit_range(control) {

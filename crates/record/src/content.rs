@@ -312,43 +312,42 @@ impl ControlContent<'_> {
 }
 
 /// Recording settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct RecordOptions {
-    /// Samples per second of simulated time written for long series (the time series; the 3-D scene
-    /// is capped at [`crate::scene::MAX_SCENE_RATE_HZ`]). Default [`DEFAULT_RATE_HZ`].
-    pub rate_hz: f64,
+    /// Every sample of every time series (`--record-full`), instead of the display decimation of
+    /// [`crate::minmax`] (the first, min, max and last sample of each of
+    /// [`crate::minmax::DISPLAY_BUCKETS`] buckets of a run). The 3-D scene is at most
+    /// [`crate::scene::MAX_SCENE_RATE_HZ`] either way. Default: decimated.
+    pub full_rate: bool,
 }
 
-/// Default recording rate of the time series, Hz: 12 samples per period of the fastest mode of the
-/// paper's machine (pitch, p = 200 rad/s, ~32 Hz), and about 4 MB for a 10 s run of two models.
-pub const DEFAULT_RATE_HZ: f64 = 400.0;
-
-impl Default for RecordOptions {
-    fn default() -> Self {
-        RecordOptions {
-            rate_hz: DEFAULT_RATE_HZ,
+impl RecordOptions {
+    /// What the recording's series hold, for its "how to read" document and the report's line.
+    pub fn describe(&self) -> String {
+        if self.full_rate {
+            "full rate (every sample of every series)".to_string()
+        } else {
+            format!(
+                "decimated for display (first, min, max and last sample of each of {} buckets of a run;                  series of at most {} samples whole)",
+                crate::minmax::DISPLAY_BUCKETS,
+                crate::minmax::MAX_SAMPLES_KEPT_WHOLE
+            )
         }
     }
 }
 
 impl RecordingContent<'_> {
-    /// Refuses content that cannot be written as given: a rate that is not a positive number, a
-    /// trace whose vectors differ in length or whose times do not increase, a label that is not an
-    /// entity name or that two runs share, a reference that is not another run, a scene (its wheel
-    /// centres, when it has them, included) or a heightfield of the wrong size, spectra that cannot
-    /// be plotted ([`SpectrumSeries::check`]) and signals that cannot be written ([`SignalSeries::check`]), or
-    /// either whose names collide.
-    pub fn check(&self, options: &RecordOptions) -> Result<(), RecordError> {
+    /// Refuses content that cannot be written as given: a trace whose vectors differ in length or
+    /// whose times do not increase, a label that is not an entity name or that two runs share, a
+    /// reference that is not another run, a scene (its wheel centres, when it has them, included) or
+    /// a heightfield of the wrong size, spectra that cannot be plotted ([`SpectrumSeries::check`])
+    /// and signals that cannot be written ([`SignalSeries::check`]), or either whose names collide.
+    /// Every [`RecordOptions`] can be written.
+    pub fn check(&self, _options: &RecordOptions) -> Result<(), RecordError> {
         let invalid = |reason: String| RecordError::Invalid {
             scenario: self.scenario.to_string(),
             reason,
         };
-        if !(options.rate_hz.is_finite() && options.rate_hz > 0.0) {
-            return Err(invalid(format!(
-                "recording rate must be a positive number of samples per second, found {}",
-                options.rate_hz
-            )));
-        }
         for (i, run) in self.runs.iter().enumerate() {
             let label = run.series.label();
             if !run.trace.is_consistent() {

@@ -5,14 +5,18 @@ use rerun::{RecordingStream, TextDocument};
 use ridecheck_machine::{Machine, NUMERIC_KEYS, RIDE_HEIGHT_M, Wheel};
 
 use crate::terrain::terrain_stride;
-use crate::{RecordError, RecordingContent};
+use crate::{RecordError, RecordOptions, RecordingContent};
 
 fn rerun_err(e: impl std::fmt::Display) -> RecordError {
     RecordError::rerun("documents", e)
 }
 
 /// Logs the report, the machine and the legend as static text documents.
-pub fn log_documents(rec: &RecordingStream, content: &RecordingContent) -> Result<(), RecordError> {
+pub fn log_documents(
+    rec: &RecordingStream,
+    content: &RecordingContent,
+    options: &RecordOptions,
+) -> Result<(), RecordError> {
     rec.log_static("report", &TextDocument::from_markdown(content.report_markdown.clone()))
         .map_err(rerun_err)?;
     rec.log_static(
@@ -20,8 +24,11 @@ pub fn log_documents(rec: &RecordingStream, content: &RecordingContent) -> Resul
         &TextDocument::from_markdown(machine_markdown(content.machine)),
     )
     .map_err(rerun_err)?;
-    rec.log_static("legend", &TextDocument::from_markdown(legend_markdown(content)))
-        .map_err(rerun_err)
+    rec.log_static(
+        "legend",
+        &TextDocument::from_markdown(legend_markdown(content, options)),
+    )
+    .map_err(rerun_err)
 }
 
 /// The machine parameters as a markdown table, one row per key of [`NUMERIC_KEYS`] (in the file's
@@ -56,7 +63,7 @@ pub fn machine_markdown(m: &Machine) -> String {
 }
 
 /// How to read the recording: entities, colours, conventions.
-pub fn legend_markdown(content: &RecordingContent) -> String {
+pub fn legend_markdown(content: &RecordingContent, options: &RecordOptions) -> String {
     let stride = content.heightfield.map(terrain_stride);
     let labels: Vec<String> = content.runs.iter().map(|r| r.series.label()).collect();
     let mut md = format!("# How to read `{}`\n\n", content.scenario);
@@ -85,6 +92,14 @@ pub fn legend_markdown(content: &RecordingContent) -> String {
                 pairs.join(", ")
             ));
         }
+        md.push_str(&format!("Time series: {}.", options.describe()));
+        md.push_str(if options.full_rate {
+            "\n\n"
+        } else {
+            " A plot drawn from them covers the same pixels as one drawn from every sample (the M4 rule: \
+             one bucket per pixel column), so peaks, notches and steps all show; `validate --record-full` \
+             writes every sample.\n\n"
+        });
         md.push_str(
             "- Time series on the timeline `sim_time` (s): `heave/<model>` z (m), `pitch/<model>` th1 (rad, nose up +), \
              `roll/<model>` th2 (rad, right side up +), `accel/<model>` z'' of the centre of mass (m/s²); \

@@ -13,7 +13,8 @@
 //!   `error/<q>/<label>` (the run minus its reference, [`difference`]), and for a run with the
 //!   wheels of an axle suspension `suspension/<wheel>/{travel,force}/<label>` with the lines
 //!   `suspension/<wheel>/force/static_load[_<case>]` and `suspension/<wheel>/travel/bump_stop[_<case>]`,
-//!   all sent as columns at [`RecordOptions::rate_hz`] ([`resample`]);
+//!   all sent as columns, decimated for display ([`minmax`]: the first, min, max and last sample of
+//!   each of [`minmax::DISPLAY_BUCKETS`] buckets of a run) unless [`RecordOptions::full_rate`];
 //! - `world/` in the paper's frame (z up, [`scene`]): `world/terrain` (the twin's heightfield as a
 //!   mesh, [`terrain`]), `world/<label>/chassis` (a box moving with the pose), `world/<label>/tires`,
 //!   `contacts` and `pulls_ground` (tires whose total force is below zero); for a run with wheels
@@ -24,8 +25,8 @@
 //!   `spectra/<name>/plot/<label>` (PSDs, |H|, coherences over log10 f as 2-D lines, with their
 //!   frame, grid, tick labels and legend, [`spectra`]);
 //! - timeline `sim_time` (s): `signals/<name>/<label>`, each [`SignalSeries`] (the seat's ISO 2631-1
-//!   weighted accelerations and their running RMS, `signals/comfort/weighted/z/twin`) at
-//!   [`RecordOptions::rate_hz`] ([`signals`]);
+//!   weighted accelerations and their running RMS, `signals/comfort/weighted/z/twin`), decimated
+//!   the same way ([`signals`]);
 //! - the blueprint: [`layout`] builds the tree of views (a tab per case of a multi-case scenario),
 //!   [`legend`] puts each plot's legend in a corner its data leave free, [`blueprint`] sends it;
 //!   colours come from [`style`], one per model, in a multi-case scenario a hue per case.
@@ -51,6 +52,7 @@ mod error;
 mod file;
 pub mod layout;
 pub mod legend;
+pub mod minmax;
 mod quantity;
 pub mod readback;
 pub mod resample;
@@ -65,8 +67,8 @@ pub mod timeseries;
 mod view_tree;
 
 pub use content::{
-    ActuatorRun, Bars, ContentError, ControlContent, DEFAULT_RATE_HZ, ModelRun, RecordOptions, RecordingContent,
-    SignalSeries, SpectrumSeries, SweepSeries,
+    ActuatorRun, Bars, ContentError, ControlContent, ModelRun, RecordOptions, RecordingContent, SignalSeries,
+    SpectrumSeries, SweepSeries,
 };
 pub use error::RecordError;
 pub use file::{RecordStats, check_output_dir, write_recording};

@@ -19,7 +19,7 @@ use crate::{ModelRun, RecordError, RecordingContent};
 
 /// Highest rate of the 3-D scene (poses, tires, contacts), Hz: the viewer plays at most 60 frames a
 /// second, and 100 Hz still gives three poses per period of the fastest mode of the paper's machine
-/// (pitch, ~32 Hz); the time series keep the full [`crate::RecordOptions::rate_hz`].
+/// (pitch, ~32 Hz). The time series are decimated by another rule ([`crate::minmax`]).
 pub const MAX_SCENE_RATE_HZ: f64 = 100.0;
 
 /// How far the chassis box reaches beyond the axles, m (a drawing choice: the paper's body is a

@@ -1,13 +1,12 @@
 //! Signals that are not a model's state (the seat's ISO 2631-1 comfort signals: frequency-weighted
 //! accelerations and their running RMS): each [`SignalSeries`] series as scalars on the timeline
 //! [`crate::timeseries::TIMELINE`] at `signals/<name>/<label>`, with its legend entry in its model's colour and line
-//! width, decimated to [`crate::RecordOptions::rate_hz`] as the time series are ([`resample`]).
+//! width, decimated for display as the time series are ([`crate::minmax`]).
 
 use rerun::RecordingStream;
 
-use crate::resample;
 use crate::style::Palette;
-use crate::timeseries::{LINE_WIDTH, REFERENCE_LINE_WIDTH, log_series_style, send_scalars, time_column};
+use crate::timeseries::{LINE_WIDTH, REFERENCE_LINE_WIDTH, log_series_style, send_series};
 use crate::{RecordError, SignalSeries};
 
 /// Root of the signals' entities.
@@ -40,13 +39,13 @@ pub fn signal_legend_names(signal: &SignalSeries) -> Vec<String> {
         .collect()
 }
 
-/// Logs the series of `signal` (checked: [`SignalSeries::check`]) at the samples a recording rate of
-/// `rate_hz` keeps ([`resample::decimate`]), each in its model's colour of `palette`, on
-/// [`crate::timeseries::TIMELINE`].
+/// Logs the series of `signal` (checked: [`SignalSeries::check`]) at the samples the display rule
+/// keeps (every sample when `full_rate`, [`send_series`]), each in its model's colour of `palette`,
+/// on [`crate::timeseries::TIMELINE`].
 pub fn log_signal(
     rec: &RecordingStream,
     signal: &SignalSeries,
-    rate_hz: f64,
+    full_rate: bool,
     palette: &Palette,
 ) -> Result<(), RecordError> {
     for ((series, times_s, values), name) in signal.series.iter().zip(signal_legend_names(signal)) {
@@ -57,10 +56,7 @@ pub fn log_signal(
             LINE_WIDTH
         };
         log_series_style(rec, &path, &name, palette.color(series), width)?;
-        let kept = resample::decimate(times_s, rate_hz);
-        let times = kept.iter().map(|&i| times_s[i]);
-        let kept_values = kept.iter().map(|&i| values[i]).collect();
-        send_scalars(rec, &path, time_column(times), kept_values)?;
+        send_series(rec, &path, times_s, |i| values[i], full_rate)?;
     }
     Ok(())
 }

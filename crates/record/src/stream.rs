@@ -52,7 +52,7 @@ pub fn log_content_in(
     // from its start, so the report, the charts, the spectra and the road show at once, while the
     // time series of a long run are still streaming in (rerun's batcher would otherwise hold the
     // small static logs back until the end, behind the columns sent directly).
-    documents::log_documents(rec, content)?;
+    documents::log_documents(rec, content, options)?;
     for bars in &content.bars {
         charts::log_bars(rec, bars, &palette)?;
     }
@@ -76,24 +76,19 @@ pub fn log_content_in(
 
     // Then the motion in the 3-D view (open on every layout), then the time series.
     if has_scene {
-        let scene_rate_hz = options.rate_hz.min(scene::MAX_SCENE_RATE_HZ);
         let kept: Vec<Vec<usize>> = content
             .runs
             .iter()
-            .map(|run| resample::decimate(&run.trace.t_s, scene_rate_hz))
+            .map(|run| resample::decimate(&run.trace.t_s, scene::MAX_SCENE_RATE_HZ))
             .collect();
         scene::log_motion(rec, content, &kept, &palette)?;
     }
     // A control scenario's seat accelerations and actuators, which its tabs open on, before the
     // other series (the viewer shows what it has loaded).
-    actuator::log_control(rec, content, options.rate_hz, &palette)?;
-    let kept: Vec<Vec<usize>> = content
-        .runs
-        .iter()
-        .map(|run| resample::decimate(&run.trace.t_s, options.rate_hz))
-        .collect();
-    for (run, kept) in content.runs.iter().zip(&kept) {
-        timeseries::log_run_series(rec, run, &content.legend_name(&run.series), kept, &palette)?;
+    let full_rate = options.full_rate;
+    actuator::log_control(rec, content, full_rate, &palette)?;
+    for run in &content.runs {
+        timeseries::log_run_series(rec, run, &content.legend_name(&run.series), full_rate, &palette)?;
     }
     for case in content.cases() {
         timeseries::log_static_load_lines(rec, &content.runs_of(case), case)?;
@@ -101,11 +96,11 @@ pub fn log_content_in(
     }
     for other in &content.runs {
         if let Some(r) = other.reference {
-            difference::log_errors(rec, &content.runs[r], other, &kept[r], &palette)?;
+            difference::log_errors(rec, &content.runs[r], other, full_rate, &palette)?;
         }
     }
     for signal in &content.signals {
-        signals::log_signal(rec, signal, options.rate_hz, &palette)?;
+        signals::log_signal(rec, signal, full_rate, &palette)?;
     }
     Ok(())
 }

@@ -11,6 +11,7 @@ use crate::Focus;
 use rerun::{Color, RecordingStream, Scalars, SeriesLines, TimeColumn};
 use ridecheck_machine::{Machine, Trace, Wheel, WheelSample};
 
+use crate::minmax;
 use crate::style::{self, Palette};
 use crate::{ModelRun, RecordError};
 
@@ -239,14 +240,28 @@ pub fn send_scalars(rec: &RecordingStream, path: &str, times: TimeColumn, values
     rec.send_columns(path, [times], columns).map_err(rerun_err)
 }
 
-/// Logs the body and tire series of `run` at its `kept` samples, named `name` in the legends
+/// Sends the series of samples `t_s` (ascending) and values `value(i)` as one column of scalars, at
+/// the samples the display rule keeps ([`minmax::kept`]; every sample when `full_rate`).
+pub fn send_series(
+    rec: &RecordingStream,
+    path: &str,
+    t_s: &[f64],
+    value: impl Fn(usize) -> f64,
+    full_rate: bool,
+) -> Result<(), RecordError> {
+    let kept = minmax::kept(t_s, &value, full_rate);
+    let values = kept.iter().map(|&i| value(i)).collect();
+    send_scalars(rec, path, time_column(kept.iter().map(|&i| t_s[i])), values)
+}
+
+/// Logs the body and tire series of `run` ([`send_series`]), named `name` in the legends
 /// ([`crate::RecordingContent::legend_name`]: the model, as a view shows the runs of one case and
 /// its tab names the case; in a control scenario the model and the law).
 pub fn log_run_series(
     rec: &RecordingStream,
     run: &ModelRun,
     name: &str,
-    kept: &[usize],
+    full_rate: bool,
     palette: &Palette,
 ) -> Result<(), RecordError> {
     let trace = run.trace;
@@ -257,19 +272,17 @@ pub fn log_run_series(
     } else {
         LINE_WIDTH
     };
-    let times: Vec<f64> = kept.iter().map(|&i| trace.t_s[i]).collect();
+    let t_s = &trace.t_s;
     for q in &BODY_QUANTITIES {
         let path = series_path(q.path, &label);
         log_series_style(rec, &path, name, color, width)?;
-        let values = kept.iter().map(|&i| (q.value)(trace, i)).collect();
-        send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+        send_series(rec, &path, t_s, |i| (q.value)(trace, i), full_rate)?;
     }
     for w in Wheel::ALL {
         for q in &TIRE_QUANTITIES {
             let path = tire_path(w, q.leaf, &label);
             log_series_style(rec, &path, name, color, width)?;
-            let values = kept.iter().map(|&i| (q.value)(trace, i, w.index())).collect();
-            send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+            send_series(rec, &path, t_s, |i| (q.value)(trace, i, w.index()), full_rate)?;
         }
     }
     if trace.has_wheels() {
@@ -277,8 +290,7 @@ pub fn log_run_series(
             for q in &SUSPENSION_QUANTITIES {
                 let path = suspension_path(w, q.leaf, &label);
                 log_series_style(rec, &path, name, color, width)?;
-                let values = kept.iter().map(|&i| (q.value)(&trace.wheels[i], w.index())).collect();
-                send_scalars(rec, &path, time_column(times.iter().copied()), values)?;
+                send_series(rec, &path, t_s, |i| (q.value)(&trace.wheels[i], w.index()), full_rate)?;
             }
         }
     }

@@ -54,7 +54,7 @@ fn assert_every_view_has_data_on_the_opening_timeline(d: &Decoded, what: &str) {
 
 fn write(content: &RecordingContent, dir: &std::path::Path) -> Decoded {
     let path = dir.join(format!("{}.rrd", content.scenario));
-    write_recording(&path, content, &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    write_recording(&path, content, &RecordOptions::default()).unwrap();
     read_recording(&path).unwrap()
 }
 
@@ -326,8 +326,7 @@ fn series_of(c: &RecordingContent, paths: &[String]) -> Vec<(String, Vec<(f64, f
                     let run = run.unwrap();
                     let reference = c.runs[run.reference.unwrap()].trace;
                     let q = BODY_QUANTITIES.iter().find(|b| b.path == *q).unwrap();
-                    let all: Vec<usize> = (0..reference.len()).collect();
-                    let (t, e) = ridecheck_record::difference::error_series(reference, run.trace, &all, q);
+                    let (t, e) = ridecheck_record::difference::error_series(reference, run.trace, q);
                     t.into_iter().zip(e).collect()
                 }
                 [q, _] => {

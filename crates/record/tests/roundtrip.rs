@@ -1,5 +1,5 @@
 //! Recordings read back with rerun's own decoder: the entities are there, with the number of
-//! samples the recording rate implies and the very values of the traces (not just a file).
+//! samples the display decimation keeps and the very values of the traces (not just a file).
 //!
 //! The traces are synthetic (sines with a known formula), the "analytic" one at 1 ms and the "twin"
 //! one at 0.1 ms with a scene, so that decimation, the error series at common times and the 3-D
@@ -12,51 +12,53 @@ use ridecheck_record::readback::read_recording;
 use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
 use ridecheck_record::terrain::{MAX_TERRAIN_VERTICES, terrain_stride};
 use ridecheck_record::{Model, Series};
-use ridecheck_record::{ModelRun, RecordError, RecordOptions, check_output_dir, resample, write_recording};
+use ridecheck_record::{ModelRun, RecordError, RecordOptions, check_output_dir, minmax, resample, write_recording};
 
 mod common;
 
 use common::*;
 
 #[test]
-fn series_hold_the_traces_values_at_the_recording_rate() {
+fn series_hold_the_traces_values_decimated_for_display() {
     let f = fixture();
     let dir = temp_dir("series");
     let d = write_and_read(&f, &dir, "synthetic");
     assert_eq!(d.application_id.as_deref(), Some("synthetic"));
-    // 1 s at 200 Hz: 201 samples of each model, whatever its own step.
+    // The analytic's 1,001 samples are sparse enough to stay whole; the twin's 10,001 are thinned to
+    // the first, min, max and last of each bucket (two per bucket where the sine rises or falls).
     for (label, tr) in [("analytic", &f.analytic), ("twin", &f.twin)] {
-        let want = expected(tr, RATE_HZ, |i| tr.q[i][0]);
-        assert_eq!(want.len(), 201);
+        let want = expected(tr, |i| tr.q[i][0]);
+        if label == "analytic" {
+            assert_eq!(want.len(), tr.len());
+        } else {
+            assert!(want.len() < tr.len() / 2, "{}", want.len());
+            assert!(want.len() >= 2 * minmax::DISPLAY_BUCKETS, "{}", want.len());
+        }
         assert_series(&d, &format!("heave/{label}"), &want);
-        assert_series(&d, &format!("pitch/{label}"), &expected(tr, RATE_HZ, |i| tr.q[i][1]));
-        assert_series(&d, &format!("roll/{label}"), &expected(tr, RATE_HZ, |i| tr.q[i][2]));
-        assert_series(&d, &format!("accel/{label}"), &expected(tr, RATE_HZ, |i| tr.qdd[i][0]));
+        assert_series(&d, &format!("pitch/{label}"), &expected(tr, |i| tr.q[i][1]));
+        assert_series(&d, &format!("roll/{label}"), &expected(tr, |i| tr.q[i][2]));
+        assert_series(&d, &format!("accel/{label}"), &expected(tr, |i| tr.qdd[i][0]));
         for w in Wheel::ALL {
             let wi = w.index();
             let base = format!("tires/{}", w.name());
-            assert_series(
-                &d,
-                &format!("{base}/road/{label}"),
-                &expected(tr, RATE_HZ, |i| tr.road_m[i][wi]),
-            );
+            assert_series(&d, &format!("{base}/road/{label}"), &expected(tr, |i| tr.road_m[i][wi]));
             assert_series(
                 &d,
                 &format!("{base}/deflection/{label}"),
-                &expected(tr, RATE_HZ, |i| tr.deflection_m[i][wi]),
+                &expected(tr, |i| tr.deflection_m[i][wi]),
             );
             assert_series(
                 &d,
                 &format!("{base}/force/{label}"),
-                &expected(tr, RATE_HZ, |i| tr.tire_force_n[i][wi]),
+                &expected(tr, |i| tr.tire_force_n[i][wi]),
             );
         }
         let legend = &d.entity(&format!("heave/{label}")).unwrap().series_names;
         assert_eq!(legend, &vec![label.to_string()]);
     }
-    // The error at the analytic's times: the twin (same times every 10th sample) minus the analytic.
-    let want: Vec<(f64, f64)> = resample::decimate(&f.analytic.t_s, RATE_HZ)
-        .into_iter()
+    // The error at each of the analytic's times (1,001 samples: whole), the twin (same times every
+    // 10th sample) minus the analytic.
+    let want: Vec<(f64, f64)> = (0..f.analytic.len())
         .map(|i| {
             let t = f.analytic.t_s[i];
             let j = (t / 1e-4).round() as usize;
@@ -114,11 +116,10 @@ fn each_error_is_measured_against_the_reference_its_run_names() {
     ];
     let dir = temp_dir("cases");
     let path = dir.join("cases.rrd");
-    write_recording(&path, &c, &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    write_recording(&path, &c, &RecordOptions::default()).unwrap();
     let d = read_recording(&path).unwrap();
     for (label, reference) in [("twin_a", &f.analytic), ("twin_b", &analytic_b)] {
-        let want: Vec<(f64, f64)> = resample::decimate(&reference.t_s, RATE_HZ)
-            .into_iter()
+        let want: Vec<(f64, f64)> = (0..reference.len())
             .map(|i| {
                 let j = (reference.t_s[i] / 1e-4).round() as usize;
                 (reference.t_s[i], f.twin.q[j][0] - reference.q[i][0])
@@ -362,7 +363,8 @@ fn rerun_off_in_the_environment_still_writes_a_whole_file() {
         let f = fixture();
         let dir = temp_dir("rerun-off");
         let d = write_and_read(&f, &dir, "off");
-        assert_eq!(d.entity("heave/twin").unwrap().scalars.len(), 201);
+        let want = expected(&f.twin, |i| f.twin.q[i][0]);
+        assert_eq!(d.entity("heave/twin").unwrap().scalars.len(), want.len());
         let _ = std::fs::remove_dir_all(&dir);
         return;
     }
@@ -406,9 +408,6 @@ fn only_the_finished_file_is_left_and_a_failed_write_leaves_none() {
     let err = write_recording(&bad, &c, &RecordOptions::default()).unwrap_err();
     assert!(matches!(err, RecordError::Invalid { .. }), "{err}");
     assert!(err.to_string().contains("twin"), "{err}");
-    // A rate that is not a positive number is refused too.
-    let err = write_recording(&bad, &content(&f, "broken"), &RecordOptions { rate_hz: 0.0 }).unwrap_err();
-    assert!(err.to_string().contains("rate"), "{err}");
     // A folder that does not exist: an error, and no file anywhere.
     let err = write_recording(&dir.join("missing/x.rrd"), &content(&f, "x"), &RecordOptions::default()).unwrap_err();
     assert!(matches!(err, RecordError::Unwritable { .. }), "{err}");

@@ -1,5 +1,5 @@
 //! Signals read back from the file: each series of each [`SignalSeries`] as scalars on `sim_time` at
-//! `signals/<name>/<label>`, decimated to the recording rate, with its model's legend entry; in a
+//! `signals/<name>/<label>`, decimated for display, with its model's legend entry; in a
 //! tab "Comfort" after the time histories (after the spectra and the time histories with spectra),
 //! a row per axis; signals that cannot be written are refused before any file exists; the weighted
 //! PSDs get the row right below the unweighted ones.
@@ -11,7 +11,7 @@ use ridecheck_record::signals::signal_series_path;
 use ridecheck_record::style::Palette;
 use ridecheck_record::{Model, Series};
 use ridecheck_record::{
-    RecordError, RecordOptions, RecordingContent, SignalSeries, SpectrumSeries, resample, write_recording,
+    RecordError, RecordOptions, RecordingContent, SignalSeries, SpectrumSeries, minmax, write_recording,
 };
 
 mod common;
@@ -20,7 +20,7 @@ use common::*;
 
 /// Sample step of the analytic signals, s (the analytic trace's step).
 const ANALYTIC_DT_S: f64 = 1e-3;
-/// Sample step of the twin's signals, s (the twin trace's step, ten times finer than the rate).
+/// Sample step of the twin's signals, s (the twin trace's step, dense enough to be decimated).
 const TWIN_DT_S: f64 = 1e-4;
 
 fn times(dt_s: f64) -> Vec<f64> {
@@ -83,7 +83,7 @@ fn with_signals<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
 
 fn write(c: &RecordingContent, dir: &std::path::Path) -> Decoded {
     let path = dir.join(format!("{}.rrd", c.scenario));
-    write_recording(&path, c, &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    write_recording(&path, c, &RecordOptions::default()).unwrap();
     read_recording(&path).unwrap()
 }
 
@@ -147,7 +147,7 @@ fn rows(tab: &Node) -> Vec<Vec<(&'static str, String, Contents)>> {
 }
 
 #[test]
-fn each_signal_series_holds_its_values_at_the_recording_rate() {
+fn each_signal_series_holds_its_values_decimated_for_display() {
     let f = fixture();
     let dir = temp_dir("signals");
     let c = with_signals(&f, "signals");
@@ -157,12 +157,17 @@ fn each_signal_series_holds_its_values_at_the_recording_rate() {
     for s in &c.signals {
         for (series, t, v) in &s.series {
             let path = signal_series_path(&s.name, &series.label());
-            let want: Vec<(f64, f64)> = resample::decimate(t, RATE_HZ)
+            let want: Vec<(f64, f64)> = minmax::kept(t, |i| v[i], false)
                 .into_iter()
                 .map(|i| (t[i], v[i]))
                 .collect();
-            // Decimated (the twin's 10 kHz samples to 200 Hz), never interpolated.
-            assert!(want.len() < t.len(), "{path}: the fixture is finer than the rate");
+            // The twin's 10 kHz samples decimated (each bucket's first, min, max and last), the
+            // analytic's 1 kHz kept whole; never interpolated.
+            if t.len() > minmax::MAX_SAMPLES_KEPT_WHOLE {
+                assert!(want.len() < t.len() / 2, "{path}: the twin's fixture is decimated");
+            } else {
+                assert_eq!(want.len(), t.len(), "{path}: a short series stays whole");
+            }
             assert_series(&d, &path, &want);
             let e = d.entity(&path).unwrap();
             assert_eq!(e.temporal_rows, want.len(), "{path}: rows");

@@ -26,7 +26,7 @@ fn with_spectra<'a>(f: &'a Fixture, scenario: &'a str) -> RecordingContent<'a> {
 
 fn write(c: &RecordingContent, dir: &std::path::Path) -> Decoded {
     let path = dir.join(format!("{}.rrd", c.scenario));
-    write_recording(&path, c, &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    write_recording(&path, c, &RecordOptions::default()).unwrap();
     read_recording(&path).unwrap()
 }
 

@@ -54,18 +54,18 @@ fn suspension_series_hold_travel_and_force_with_the_stop_and_the_static_load() {
             assert_series(
                 &d,
                 &format!("{base}/travel/{label}"),
-                &expected(tr, RATE_HZ, |i| tr.wheels[i].travel_m[wi]),
+                &expected(tr, |i| tr.wheels[i].travel_m[wi]),
             );
             assert_series(
                 &d,
                 &format!("{base}/force/{label}"),
-                &expected(tr, RATE_HZ, |i| tr.wheels[i].suspension_force_n[wi]),
+                &expected(tr, |i| tr.wheels[i].suspension_force_n[wi]),
             );
             // The tire's force on the wheel stays where the 3-DOF machine has it.
             assert_series(
                 &d,
                 &format!("tires/{}/force/{label}", w.name()),
-                &expected(tr, RATE_HZ, |i| tr.tire_force_n[i][wi]),
+                &expected(tr, |i| tr.tire_force_n[i][wi]),
             );
             let legend = &d.entity(&format!("{base}/travel/{label}")).unwrap().series_names;
             assert_eq!(legend, &vec![label.to_string()]);
@@ -224,7 +224,7 @@ fn a_scene_whose_wheel_centres_miss_samples_is_refused() {
     f.scene.wheels_m.pop();
     let dir = temp_dir("suspension-refused");
     let path = dir.join("bad.rrd");
-    let err = write_recording(&path, &content(&f, "bad"), &RecordOptions { rate_hz: RATE_HZ }).unwrap_err();
+    let err = write_recording(&path, &content(&f, "bad"), &RecordOptions::default()).unwrap_err();
     match err {
         RecordError::Invalid { reason, .. } => assert!(reason.contains("wheel positions"), "{reason}"),
         other => panic!("{other:?}"),

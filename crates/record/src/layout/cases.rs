@@ -257,8 +257,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             };
             entities.push(format!("/error/{}/{}", q.path, r.series.label()));
             names.push(format!("{} - {}", r.series.model.name(), reference.series.model.name()));
-            let all: Vec<usize> = (0..reference.trace.len()).collect();
-            let (t, e) = error_series(reference.trace, r.trace, &all, q);
+            let (t, e) = error_series(reference.trace, r.trace, q);
             series.push(t.into_iter().zip(e).collect());
         }
         series_view(plots, title, &format!("/error/{}", q.path), entities, names, series)

@@ -9,14 +9,12 @@ use std::path::{Path, PathBuf};
 use ridecheck_machine::{BodyPose, HeightGrid, Machine, Scene, Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::{
-    Bars, ModelRun, RecordOptions, RecordingContent, SpectrumSeries, SweepSeries, resample, write_recording,
+    Bars, ModelRun, RecordOptions, RecordingContent, SpectrumSeries, SweepSeries, minmax, write_recording,
 };
 use ridecheck_record::{Focus, Model, Quantity, Series, SweepParameter};
 
 /// Sim time duration of the synthetic runs, s.
 pub const DURATION_S: f64 = 1.0;
-/// Recording rate of the tests, Hz (below both trace rates, so both are decimated).
-pub const RATE_HZ: f64 = 200.0;
 /// rerun stores durations in whole nanoseconds: a time read back is within half a nanosecond.
 pub const TIME_RESOLUTION_S: f64 = 0.5e-9;
 /// 3-D data is stored as f32: relative rounding of one f32.
@@ -211,14 +209,16 @@ pub fn temp_dir(name: &str) -> PathBuf {
 
 pub fn write_and_read(f: &Fixture, dir: &Path, scenario: &str) -> Decoded {
     let path = dir.join(format!("{scenario}.rrd"));
-    let stats = write_recording(&path, &content(f, scenario), &RecordOptions { rate_hz: RATE_HZ }).unwrap();
+    let stats = write_recording(&path, &content(f, scenario), &RecordOptions::default()).unwrap();
     assert_eq!(stats.bytes, std::fs::metadata(&path).unwrap().len());
     read_recording(&path).unwrap()
 }
 
-/// The (time, value) pairs of `trace` that a recording at `rate_hz` must hold.
-pub fn expected(trace: &Trace, rate_hz: f64, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
-    resample::decimate(&trace.t_s, rate_hz)
+/// The (time, value) pairs of the series `value` of `trace` that a recording decimated for display
+/// must hold ([`minmax::kept`]: the analytic fixture's 1,001 samples whole, the twin's 10,001
+/// thinned to the first, min, max and last of each bucket).
+pub fn expected(trace: &Trace, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    minmax::kept(&trace.t_s, &value, false)
         .into_iter()
         .map(|i| (trace.t_s[i], value(i)))
         .collect()

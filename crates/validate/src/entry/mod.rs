@@ -87,6 +87,9 @@ pub struct Request {
     pub json: Option<PathBuf>,
     /// Whether the recordings are written (not `--no-record`).
     pub record: bool,
+    /// The recordings hold every sample of every series (`--record-full`), not the series
+    /// decimated for display ([`ridecheck_record::minmax`]).
+    pub record_full: bool,
     /// The settings of the runs; their `assumptions` are replaced by those of
     /// [`Request::assumptions`].
     pub options: RunOptions,
@@ -105,6 +108,7 @@ impl Request {
             out_dir: PathBuf::from("recordings"),
             json: None,
             record: true,
+            record_full: false,
             options: RunOptions::default(),
         }
     }
@@ -360,10 +364,18 @@ pub fn run(request: &Request, progress: Progress, note: &dyn Fn(&str)) -> Result
         let text = serde_json::to_string_pretty(&json).expect("a JSON value always serializes");
         sink.write(text.as_bytes())?;
     }
-    let recorded = write_recordings(&outcome.reports, &plan.recordings, options.workers)?;
+    let record_options = RecordOptions {
+        full_rate: request.record_full,
+    };
+    let recorded = write_recordings(&outcome.reports, &plan.recordings, options.workers, &record_options)?;
 
     if !recorded.is_empty() {
-        let _ = writeln!(out, "== recordings (Rerun .rrd)\n{}", recorded.trim_end());
+        let _ = writeln!(
+            out,
+            "== recordings (Rerun .rrd; time series {})\n{}",
+            record_options.describe(),
+            recorded.trim_end()
+        );
     }
     if let Some(t) = &thresholds {
         let _ = writeln!(out, "   assumption thresholds: {}", t.said);
@@ -398,14 +410,17 @@ pub fn run(request: &Request, progress: Progress, note: &dyn Fn(&str)) -> Result
 /// recordings are independent, and encoding them is a tenth of a `validate --all`. Returns one line
 /// per recording, in scenario order, or the first error in that order (each file appears whole or
 /// not at all, `write_recording`).
-fn write_recordings(reports: &[ScenarioReport], paths: &[PathBuf], workers: usize) -> Result<String, EntryError> {
+fn write_recordings(
+    reports: &[ScenarioReport],
+    paths: &[PathBuf],
+    workers: usize,
+    options: &RecordOptions,
+) -> Result<String, EntryError> {
     let pairs: Vec<_> = reports.iter().zip(paths).collect();
     par_map(&pairs, workers, |(r, path)| {
-        let stats = write_recording(path, &recording::content(r), &RecordOptions::default()).map_err(|error| {
-            EntryError::Recording {
-                scenario: r.scenario.name.clone(),
-                error,
-            }
+        let stats = write_recording(path, &recording::content(r), options).map_err(|error| EntryError::Recording {
+            scenario: r.scenario.name.clone(),
+            error,
         })?;
         Ok(format!(
             "   {}: {:.2} MB written in {:.3} s (its runs took {:.3} s)\n",
