@@ -1,7 +1,7 @@
 //! Recordings of real scenario runs, read back with rerun's own decoder (`DecoderApp::decode_lazy`,
 //! `Chunk::from_arrow_msg`, through `ridecheck_record::readback`): the files the `validate` binary
-//! writes hold both models side by side, with the number of samples the recording rate implies and
-//! the very values of the runs, the 3-D scene, the report and a layout; the eigen and sweep
+//! writes hold both models side by side, with the samples the display decimation keeps
+//! (`ridecheck_record::minmax`) and the very values of the runs, the 3-D scene, the report and a layout; the eigen and sweep
 //! scenarios hold their bars and curves. The runs are repeated through the library in the test
 //! (they are deterministic) to know what the file must contain.
 
@@ -12,7 +12,8 @@ use ridecheck_machine::{Trace, Wheel};
 use ridecheck_record::readback::{Decoded, read_recording};
 use ridecheck_record::resample::decimate;
 use ridecheck_record::scene::MAX_SCENE_RATE_HZ;
-use ridecheck_record::{DEFAULT_RATE_HZ, RecordOptions, write_recording};
+use ridecheck_record::timeseries::BODY_QUANTITIES;
+use ridecheck_record::{RecordOptions, minmax, write_recording};
 use ridecheck_validate::run::RunOptions;
 use ridecheck_validate::{ScenarioReport, recording};
 
@@ -31,9 +32,10 @@ pub(crate) fn run_scenario(name: &str) -> ScenarioReport {
     reports.remove(0)
 }
 
-/// The (time, value) pairs of `trace` a recording at `rate_hz` holds.
-fn expected(trace: &Trace, rate_hz: f64, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
-    decimate(&trace.t_s, rate_hz)
+/// The (time, value) pairs of the series `value` of `trace` that a recording decimated for display
+/// holds ([`minmax::kept`]).
+fn expected(trace: &Trace, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    minmax::kept(&trace.t_s, &value, false)
         .into_iter()
         .map(|i| (trace.t_s[i], value(i)))
         .collect()
@@ -94,53 +96,31 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
     let case = &r.results[0];
     let analytic = &case.analytic;
     let twin = &case.twin.as_ref().expect("the bump has a twin run").trace;
-    // 0.8 s at the default rate: one sample per tick for both models.
-    let n = decimate(&analytic.t_s, DEFAULT_RATE_HZ).len();
-    assert_eq!(n, (0.8 * DEFAULT_RATE_HZ).round() as usize + 1);
+    // 0.8 s every 1 ms: 801 samples, sparse enough for a plot, so every sample of both models.
+    assert!(analytic.len() <= minmax::MAX_SAMPLES_KEPT_WHOLE);
+    assert_eq!(expected(analytic, |i| analytic.q[i][0]).len(), analytic.len());
     for (label, tr) in [("analytic", analytic), ("twin", twin)] {
-        assert_series(
-            &d,
-            &format!("heave/{label}"),
-            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][0]),
-        );
-        assert_series(
-            &d,
-            &format!("pitch/{label}"),
-            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][1]),
-        );
-        assert_series(
-            &d,
-            &format!("roll/{label}"),
-            &expected(tr, DEFAULT_RATE_HZ, |i| tr.q[i][2]),
-        );
-        assert_series(
-            &d,
-            &format!("accel/{label}"),
-            &expected(tr, DEFAULT_RATE_HZ, |i| tr.qdd[i][0]),
-        );
+        assert_series(&d, &format!("heave/{label}"), &expected(tr, |i| tr.q[i][0]));
+        assert_series(&d, &format!("pitch/{label}"), &expected(tr, |i| tr.q[i][1]));
+        assert_series(&d, &format!("roll/{label}"), &expected(tr, |i| tr.q[i][2]));
+        assert_series(&d, &format!("accel/{label}"), &expected(tr, |i| tr.qdd[i][0]));
         for w in Wheel::ALL {
             let (wi, base) = (w.index(), format!("tires/{}", w.name()));
-            assert_series(
-                &d,
-                &format!("{base}/road/{label}"),
-                &expected(tr, DEFAULT_RATE_HZ, |i| tr.road_m[i][wi]),
-            );
+            assert_series(&d, &format!("{base}/road/{label}"), &expected(tr, |i| tr.road_m[i][wi]));
             assert_series(
                 &d,
                 &format!("{base}/deflection/{label}"),
-                &expected(tr, DEFAULT_RATE_HZ, |i| tr.deflection_m[i][wi]),
+                &expected(tr, |i| tr.deflection_m[i][wi]),
             );
             assert_series(
                 &d,
                 &format!("{base}/force/{label}"),
-                &expected(tr, DEFAULT_RATE_HZ, |i| tr.tire_force_n[i][wi]),
+                &expected(tr, |i| tr.tire_force_n[i][wi]),
             );
             assert_series(
                 &d,
                 &format!("{base}/lift_off/{label}"),
-                &expected(tr, DEFAULT_RATE_HZ, |i| {
-                    f64::from(u8::from(tr.tire_force_n[i][wi] <= 0.0))
-                }),
+                &expected(tr, |i| f64::from(u8::from(tr.tire_force_n[i][wi] <= 0.0))),
             );
         }
     }
@@ -163,7 +143,7 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
         .zip(&twin.t_s)
         .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
     assert!(offset < 1e-12, "sample times differ by {offset} s");
-    let want = expected(analytic, DEFAULT_RATE_HZ, |i| twin.qdd[i][0] - analytic.qdd[i][0]);
+    let want = expected(analytic, |i| twin.qdd[i][0] - analytic.qdd[i][0]);
     let got = &d.entity("error/accel/twin").unwrap().scalars;
     assert_eq!(got.len(), want.len());
     for ((t, v), (tw, vw)) in got.iter().zip(&want) {
@@ -268,10 +248,10 @@ fn an_unwritable_output_folder_is_refused_before_any_run() {
 }
 
 #[test]
-fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
+fn every_scenario_recording_decodes_with_each_run_decimated_for_display() {
     // Every scenario file of the folder, so that a new scenario (a multi-case one, a sweep) is
-    // recorded and read back too: each run's series hold one sample per tick of the default rate
-    // and the report is the scenario's.
+    // recorded and read back too: each run's series hold the samples the display rule keeps, among
+    // them the run's largest and smallest value, and the report is the scenario's.
     let dir = temp_dir("every");
     let reports = crate::util::every_scenario_report();
     assert!(reports.len() >= 10, "{} scenarios", reports.len());
@@ -287,12 +267,22 @@ fn every_scenario_recording_decodes_with_each_run_at_the_recording_rate() {
         assert!(d.blueprint_activated, "{name}");
         for (i, run) in content.runs.iter().enumerate() {
             let label = run.series.label();
-            let want = decimate(&run.trace.t_s, DEFAULT_RATE_HZ).len();
-            for q in ["heave", "pitch", "roll", "accel"] {
+            let tr = run.trace;
+            for q in &BODY_QUANTITIES {
                 let e = d
-                    .entity(&format!("{q}/{label}"))
-                    .unwrap_or_else(|| panic!("{name}: no {q}/{label}"));
-                assert_eq!(e.scalars.len(), want, "{name}: {q}/{label}");
+                    .entity(&format!("{}/{label}", q.path))
+                    .unwrap_or_else(|| panic!("{name}: no {}/{label}", q.path));
+                let want = expected(tr, |i| (q.value)(tr, i));
+                assert_eq!(e.scalars.len(), want.len(), "{name}: {}/{label}", q.path);
+                let extremes = |s: &mut dyn Iterator<Item = f64>| {
+                    s.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+                };
+                assert_eq!(
+                    extremes(&mut e.scalars.iter().map(|&(_, v)| v)),
+                    extremes(&mut (0..tr.len()).map(|i| (q.value)(tr, i))),
+                    "{name}: {}/{label} keeps the run's extremes",
+                    q.path
+                );
             }
             // A control scenario draws only the machines of its passive and its best law.
             if !content.in_scene(i) {
@@ -370,13 +360,9 @@ fn control_recording_overlays_passive_and_each_law_with_the_actuators_force_and_
             assert_series(
                 &d,
                 &seat_accel_path(&label),
-                &expected(tr, DEFAULT_RATE_HZ, |i| tr.seat_accel_m_s2[i][2]),
+                &expected(tr, |i| tr.seat_accel_m_s2[i][2]),
             );
-            assert_series(
-                &d,
-                &format!("accel/{label}"),
-                &expected(tr, DEFAULT_RATE_HZ, |i| tr.qdd[i][0]),
-            );
+            assert_series(&d, &format!("accel/{label}"), &expected(tr, |i| tr.qdd[i][0]));
             for w in Wheel::ALL {
                 let (wi, a) = (w.index(), &run.actuator);
                 let force = d.entity(&actuator_path(w, "force_n", &label));
@@ -391,12 +377,12 @@ fn control_recording_overlays_passive_and_each_law_with_the_actuators_force_and_
                 assert_series(
                     &d,
                     &actuator_path(w, "force_n", &label),
-                    &expected(tr, DEFAULT_RATE_HZ, |i| a.force_n[i][wi]),
+                    &expected(tr, |i| a.force_n[i][wi]),
                 );
                 assert_series(
                     &d,
                     &actuator_path(w, "power_w", &label),
-                    &expected(tr, DEFAULT_RATE_HZ, |i| a.force_n[i][wi] * a.extension_rate_m_s[i][wi]),
+                    &expected(tr, |i| a.force_n[i][wi] * a.extension_rate_m_s[i][wi]),
                 );
                 for (limit, sign) in LIMIT_LABELS.iter().zip([1.0, -1.0]) {
                     let e = d

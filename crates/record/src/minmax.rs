@@ -7,8 +7,10 @@
 //! Data Aggregation" (PVLDB 7(10), 2014): with one bucket per pixel column, the line through the
 //! kept samples covers the same pixels as the line through all of them, so no plot loses a peak, a
 //! notch or a step. Every value written is a sample of the run at its own time (no averaging); the
-//! first and the last sample of the run are always kept. A series with at most
-//! [`MAX_SAMPLES_KEPT_WHOLE`] samples is already as sparse as a plot shows, and is kept whole.
+//! first and the last sample of the run are always kept. A kept sample whose value equals those of
+//! the kept samples on either side is dropped: the line through its neighbours is the same flat
+//! segment (a tire that never lifts off, a road that is flat before its bump). A series with at
+//! most [`MAX_SAMPLES_KEPT_WHOLE`] samples is already as sparse as a plot shows, and is kept whole.
 //! `--record-full` ([`crate::RecordOptions::full_rate`]) keeps every sample of every series.
 
 /// Buckets over a run, one per pixel column of the widest plot a recording's layout can give: the
@@ -16,20 +18,37 @@
 /// than 1600 pixels. By M4 (module docs) one bucket per column draws the same line as every sample.
 pub const DISPLAY_BUCKETS: usize = 1600;
 
-/// A series of at most this many samples is kept whole: two per bucket, what the rule keeps anyway
-/// on a stretch that rises or falls through a bucket (its first and last), so thinning it would
-/// save little.
-pub const MAX_SAMPLES_KEPT_WHOLE: usize = 2 * DISPLAY_BUCKETS;
+/// A series of at most this many samples is kept whole: at most one sample per bucket on average,
+/// so a plot of the whole width shows each of them.
+pub const MAX_SAMPLES_KEPT_WHOLE: usize = DISPLAY_BUCKETS;
 
 /// Indices (ascending) of the samples of the series (`t_s` sorted ascending, `value(i)` the value of
 /// sample `i`) that a recording writes: every sample when `full_rate` or when the series has at
 /// most [`MAX_SAMPLES_KEPT_WHOLE`] samples, else the first, min, max and last of each of
-/// [`DISPLAY_BUCKETS`] buckets of time.
+/// [`DISPLAY_BUCKETS`] buckets of time, without the inner samples of flat stretches
+/// ([`drop_flat`]).
 pub fn kept(t_s: &[f64], value: impl Fn(usize) -> f64, full_rate: bool) -> Vec<usize> {
     if full_rate || t_s.len() <= MAX_SAMPLES_KEPT_WHOLE {
         return (0..t_s.len()).collect();
     }
-    min_max(t_s, value, DISPLAY_BUCKETS)
+    let kept = min_max(t_s, &value, DISPLAY_BUCKETS);
+    drop_flat(kept, value)
+}
+
+/// `kept` (ascending indices) without each sample whose value equals (`==`) the values of the kept
+/// samples before and after it: the line through the others is the same. The first and the last
+/// stay.
+pub fn drop_flat(kept: Vec<usize>, value: impl Fn(usize) -> f64) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(kept.len());
+    for (k, &i) in kept.iter().enumerate() {
+        let v = value(i);
+        let flat_before = out.last().is_some_and(|&p| value(p) == v);
+        let flat_after = kept.get(k + 1).is_some_and(|&n| value(n) == v);
+        if !(flat_before && flat_after) {
+            out.push(i);
+        }
+    }
+    out
 }
 
 /// The first, min, max and last sample of each of `buckets` equal buckets of the time range of
@@ -161,6 +180,17 @@ mod tests {
         assert_eq!(kept(&t, |i| v[i], true).len(), 100_000);
         assert!(kept(&[], |_| 0.0, false).is_empty());
         assert_eq!(min_max(&[1.0], |_| 0.0, 10), vec![0]);
+    }
+
+    #[test]
+    fn a_flat_stretch_keeps_its_ends_only() {
+        // Zero, a pulse, zero again: of the flat stretches only their first and last samples stay,
+        // so the plot draws the same segments.
+        let t: Vec<f64> = (0..100_000).map(|i| i as f64).collect();
+        let v = |i: usize| if (40_000..40_010).contains(&i) { 1.0 } else { 0.0 };
+        let kept = kept(&t, v, false);
+        assert_eq!(kept, vec![0, 39_999, 40_000, 40_010, 99_999]);
+        assert_eq!(drop_flat(vec![0, 1, 2], |_| 3.0), vec![0, 2]);
     }
 
     #[test]

@@ -461,3 +461,55 @@ fn a_truncated_file_is_rejected_by_the_decoder_or_lacks_data() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_decimated_recording_keeps_every_extreme_and_a_full_one_every_sample() {
+    // One-sample spikes in the twin's z'' (10 kHz), between the samples any fixed-rate pick would
+    // take: the display rule keeps each with its time and value, and every bucket's extremes.
+    let mut f = fixture();
+    let spikes = [(4_321, 50.0), (7_777, -30.0), (9_999, 12.0)];
+    for (i, v) in spikes {
+        f.twin.qdd[i][0] = v;
+    }
+    let dir = temp_dir("extremes");
+    let d = write_and_read(&f, &dir, "extremes");
+    let got = &d.entity("accel/twin").unwrap().scalars;
+    let tr = &f.twin;
+    assert!(got.len() < tr.len() / 2, "decimated: {} of {}", got.len(), tr.len());
+    assert!(got.windows(2).all(|w| w[0].0 < w[1].0), "in time order");
+    let has = |i: usize| {
+        got.iter()
+            .any(|&(t, v)| (t - tr.t_s[i]).abs() <= TIME_RESOLUTION_S && v == tr.qdd[i][0])
+    };
+    for (i, _) in spikes {
+        assert!(has(i), "the spike at t = {} s is lost", tr.t_s[i]);
+    }
+    assert!(has(0) && has(tr.len() - 1), "the first and the last sample");
+    // Every bucket of the run: its largest and smallest value are in the file.
+    let span = tr.t_s[tr.len() - 1] - tr.t_s[0];
+    let bucket = |t: f64| ((t * minmax::DISPLAY_BUCKETS as f64 / span) as usize).min(minmax::DISPLAY_BUCKETS - 1);
+    let mut run = vec![(f64::INFINITY, f64::NEG_INFINITY); minmax::DISPLAY_BUCKETS];
+    let mut file = run.clone();
+    for i in 0..tr.len() {
+        let e = &mut run[bucket(tr.t_s[i])];
+        *e = (e.0.min(tr.qdd[i][0]), e.1.max(tr.qdd[i][0]));
+    }
+    for &(t, v) in got {
+        let e = &mut file[bucket(t)];
+        *e = (e.0.min(v), e.1.max(v));
+    }
+    assert_eq!(file, run);
+    let legend = d.entity("legend").unwrap().text.clone().unwrap();
+    assert!(legend.contains("decimated for display"), "{legend}");
+
+    // `--record-full`: every sample, and the file says so.
+    let path = dir.join("full.rrd");
+    write_recording(&path, &content(&f, "full"), &RecordOptions { full_rate: true }).unwrap();
+    let d = read_recording(&path).unwrap();
+    let got = &d.entity("accel/twin").unwrap().scalars;
+    assert_eq!(got.len(), tr.len());
+    assert!(got.iter().zip(&tr.qdd).all(|(&(_, v), q)| v == q[0]));
+    let legend = d.entity("legend").unwrap().text.clone().unwrap();
+    assert!(legend.contains("full rate"), "{legend}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
