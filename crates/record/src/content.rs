@@ -328,8 +328,8 @@ impl RecordOptions {
             "full rate (every sample of every series)".to_string()
         } else {
             format!(
-                "decimated for display (first, min, max and last sample of each of {} buckets of a run; \
-                 series of at most {} samples whole; flat stretches by their ends)",
+                "decimated for display: the first, min, max and last sample of each of {} buckets of a run \
+                 (series of at most {} samples whole, flat stretches by their ends)",
                 crate::minmax::DISPLAY_BUCKETS,
                 crate::minmax::MAX_SAMPLES_KEPT_WHOLE
             )

@@ -35,6 +35,16 @@ pub fn kept(t_s: &[f64], value: impl Fn(usize) -> f64, full_rate: bool) -> Vec<u
     drop_flat(kept, value)
 }
 
+/// The (time, value) points a plot of the series draws: those [`kept`] keeps for display. The legend
+/// placement ([`crate::legend`]) goes over these, not every sample: by M4 their line covers the same
+/// pixels, and it is what a decimated file holds.
+pub fn drawn(t_s: &[f64], value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    kept(t_s, &value, false)
+        .into_iter()
+        .map(|i| (t_s[i], value(i)))
+        .collect()
+}
+
 /// `kept` (ascending indices) without each sample whose value equals (`==`) the values of the kept
 /// samples before and after it: the line through the others is the same. The first and the last
 /// stay.

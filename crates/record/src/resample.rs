@@ -1,9 +1,10 @@
-//! Choosing which samples of a trace go into a recording, and values at common times.
+//! The frames of the 3-D scene, and values at common times. (The time series are decimated by
+//! another rule, which keeps every extreme: [`crate::minmax`].)
 //!
-//! A trace may be sampled much finer than a person can see (the twin steps at 1e-4 s). The recording
-//! keeps, for every tick of the recording grid `t0 + k / rate_hz`, the first sample at or after that
-//! tick: a decimation, never an interpolation, so every value written is a value of the trace at one
-//! of its own times. The last sample is always kept, so a recording ends where the run ends.
+//! The scene keeps, for every tick of the grid `t0 + k / rate_hz` ([`crate::scene::MAX_SCENE_RATE_HZ`]),
+//! the first sample at or after that tick: a decimation, never an interpolation, so every pose drawn
+//! is a pose of the run at one of its own times. The last sample is always kept, so a recording ends
+//! where the run ends.
 //! Only the error series (one model minus another) needs values at common times; it takes the times
 //! kept from the reference trace and interpolates the other one linearly (exact when both share
 //! their sample times, as the validate crate's runs do).

@@ -10,6 +10,7 @@ use crate::actuator::{
 };
 use crate::difference::error_series;
 use crate::legend::{PlotData, Plots};
+use crate::minmax;
 use crate::style::{self, Palette};
 use crate::timeseries::{
     BODY_QUANTITIES, BUMP_STOP_NAME, BodyQuantity, FORCE_LEAF, LOAD_LEAF, STATIC_LOAD_NAME, SUSPENSION_FORCE_LEAF,
@@ -88,11 +89,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         let names = runs.iter().map(|r| self.content.legend_name(&r.series)).collect();
         let series = runs
             .iter()
-            .map(|r| {
-                (0..r.trace.len())
-                    .map(|i| (r.trace.t_s[i], r.trace.seat_accel_m_s2[i][2]))
-                    .collect()
-            })
+            .map(|r| minmax::drawn(&r.trace.t_s, |i| r.trace.seat_accel_m_s2[i][2]))
             .collect();
         series_view(plots, title, &format!("/{SEAT_ACCEL_ROOT}"), entities, names, series)
     }
@@ -118,17 +115,14 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         let mut series: Vec<Vec<(f64, f64)>> = runs
             .iter()
             .map(|a| {
-                (0..a.t_s.len())
-                    .map(|i| {
-                        let u = a.actuator.force_n[i][k];
-                        let v = if leaf == POWER_LEAF {
-                            u * a.actuator.extension_rate_m_s[i][k]
-                        } else {
-                            u
-                        };
-                        (a.t_s[i], v)
-                    })
-                    .collect()
+                minmax::drawn(a.t_s, |i| {
+                    let u = a.actuator.force_n[i][k];
+                    if leaf == POWER_LEAF {
+                        u * a.actuator.extension_rate_m_s[i][k]
+                    } else {
+                        u
+                    }
+                })
             })
             .collect();
         let title = if leaf == POWER_LEAF {
@@ -238,11 +232,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         let series = self
             .runs
             .iter()
-            .map(|r| {
-                (0..r.trace.len())
-                    .map(|i| (r.trace.t_s[i], (q.value)(r.trace, i)))
-                    .collect()
-            })
+            .map(|r| minmax::drawn(&r.trace.t_s, |i| (q.value)(r.trace, i)))
             .collect();
         series_view(plots, title, &format!("/{}", q.path), entities, self.names(), series)
     }
@@ -258,7 +248,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             entities.push(format!("/error/{}/{}", q.path, r.series.label()));
             names.push(format!("{} - {}", r.series.model.name(), reference.series.model.name()));
             let (t, e) = error_series(reference.trace, r.trace, q);
-            series.push(t.into_iter().zip(e).collect());
+            series.push(minmax::drawn(&t, |i| e[i]));
         }
         series_view(plots, title, &format!("/error/{}", q.path), entities, names, series)
     }
@@ -274,11 +264,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
         let mut series: Vec<Vec<(f64, f64)>> = self
             .runs
             .iter()
-            .map(|r| {
-                (0..r.trace.len())
-                    .map(|i| (r.trace.t_s[i], (q.value)(r.trace, i, w.index())))
-                    .collect()
-            })
+            .map(|r| minmax::drawn(&r.trace.t_s, |i| (q.value)(r.trace, i, w.index())))
             .collect();
         // The static load frames the force and the load coefficient.
         if let Some(first) = self.runs.first()
@@ -318,11 +304,7 @@ impl<'c, 'a> CaseRuns<'c, 'a> {
             .collect();
         let mut series: Vec<Vec<(f64, f64)>> = with_wheels
             .iter()
-            .map(|r| {
-                (0..r.trace.len())
-                    .map(|i| (r.trace.t_s[i], (q.value)(&r.trace.wheels[i], w.index())))
-                    .collect()
-            })
+            .map(|r| minmax::drawn(&r.trace.t_s, |i| (q.value)(&r.trace.wheels[i], w.index())))
             .collect();
         let machine = self.content.machine;
         let reference = match q.leaf {

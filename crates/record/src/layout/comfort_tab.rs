@@ -48,7 +48,7 @@ pub(super) fn comfort_container(content: &RecordingContent, plots: &mut Plots) -
                 let data = s
                     .series
                     .iter()
-                    .map(|(_, t, v)| t.iter().copied().zip(v.iter().copied()).collect())
+                    .map(|(_, t, v)| crate::minmax::drawn(t, |i| v[i]))
                     .collect();
                 series_view(
                     plots,
