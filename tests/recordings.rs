@@ -448,3 +448,45 @@ fn control_recording_overlays_passive_and_each_law_with_the_actuators_force_and_
     assert_views_have_data_and_free_legends(&d, &content);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn record_full_writes_every_sample_and_the_terminal_says_which() {
+    // `free-damped` runs 2 s at 1 ms: 2,001 samples a series, more than a plot shows, so the default
+    // file is decimated and `--record-full`'s holds every sample, 1 ms apart.
+    let dir = temp_dir("record-full");
+    let mut files = Vec::new();
+    for (sub, full) in [("display", false), ("full", true)] {
+        let sub_dir = dir.join(sub);
+        let mut args = vec!["free-damped"];
+        if full {
+            args.push("--record-full");
+        }
+        let o = crate::cli::validate(&args, &sub_dir);
+        assert_eq!(o.status.code(), Some(0), "{}", crate::cli::text(&o));
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        let said = if full {
+            RecordOptions { full_rate: true }.describe()
+        } else {
+            RecordOptions::default().describe()
+        };
+        assert!(
+            stdout.contains(&format!("== recordings (Rerun .rrd; time series {said})")),
+            "{stdout}"
+        );
+        files.push(read_recording(&sub_dir.join("out/free-damped.rrd")).unwrap());
+    }
+    let heave = |d: &Decoded| d.entity("heave/analytic").unwrap().scalars.clone();
+    let (display, full) = (heave(&files[0]), heave(&files[1]));
+    assert_eq!(full.len(), 2001);
+    assert!(full.windows(2).all(|w| (w[1].0 - w[0].0 - 1e-3).abs() < 1e-9));
+    assert!(display.len() < full.len(), "{} vs {}", display.len(), full.len());
+    // The decimated file's samples are samples of the full one, its extremes among them.
+    assert!(display.iter().all(|p| full.contains(p)));
+    let max = |s: &[(f64, f64)]| s.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let min = |s: &[(f64, f64)]| s.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    assert_eq!((max(&display), min(&display)), (max(&full), min(&full)));
+    let legend = |d: &Decoded| d.entity("legend").unwrap().text.clone().unwrap();
+    assert!(legend(&files[0]).contains("decimated for display"));
+    assert!(legend(&files[1]).contains("full rate"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
