@@ -90,6 +90,15 @@ fn the_binary_writes_a_bump_recording_that_holds_both_runs() {
         "no temporary file is left"
     );
     let d = read_recording(&out.join("bump-front-right.rrd")).unwrap();
+    // The terminal and the file's legend say the series are decimated for display (by default).
+    let said = RecordOptions::default().describe();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains(&format!("== recordings (Rerun .rrd; time series {said})")),
+        "{stdout}"
+    );
+    let legend = d.entity("legend").and_then(|e| e.text.clone()).unwrap();
+    assert!(legend.contains(&said), "{legend}");
     assert_eq!(d.application_id.as_deref(), Some("bump-front-right"));
 
     let r = run_scenario("bump-front-right");
@@ -450,43 +459,26 @@ fn control_recording_overlays_passive_and_each_law_with_the_actuators_force_and_
 }
 
 #[test]
-fn record_full_writes_every_sample_and_the_terminal_says_which() {
-    // `free-damped` runs 2 s at 1 ms: 2,001 samples a series, more than a plot shows, so the default
-    // file is decimated and `--record-full`'s holds every sample, 1 ms apart.
+fn record_full_writes_every_sample_and_the_terminal_says_so() {
+    // `forced-sine` runs 10 s at 1 ms: 10,001 samples a series, more than a plot shows (a decimated
+    // file holds fewer: `every_scenario_recording_decodes_with_each_run_decimated_for_display`);
+    // `--record-full`'s file holds every sample, 1 ms apart. Without the assumption checks' extra runs.
     let dir = temp_dir("record-full");
-    let mut files = Vec::new();
-    for (sub, full) in [("display", false), ("full", true)] {
-        let sub_dir = dir.join(sub);
-        let mut args = vec!["free-damped"];
-        if full {
-            args.push("--record-full");
-        }
-        let o = crate::cli::validate(&args, &sub_dir);
-        assert_eq!(o.status.code(), Some(0), "{}", crate::cli::text(&o));
-        let stdout = String::from_utf8_lossy(&o.stdout);
-        let said = if full {
-            RecordOptions { full_rate: true }.describe()
-        } else {
-            RecordOptions::default().describe()
-        };
-        assert!(
-            stdout.contains(&format!("== recordings (Rerun .rrd; time series {said})")),
-            "{stdout}"
-        );
-        files.push(read_recording(&sub_dir.join("out/free-damped.rrd")).unwrap());
-    }
-    let heave = |d: &Decoded| d.entity("heave/analytic").unwrap().scalars.clone();
-    let (display, full) = (heave(&files[0]), heave(&files[1]));
-    assert_eq!(full.len(), 2001);
+    let o = crate::cli::validate(&["forced-sine", "--record-full", "--no-assumptions"], &dir);
+    assert_eq!(o.status.code(), Some(0), "{}", crate::cli::text(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let said = RecordOptions { full_rate: true }.describe();
+    assert!(
+        stdout.contains(&format!("== recordings (Rerun .rrd; time series {said})")),
+        "{stdout}"
+    );
+    let d = read_recording(&dir.join("out/forced-sine.rrd")).unwrap();
+    let full = &d.entity("heave/analytic").unwrap().scalars;
+    assert_eq!(full.len(), 10_001);
     assert!(full.windows(2).all(|w| (w[1].0 - w[0].0 - 1e-3).abs() < 1e-9));
-    assert!(display.len() < full.len(), "{} vs {}", display.len(), full.len());
-    // The decimated file's samples are samples of the full one, its extremes among them.
-    assert!(display.iter().all(|p| full.contains(p)));
-    let max = |s: &[(f64, f64)]| s.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-    let min = |s: &[(f64, f64)]| s.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    assert_eq!((max(&display), min(&display)), (max(&full), min(&full)));
-    let legend = |d: &Decoded| d.entity("legend").unwrap().text.clone().unwrap();
-    assert!(legend(&files[0]).contains("decimated for display"));
-    assert!(legend(&files[1]).contains("full rate"));
+    let t: Vec<f64> = full.iter().map(|p| p.0).collect();
+    assert!(minmax::kept(&t, |i| full[i].1, false).len() < full.len() / 2);
+    let legend = d.entity("legend").unwrap().text.clone().unwrap();
+    assert!(legend.contains(&said), "{legend}");
     let _ = std::fs::remove_dir_all(&dir);
 }
