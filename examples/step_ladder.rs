@@ -10,6 +10,9 @@
 //! and grows by no more than that share of its threshold; the cheapest step is the largest one allowed together with every step below
 //! it (the bold row).
 //!
+//! The growth is against the file's step: run it on a file at the step its tolerances were measured
+//! at, not on a step it chose (from there it would allow another quarter; `docs/step-choice.md`).
+//!
 //! The compensated joints are second order (`docs/twin-numerics.md`): a check's numerics part grows
 //! as (p dt)^2 (doubling the step quadruples it), so the growth between two steps predicts the
 //! next. What the growth does not cover (geometry, statistics of a random road, the parabola of a
@@ -23,6 +26,7 @@ use std::path::PathBuf;
 
 use ridecheck_twin::TwinConfig;
 use ridecheck_validate::ScenarioReport;
+use ridecheck_validate::entry::{DEFAULT_SCENARIOS_DIR, THRESHOLDS_FILE};
 use ridecheck_validate::run::RunOptions;
 
 /// Steps studied, s: each a divisor of the output steps the scenario files use (1e-3, 4e-3 s).
@@ -39,7 +43,8 @@ type CheckRatio = (String, f64);
 type FindingRatio = (String, f64, bool);
 
 /// Each checked row's label and error over tolerance, in report order; then each assumption
-/// finding's name and value over threshold (the findings of `validation/assumptions.toml`), in
+/// finding's name and value over threshold (the findings of the thresholds beside the scenario's
+/// folder, as `validate` reads them), in
 /// report order.
 fn ratios(report: &ScenarioReport) -> (Vec<CheckRatio>, Vec<FindingRatio>) {
     let checks = report
@@ -72,8 +77,10 @@ fn growth<'a>(pairs: impl Iterator<Item = (f64, f64, &'a str)>) -> (f64, String)
 
 fn run(file: &PathBuf, dt_s: Option<f64>) -> Result<ScenarioReport, String> {
     let scenarios = ridecheck_validate::load_all(std::slice::from_ref(file), None).map_err(|e| e.to_string())?;
-    let thresholds = ridecheck_assumptions::Thresholds::load(std::path::Path::new("validation/assumptions.toml"))
-        .map_err(|e| e.to_string())?;
+    // The thresholds beside the scenario's folder, as `validate` finds them (`<folder>/../assumptions.toml`).
+    let folder = file.parent().unwrap_or(std::path::Path::new("."));
+    let thresholds =
+        ridecheck_assumptions::Thresholds::load(&folder.join("..").join(THRESHOLDS_FILE)).map_err(|e| e.to_string())?;
     let options = RunOptions {
         dt_s,
         assumptions: Some(std::sync::Arc::new(thresholds)),
@@ -87,7 +94,7 @@ fn run(file: &PathBuf, dt_s: Option<f64>) -> Result<ScenarioReport, String> {
 fn main() {
     let mut files: Vec<PathBuf> = std::env::args().skip(1).map(PathBuf::from).collect();
     if files.is_empty() {
-        files = ridecheck_validate::scenario::list_dir(std::path::Path::new("validation/scenarios"))
+        files = ridecheck_validate::scenario::list_dir(std::path::Path::new(DEFAULT_SCENARIOS_DIR))
             .expect("the scenarios folder (run from the repository root)");
     }
     println!(
